@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.22)
+# C is enabled because VTK's config looks for MPI::MPI_C.
+project(Rivage VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(RIVAGE_BUILD_TESTS "Build the test suite" ON)
+option(RIVAGE_BUILD_BENCH "Build the benchmarks" ON)
+option(RIVAGE_BUILD_GUI "Build the workstation (Qt6 + VTK)" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+include(RivageHelpers)
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d video
+             optflow ximgproc)
+find_package(Ceres 2 REQUIRED)
+find_package(SQLite3 REQUIRED)
+if(RIVAGE_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent
+               Sql LinguistTools)
+  find_package(QCustomPlotQt6 REQUIRED)  # after Qt6; the package "QCustomPlot" is Qt5
+  # Listing components keeps VTK from pulling its Qt5 GUI module.
+  find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonColor
+               CommonTransforms FiltersCore FiltersSources FiltersGeneral RenderingCore
+               RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle)
+endif()
+if(RIVAGE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(RIVAGE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+add_subdirectory(core)
+if(RIVAGE_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
+add_subdirectory(app)
+if(RIVAGE_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(RIVAGE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,11 @@
+rivage_add_library(rivage_cli_lib
+  SOURCES
+    arg_parser.cc
+    progress_bar.cc
+  PUBLIC_LINK rivage_util)
+
+rivage_add_executable(rivage-cli
+  SOURCES
+    main.cc
+    info_command.cc
+  LINK rivage_cli_lib rivage_survey)

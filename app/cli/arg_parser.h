@@ -1,0 +1,67 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace rivage::cli {
+
+// A small declarative command-line parser: declare flags and options, then Parse().
+// Unknown options and missing values are usage errors (exit code kExitUsage).
+class ArgParser {
+ public:
+  ArgParser(std::string command, std::string summary) : command_(std::move(command)), summary_(std::move(summary)) {}
+
+  void AddPositional(const std::string& name, const std::string& help, bool required = true);
+  void AddFlag(const std::string& name, const std::string& help);
+  void AddOption(const std::string& name, const std::string& value_name, const std::string& help,
+                 const std::string& default_value = {});
+
+  // Returns false on a usage error (message in error()) or when --help was asked (help()).
+  bool Parse(int argc, char** argv);
+  bool help_requested() const { return help_requested_; }
+  const std::string& error() const { return error_; }
+  std::string Usage() const;
+
+  bool Flag(const std::string& name) const;
+  bool Has(const std::string& name) const;
+  std::string Get(const std::string& name) const;
+  // Parses the option as a number; a malformed value throws rivage::Error naming the option.
+  double GetDouble(const std::string& name) const;
+  int GetInt(const std::string& name) const;
+  const std::vector<std::string>& positional() const { return positional_values_; }
+
+ private:
+  struct Option {
+    std::string value_name;
+    std::string help;
+    std::string default_value;
+    bool is_flag = false;
+  };
+  struct Positional {
+    std::string name;
+    std::string help;
+    bool required;
+  };
+  std::string command_;
+  std::string summary_;
+  std::vector<std::string> option_order_;
+  std::map<std::string, Option> options_;
+  std::vector<Positional> positionals_;
+  std::map<std::string, std::string> values_;
+  std::vector<std::string> positional_values_;
+  bool help_requested_ = false;
+  std::string error_;
+};
+
+// Exit codes shared by every subcommand (documented in README).
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitInputProblems = 1;  // ran, but some input was rejected
+inline constexpr int kExitUsage = 2;          // bad command line
+inline constexpr int kExitFailure = 3;        // could not do the work (unreadable input, ...)
+inline constexpr int kExitCancelled = 4;
+
+// Standard handling of Parse(): prints help or the usage error; returns -1 to continue.
+int HandleParse(ArgParser& parser, int argc, char** argv);
+
+}  // namespace rivage::cli

@@ -1,0 +1,9 @@
+#pragma once
+
+// Each subcommand of rivage-cli: argv holds the arguments after the subcommand's name.
+// Returns a process exit code (app/cli/arg_parser.h).
+namespace rivage::cli {
+
+int RunInfo(int argc, char** argv);
+
+}  // namespace rivage::cli

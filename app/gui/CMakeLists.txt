@@ -1,0 +1,1 @@
+# the workstation (next commit)

@@ -1,0 +1,4 @@
+# One folder per capability, in the order of the paper's pipeline.
+add_subdirectory(util)
+add_subdirectory(geometry)
+add_subdirectory(survey)

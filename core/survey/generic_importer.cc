@@ -1,0 +1,177 @@
+#include "core/survey/generic_importer.h"
+
+#include <cmath>
+#include <map>
+
+#include "core/survey/utm.h"
+#include "core/util/error.h"
+#include "core/util/file.h"
+#include "core/util/text.h"
+
+namespace rivage {
+namespace {
+
+// Reads camera.txt: one `key = value` per line, '#' comments.
+void ReadCamera(const std::string& path, CameraModel* camera, ImportReport* report) {
+  const std::string text = ReadTextFile(path);
+  std::map<std::string, double*> keys = {
+      {"width", nullptr}, {"height", nullptr}, {"fx", &camera->fx}, {"fy", &camera->fy},
+      {"cx", &camera->cx}, {"cy", &camera->cy}, {"k1", &camera->k1}, {"k2", &camera->k2},
+      {"p1", &camera->p1}, {"p2", &camera->p2}, {"k3", &camera->k3}};
+  int line_number = 0;
+  size_t pos = 0;
+  while (pos <= text.size()) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line = Trim(std::string_view(text).substr(pos, end - pos));
+    pos = end + 1;
+    ++line_number;
+    if (line.empty() || line.front() == '#') continue;
+    const size_t eq = line.find('=');
+    const std::string key = ToLower(Trim(line.substr(0, eq)));
+    const auto value = eq == std::string_view::npos ? std::nullopt : ParseDouble(line.substr(eq + 1));
+    auto it = keys.find(key);
+    if (it == keys.end()) {
+      report->diagnostics.Warn(path, line_number, "unknown camera key '" + key + "' ignored");
+    } else if (!value || !std::isfinite(*value)) {
+      report->diagnostics.Fail(path, line_number, "camera key '" + key + "' needs a finite number");
+    } else if (key == "width") {
+      camera->width = static_cast<int>(*value);
+    } else if (key == "height") {
+      camera->height = static_cast<int>(*value);
+    } else {
+      *it->second = *value;
+    }
+  }
+}
+
+}  // namespace
+
+Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOptions& options,
+                           ImportReport* report) {
+  options.Check();
+  const std::string csv = JoinPath(survey_dir, kGenericSurveyCsv);
+  Survey survey;
+  survey.root = survey_dir;
+  while (survey.root.size() > 1 && survey.root.back() == '/') survey.root.pop_back();
+  const size_t slash = survey.root.find_last_of('/');
+  survey.id = slash == std::string::npos ? survey.root : survey.root.substr(slash + 1);
+  survey.date = DateFromSurveyId(survey.id);
+  const std::string camera_path = JoinPath(survey_dir, kGenericCameraFile);
+  if (FileExists(camera_path)) ReadCamera(camera_path, &survey.camera, report);
+  else report->diagnostics.Warn(camera_path, 0, "no camera.txt: assuming the Axis P5512-E intrinsics");
+
+  const std::string text = ReadTextFile(csv);
+  report->source = csv;
+  std::vector<std::string_view> fields;
+  std::map<std::string, int> column;
+  int line_number = 0;
+  size_t pos = 0;
+  bool have_header = false, latlon = false;
+  bool yaw_degrees = false, pan_degrees = false, tilt_degrees = false;
+  bool origin_set = options.has_origin;
+  survey.origin = options.origin;
+  const Frame* previous = nullptr;
+  auto col = [&](const char* name) { auto it = column.find(name); return it == column.end() ? -1 : it->second; };
+  while (pos < text.size()) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + pos, end - pos);
+    pos = end + 1;
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (Trim(line).empty() || line.front() == '#') continue;
+    SplitFields(line, ',', &fields);
+    if (!have_header) {
+      for (size_t i = 0; i < fields.size(); ++i) column[ToLower(fields[i])] = static_cast<int>(i);
+      have_header = true;
+      latlon = col("lat") >= 0 && col("lon") >= 0;
+      yaw_degrees = col("yaw_deg") >= 0;
+      pan_degrees = col("pan_deg") >= 0;
+      tilt_degrees = col("tilt_deg") >= 0;
+      std::string missing;
+      if (col("t") < 0) missing += " t";
+      if (col("image") < 0) missing += " image";
+      if (!latlon && (col("x") < 0 || col("y") < 0)) missing += " x,y (or lat,lon)";
+      if (!missing.empty())
+        throw Error(csv + ":" + std::to_string(line_number) + ": header lacks the column(s)" + missing);
+      continue;
+    }
+    ++report->rows;
+    auto number = [&](const char* name, double fallback, bool* ok) -> double {
+      const int c = col(name);
+      if (c < 0) return fallback;
+      if (c >= static_cast<int>(fields.size())) {
+        report->diagnostics.Fail(csv, line_number, std::string("missing value for column '") + name + "'");
+        *ok = false;
+        return 0.0;
+      }
+      const auto v = ParseDouble(fields[c]);
+      if (!v || !std::isfinite(*v)) {
+        report->diagnostics.Fail(csv, line_number, std::string("column '") + name + "' is not a finite number: '" +
+                                                       std::string(fields[c]) + "'");
+        *ok = false;
+        return 0.0;
+      }
+      return *v;
+    };
+    bool ok = true;
+    Frame f;
+    f.source_line = line_number;
+    f.t = number("t", 0.0, &ok);
+    f.seq = report->rows - 1;
+    if (const int c = col("seq"); c >= 0) f.seq = static_cast<seq_t>(number("seq", 0.0, &ok));
+    if (latlon) {
+      const double lat = number("lat", 0.0, &ok), lon = number("lon", 0.0, &ok);
+      if (ok) {
+        double e = 0, n = 0;
+        const int zone = LatLonToUtm(lat, lon, origin_set ? survey.origin.utm_zone : 0, &e, &n);
+        if (!origin_set) {
+          survey.origin = GeoOrigin{zone, lat >= 0, std::round(e / 100.0) * 100.0, std::round(n / 100.0) * 100.0};
+          origin_set = true;
+        }
+        f.x = e - survey.origin.easting;
+        f.y = n - survey.origin.northing;
+      }
+    } else {
+      f.x = number("x", 0.0, &ok);
+      f.y = number("y", 0.0, &ok);
+    }
+    const double to_rad = M_PI / 180.0;
+    f.theta = yaw_degrees ? number("yaw_deg", 0.0, &ok) * to_rad : number("yaw", 0.0, &ok);
+    f.pan = pan_degrees ? number("pan_deg", 0.0, &ok) * to_rad : number("pan", 0.0, &ok);
+    f.tilt = tilt_degrees ? number("tilt_deg", 0.0, &ok) * to_rad : number("tilt", 0.0, &ok);
+    f.omega = number("omega", 0.0, &ok);
+    const int ic = col("image");
+    if (ic < static_cast<int>(fields.size()) && !fields[ic].empty()) f.image = std::string(fields[ic]);
+    else {
+      report->diagnostics.Fail(csv, line_number, "missing value for column 'image'");
+      ok = false;
+    }
+    if (!ok) {
+      ++report->rejected;
+      ++report->rejected_counts["bad_value"];
+      continue;
+    }
+    if (previous != nullptr) {
+      if (f.x == previous->x && f.y == previous->y) f.flags |= kFlagGpsRepeat;
+      if (f.t <= previous->t) {
+        f.flags |= kFlagTimeNotMonotonic;
+        report->diagnostics.Warn(csv, line_number, "time is not after the previous row's");
+      }
+    }
+    if (options.check_images && !FileExists(survey.ImagePath(f))) f.flags |= kFlagImageMissing;
+    survey.frames.push_back(std::move(f));
+    previous = &survey.frames.back();
+  }
+  if (!have_header) throw Error(csv + ": empty file (no header line)");
+  for (const Frame& f : survey.frames) {
+    if (f.has_image()) ++report->images_found; else ++report->images_missing;
+    if (!f.valid()) ++report->flagged;
+    for (FrameFlag flag : kAllFrameFlags)
+      if (f.flags & flag) ++report->flag_counts[FrameFlagName(flag)];
+  }
+  return survey;
+}
+
+}  // namespace rivage

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Runs a GUI program under a private Xvfb server (Qt's offscreen platform crashes with a
+# QOpenGLWidget, and Debian's VTK renders through GLX only).
+set -eu
+export XDG_RUNTIME_DIR=$(mktemp -d /tmp/rivage-xdg.XXXXXX)
+trap 'rm -rf "$XDG_RUNTIME_DIR"' EXIT
+if [ -n "${DISPLAY:-}" ] && [ "${RIVAGE_FORCE_XVFB:-0}" != 1 ]; then
+  "$@"
+else
+  xvfb-run -a -s "-screen 0 1280x800x24" "$@"
+fi

@@ -1,0 +1,5 @@
+add_subdirectory(core)
+add_subdirectory(app)
+if(RIVAGE_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
