@@ -8,4 +8,6 @@ rivage_add_executable(rivage-cli
   SOURCES
     main.cc
     info_command.cc
-  LINK rivage_cli_lib rivage_survey)
+    simulate_command.cc
+    truth_flow_command.cc
+  LINK rivage_cli_lib rivage_survey rivage_sim)

@@ -5,5 +5,7 @@
 namespace rivage::cli {
 
 int RunInfo(int argc, char** argv);
+int RunSimulate(int argc, char** argv);
+int RunTruthFlow(int argc, char** argv);
 
 }  // namespace rivage::cli

@@ -18,6 +18,8 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"info", "import a survey and summarise it (frames, images, flags, problems)", rivage::cli::RunInfo},
+    {"simulate", "simulate lakeshore surveys across the seasons, with ground truth", rivage::cli::RunSimulate},
+    {"truth-flow", "write the true dense correspondence between two simulated frames (.flo)", rivage::cli::RunTruthFlow},
 };
 
 void PrintHelp() {

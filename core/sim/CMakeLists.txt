@@ -1,4 +1,13 @@
 rivage_add_library(rivage_sim
   SOURCES
+    flo_io.cc
+    materials.cc
+    random.cc
+    renderer.cc
+    season.cc
+    simulator.cc
+    trajectory.cc
+    truth_flow.cc
     truth_io.cc
-  PUBLIC_LINK rivage_survey rivage_geometry rivage_util)
+    world.cc
+  PUBLIC_LINK rivage_survey rivage_geometry rivage_util opencv_core opencv_imgproc opencv_imgcodecs)

@@ -1,0 +1,83 @@
+#include <cstdio>
+
+#include "app/cli/arg_parser.h"
+#include "app/cli/commands.h"
+#include "app/cli/progress_bar.h"
+#include "core/sim/simulator.h"
+#include "core/util/error.h"
+#include "core/util/text.h"
+
+namespace rivage::cli {
+namespace {
+
+// "2014-01-06,2014-03-14" -> dates; throws rivage::Error naming the bad one.
+std::vector<Date> ParseDates(const std::string& list) {
+  std::vector<Date> dates;
+  std::vector<std::string_view> fields;
+  SplitFields(list, ',', &fields);
+  for (std::string_view f : fields) {
+    const std::string s(f);
+    bool ok = s.size() == 10 && s[4] == '-' && s[7] == '-';
+    Date d;
+    if (ok) {
+      const auto y = ParseInteger(s.substr(0, 4)), m = ParseInteger(s.substr(5, 2)), day = ParseInteger(s.substr(8, 2));
+      ok = y && m && day && *y >= 2000 && *y <= 2099;
+      if (ok) {
+        d = Date{static_cast<int>(*y), static_cast<int>(*m), static_cast<int>(*day)};
+        ok = DateFromSurveyId(StringPrintf("%02d%02d%02d", d.year % 100, d.month, d.day)).has_value();
+      }
+    }
+    if (!ok) throw Error("--dates: '" + s + "' is not a date YYYY-MM-DD between 2000 and 2099");
+    dates.push_back(d);
+  }
+  return dates;
+}
+
+}  // namespace
+
+int RunSimulate(int argc, char** argv) {
+  ArgParser args("simulate --out DIR", "Simulates surveys of a lakeshore across the seasons, with ground truth, in the Symphony Lake layout.");
+  args.AddOption("out", "DIR", "folder to write the surveys to (one YYMMDD folder per date)");
+  args.AddOption("preset", "NAME", "tiny (2 surveys, 100 m of shore, for tests) or demo (6 surveys, whole lake)", "tiny");
+  args.AddOption("dates", "LIST", "survey dates YYYY-MM-DD, comma-separated (default: the preset's)");
+  args.AddOption("seed", "N", "world seed: another seed, another lake", "1");
+  args.AddOption("fps", "F", "frames per second, 10/F whole (default: tiny 1, demo 1/3)");
+  args.AddOption("size", "full|half", "704x480 or 352x240 (default: tiny full, demo half)");
+  args.AddOption("threads", "N", "render threads (the output does not depend on it)", "2");
+  if (const int code = HandleParse(args, argc, argv); code >= 0) return code;
+  if (!args.Has("out")) {
+    std::fprintf(stderr, "rivage-cli simulate: --out DIR is required\n\n%s", args.Usage().c_str());
+    return kExitUsage;
+  }
+  sim::SimulateOptions options;
+  options.preset = args.Get("preset");
+  if (args.Has("dates")) options.dates = ParseDates(args.Get("dates"));
+  const int seed = args.GetInt("seed");
+  if (seed < 0) throw Error("--seed must be >= 0");
+  options.seed = static_cast<uint64_t>(seed);
+  if (args.Has("fps")) options.fps = args.GetDouble("fps");
+  if (args.Has("size")) {
+    const std::string size = args.Get("size");
+    if (size == "full") options.scale = 1.0;
+    else if (size == "half") options.scale = 0.5;
+    else throw Error("--size must be full or half, not '" + size + "'");
+  }
+  options.render.threads = args.GetInt("threads");
+  options.ApplyPreset();
+  if (args.Has("fps")) {
+    // Accept 0.33 for one frame every 3 s: snap to the nearest 10 / n.
+    const double n = std::round(10.0 / options.fps);
+    if (n >= 1 && std::abs(10.0 / options.fps - n) < 0.05 * n) options.fps = 10.0 / n;
+  }
+
+  ProgressBar bar("simulate");
+  Feedback feedback([&](double fraction, const std::string& message) { bar.Update(fraction, message); });
+  const sim::SimulateResult result = sim::Simulate(args.Get("out"), options, &feedback);
+  bar.Finish();
+  std::printf("wrote %zu surveys, %d frames in %.1f s (%.1f frames/s)\n", result.survey_dirs.size(), result.frames,
+              result.seconds, result.frames / std::max(1e-9, result.seconds));
+  for (const std::string& dir : result.survey_dirs) std::printf("  %s\n", dir.c_str());
+  return kExitOk;
+}
+
+}  // namespace rivage::cli

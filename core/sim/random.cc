@@ -1,0 +1,66 @@
+#include "core/sim/random.h"
+
+#include <algorithm>
+
+namespace rivage::sim {
+namespace {
+
+inline double Lattice3(uint64_t seed, int64_t x, int64_t y, int64_t z) {
+  uint64_t h = seed ^ (static_cast<uint64_t>(x) * 0x8DA6B343ull) ^ (static_cast<uint64_t>(y) * 0xD8163841ull) ^
+               (static_cast<uint64_t>(z) * 0xCB1AB31Full);
+  return HashToUnit(SplitMix64(h));
+}
+
+inline double Smooth(double t) { return t * t * (3.0 - 2.0 * t); }
+
+}  // namespace
+
+double ValueNoise3(uint64_t seed, double x, double y, double z) {
+  const double fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
+  const int64_t ix = static_cast<int64_t>(fx), iy = static_cast<int64_t>(fy), iz = static_cast<int64_t>(fz);
+  const double tx = Smooth(x - fx), ty = Smooth(y - fy), tz = Smooth(z - fz);
+  double c[2][2];
+  for (int dz = 0; dz < 2; ++dz) {
+    for (int dy = 0; dy < 2; ++dy) {
+      const double a = Lattice3(seed, ix, iy + dy, iz + dz);
+      const double b = Lattice3(seed, ix + 1, iy + dy, iz + dz);
+      c[dz][dy] = a + (b - a) * tx;
+    }
+  }
+  const double lo = c[0][0] + (c[0][1] - c[0][0]) * ty;
+  const double hi = c[1][0] + (c[1][1] - c[1][0]) * ty;
+  return lo + (hi - lo) * tz;
+}
+
+double ValueNoise2(uint64_t seed, double x, double y) {
+  const double fx = std::floor(x), fy = std::floor(y);
+  const int64_t ix = static_cast<int64_t>(fx), iy = static_cast<int64_t>(fy);
+  const double tx = Smooth(x - fx), ty = Smooth(y - fy);
+  const double a = Lattice3(seed, ix, iy, 0), b = Lattice3(seed, ix + 1, iy, 0);
+  const double c = Lattice3(seed, ix, iy + 1, 0), d = Lattice3(seed, ix + 1, iy + 1, 0);
+  const double lo = a + (b - a) * tx, hi = c + (d - c) * tx;
+  return lo + (hi - lo) * ty;
+}
+
+double Fbm3(uint64_t seed, double x, double y, double z, double base_wavelength, int octaves,
+            double min_wavelength, double gain) {
+  double sum = 0.0, norm = 0.0, amplitude = 1.0, wavelength = base_wavelength;
+  for (int i = 0; i < octaves; ++i) {
+    norm += amplitude;
+    if (wavelength * 2.0 < min_wavelength) {
+      sum += 0.5 * amplitude;  // below the pixel footprint: the octave's mean
+    } else {
+      const double f = 1.0 / wavelength;
+      // Each octave has its own lattice and offset so octaves do not align.
+      const double n = ValueNoise3(seed + 0x51ED27ull * (i + 1), x * f + 17.3 * i, y * f - 9.1 * i, z * f + 3.7 * i);
+      // Fades in over one octave instead of popping as the camera approaches.
+      const double w = std::min(1.0, (wavelength * 2.0 - min_wavelength) / wavelength);
+      sum += (0.5 + w * (n - 0.5)) * amplitude;
+    }
+    amplitude *= gain;
+    wavelength *= 0.5;
+  }
+  return sum / norm;
+}
+
+}  // namespace rivage::sim
