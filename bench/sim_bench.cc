@@ -47,8 +47,10 @@ void RenderBench(benchmark::State& state, double scale, bool shadows, bool refle
 void BM_RenderFull(benchmark::State& s) { RenderBench(s, 1.0, true, true, 2); }
 void BM_RenderHalf(benchmark::State& s) { RenderBench(s, 0.5, true, true, 2); }
 void BM_RenderHalfOneThread(benchmark::State& s) { RenderBench(s, 0.5, true, true, 1); }
-void BM_RenderHalfNoShadows(benchmark::State& s) { RenderBench(s, 0.5, false, true, 2); }
-void BM_RenderHalfBaseline(benchmark::State& s) { RenderBench(s, 0.5, false, false, 2); }  // no shadows, no reflections
+void BM_RenderFullOneThread(benchmark::State& s) { RenderBench(s, 1.0, true, true, 1); }
+// Baselines in one thread (CPU time is then the frame's cost even when the machine is busy).
+void BM_RenderHalfOneThreadNoShadows(benchmark::State& s) { RenderBench(s, 0.5, false, true, 1); }
+void BM_RenderHalfOneThreadBaseline(benchmark::State& s) { RenderBench(s, 0.5, false, false, 1); }
 
 void BM_BuildWorld(benchmark::State& state) {
   for (auto _ : state) {
@@ -62,8 +64,9 @@ void BM_BuildWorld(benchmark::State& state) {
 BENCHMARK(BM_RenderFull)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_RenderHalf)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_RenderHalfOneThread)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK(BM_RenderHalfNoShadows)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK(BM_RenderHalfBaseline)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_RenderFullOneThread)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_RenderHalfOneThreadNoShadows)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_RenderHalfOneThreadBaseline)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_BuildWorld)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
 }  // namespace

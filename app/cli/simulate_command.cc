@@ -42,7 +42,7 @@ int RunSimulate(int argc, char** argv) {
   args.AddOption("dates", "LIST", "survey dates YYYY-MM-DD, comma-separated (default: the preset's)");
   args.AddOption("seed", "N", "world seed: another seed, another lake", "1");
   args.AddOption("fps", "F", "frames per second, 10/F whole (default: tiny 1, demo 1/3)");
-  args.AddOption("size", "full|half", "704x480 or 352x240 (default: tiny full, demo half)");
+  args.AddOption("size", "full|half", "704x480 or 352x240 (default: half)");
   args.AddOption("threads", "N", "render threads (the output does not depend on it)", "2");
   if (const int code = HandleParse(args, argc, argv); code >= 0) return code;
   if (!args.Has("out")) {

@@ -23,6 +23,22 @@ double Hash2(uint64_t seed, int64_t a, int64_t b) {
   return HashToUnit(HashCombine(seed, static_cast<uint64_t>(a) * 0x9E3779B1ull + static_cast<uint64_t>(b)));
 }
 
+// A sharp-edged pattern in [0, 1] (patches where seeded noise exceeds `threshold`): edges
+// and corners are what feature detectors find, so surfaces are built from layers of these.
+// Below the pixel footprint the layer fades to its mean coverage instead of aliasing.
+double Blotch(uint64_t seed, const Vec3& p, double wavelength, double min_wavelength, double threshold) {
+  const double mean = 1.0 - threshold;
+  if (wavelength < min_wavelength) return mean;
+  const double f = 1.0 / wavelength;
+  const double n = ValueNoise3(seed, p.x() * f, p.y() * f, p.z() * f);
+  const double edge = 0.03 + 0.5 * min_wavelength / wavelength;  // softer as it nears a pixel
+  const double v = SmoothStep(threshold - edge, threshold + edge, n);
+  const double fade = std::min(1.0, (wavelength - min_wavelength) / min_wavelength);
+  return mean + fade * (v - mean);
+}
+
+double Layer(double v, double lo, double hi) { return lo + (hi - lo) * v; }
+
 }  // namespace
 
 Shader::Shader(const World& world, const Appearance& appearance, bool shadows, double shadow_distance)
@@ -45,7 +61,9 @@ Vec3 Shader::Albedo(const Hit& hit, double footprint) const {
       const double grain = Fbm3(seed_ + 1, p.x(), p.y(), p.z(), 2.0, 8, minw);
       const double fine = Fbm3(seed_ + 2, p.x(), p.y(), p.z(), 0.12, 4, minw);
       // Grass: the season's colour, in patches, tufts and blades.
-      Vec3 grass = app_.grass * (0.35 + 1.3 * grain) * (0.55 + 0.9 * fine);
+      const Vec3 flat(p.x(), p.y(), 0.0);
+      Vec3 grass = app_.grass * (0.55 + 0.9 * grain) * Layer(Blotch(seed_ + 4, flat, 0.3, minw, 0.52), 0.6, 1.25) *
+                   Layer(Blotch(seed_ + 5, flat, 0.07, minw, 0.5), 0.7, 1.2);
       const double dry = SmoothStep(0.55, 0.75, Fbm3(seed_ + 3, p.x(), p.y(), 0, 9.0, 3, minw));
       grass = Mix(grass, Vec3(0.33, 0.29, 0.15) * (0.7 + 0.6 * fine), 0.5 * dry);
       const Vec3 sand = Vec3(0.52, 0.46, 0.35) * (0.8 + 0.4 * grain) * (0.85 + 0.3 * fine);
@@ -68,7 +86,10 @@ Vec3 Shader::Albedo(const Hit& hit, double footprint) const {
         const double dark = SmoothStep(0.62, 0.7, band);
         return Mix(Vec3(0.72, 0.71, 0.66) * (0.85 + 0.3 * blotch), Vec3(0.08, 0.07, 0.06), dark);
       }
-      Vec3 c = Vec3(0.25, 0.2, 0.15) * (0.75 + 0.5 * tint) * (0.35 + 1.1 * furrow) * (0.8 + 0.4 * blotch);
+      const Vec3 stretched(p.x() * 2.5, p.y() * 2.5, p.z() * 0.4);  // furrows along the trunk
+      Vec3 c = Vec3(0.25, 0.2, 0.15) * (0.75 + 0.5 * tint) * (0.6 + 0.6 * furrow) * (0.8 + 0.4 * blotch) *
+               Layer(Blotch(seed_ + 13, stretched, 0.15, minw * 2.5, 0.5), 0.4, 1.2);
+      c = Mix(c, Vec3(0.5, 0.5, 0.42), 0.7 * Blotch(seed_ + 14, p, 0.25, minw, 0.68));  // lichen
       // Moss towards the foot of the trunk.
       const double moss = (1.0 - SmoothStep(0.0, 1.8, p.z() + 0.6)) * SmoothStep(0.45, 0.6, blotch);
       return Mix(c, Vec3(0.14, 0.2, 0.06) * (0.6 + 0.8 * furrow), moss);
@@ -82,11 +103,11 @@ Vec3 Shader::Albedo(const Hit& hit, double footprint) const {
       const Vec3 autumn = tint < 0.33 ? Vec3(0.62, 0.46, 0.08) : tint < 0.66 ? Vec3(0.62, 0.26, 0.05)
                                                                              : Vec3(0.46, 0.1, 0.05);
       base = Mix(base, autumn, std::clamp(app_.autumn * (0.55 + 0.6 * u), 0.0, 1.0));
-      // Clumps of leaves (10-40 cm) with single leaves and dark gaps between them.
-      const double leaf = Fbm3(seed_ + 20, p.x(), p.y(), p.z(), 0.4, 6, minw);
-      const double cell = minw < 0.12 ? ValueNoise3(seed_ + 21, p.x() * 14.0, p.y() * 14.0, p.z() * 14.0) : 0.5;
-      const double shade = leaf * leaf * 2.2;
-      Vec3 c = base * (0.15 + 1.3 * shade) * (0.45 + 1.1 * cell);
+      // Clumps of leaves (~40 cm) with dark gaps between them, single leaves, leaf veins.
+      const double low = Fbm3(seed_ + 20, p.x(), p.y(), p.z(), 1.2, 2, minw);
+      Vec3 c = base * (0.7 + 0.6 * low) * Layer(Blotch(seed_ + 23, p, 0.4, minw, 0.5), 0.25, 1.15) *
+               Layer(Blotch(seed_ + 24, p, 0.11, minw, 0.48), 0.45, 1.25) *
+               Layer(Blotch(seed_ + 25, p, 0.04, minw, 0.5), 0.75, 1.15);
       if (prim && prim->flowering && app_.blossom > 0.05) {
         const double bloom = ValueNoise3(seed_ + 22, p.x() * 7.0, p.y() * 7.0, p.z() * 7.0);
         const double amount = SmoothStep(1.0 - 0.45 * app_.blossom, 1.05 - 0.45 * app_.blossom, bloom);
@@ -95,8 +116,9 @@ Vec3 Shader::Albedo(const Hit& hit, double footprint) const {
       return c;
     }
     case Material::kNeedles: {
-      const double n = Fbm3(seed_ + 30, p.x(), p.y(), p.z(), 0.5, 7, minw);
-      return Vec3(0.06, 0.14, 0.07) * (0.75 + 0.5 * tint) * (0.1 + 2.2 * n * n);
+      const double n = Fbm3(seed_ + 30, p.x(), p.y(), p.z(), 1.0, 2, minw);
+      return Vec3(0.06, 0.14, 0.07) * (0.75 + 0.5 * tint) * (0.7 + 0.6 * n) *
+             Layer(Blotch(seed_ + 31, p, 0.3, minw, 0.5), 0.3, 1.2) * Layer(Blotch(seed_ + 32, p, 0.07, minw, 0.5), 0.5, 1.3);
     }
     case Material::kReeds: {
       const double stripes = Fbm3(seed_ + 40, p.x() * 4.0, p.y() * 4.0, p.z() * 0.25, 0.4, 5, minw * 4.0);
@@ -106,9 +128,10 @@ Vec3 Shader::Albedo(const Hit& hit, double footprint) const {
     }
     case Material::kStone: {
       const double n = Fbm3(seed_ + 50, p.x(), p.y(), p.z(), 0.6, 8, minw);
-      const double lichen = SmoothStep(0.62, 0.7, Fbm3(seed_ + 51, p.x(), p.y(), p.z(), 0.25, 3, minw));
-      Vec3 c = Vec3(0.4, 0.39, 0.37) * (0.75 + 0.5 * tint) * (0.45 + 1.1 * n);
-      c = Mix(c, Vec3(0.5, 0.5, 0.3), 0.6 * lichen);
+      const double lichen = Blotch(seed_ + 51, p, 0.18, minw, 0.66);
+      Vec3 c = Vec3(0.4, 0.39, 0.37) * (0.75 + 0.5 * tint) * (0.6 + 0.8 * n) *
+               Layer(Blotch(seed_ + 52, p, 0.25, minw, 0.55), 0.55, 1.2) * Layer(Blotch(seed_ + 53, p, 0.06, minw, 0.5), 0.75, 1.15);
+      c = Mix(c, Vec3(0.55, 0.55, 0.32), 0.7 * lichen);
       // Wet and dark just above the water.
       return c * (0.55 + 0.45 * SmoothStep(0.0, 0.25, p.z() - app_.water_level_z));
     }

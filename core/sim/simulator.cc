@@ -65,7 +65,9 @@ void SimulateOptions::ApplyPreset() {
   if (preset == "tiny") {
     if (dates.empty()) dates = {{2014, 6, 16}, {2014, 7, 7}};
     if (fps == 0) fps = 1.0;
-    if (scale == 0) scale = 1.0;
+    // Half size keeps two surveys well under a minute on two shared cores (--size full
+    // gives 704 x 480 at about four times the cost).
+    if (scale == 0) scale = 0.5;
   } else if (preset == "demo") {
     if (dates.empty())
       dates = {{2014, 1, 6}, {2014, 3, 14}, {2014, 5, 2}, {2014, 7, 15}, {2014, 9, 23}, {2014, 11, 5}};

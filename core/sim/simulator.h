@@ -16,7 +16,7 @@ namespace rivage::sim {
 // <survey>/truth/ (docs/simulator.md, docs/data-formats.md).
 struct SimulateOptions {
   // "tiny": two summer surveys three weeks apart of a ~100 m stretch of the north shore,
-  // full size at 1 frame/s (tests and checks). "demo": six surveys over 2014 around the
+  // at 1 frame/s, half size (tests and checks). "demo": six surveys over 2014 around the
   // whole lake and the island, half size, one frame every 3 s (the pipeline's step).
   std::string preset = "tiny";
   std::vector<Date> dates;  // empty: the preset's dates

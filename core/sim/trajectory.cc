@@ -30,6 +30,28 @@ class GaussMarkov {
   double value_;
 };
 
+// A smooth random wander: a few sinusoids of random periods around `period_s` (a planner's
+// cross-track error and the hull's yaw are smooth, unlike sensor noise).
+class SmoothWander {
+ public:
+  SmoothWander(double sigma, double period_s, Rng* rng) {
+    for (int k = 0; k < kTerms; ++k) {
+      omega_[k] = 2 * M_PI / (period_s * rng->Uniform(0.5, 1.6));
+      phase_[k] = rng->Uniform(0, 2 * M_PI);
+    }
+    amplitude_ = sigma * std::sqrt(2.0 / kTerms);
+  }
+  double At(double t) const {
+    double v = 0;
+    for (int k = 0; k < kTerms; ++k) v += std::sin(omega_[k] * t + phase_[k]);
+    return amplitude_ * v;
+  }
+
+ private:
+  static constexpr int kTerms = 4;
+  double omega_[kTerms], phase_[kTerms], amplitude_;
+};
+
 struct PathSample {
   Eigen::Vector2d p;
   double side;  // +1 looking starboard (main shore), -1 port (island), 0 transit
@@ -80,8 +102,8 @@ std::vector<BoatState> SimulateBoat(const std::vector<RouteLeg>& legs, const Tra
   auto side_at = [&](double s) { return track[std::min(track.size() - 1, static_cast<size_t>(std::max(0.0, s) / 0.5))].side; };
 
   Rng rng(HashCombine(seed, 0xB0A7));
-  GaussMarkov lateral(options.lateral_sigma, options.lateral_correlation_s, &rng);
-  GaussMarkov wobble(options.yaw_sigma_deg * kDeg, options.yaw_correlation_s, &rng);
+  const SmoothWander lateral(options.lateral_sigma, options.lateral_correlation_s, &rng);
+  const SmoothWander wobble(options.yaw_sigma_deg * kDeg, options.yaw_correlation_s, &rng);
   const double duration = length / options.speed;
   std::vector<double> manoeuvre_t;
   for (int m = 0; m < options.manoeuvres; ++m)
@@ -94,7 +116,7 @@ std::vector<BoatState> SimulateBoat(const std::vector<RouteLeg>& legs, const Tra
   const double pan_rate = 2 * kSymphonyPanStarboard / options.pan_transition_s * kStateStep;
   for (int i = 0; i < n; ++i) {
     const double t = i * kStateStep;
-    double e = lateral.Next();
+    double e = lateral.At(t);
     for (double tm : manoeuvre_t) {
       const double u = (t - tm) / options.manoeuvre_duration_s + 0.5;
       if (u > 0 && u < 1) e += options.manoeuvre_offset * std::pow(std::sin(M_PI * u), 2);
@@ -127,7 +149,7 @@ std::vector<BoatState> SimulateBoat(const std::vector<RouteLeg>& legs, const Tra
   for (int i = 0; i < n; ++i) {
     const int i0 = std::max(0, i - 5), i1 = std::min(n - 1, i + 5);  // +-0.5 s
     const double dx = states[i1].x - states[i0].x, dy = states[i1].y - states[i0].y;
-    states[i].yaw = WrapAngle(std::atan2(dy, dx) + wobble.Next());
+    states[i].yaw = WrapAngle(std::atan2(dy, dx) + wobble.At(states[i].t));
   }
   for (int i = 0; i < n; ++i) {
     const int i0 = std::max(0, i - 1), i1 = std::min(n - 1, i + 1);

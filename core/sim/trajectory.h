@@ -28,10 +28,10 @@ struct RouteLeg {
 
 struct TrajectoryOptions {
   double speed = 0.4;                // m/s along the path (the paper's boat)
-  double lateral_sigma = 0.4;        // m, the planner's cross-track wander
-  double lateral_correlation_s = 20.0;
-  double yaw_sigma_deg = 1.5;        // heading wobble about the track
-  double yaw_correlation_s = 4.0;
+  double lateral_sigma = 0.4;        // m, the planner's cross-track wander (smooth)...
+  double lateral_correlation_s = 40.0;  // ...with periods around this
+  double yaw_sigma_deg = 1.5;        // heading wobble about the track (smooth)...
+  double yaw_correlation_s = 8.0;    // ...with periods around this
   int manoeuvres = 0;                // operator detours off the track, spread over the survey
   double manoeuvre_offset = 7.0;     // m towards open water at the detour's widest
   double manoeuvre_duration_s = 70.0;

@@ -325,9 +325,10 @@ void World::AddTree(const Eigen::Vector3d& base, int kind, double height, uint64
     const int n = rng.UniformInt(3, 6);
     const bool flowering = rng.Chance(0.35);
     for (int k = 0; k < n; ++k) {
-      const double r = rng.Uniform(0.5, 1.3) * height / 2.0;
+      const double r = rng.Uniform(0.6, 1.3) * height / 2.0;
       const Eigen::Vector3d off(rng.Uniform(-1, 1) * height * 0.6, rng.Uniform(-1, 1) * height * 0.6, 0);
-      blob(base + off + Eigen::Vector3d(0, 0, r * 0.6), Eigen::Vector3d(r, r, r * 0.8), Material::kShrub, flowering);
+      blob(base + off + Eigen::Vector3d(0, 0, r * 0.7), Eigen::Vector3d(r * 1.1, r * 1.1, r * 0.9), Material::kShrub,
+           flowering);
     }
     // Stems show in winter.
     for (int k = 0; k < 4; ++k) {
@@ -341,7 +342,7 @@ void World::AddTree(const Eigen::Vector3d& base, int kind, double height, uint64
   const Material bark = birch ? Material::kBirchBark : Material::kBark;
   const double r0 = (birch ? 0.008 : 0.014) * height + rng.Uniform(0.03, 0.1);
   const Eigen::Vector3d lean(rng.Uniform(-0.06, 0.06), rng.Uniform(-0.06, 0.06), 1.0);
-  const double crown_z = (willow ? 0.55 : birch ? 0.68 : 0.62) * height;
+  const double crown_z = (willow ? 0.5 : birch ? 0.62 : 0.55) * height;
   const double crown_r = (willow ? 0.36 : birch ? 0.2 : 0.3) * height * rng.Uniform(0.85, 1.15);
   const Eigen::Vector3d crown = base + lean * crown_z;
   cylinder(base - 0.3 * up, base + lean * (crown_z + 0.25 * crown_r), r0, bark);
@@ -631,8 +632,8 @@ void World::PlaceVegetation() {
       return Eigen::Vector2d(loop.At(s) + side * Eigen::Vector2d(t.y(), -t.x()) * (options_.path_offset + inland));
     };
     // Trees in several rows, densest near the water.
-    for (double s = 0; s < loop.length; s += rng.Uniform(main ? 2.2 : 2.0, main ? 5.0 : 4.0)) {
-      const double inland = main ? 1.0 + 40.0 * std::pow(rng.Uniform(), 1.8) : 1.0 + 22.0 * rng.Uniform();
+    for (double s = 0; s < loop.length; s += rng.Uniform(main ? 1.8 : 1.6, main ? 4.0 : 3.5)) {
+      const double inland = main ? 1.0 + 40.0 * std::pow(rng.Uniform(), 2.2) : 1.0 + 22.0 * rng.Uniform();
       const Eigen::Vector2d p = at(s, inland);
       if (LandDistance(p.x(), p.y()) < 0.8 || !free_at(p, 1.0) || (main && OnPath(p.x(), p.y()))) continue;
       const double roll = rng.Uniform();
@@ -643,10 +644,10 @@ void World::PlaceVegetation() {
               LONG_MAX);
     }
     // Shrubs along the water's edge.
-    for (double s = 0; s < loop.length; s += rng.Uniform(3.0, 7.0)) {
-      const Eigen::Vector2d p = at(s, rng.Uniform(0.8, 3.5));
+    for (double s = 0; s < loop.length; s += rng.Uniform(1.2, 3.2)) {
+      const Eigen::Vector2d p = at(s, rng.Uniform(0.8, 5.0));
       if (!free_at(p, 0.5) || BeachAmount(p.x(), p.y()) > 0.5) continue;
-      AddTree(Eigen::Vector3d(p.x(), p.y(), TerrainHeight(p.x(), p.y())), 4, rng.Uniform(1.2, 2.6), rng.Next(),
+      AddTree(Eigen::Vector3d(p.x(), p.y(), TerrainHeight(p.x(), p.y())), 4, rng.Uniform(1.8, 4.0), rng.Next(),
               LONG_MIN, LONG_MAX);
     }
     // Boulders: clusters at the waterline and a few in the grass.
@@ -722,7 +723,10 @@ void World::BuildGrid() {
     int i0, i1, j0, j1;
     cell_range(primitives_[k], &i0, &i1, &j0, &j1);
     for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) cell_items_[fill[static_cast<size_t>(j) * nx_ + i]++] = static_cast<uint32_t>(k);
+      for (int i = i0; i <= i1; ++i)
+        cell_items_[fill[static_cast<size_t>(j) * nx_ + i]++] = {
+            static_cast<uint32_t>(k), static_cast<float>(primitives_[k].box_min.z()),
+            static_cast<float>(primitives_[k].box_max.z())};
   }
   block_max_z_.assign(static_cast<size_t>(bx_) * by_, -1e9f);
   max_z_ = -1e9;
@@ -967,8 +971,12 @@ bool World::Trace(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_m
         found = true;
         if (kAnyHit) return true;
       }
+      const double za = o.z() + d.z() * ca, zb = o.z() + d.z() * std::min(cb, best.t);
+      const float ray_lo = static_cast<float>(std::min(za, zb)) - 1e-3f, ray_hi = static_cast<float>(std::max(za, zb)) + 1e-3f;
       for (uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-        const uint32_t id = cell_items_[k];
+        const CellItem& item = cell_items_[k];
+        if (item.z_min > ray_hi || item.z_max < ray_lo) continue;
+        const uint32_t id = item.id;
         if (mailbox[id & 63] == id) continue;
         mailbox[id & 63] = id;
         if (IntersectPrimitive(static_cast<int>(id), o, d, t_min, best.t, app, &h)) {

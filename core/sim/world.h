@@ -180,7 +180,11 @@ class World {
   std::vector<float> terrain_max_z_;  // nx_ * ny_: terrain only
   std::vector<float> block_max_z_;
   std::vector<uint32_t> cell_start_;  // CSR: nx_ * ny_ + 1
-  std::vector<uint32_t> cell_items_;
+  struct CellItem {
+    uint32_t id;
+    float z_min, z_max;  // the primitive's height range: most rays pass above or below
+  };
+  std::vector<CellItem> cell_items_;
   double max_z_ = 0.0;
 };
 

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "core/geometry/symphony_pose.h"
+#include "core/sim/simulator.h"
+#include "core/sim/world.h"
+#include "core/survey/survey.h"
+
+namespace rivage::sim::testing {
+
+// One world for a test binary (building it takes a fraction of a second).
+inline const World& TestWorld() {
+  static const World world([] {
+    WorldOptions o;
+    o.seed = 7;
+    o.change_days = ChangeDays({{2014, 6, 16}, {2014, 7, 7}});
+    return o;
+  }());
+  return world;
+}
+
+inline long Day(int y, int m, int d) { return Date{y, m, d}.DaysSinceEpoch(); }
+
+// The camera pose of a boat on the main loop at arc length s, looking at the shore.
+inline Rigid3d ShorePose(const World& world, double s, double lateral = 0.0) {
+  const Eigen::Vector2d t = world.main_loop().TangentAt(s);
+  const Eigen::Vector2d p = world.main_loop().At(s) + Eigen::Vector2d(-t.y(), t.x()) * lateral;
+  return SymphonyWorldFromCamera(p.x(), p.y(), std::atan2(t.y(), t.x()), kSymphonyPanStarboard, kSymphonyTilt);
+}
+
+inline std::string MakeTempDir() {
+  char pattern[] = "/tmp/rivage-sim-test.XXXXXX";
+  const char* dir = ::mkdtemp(pattern);
+  return dir ? dir : "";
+}
+
+}  // namespace rivage::sim::testing

@@ -1,0 +1,171 @@
+// The simulator end to end: surveys the importer reads whose true poses are the importer's
+// pose of the true values, a sensor model as documented, and byte-identical output for a
+// seed.
+#include <cmath>
+#include <dirent.h>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "core/sim/renderer.h"
+#include "core/sim/trajectory.h"
+#include "core/sim/truth_flow.h"
+#include "core/sim/truth_io.h"
+#include "core/survey/symphony_importer.h"
+#include "core/util/error.h"
+#include "core/util/file.h"
+#include "core/util/text.h"
+#include "tests/core/sim/sim_test_util.h"
+
+namespace rivage::sim {
+namespace {
+
+using testing::MakeTempDir;
+using testing::TestWorld;
+
+SimulateOptions Small(uint64_t seed) {
+  SimulateOptions o;
+  o.preset = "tiny";
+  o.seed = seed;
+  o.tiny_length = 24.0;  // 60 s of boat at 0.4 m/s
+  o.fps = 1.0;
+  o.scale = 0.25;
+  return o;
+}
+
+// Every file under dir (relative path -> bytes).
+void ReadTree(const std::string& root, const std::string& rel, std::map<std::string, std::string>* out) {
+  DIR* d = ::opendir(JoinPath(root, rel).c_str());
+  ASSERT_NE(d, nullptr);
+  while (const dirent* e = ::readdir(d)) {
+    const std::string name = e->d_name;
+    if (name == "." || name == "..") continue;
+    const std::string path = rel.empty() ? name : rel + "/" + name;
+    if (IsDirectory(JoinPath(root, path))) ReadTree(root, path, out);
+    else (*out)[path] = ReadTextFile(JoinPath(root, path));
+  }
+  ::closedir(d);
+}
+
+TEST(Simulator, WritesSurveysTheImporterReadsWithTruePoses) {
+  const std::string out = MakeTempDir();
+  const SimulateResult result = Simulate(out, Small(3), nullptr);
+  ASSERT_EQ(result.survey_dirs.size(), 2u);
+  EXPECT_EQ(result.survey_dirs[0], JoinPath(out, "140616"));
+  for (const std::string& dir : result.survey_dirs) {
+    ImportReport report;
+    const Survey survey = ImportSymphonySurvey(dir, SymphonyImportOptions(), &report);
+    EXPECT_EQ(report.rejected, 0);
+    EXPECT_EQ(report.images_missing, 0);
+    EXPECT_GE(survey.frames.size(), 55u);
+    EXPECT_EQ(survey.camera.width, 176);
+    const SurveyTruth truth = LoadSurveyTruth(dir);
+    ASSERT_EQ(truth.poses.size(), survey.frames.size());
+    double gps_sq = 0;
+    for (size_t i = 0; i < truth.poses.size(); ++i) {
+      const TruthPose& p = truth.poses[i];
+      const Frame& f = survey.frames[i];
+      EXPECT_EQ(p.seq, f.seq);
+      EXPECT_TRUE(f.valid()) << "the tiny preset looks at the shore all along";
+      // The importer's pose of the true values is the truth.
+      const Rigid3d mine = SymphonyWorldFromCamera(p.boat_x, p.boat_y, p.boat_yaw, p.pan, p.tilt);
+      EXPECT_LT((mine.translation - p.world_from_camera.translation).norm(), 1e-5);
+      EXPECT_LT(mine.rotation.angularDistance(p.world_from_camera.rotation), 1e-6);
+      // The CSV holds the noisy measurements, not the truth.
+      gps_sq += std::pow(f.x - p.boat_x, 2) + std::pow(f.y - p.boat_y, 2);
+      EXPECT_LT(std::abs(WrapAngle(f.theta - p.boat_yaw)), 10.5 * M_PI / 180);
+    }
+    EXPECT_GT(std::sqrt(gps_sq / truth.poses.size()), 0.2);
+    EXPECT_FALSE(LoadTruthPoints(dir).empty());
+  }
+  // The first survey is before every change, the second after.
+  EXPECT_FALSE(LoadSurveyTruth(result.survey_dirs[0]).changes[0].in_effect);
+  EXPECT_TRUE(LoadSurveyTruth(result.survey_dirs[1]).changes[0].in_effect);
+
+  // Truth flow from the folders: same answer as from the world.
+  const SurveyTruth a = LoadSurveyTruth(result.survey_dirs[0]);
+  const cv::Mat flow = TrueFlowBetweenSurveys(result.survey_dirs[0], a.poses[20].seq, result.survey_dirs[0],
+                                              a.poses[21].seq);
+  ASSERT_EQ(flow.cols, 176);
+  int known = 0;
+  for (int y = 0; y < flow.rows; ++y)
+    for (int x = 0; x < flow.cols; ++x) known += !std::isnan(flow.at<cv::Vec2f>(y, x)[0]);
+  EXPECT_GT(known, flow.rows * flow.cols / 5);
+  EXPECT_THROW(TrueFlowBetweenSurveys(result.survey_dirs[0], 999999, result.survey_dirs[1], a.poses[0].seq), Error);
+}
+
+TEST(Simulator, SameSeedSameBytesOtherSeedOtherWorld) {
+  const std::string a = MakeTempDir(), b = MakeTempDir(), c = MakeTempDir();
+  SimulateOptions o = Small(5);
+  o.tiny_length = 20.0;
+  o.fps = 0.5;
+  Simulate(a, o, nullptr);
+  o.render.threads = 3;  // the thread count must not change a byte
+  Simulate(b, o, nullptr);
+  o.seed = 6;
+  Simulate(c, o, nullptr);
+  std::map<std::string, std::string> ta, tb, tc;
+  ReadTree(a, "", &ta);
+  ReadTree(b, "", &tb);
+  ReadTree(c, "", &tc);
+  EXPECT_GT(ta.size(), 40u);
+  EXPECT_TRUE(ta == tb);
+  int same_images = 0;
+  for (const auto& [path, bytes] : ta) same_images += EndsWith(path, ".jpg") && tc.count(path) && tc[path] == bytes;
+  EXPECT_EQ(same_images, 0);
+}
+
+TEST(Simulator, SensorNoiseAsDocumented) {
+  const World& world = TestWorld();
+  const std::vector<RouteLeg> legs = {{&world.main_loop(), 0.0, 600.0}};
+  const TrajectoryOptions trajectory;
+  const std::vector<BoatState> states = SimulateBoat(legs, trajectory, 11);
+  const std::vector<Measurement> readings = SimulateSensors(states, SensorNoiseOptions(), 11);
+  ASSERT_EQ(states.size(), readings.size());
+  EXPECT_NEAR(states.back().t, 600.0 / 0.4, 1.0);
+  double ex = 0, ey = 0, exx = 0, eyy = 0, max_gps = 0, max_compass = 0, bias = 0, white = 0;
+  for (size_t i = 0; i < states.size(); ++i) {
+    const double dx = readings[i].x - states[i].x, dy = readings[i].y - states[i].y;
+    ex += dx;
+    ey += dy;
+    exx += dx * dx;
+    eyy += dy * dy;
+    max_gps = std::max(max_gps, std::hypot(dx, dy));
+    max_compass = std::max(max_compass, std::abs(WrapAngle(readings[i].theta - states[i].yaw)));
+    bias += readings[i].omega - states[i].omega;
+  }
+  const double n = static_cast<double>(states.size());
+  bias /= n;
+  for (size_t i = 0; i < states.size(); ++i) white += std::pow(readings[i].omega - states[i].omega - bias, 2);
+  const double sigma = std::sqrt((exx + eyy) / (2 * n));
+  EXPECT_GT(sigma, 0.7);   // ~1 m per axis plus the biased stretches
+  EXPECT_LT(sigma, 1.8);
+  EXPECT_GT(max_gps, 2.0);  // peaks of a few metres
+  EXPECT_LT(max_gps, 6.0);
+  EXPECT_LT(max_compass, 10.0 * M_PI / 180 + 1e-9);
+  EXPECT_GT(std::abs(bias), 0.25 * M_PI / 180);  // constant yaw-rate bias ~0.5 deg/s
+  EXPECT_LT(std::abs(bias), 0.6 * M_PI / 180);
+  EXPECT_NEAR(std::sqrt(white / n), 1.0 * M_PI / 180, 0.15 * M_PI / 180);
+  // The boat keeps about 10 m from the shore, starboard to it.
+  for (size_t i = 0; i < states.size(); i += 50) {
+    const double d = -world.LandDistance(states[i].x, states[i].y);
+    EXPECT_GT(d, 7.0);
+    EXPECT_LT(d, 13.0);
+  }
+}
+
+TEST(Simulator, OptionsAreChecked) {
+  SimulateOptions o;
+  o.preset = "huge";
+  EXPECT_THROW(o.ApplyPreset(), Error);
+  o = SimulateOptions();
+  o.ApplyPreset();
+  o.fps = 3.0;  // 10 / 3 is not a whole number of images
+  EXPECT_THROW(o.Check(), Error);
+  o.fps = 1.0;
+  o.dates = {{2014, 7, 7}, {2014, 6, 16}};
+  EXPECT_THROW(o.Check(), Error);
+}
+
+}  // namespace
+}  // namespace rivage::sim
