@@ -34,7 +34,7 @@ int DayOfYear(long days) {
 }  // namespace
 
 double SeasonalWaterLevel(int day_of_year) {
-  return -0.6 + 0.15 * std::cos(2.0 * M_PI * (day_of_year - 196) / 365.0);
+  return -0.9 + 0.15 * std::cos(2.0 * M_PI * (day_of_year - 196) / 365.0);
 }
 
 Eigen::Vector3d SunDirection(int day_of_year, double hour) {

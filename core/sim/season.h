@@ -16,7 +16,7 @@ struct Appearance {
   double foliage = 1.0;  // deciduous leaf cover: 0 bare (winter) .. 1 full (summer)
   double autumn = 0.0;   // 0 green .. 1 full autumn colour
   double blossom = 0.0;  // 0 .. 1 spring blossom on flowering trees and shrubs
-  double water_level_z = -0.6;  // water surface in the local frame (camera at z = 0)
+  double water_level_z = -0.9;  // water surface in the local frame (camera at z = 0)
   double overcast = 0.0;        // 0 clear sky .. 1 overcast (no direct sun, no glare)
   Eigen::Vector3d sun_direction{0, 0, 1};  // unit vector towards the sun, ENU
   Eigen::Vector3d sun_colour{1, 1, 1};     // direct light (linear RGB)

@@ -12,7 +12,7 @@
 namespace rivage::sim {
 namespace {
 
-constexpr double kMeanWater = -0.6;
+constexpr double kMeanWater = -0.9;  // the camera rides about 0.9 m above the water
 constexpr double kBankFoot = kMeanWater - 0.45;  // terrain height at the shore line (d = 0)
 
 double SmoothStep(double a, double b, double x) {
@@ -210,7 +210,7 @@ double World::TerrainAll(double x, double y, double* land, double* beach, bool* 
   if (beach) *beach = b;
   if (path) *path = on_path;
   if (d < 0) return kBankFoot - std::min(2.0, -d * 0.2);
-  const double bank = 1.7 * SmoothStep(0.0, 3.5 + 8.0 * b, d) + 1.4 * SmoothStep(6.0, 45.0, d);
+  const double bank = 2.3 * SmoothStep(0.0, 3.5 + 8.0 * b, d) + 1.2 * SmoothStep(6.0, 45.0, d);
   const double rolling = 1.2 * (ValueNoise2(HashCombine(options_.seed, 23), x / 23.0, y / 23.0) - 0.5) *
                          SmoothStep(4.0, 16.0, d);
   return kBankFoot + bank + rolling + (on_path ? -0.05 : 0.0);
@@ -644,10 +644,11 @@ void World::PlaceVegetation() {
               LONG_MAX);
     }
     // Shrubs along the water's edge.
-    for (double s = 0; s < loop.length; s += rng.Uniform(1.2, 3.2)) {
-      const Eigen::Vector2d p = at(s, rng.Uniform(0.8, 5.0));
-      if (!free_at(p, 0.5) || BeachAmount(p.x(), p.y()) > 0.5) continue;
-      AddTree(Eigen::Vector3d(p.x(), p.y(), TerrainHeight(p.x(), p.y())), 4, rng.Uniform(1.8, 4.0), rng.Next(),
+    for (double s = 0; s < loop.length; s += rng.Uniform(0.9, 2.4)) {
+      // Mostly along the water's edge, some further up the bank.
+      const Eigen::Vector2d p = at(s, rng.Chance(0.7) ? rng.Uniform(0.8, 5.0) : rng.Uniform(5.0, 14.0));
+      if (!free_at(p, 0.5) || BeachAmount(p.x(), p.y()) > 0.5 || (main && OnPath(p.x(), p.y()))) continue;
+      AddTree(Eigen::Vector3d(p.x(), p.y(), TerrainHeight(p.x(), p.y())), 4, rng.Uniform(2.0, 4.5), rng.Next(),
               LONG_MIN, LONG_MAX);
     }
     // Boulders: clusters at the waterline and a few in the grass.

@@ -157,7 +157,7 @@ TEST(SimGeometry, TrueCorrespondenceRoundTripsAcrossDates) {
   const Appearance march =
       MakeAppearance(7, Day(2014, 3, 14), 14.0, 0.8);  // bare trees, lower water
   const double s = world.tiny_start() + 60.0;
-  ExpectRoundTrip(june, ShorePose(world, s), march, ShorePose(world, s - 0.8, -0.6), 0.1);
+  ExpectRoundTrip(june, ShorePose(world, s), march, ShorePose(world, s - 0.8, -0.6), 0.05);
 }
 
 }  // namespace
