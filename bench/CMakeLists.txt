@@ -1,1 +1,4 @@
-
+# Benchmarks (Google Benchmark). Run: build/bench/<name>; figures go to docs/benchmarks.md.
+rivage_add_benchmark(import_bench
+  SOURCES import_bench.cc
+  LINK rivage_survey)

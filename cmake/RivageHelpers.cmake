@@ -35,7 +35,8 @@ function(rivage_add_test name)
   if(ARG_XVFB)
     add_test(NAME ${name}
              COMMAND ${PROJECT_SOURCE_DIR}/scripts/run-headless.sh $<TARGET_FILE:${name}>)
-    set_tests_properties(${name} PROPERTIES LABELS "gui;${ARG_LABELS}" TIMEOUT 300)
+    # Serial: parallel xvfb-run -a can race for the same display number.
+    set_tests_properties(${name} PROPERTIES LABELS "gui;${ARG_LABELS}" TIMEOUT 300 RUN_SERIAL TRUE)
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                          PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 600)

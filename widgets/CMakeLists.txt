@@ -1,1 +1,23 @@
+# Qt widgets of the workstation: views only, no algorithms (those live in core/).
+set(CMAKE_AUTOMOC ON)
 
+rivage_add_library(rivage_widgets
+  SOURCES
+    common/survey_model.cc
+    common/survey_model.h
+    common/survey_palette.cc
+    common/time_cursor.cc
+    common/time_cursor.h
+    map/trajectory_map_view.cc
+    map/trajectory_map_view.h
+    plots/survey_plot.cc
+    plots/survey_plot.h
+    timeline/survey_timeline.cc
+    timeline/survey_timeline.h
+    viewers/frame_view.cc
+    viewers/frame_view.h
+    vtk/vtk_opengl_widget.cc
+    vtk/vtk_opengl_widget.h
+  PUBLIC_LINK rivage_survey Qt6::Widgets Qt6::OpenGLWidgets
+  PRIVATE_LINK QCustomPlotQt6::QCustomPlotQt6 ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS rivage_widgets MODULES ${VTK_LIBRARIES})

@@ -1,1 +1,14 @@
+rivage_add_test(cli_test
+  SOURCES
+    cli_info_test.cc
+    arg_parser_test.cc
+  LINK rivage_cli_lib rivage_util)
+add_dependencies(cli_test rivage-cli)
 
+if(RIVAGE_BUILD_GUI)
+  rivage_add_test(gui_app_test
+    SOURCES gui_app_test.cc
+    LINK Qt6::Gui
+    XVFB)
+  add_dependencies(gui_app_test rivage)
+endif()

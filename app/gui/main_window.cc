@@ -1,0 +1,126 @@
+#include "app/gui/main_window.h"
+
+#include <QApplication>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QKeyEvent>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QVBoxLayout>
+
+#include "core/util/error.h"
+#include "widgets/common/survey_model.h"
+#include "widgets/common/time_cursor.h"
+#include "widgets/map/trajectory_map_view.h"
+#include "widgets/plots/survey_plot.h"
+#include "widgets/timeline/survey_timeline.h"
+#include "widgets/viewers/frame_view.h"
+
+namespace rivage {
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), model_(new SurveyModel(this)), cursor_(new TimeCursor(this)) {
+  setWindowTitle(tr("Rivage — lakeshore survey inspection"));
+  map_ = new TrajectoryMapView(model_, cursor_);
+  frame_view_ = new FrameView(model_, cursor_);
+  plot_ = new SurveyPlot(model_, cursor_);
+  timeline_ = new SurveyTimeline(model_, cursor_);
+
+  auto* right = new QSplitter(Qt::Vertical);
+  right->addWidget(frame_view_);
+  right->addWidget(plot_);
+  right->setSizes({330, 270});
+  plot_->setMinimumHeight(220);
+  auto* split = new QSplitter(Qt::Horizontal);
+  split->addWidget(map_);
+  split->addWidget(right);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 2);
+
+  auto* central = new QWidget;
+  auto* layout = new QVBoxLayout(central);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->addWidget(split, 1);
+  layout->addWidget(timeline_);
+  setCentralWidget(central);
+
+  problems_ = new QListWidget;
+  auto* dock = new QDockWidget(tr("Import problems"), this);
+  dock->setObjectName(QStringLiteral("problems"));
+  dock->setWidget(problems_);
+  addDockWidget(Qt::BottomDockWidgetArea, dock);
+  resizeDocks({dock}, {90}, Qt::Vertical);
+  buildMenus();
+  statusBar()->showMessage(tr("Open a survey folder (File ▸ Open)"));
+  resize(1280, 800);
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open = file->addAction(tr("&Open survey folder…"), this, &MainWindow::openDialog);
+  open->setShortcut(QKeySequence::Open);
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::quit);
+  quit->setShortcut(QKeySequence::Quit);
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(tr("&Reset map view"), this, [this] { map_->resetView(); });
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Rivage"), this, [this] {
+    QMessageBox::about(this, tr("About Rivage"),
+                       tr("Rivage aligns and registers repeated lakeshore surveys so that a person "
+                          "can inspect changes (method of Griffith & Pradalier)."));
+  });
+}
+
+void MainWindow::openDialog() {
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open survey folder"));
+  if (!dir.isEmpty()) openPath(dir);
+}
+
+bool MainWindow::openPath(const QString& path) {
+  problems_->clear();
+  try {
+    SurveySet set = LoadSurveySet(path.toStdString());
+    int frames = 0, errors = 0, warnings = 0;
+    for (size_t i = 0; i < set.surveys.size(); ++i) {
+      frames += static_cast<int>(set.surveys[i].frames.size());
+      for (const Diagnostic& d : set.reports[i].diagnostics.errors()) {
+        problems_->addItem(QString::fromStdString(d.ToString()));
+        ++errors;
+      }
+      for (const Diagnostic& d : set.reports[i].diagnostics.warnings()) {
+        problems_->addItem(QString::fromStdString(d.ToString()));
+        ++warnings;
+      }
+    }
+    for (const std::string& failure : set.failures) problems_->addItem(QString::fromStdString(failure));
+    const int count = static_cast<int>(set.surveys.size());
+    model_->setSurveys(std::move(set), path);
+    cursor_->setCurrent(0, 0);
+    statusBar()->showMessage(tr("%1: %n survey(s)", nullptr, count).arg(path) + QStringLiteral(", ") +
+                             tr("%n frame(s)", nullptr, frames) + QStringLiteral(", ") +
+                             tr("%n error(s)", nullptr, errors) + QStringLiteral(", ") +
+                             tr("%n warning(s)", nullptr, warnings));
+    return true;
+  } catch (const Error& e) {
+    problems_->addItem(QString::fromUtf8(e.what()));
+    statusBar()->showMessage(tr("Cannot open %1").arg(path));
+    return false;
+  }
+}
+
+void MainWindow::keyPressEvent(QKeyEvent* event) {
+  const int f = cursor_->frame();
+  if (event->key() == Qt::Key_Right || event->key() == Qt::Key_Period) {
+    cursor_->setFrame(f + 1 < static_cast<int>(model_->count() > 0 ? model_->survey(cursor_->survey()).frames.size() : 0) ? f + 1 : f);
+  } else if (event->key() == Qt::Key_Left || event->key() == Qt::Key_Comma) {
+    cursor_->setFrame(f > 0 ? f - 1 : f);
+  } else {
+    QMainWindow::keyPressEvent(event);
+  }
+}
+
+}  // namespace rivage

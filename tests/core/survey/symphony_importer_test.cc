@@ -1,0 +1,150 @@
+#include "core/survey/symphony_importer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/util/error.h"
+#include "tests/support/temp_dir.h"
+
+namespace rivage {
+namespace {
+
+using testing::TempDir;
+
+const char* kHeader = "%t_sec,seq,x,y,theta,pan,tilt,fx,fy,cx,cy,width,height,omega,battery,rc\n";
+std::string Row(double t, int seq, double x = 296869.3, double y = 5442697.5, double pan = 1.569978) {
+  char buf[256];
+  std::snprintf(buf, sizeof(buf),
+                "%.3f,%d.000000,%.3f,%.3f,-1.9,%.6f,0.199948,759.308012,690.43984,370.91545,250.909693,"
+                "704.0,480.0,0.01,15.6,1.0\n",
+                t, seq, x, y, pan);
+  return buf;
+}
+
+bool HasDiagnostic(const std::vector<Diagnostic>& list, int line, const std::string& fragment) {
+  for (const Diagnostic& d : list)
+    if (d.line == line && d.message.find(fragment) != std::string::npos) return true;
+  return false;
+}
+
+TEST(SymphonyImporter, ReadsTheRealExcerpt) {
+  ImportReport report;
+  const Survey survey = ImportSymphonySurvey(testing::SymphonySample(), SymphonyImportOptions(), &report);
+  EXPECT_EQ(survey.id, "140106");
+  ASSERT_TRUE(survey.date);
+  EXPECT_EQ(survey.date->ToIso(), "2014-01-06");
+  EXPECT_EQ(report.rows, 421);
+  EXPECT_EQ(survey.frames.size(), 421u);
+  EXPECT_EQ(report.rejected, 0);
+  EXPECT_EQ(report.images_found, 7);
+  EXPECT_EQ(report.images_missing, 414);
+  EXPECT_TRUE(report.diagnostics.errors().empty());
+  // Images 5783..5789 are the ones present.
+  for (const Frame& f : survey.frames) EXPECT_EQ(f.has_image(), f.seq >= 5783 && f.seq <= 5789) << f.seq;
+  const Frame& first = survey.frames.front();
+  EXPECT_EQ(first.image, "0005/0783.jpg");
+  EXPECT_NEAR(first.x, 296869.354620 - kSymphonyOriginEasting, 1e-3);
+  EXPECT_NEAR(survey.camera.fx, 759.308012, 1e-6);
+  EXPECT_EQ(survey.camera.width, 704);
+}
+
+TEST(SymphonyImporter, ImagePathSplitsTheSequenceNumber) {
+  EXPECT_EQ(SymphonyImagePath(5783), "0005/0783.jpg");
+  EXPECT_EQ(SymphonyImagePath(41007), "0041/0007.jpg");
+  EXPECT_EQ(SymphonyImagePath(12), "0000/0012.jpg");
+}
+
+TEST(SymphonyImporter, MalformedRowsAreReportedWithFileAndLine) {
+  const std::string text = std::string(kHeader) + Row(1.0, 1) +
+                           "2.0,2.0,296869.3,not-a-number,-1.9,1.569978,0.199948,759.3,690.4,370.9,250.9,704,480,0.01,15.6,1\n" +
+                           "3.0,3.0,296869.3\n" + Row(4.0, 4, NAN) + "%comment mid-file\n" + Row(5.0, 5) +
+                           "6.0,6.5,1,1,1,1,1,1,1,1,1,1,1,1\n" + "6.1,6.0,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1\n";
+  Survey survey;
+  ImportReport report;
+  ParseSymphonyCsv(text, "s/image_auxilliary.csv", SymphonyImportOptions(), &survey, &report);
+  EXPECT_EQ(report.rows, 7);
+  EXPECT_EQ(report.rejected, 5);
+  ASSERT_EQ(survey.frames.size(), 2u);
+  const auto& errors = report.diagnostics.errors();
+  EXPECT_TRUE(HasDiagnostic(errors, 3, "column 4 (y) is not a number: 'not-a-number'"));
+  EXPECT_TRUE(HasDiagnostic(errors, 4, "found 3"));
+  EXPECT_TRUE(HasDiagnostic(errors, 5, "column 3 (x) is not finite"));
+  EXPECT_TRUE(HasDiagnostic(errors, 8, "seq"));
+  EXPECT_TRUE(HasDiagnostic(errors, 9, "found 17"));
+  for (const Diagnostic& d : errors) EXPECT_EQ(d.file, "s/image_auxilliary.csv");
+  EXPECT_EQ(errors.front().ToString().rfind("s/image_auxilliary.csv:3: error: ", 0), 0u);
+}
+
+TEST(SymphonyImporter, FlagsButKeepsUnusableFrames) {
+  const std::string text = std::string(kHeader) + Row(1.0, 1, 10, 20) + Row(2.0, 2, 10, 20) +
+                           Row(3.0, 3, 11, 20, 0.7) + Row(2.5, 4, 12, 20);
+  Survey survey;
+  ImportReport report;
+  ParseSymphonyCsv(text, "x.csv", SymphonyImportOptions(), &survey, &report);
+  ASSERT_EQ(survey.frames.size(), 4u);
+  EXPECT_TRUE(survey.frames[0].valid());
+  EXPECT_EQ(survey.frames[1].flags, kFlagGpsRepeat);
+  EXPECT_EQ(survey.frames[2].flags, kFlagCameraMoving);
+  EXPECT_EQ(survey.frames[3].flags, kFlagTimeNotMonotonic);
+  EXPECT_TRUE(HasDiagnostic(report.diagnostics.warnings(), 5, "not after"));
+}
+
+TEST(SymphonyImporter, AcceptsFourteenColumnsAndTheOtherSpelling) {
+  TempDir dir;
+  dir.Write("150101/image_auxiliary.csv",
+            std::string(kHeader) + "1.0,1000.0,296869.3,5442697.5,0.1,-1.569978,0.199948,759.3,690.4,370.9,250.9,704,480,0.02\n");
+  dir.Write("150101/0001/0000.jpg", "jpeg bytes are not decoded at import");
+  ImportReport report;
+  const Survey survey = ImportSymphonySurvey(dir / "150101", SymphonyImportOptions(), &report);
+  ASSERT_EQ(survey.frames.size(), 1u);
+  EXPECT_TRUE(survey.frames[0].valid());
+  EXPECT_EQ(report.images_found, 1);
+  EXPECT_DOUBLE_EQ(survey.frames[0].omega, 0.02);
+}
+
+TEST(SymphonyImporter, MissingFolderOrCsvNamesThePath) {
+  TempDir dir;
+  ImportReport report;
+  try {
+    ImportSymphonySurvey(dir / "nope", SymphonyImportOptions(), &report);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(dir / "nope"), std::string::npos);
+  }
+  dir.Write("140101/readme.txt", "no csv");
+  try {
+    ImportSymphonySurvey(dir / "140101", SymphonyImportOptions(), &report);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("image_auxilliary.csv"), std::string::npos);
+  }
+}
+
+TEST(SymphonyImporter, TruncatedFileKeepsEveryCompleteRow) {
+  std::string text = std::string(kHeader) + Row(1.0, 1) + Row(2.0, 2);
+  text += Row(3.0, 3).substr(0, 30);  // cut mid-row, no newline
+  Survey survey;
+  ImportReport report;
+  ParseSymphonyCsv(text, "t.csv", SymphonyImportOptions(), &survey, &report);
+  EXPECT_EQ(survey.frames.size(), 2u);
+  EXPECT_EQ(report.rejected, 1);
+  EXPECT_TRUE(HasDiagnostic(report.diagnostics.errors(), 4, "expected 14 to 16"));
+}
+
+TEST(SymphonyImporter, FormatRoundTrip) {
+  ImportReport report;
+  const Survey survey = ImportSymphonySurvey(testing::SymphonySample(), SymphonyImportOptions(), &report);
+  Survey back;
+  ImportReport back_report;
+  ParseSymphonyCsv(FormatSymphonyCsv(survey), "rt.csv", SymphonyImportOptions(), &back, &back_report);
+  ASSERT_EQ(back.frames.size(), survey.frames.size());
+  for (size_t i = 0; i < survey.frames.size(); ++i) {
+    EXPECT_EQ(back.frames[i].seq, survey.frames[i].seq);
+    EXPECT_NEAR(back.frames[i].x, survey.frames[i].x, 1e-5);
+    EXPECT_NEAR(back.frames[i].theta, survey.frames[i].theta, 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace rivage

@@ -1,0 +1,14 @@
+#include "widgets/common/survey_model.h"
+
+namespace rivage {
+
+SurveyModel::SurveyModel(QObject* parent) : QObject(parent), set_(std::make_unique<SurveySet>()) {}
+SurveyModel::~SurveyModel() = default;
+
+void SurveyModel::setSurveys(SurveySet set, const QString& source) {
+  *set_ = std::move(set);
+  source_ = source;
+  emit surveysChanged();
+}
+
+}  // namespace rivage

@@ -1,0 +1,164 @@
+#include "widgets/map/trajectory_map_view.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyLine.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "widgets/common/survey_model.h"
+#include "widgets/common/survey_palette.h"
+#include "widgets/common/time_cursor.h"
+
+namespace rivage {
+namespace {
+
+vtkSmartPointer<vtkActor> PolylineActor(const std::vector<Eigen::Vector3d>& points, const QColor& color,
+                                        float width) {
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> lines;
+  // Breaks the line where consecutive points jump (e.g. a survey restarted elsewhere).
+  std::vector<vtkIdType> run;
+  auto flush = [&] {
+    if (run.size() >= 2) lines->InsertNextCell(static_cast<vtkIdType>(run.size()), run.data());
+    run.clear();
+  };
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (i > 0 && (points[i] - points[i - 1]).norm() > 25.0) flush();
+    run.push_back(pts->InsertNextPoint(points[i].x(), points[i].y(), points[i].z()));
+  }
+  flush();
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(pts);
+  poly->SetLines(lines);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(poly);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(color.redF(), color.greenF(), color.blueF());
+  actor->GetProperty()->SetLineWidth(width);
+  // Core-profile GL ignores glLineWidth > 1; tube imposters honour the width.
+  actor->GetProperty()->SetRenderLinesAsTubes(width > 1.0f);
+  actor->GetProperty()->LightingOff();
+  return actor;
+}
+
+}  // namespace
+
+struct TrajectoryMapView::Scene {
+  std::vector<vtkSmartPointer<vtkActor>> trajectories;
+  vtkSmartPointer<vtkActor> cursor;
+  vtkNew<vtkTextActor> legend;
+};
+
+TrajectoryMapView::TrajectoryMapView(SurveyModel* model, TimeCursor* cursor, QWidget* parent)
+    : VtkOpenGLWidget(parent), model_(model), cursor_(cursor), scene_(std::make_unique<Scene>()) {
+  renderer()->SetBackground(0.08, 0.11, 0.16);
+  scene_->legend->GetTextProperty()->SetFontSize(14);
+  scene_->legend->GetTextProperty()->SetColor(0.9, 0.9, 0.9);
+  scene_->legend->SetPosition(10, 10);
+  renderer()->AddActor2D(scene_->legend);
+  connect(model_, &SurveyModel::surveysChanged, this, &TrajectoryMapView::rebuild);
+  connect(cursor_, &TimeCursor::changed, this, &TrajectoryMapView::updateCursor);
+  rebuild();
+}
+
+TrajectoryMapView::~TrajectoryMapView() = default;
+
+void TrajectoryMapView::rebuild() {
+  for (auto& actor : scene_->trajectories) renderer()->RemoveActor(actor);
+  scene_->trajectories.clear();
+  QString legend;
+  for (int s = 0; s < model_->count(); ++s) {
+    const Survey& survey = model_->survey(s);
+    std::vector<Eigen::Vector3d> points;
+    points.reserve(survey.frames.size());
+    for (const Frame& f : survey.frames) points.emplace_back(f.x, f.y, 0.0);
+    auto actor = PolylineActor(points, SurveyColor(s), 3.0f);
+    renderer()->AddActor(actor);
+    scene_->trajectories.push_back(actor);
+    legend += tr("%1 — %n frame(s)", nullptr, static_cast<int>(survey.frames.size())).arg(QString::fromStdString(survey.id));
+    legend += QLatin1Char('\n');
+  }
+  scene_->legend->SetInput(legend.trimmed().toUtf8().constData());
+  resetView();
+  updateCursor();
+}
+
+void TrajectoryMapView::resetView() {
+  // Top-down, north up, fitted to the trajectories' bounding box (ResetCamera fits a
+  // bounding sphere, which wastes most of a wide view on a long track).
+  double bounds[6] = {-50, 50, -50, 50, 0, 0};
+  bool any = false;
+  for (int s = 0; s < model_->count(); ++s)
+    for (const Frame& f : model_->survey(s).frames) {
+      if (!any) {
+        bounds[0] = bounds[1] = f.x;
+        bounds[2] = bounds[3] = f.y;
+        any = true;
+      }
+      bounds[0] = std::min(bounds[0], f.x);
+      bounds[1] = std::max(bounds[1], f.x);
+      bounds[2] = std::min(bounds[2], f.y);
+      bounds[3] = std::max(bounds[3], f.y);
+    }
+  const double cx = 0.5 * (bounds[0] + bounds[1]), cy = 0.5 * (bounds[2] + bounds[3]);
+  const double aspect = height() > 0 ? static_cast<double>(width()) / height() : 1.0;
+  const double half = std::max({0.5 * (bounds[3] - bounds[2]), 0.5 * (bounds[1] - bounds[0]) / aspect, 5.0});
+  vtkCamera* camera = renderer()->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  camera->SetFocalPoint(cx, cy, 0);
+  camera->SetPosition(cx, cy, 1000);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetParallelScale(half * 1.1);
+  renderer()->ResetCameraClippingRange();
+  user_moved_ = false;
+  update();
+}
+
+void TrajectoryMapView::mousePressEvent(QMouseEvent* event) {
+  user_moved_ = true;
+  VtkOpenGLWidget::mousePressEvent(event);
+}
+
+void TrajectoryMapView::wheelEvent(QWheelEvent* event) {
+  user_moved_ = true;
+  VtkOpenGLWidget::wheelEvent(event);
+}
+
+void TrajectoryMapView::resizeGL(int w, int h) {
+  VtkOpenGLWidget::resizeGL(w, h);
+  if (!user_moved_) resetView();
+}
+
+void TrajectoryMapView::updateCursor() {
+  if (scene_->cursor) renderer()->RemoveActor(scene_->cursor);
+  scene_->cursor = nullptr;
+  const int s = cursor_->survey(), f = cursor_->frame();
+  if (s >= 0 && s < model_->count() && f >= 0 && f < static_cast<int>(model_->survey(s).frames.size())) {
+    const Survey& survey = model_->survey(s);
+    const Frame& frame = survey.frames[f];
+    const Eigen::Vector3d origin(frame.x, frame.y, 0.1);
+    Eigen::Vector3d dir = survey.ViewDirection(frame);
+    dir.z() = 0;
+    if (dir.norm() > 1e-6) dir.normalize();
+    // The viewing direction as a 15 m ray from the camera.
+    scene_->cursor = PolylineActor({origin, origin + 15.0 * dir}, QColor(255, 255, 255), 2.0f);
+    renderer()->AddActor(scene_->cursor);
+  }
+  update();
+}
+
+}  // namespace rivage

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <memory>
+
+#include "widgets/vtk/vtk_opengl_widget.h"
+
+namespace rivage {
+
+class SurveyModel;
+class TimeCursor;
+
+// The map: every survey's trajectory seen from above (north up), coloured per survey, and
+// the current frame's camera position and viewing direction. Follows the TimeCursor.
+class TrajectoryMapView : public VtkOpenGLWidget {
+  Q_OBJECT
+
+ public:
+  TrajectoryMapView(SurveyModel* model, TimeCursor* cursor, QWidget* parent = nullptr);
+  ~TrajectoryMapView() override;
+
+  // Fits the camera to all trajectories.
+  void resetView();
+
+ protected:
+  void resizeGL(int w, int h) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+
+ private slots:
+  void rebuild();
+  void updateCursor();
+
+ private:
+  struct Scene;
+  SurveyModel* model_;
+  TimeCursor* cursor_;
+  std::unique_ptr<Scene> scene_;
+  bool user_moved_ = false;  // keeps the user's zoom/pan across resizes
+};
+
+}  // namespace rivage

@@ -1,0 +1,53 @@
+#include "widgets/viewers/frame_view.h"
+
+#include <QImageReader>
+#include <QPainter>
+
+#include "widgets/common/survey_model.h"
+#include "widgets/common/time_cursor.h"
+
+namespace rivage {
+
+FrameView::FrameView(SurveyModel* model, TimeCursor* cursor, QWidget* parent)
+    : QWidget(parent), model_(model), cursor_(cursor) {
+  setMinimumSize(176, 120);
+  connect(cursor_, &TimeCursor::changed, this, &FrameView::load);
+  connect(model_, &SurveyModel::surveysChanged, this, &FrameView::load);
+  load();
+}
+
+void FrameView::load() {
+  image_ = QImage();
+  const int s = cursor_->survey(), f = cursor_->frame();
+  if (s < 0 || s >= model_->count() || f < 0 || f >= static_cast<int>(model_->survey(s).frames.size())) {
+    status_ = tr("No frame selected");
+  } else {
+    const Survey& survey = model_->survey(s);
+    const Frame& frame = survey.frames[f];
+    const QString path = QString::fromStdString(survey.ImagePath(frame));
+    if (!frame.has_image()) {
+      status_ = tr("Image missing: %1").arg(path);
+    } else {
+      QImageReader reader(path);
+      image_ = reader.read();
+      status_ = image_.isNull() ? tr("Cannot read %1: %2").arg(path, reader.errorString())
+                                : tr("Survey %1, image %2").arg(QString::fromStdString(survey.id)).arg(frame.seq);
+    }
+  }
+  update();
+}
+
+void FrameView::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.fillRect(rect(), QColor(30, 30, 30));
+  if (!image_.isNull()) {
+    QSize size = image_.size().scaled(this->size(), Qt::KeepAspectRatio);
+    QRect target(QPoint((width() - size.width()) / 2, (height() - size.height()) / 2), size);
+    painter.setRenderHint(QPainter::SmoothPixmapTransform);
+    painter.drawImage(target, image_);
+  }
+  painter.setPen(QColor(235, 235, 235));
+  painter.drawText(rect().adjusted(6, 4, -6, -4), Qt::AlignBottom | Qt::AlignLeft | Qt::TextWordWrap, status_);
+}
+
+}  // namespace rivage
