@@ -2,7 +2,7 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
 <context>
-    <name>FrameView</name>
+    <name>rivage::FrameView</name>
     <message>
         <location filename="../widgets/viewers/frame_view.cc" line="+23"/>
         <source>No frame selected</source>
@@ -25,9 +25,9 @@
     </message>
 </context>
 <context>
-    <name>MainWindow</name>
+    <name>rivage::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cc" line="+26"/>
+        <location filename="../app/gui/main_window.cc" line="+32"/>
         <source>Rivage — lakeshore survey inspection</source>
         <translation>Rivage — inspection des relevés de rive</translation>
     </message>
@@ -37,7 +37,7 @@
         <translation>Problèmes d’import</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+7"/>
         <source>Open a survey folder (File ▸ Open)</source>
         <translation>Ouvrez un dossier de relevé (Fichier ▸ Ouvrir)</translation>
     </message>
@@ -91,34 +91,56 @@
         <source>Open survey folder</source>
         <translation>Ouvrir un dossier de relevé</translation>
     </message>
+    <message>
+        <location line="+11"/>
+        <source>Opening %1</source>
+        <translation>Ouverture de %1</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Opening %1…</source>
+        <translation>Ouverture de %1…</translation>
+    </message>
     <message numerus="yes">
         <location line="+24"/>
         <source>%1: %n survey(s)</source>
-        <translation><numerusform>%1 : %n relevé</numerusform><numerusform>%1 : %n relevés</numerusform></translation>
+        <translation>
+            <numerusform>%1 : %n relevé</numerusform>
+            <numerusform>%1 : %n relevés</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
         <source>%n frame(s)</source>
-        <translation><numerusform>%n image</numerusform><numerusform>%n images</numerusform></translation>
+        <translation>
+            <numerusform>%n image</numerusform>
+            <numerusform>%n images</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
         <source>%n error(s)</source>
-        <translation><numerusform>%n erreur</numerusform><numerusform>%n erreurs</numerusform></translation>
+        <translation>
+            <numerusform>%n erreur</numerusform>
+            <numerusform>%n erreurs</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
         <source>%n warning(s)</source>
-        <translation><numerusform>%n avertissement</numerusform><numerusform>%n avertissements</numerusform></translation>
+        <translation>
+            <numerusform>%n avertissement</numerusform>
+            <numerusform>%n avertissements</numerusform>
+        </translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
         <source>Cannot open %1</source>
         <translation>Impossible d’ouvrir %1</translation>
     </message>
 </context>
 <context>
-    <name>SurveyPlot</name>
+    <name>rivage::SurveyPlot</name>
     <message>
         <location filename="../widgets/plots/survey_plot.cc" line="+20"/>
         <source>Boat heading (°)</source>
@@ -140,20 +162,20 @@
         <translation>Angle (°)</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+41"/>
         <source>Boat heading (°), survey %1</source>
         <translation>Cap du bateau (°), relevé %1</translation>
     </message>
 </context>
 <context>
-    <name>SurveyTimeline</name>
+    <name>rivage::SurveyTimeline</name>
     <message>
         <location filename="../widgets/timeline/survey_timeline.cc" line="+18"/>
         <source>Survey:</source>
         <translation>Relevé :</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Survey shown in the viewers and plots</source>
         <translation>Relevé affiché dans les visionneuses et les graphiques</translation>
     </message>
@@ -179,11 +201,35 @@
     </message>
 </context>
 <context>
-    <name>TrajectoryMapView</name>
+    <name>rivage::TaskManager</name>
+    <message>
+        <location filename="../widgets/tasks/task_manager.cc" line="+84"/>
+        <source>cancelled</source>
+        <translation>annulé</translation>
+    </message>
+</context>
+<context>
+    <name>rivage::TaskProgressWidget</name>
+    <message>
+        <location filename="../widgets/tasks/task_progress_widget.cc" line="+21"/>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop the running work</source>
+        <translation>Arrêter le travail en cours</translation>
+    </message>
+</context>
+<context>
+    <name>rivage::TrajectoryMapView</name>
     <message numerus="yes">
-        <location filename="../widgets/map/trajectory_map_view.cc" line="+89"/>
+        <location filename="../widgets/map/trajectory_map_view.cc" line="+92"/>
         <source>%1 — %n frame(s)</source>
-        <translation><numerusform>%1 — %n image</numerusform><numerusform>%1 — %n images</numerusform></translation>
+        <translation>
+            <numerusform>%1 — %n image</numerusform>
+            <numerusform>%1 — %n images</numerusform>
+        </translation>
     </message>
 </context>
 </TS>

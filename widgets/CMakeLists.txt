@@ -12,12 +12,16 @@ rivage_add_library(rivage_widgets
     map/trajectory_map_view.h
     plots/survey_plot.cc
     plots/survey_plot.h
+    tasks/task_manager.cc
+    tasks/task_manager.h
+    tasks/task_progress_widget.cc
+    tasks/task_progress_widget.h
     timeline/survey_timeline.cc
     timeline/survey_timeline.h
     viewers/frame_view.cc
     viewers/frame_view.h
     vtk/vtk_opengl_widget.cc
     vtk/vtk_opengl_widget.h
-  PUBLIC_LINK rivage_survey Qt6::Widgets Qt6::OpenGLWidgets
+  PUBLIC_LINK rivage_survey Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent
   PRIVATE_LINK QCustomPlotQt6::QCustomPlotQt6 ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS rivage_widgets MODULES ${VTK_LIBRARIES})

@@ -3,32 +3,16 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
-#include <QLibraryInfo>
 #include <QLocale>
 #include <QTimer>
-#include <QTranslator>
 #include <cstdio>
 
 #include "app/gui/main_window.h"
+#include "app/gui/translations.h"
 #include "widgets/map/trajectory_map_view.h"
+#include "widgets/tasks/task_manager.h"
 #include "widgets/vtk/vtk_opengl_widget.h"
 
-namespace {
-
-// Installs Rivage's and Qt's translations for `language` (e.g. "fr"); English needs none.
-void InstallTranslations(QApplication& app, const QString& language) {
-  const QLocale locale(language);
-  auto* rivage = new QTranslator(&app);
-  if (rivage->load(locale, QStringLiteral("rivage"), QStringLiteral("_"), QStringLiteral(":/i18n")))
-    app.installTranslator(rivage);
-  auto* qt = new QTranslator(&app);
-  if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
-               QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
-    app.installTranslator(qt);
-  QLocale::setDefault(locale);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   rivage::VtkOpenGLWidget::SetDefaultSurfaceFormat();
@@ -52,12 +36,13 @@ int main(int argc, char** argv) {
   parser.addOption(lang);
   parser.process(app);
 
-  InstallTranslations(app, parser.isSet(lang) ? parser.value(lang) : QLocale::system().name());
+  rivage::InstallTranslations(app, parser.isSet(lang) ? parser.value(lang) : QLocale::system().name());
 
   rivage::MainWindow window;
   const QStringList paths = parser.positionalArguments();
   bool opened = true;
-  if (!paths.isEmpty()) opened = window.openPath(QDir(paths.first()).absolutePath());
+  QObject::connect(&window, &rivage::MainWindow::surveysOpened, [&](bool ok) { opened = ok; });
+  if (!paths.isEmpty()) window.openPath(QDir(paths.first()).absolutePath());
   window.show();
 
   if (!parser.isSet(screenshot)) return app.exec();
@@ -69,7 +54,8 @@ int main(int argc, char** argv) {
   int ticks = 0, drawn_ticks = 0;
   QObject::connect(poll, &QTimer::timeout, &app, [&] {
     ++ticks;
-    if (window.mapView()->framesRendered() > 0) ++drawn_ticks;
+    // Drawn, and nothing left loading in the background.
+    if (window.mapView()->framesRendered() > 0 && window.tasks()->activeCount() == 0) ++drawn_ticks;
     if (drawn_ticks >= 3) {
       poll->stop();
       const QImage image = window.grab().toImage();

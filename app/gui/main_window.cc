@@ -11,7 +11,12 @@
 #include <QStatusBar>
 #include <QVBoxLayout>
 
+#include <functional>
+
 #include "core/util/error.h"
+#include "core/util/feedback.h"
+#include "widgets/tasks/task_manager.h"
+#include "widgets/tasks/task_progress_widget.h"
 #include "widgets/common/survey_model.h"
 #include "widgets/common/time_cursor.h"
 #include "widgets/map/trajectory_map_view.h"
@@ -22,7 +27,8 @@
 namespace rivage {
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), model_(new SurveyModel(this)), cursor_(new TimeCursor(this)) {
+    : QMainWindow(parent), model_(new SurveyModel(this)), tasks_(new TaskManager(this)),
+      cursor_(new TimeCursor(this)) {
   setWindowTitle(tr("Rivage — lakeshore survey inspection"));
   map_ = new TrajectoryMapView(model_, cursor_);
   frame_view_ = new FrameView(model_, cursor_);
@@ -54,6 +60,7 @@ MainWindow::MainWindow(QWidget* parent)
   addDockWidget(Qt::BottomDockWidgetArea, dock);
   resizeDocks({dock}, {90}, Qt::Vertical);
   buildMenus();
+  statusBar()->addPermanentWidget(new TaskProgressWidget(tasks_));
   statusBar()->showMessage(tr("Open a survey folder (File ▸ Open)"));
   resize(1280, 800);
 }
@@ -80,36 +87,66 @@ void MainWindow::openDialog() {
   if (!dir.isEmpty()) openPath(dir);
 }
 
-bool MainWindow::openPath(const QString& path) {
-  problems_->clear();
-  try {
-    SurveySet set = LoadSurveySet(path.toStdString());
-    int frames = 0, errors = 0, warnings = 0;
-    for (size_t i = 0; i < set.surveys.size(); ++i) {
-      frames += static_cast<int>(set.surveys[i].frames.size());
-      for (const Diagnostic& d : set.reports[i].diagnostics.errors()) {
-        problems_->addItem(QString::fromStdString(d.ToString()));
-        ++errors;
-      }
-      for (const Diagnostic& d : set.reports[i].diagnostics.warnings()) {
-        problems_->addItem(QString::fromStdString(d.ToString()));
-        ++warnings;
-      }
-    }
-    for (const std::string& failure : set.failures) problems_->addItem(QString::fromStdString(failure));
-    const int count = static_cast<int>(set.surveys.size());
-    model_->setSurveys(std::move(set), path);
-    cursor_->setCurrent(0, 0);
-    statusBar()->showMessage(tr("%1: %n survey(s)", nullptr, count).arg(path) + QStringLiteral(", ") +
-                             tr("%n frame(s)", nullptr, frames) + QStringLiteral(", ") +
-                             tr("%n error(s)", nullptr, errors) + QStringLiteral(", ") +
-                             tr("%n warning(s)", nullptr, warnings));
-    return true;
-  } catch (const Error& e) {
-    problems_->addItem(QString::fromUtf8(e.what()));
-    statusBar()->showMessage(tr("Cannot open %1").arg(path));
-    return false;
+namespace {
+
+// Imports the surveys on a worker thread; the GUI thread then hands them to the model.
+class OpenSurveysTask : public Task {
+ public:
+  using Done = std::function<void(bool ok, const QString& error, SurveySet set)>;
+  OpenSurveysTask(QString path, Done done) : path_(std::move(path)), done_(std::move(done)) {}
+  QString description() const override { return MainWindow::tr("Opening %1").arg(path_); }
+  void run(Feedback& feedback) override {
+    feedback.SetProgress(0.0);
+    set_ = LoadSurveySet(path_.toStdString());
+    feedback.SetProgress(1.0);
   }
+  void finished(bool ok, bool, const QString& error) override { done_(ok, error, std::move(set_)); }
+
+ private:
+  QString path_;
+  Done done_;
+  SurveySet set_;
+};
+
+}  // namespace
+
+void MainWindow::openPath(const QString& path) {
+  problems_->clear();
+  statusBar()->showMessage(tr("Opening %1…").arg(path));
+  tasks_->addTask(std::make_unique<OpenSurveysTask>(path, [this, path](bool ok, const QString& error, SurveySet set) {
+    if (ok) showOpened(path, std::move(set));
+    else showOpenFailure(path, error);
+  }));
+}
+
+void MainWindow::showOpened(const QString& path, SurveySet set) {
+  int frames = 0, errors = 0, warnings = 0;
+  for (size_t i = 0; i < set.surveys.size(); ++i) {
+    frames += static_cast<int>(set.surveys[i].frames.size());
+    for (const Diagnostic& d : set.reports[i].diagnostics.errors()) {
+      problems_->addItem(QString::fromStdString(d.ToString()));
+      ++errors;
+    }
+    for (const Diagnostic& d : set.reports[i].diagnostics.warnings()) {
+      problems_->addItem(QString::fromStdString(d.ToString()));
+      ++warnings;
+    }
+  }
+  for (const std::string& failure : set.failures) problems_->addItem(QString::fromStdString(failure));
+  const int count = static_cast<int>(set.surveys.size());
+  model_->setSurveys(std::move(set), path);
+  cursor_->setCurrent(0, 0);
+  statusBar()->showMessage(tr("%1: %n survey(s)", nullptr, count).arg(path) + QStringLiteral(", ") +
+                           tr("%n frame(s)", nullptr, frames) + QStringLiteral(", ") +
+                           tr("%n error(s)", nullptr, errors) + QStringLiteral(", ") +
+                           tr("%n warning(s)", nullptr, warnings));
+  emit surveysOpened(true);
+}
+
+void MainWindow::showOpenFailure(const QString& path, const QString& error) {
+  problems_->addItem(error);
+  statusBar()->showMessage(tr("Cannot open %1").arg(path));
+  emit surveysOpened(false);
 }
 
 void MainWindow::keyPressEvent(QKeyEvent* event) {

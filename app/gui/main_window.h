@@ -10,7 +10,9 @@ class FrameView;
 class SurveyModel;
 class SurveyPlot;
 class SurveyTimeline;
+class TaskManager;
 class TimeCursor;
+struct SurveySet;
 class TrajectoryMapView;
 
 // The workstation's window: map, frame viewer, plot and timeline around one TimeCursor.
@@ -20,9 +22,10 @@ class MainWindow : public QMainWindow {
  public:
   explicit MainWindow(QWidget* parent = nullptr);
 
-  // Opens a survey folder or a folder of surveys. On failure shows the reason in the status
-  // bar and the problems panel and returns false.
-  bool openPath(const QString& path);
+  // Opens a survey folder or a folder of surveys in the background; surveysOpened() tells
+  // the outcome. On failure the reason goes to the status bar and the problems panel.
+  void openPath(const QString& path);
+  TaskManager* tasks() const { return tasks_; }
 
   TrajectoryMapView* mapView() const { return map_; }
   SurveyPlot* plot() const { return plot_; }
@@ -32,14 +35,20 @@ class MainWindow : public QMainWindow {
   SurveyModel* model() const { return model_; }
   QListWidget* problems() const { return problems_; }
 
+ signals:
+  void surveysOpened(bool ok);
+
  protected:
   void keyPressEvent(QKeyEvent* event) override;
 
  private:
   void buildMenus();
   void openDialog();
+  void showOpened(const QString& path, SurveySet set);
+  void showOpenFailure(const QString& path, const QString& error);
 
   SurveyModel* model_;
+  TaskManager* tasks_;
   TimeCursor* cursor_;
   TrajectoryMapView* map_;
   FrameView* frame_view_;

@@ -12,3 +12,10 @@ if(RIVAGE_BUILD_GUI)
     XVFB)
   add_dependencies(gui_app_test rivage)
 endif()
+
+if(RIVAGE_BUILD_GUI)
+  rivage_add_test(main_window_test
+    SOURCES main_window_test.cc
+    LINK rivage_gui
+    XVFB)
+endif()

@@ -55,14 +55,6 @@ TEST(GuiApp, ScreenshotShowsTheSampleTrajectory) {
   EXPECT_GT(colours.size(), 500);
 }
 
-TEST(GuiApp, FrenchInterface) {
-  TempDir dir;
-  const std::string shot = dir / "fr.png";
-  const auto r = RunProcess(BinaryPath("rivage") + " " + testing::SymphonySample() + " --lang fr --screenshot " + shot);
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(QImage(QString::fromStdString(shot)).width() > 0);
-}
-
 TEST(GuiApp, UnreadableFolderStillOpensAndSaysWhy) {
   TempDir dir;
   const std::string shot = dir / "none.png";

@@ -20,6 +20,7 @@ SurveyTimeline::SurveyTimeline(SurveyModel* model, TimeCursor* cursor, QWidget* 
   layout->addWidget(slider_, 1);
   layout->addWidget(label_);
   label_->setMinimumWidth(260);
+  survey_box_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
   survey_box_->setToolTip(tr("Survey shown in the viewers and plots"));
   slider_->setToolTip(tr("Current frame (arrow keys step one frame)"));
   connect(survey_box_, &QComboBox::currentIndexChanged, this, [this](int index) {

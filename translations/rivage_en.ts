@@ -1,0 +1,35 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="en_US">
+<context>
+    <name>rivage::MainWindow</name>
+    <message numerus="yes">
+        <location filename="../app/gui/main_window.cc" line="+139"/>
+        <source>%1: %n survey(s)</source>
+        <translation><numerusform>%1: %n survey</numerusform><numerusform>%1: %n surveys</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n frame(s)</source>
+        <translation><numerusform>%n frame</numerusform><numerusform>%n frames</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n error(s)</source>
+        <translation><numerusform>%n error</numerusform><numerusform>%n errors</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n warning(s)</source>
+        <translation><numerusform>%n warning</numerusform><numerusform>%n warnings</numerusform></translation>
+    </message>
+</context>
+<context>
+    <name>rivage::TrajectoryMapView</name>
+    <message numerus="yes">
+        <location filename="../widgets/map/trajectory_map_view.cc" line="+92"/>
+        <source>%1 — %n frame(s)</source>
+        <translation><numerusform>%1 — %n frame</numerusform><numerusform>%1 — %n frames</numerusform></translation>
+    </message>
+</context>
+</TS>
