@@ -2,6 +2,8 @@
 
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
+#include "app/cli/progress_bar.h"
+#include "core/survey/frame_image.h"
 #include "core/survey/survey_loader.h"
 #include "core/util/json_writer.h"
 #include "core/util/text.h"
@@ -34,10 +36,16 @@ int RunInfo(int argc, char** argv) {
   args.AddPositional("SURVEY_DIR", "a Symphony Lake survey folder (YYMMDD) or a generic survey folder");
   args.AddFlag("json", "print one JSON object instead of text");
   args.AddFlag("frames", "with --json, add frame_list: one object per frame");
+  args.AddFlag("verify-images", "check that every image file is a whole JPEG (reads its first and last bytes)");
   if (const int code = HandleParse(args, argc, argv); code >= 0) return code;
 
   ImportReport report;
-  const Survey survey = LoadSurvey(args.positional()[0], &report);
+  Survey survey = LoadSurvey(args.positional()[0], &report);
+  if (args.Flag("verify-images")) {
+    ProgressBar bar("verifying images");
+    Feedback feedback([&bar](double f, const std::string& m) { bar.Update(f, m); });
+    VerifyFrameImages(&survey, &report, &feedback);
+  }
   const auto& diags = report.diagnostics;
 
   if (args.Flag("json")) {

@@ -29,11 +29,12 @@ void ReadCamera(const std::string& path, CameraModel* camera, ImportReport* repo
     if (line.empty() || line.front() == '#') continue;
     const size_t eq = line.find('=');
     const std::string key = ToLower(Trim(line.substr(0, eq)));
-    const auto value = eq == std::string_view::npos ? std::nullopt : ParseDouble(line.substr(eq + 1));
+    std::optional<double> value;
+    if (eq != std::string_view::npos) value = ParseDouble(line.substr(eq + 1));
     auto it = keys.find(key);
     if (it == keys.end()) {
       report->diagnostics.Warn(path, line_number, "unknown camera key '" + key + "' ignored");
-    } else if (!value || !std::isfinite(*value)) {
+    } else if (!value.has_value() || !std::isfinite(value.value_or(0.0))) {
       report->diagnostics.Fail(path, line_number, "camera key '" + key + "' needs a finite number");
     } else if (key == "width") {
       camera->width = static_cast<int>(*value);

@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
+
+#include <opencv2/core.hpp>
 
 #include "core/util/error.h"
 #include "tests/support/temp_dir.h"
@@ -143,6 +147,51 @@ TEST(SymphonyImporter, FormatRoundTrip) {
     EXPECT_EQ(back.frames[i].seq, survey.frames[i].seq);
     EXPECT_NEAR(back.frames[i].x, survey.frames[i].x, 1e-5);
     EXPECT_NEAR(back.frames[i].theta, survey.frames[i].theta, 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace rivage
+
+#include "core/survey/frame_image.h"
+
+namespace rivage {
+namespace {
+
+TEST(FrameImages, CorruptAndTruncatedJpegsAreNamedAndFlagged) {
+  TempDir dir;
+  std::string csv = kHeader;
+  for (int i = 0; i < 3; ++i) csv += Row(1.0 + i, i, 10 + i, 20);
+  dir.Write("140101/image_auxilliary.csv", csv);
+  const std::string good = testing::SymphonySample() + "/0005/0783.jpg";
+  std::ifstream in(good, std::ios::binary);
+  const std::string jpeg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  dir.Write("140101/0000/0000.jpg", jpeg);
+  dir.Write("140101/0000/0001.jpg", "this is not an image");
+  dir.Write("140101/0000/0002.jpg", jpeg.substr(0, jpeg.size() / 2));
+  ImportReport report;
+  Survey survey = ImportSymphonySurvey(dir / "140101", SymphonyImportOptions(), &report);
+  EXPECT_EQ(report.images_found, 3);
+  EXPECT_EQ(VerifyFrameImages(&survey, &report), 2);
+  EXPECT_EQ(report.images_found, 1);
+  EXPECT_EQ(report.images_missing, 2);
+  EXPECT_TRUE(survey.frames[0].has_image());
+  EXPECT_FALSE(survey.frames[1].has_image());
+  bool named_bad = false, named_truncated = false;
+  for (const Diagnostic& d : report.diagnostics.warnings()) {
+    named_bad |= d.file == dir / "140101/0000/0001.jpg" && d.message.find("line 3") != std::string::npos;
+    named_truncated |= d.file == dir / "140101/0000/0002.jpg" && d.message.find("truncated") != std::string::npos;
+  }
+  EXPECT_TRUE(named_bad);
+  EXPECT_TRUE(named_truncated);
+  // Decoding: the good one loads, a bad one throws naming its file.
+  EXPECT_EQ(LoadFrameImage(survey, survey.frames[0]).cols, 704);
+  survey.frames[1].flags = 0;
+  try {
+    LoadFrameImage(survey, survey.frames[1]);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("0001.jpg"), std::string::npos);
   }
 }
 
