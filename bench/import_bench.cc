@@ -15,15 +15,17 @@ namespace {
 
 // Rows shaped like the dataset's (same column count, magnitudes and float formatting).
 std::string SurveyCsv(int rows) {
-  std::string text = "%t_sec,seq,x,y,theta,pan,tilt,fx,fy,cx,cy,width,height,omega,battery,rc -- /bags/a.bag\n";
+  std::string text =
+      "%t_sec,seq,x,y,theta,pan,tilt,fx,fy,cx,cy,width,height,omega,battery,rc -- /bags/a.bag\n";
   char line[256];
   for (int i = 0; i < rows; ++i) {
     const double a = i * 1e-4;
-    std::snprintf(line, sizeof(line),
-                  "%.6f,%d.000000,%.6f,%.6f,%.6f,1.569978,0.199948,759.308012,690.439840,370.915450,"
-                  "250.909693,704.000000,480.000000,%.6f,15.600000,1.000000\n",
-                  1389015182.7 + 0.1 * i, i, 296866.75 + 200 * std::cos(a), 5442698.88 + 100 * std::sin(a),
-                  std::fmod(a, 6.28) - 3.14, 0.01 * std::sin(i * 0.1));
+    std::snprintf(
+        line, sizeof(line),
+        "%.6f,%d.000000,%.6f,%.6f,%.6f,1.569978,0.199948,759.308012,690.439840,370.915450,"
+        "250.909693,704.000000,480.000000,%.6f,15.600000,1.000000\n",
+        1389015182.7 + 0.1 * i, i, 296866.75 + 200 * std::cos(a), 5442698.88 + 100 * std::sin(a),
+        std::fmod(a, 6.28) - 3.14, 0.01 * std::sin(i * 0.1));
     text += line;
   }
   return text;
@@ -68,7 +70,8 @@ void BM_ImportSymphonySurvey(benchmark::State& state) {
   const auto dir = std::filesystem::temp_directory_path() / "rivage-import-bench" / "140106";
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "image_auxilliary.csv") << SurveyCsv(41000);
-  for (int folder = 0; folder <= 40; folder += 8) std::filesystem::create_directories(dir / ("00" + std::to_string(10 + folder)));
+  for (int folder = 0; folder <= 40; folder += 8)
+    std::filesystem::create_directories(dir / ("00" + std::to_string(10 + folder)));
   for (auto _ : state) {
     ImportReport report;
     Survey survey = ImportSymphonySurvey(dir.string(), SymphonyImportOptions(), &report);

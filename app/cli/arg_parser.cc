@@ -78,7 +78,8 @@ std::string ArgParser::Usage() const {
   out += "\n\n" + summary_ + "\n";
   if (!positionals_.empty()) {
     out += "\narguments:\n";
-    for (const auto& p : positionals_) out += StringPrintf("  %-24s %s\n", p.name.c_str(), p.help.c_str());
+    for (const auto& p : positionals_)
+      out += StringPrintf("  %-24s %s\n", p.name.c_str(), p.help.c_str());
   }
   out += "\noptions:\n";
   for (const auto& name : option_order_) {

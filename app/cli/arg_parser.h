@@ -10,7 +10,8 @@ namespace rivage::cli {
 // Unknown options and missing values are usage errors (exit code kExitUsage).
 class ArgParser {
  public:
-  ArgParser(std::string command, std::string summary) : command_(std::move(command)), summary_(std::move(summary)) {}
+  ArgParser(std::string command, std::string summary)
+      : command_(std::move(command)), summary_(std::move(summary)) {}
 
   void AddPositional(const std::string& name, const std::string& help, bool required = true);
   void AddFlag(const std::string& name, const std::string& help);

@@ -14,7 +14,11 @@ namespace {
 void WriteDiagnostics(JsonWriter& json, const char* key, const std::vector<Diagnostic>& list) {
   json.Key(key).BeginArray();
   for (const Diagnostic& d : list) {
-    json.BeginObject().Field("file", d.file).Field("line", d.line).Field("message", d.message).EndObject();
+    json.BeginObject()
+        .Field("file", d.file)
+        .Field("line", d.line)
+        .Field("message", d.message)
+        .EndObject();
   }
   json.EndArray();
 }
@@ -32,11 +36,14 @@ std::string FlagList(uint32_t flags) {
 }  // namespace
 
 int RunInfo(int argc, char** argv) {
-  ArgParser args("info SURVEY_DIR", "Imports a survey folder and reports what it holds and every problem found.");
-  args.AddPositional("SURVEY_DIR", "a Symphony Lake survey folder (YYMMDD) or a generic survey folder");
+  ArgParser args("info SURVEY_DIR",
+                 "Imports a survey folder and reports what it holds and every problem found.");
+  args.AddPositional("SURVEY_DIR",
+                     "a Symphony Lake survey folder (YYMMDD) or a generic survey folder");
   args.AddFlag("json", "print one JSON object instead of text");
   args.AddFlag("frames", "with --json, add frame_list: one object per frame");
-  args.AddFlag("verify-images", "check that every image file is a whole JPEG (reads its first and last bytes)");
+  args.AddFlag("verify-images",
+               "check that every image file is a whole JPEG (reads its first and last bytes)");
   if (const int code = HandleParse(args, argc, argv); code >= 0) return code;
 
   ImportReport report;
@@ -70,20 +77,43 @@ int RunInfo(int argc, char** argv) {
       json.Field("duration_s", survey.frames.back().t - survey.frames.front().t);
     }
     const CameraModel& c = survey.camera;
-    json.Key("camera").BeginObject().Field("width", c.width).Field("height", c.height)
-        .Field("fx", c.fx).Field("fy", c.fy).Field("cx", c.cx).Field("cy", c.cy)
-        .Field("k1", c.k1).Field("k2", c.k2).Field("p1", c.p1).Field("p2", c.p2).Field("k3", c.k3).EndObject();
-    json.Key("origin").BeginObject().Field("utm_zone", survey.origin.utm_zone)
-        .Field("easting", survey.origin.easting).Field("northing", survey.origin.northing).EndObject();
+    json.Key("camera")
+        .BeginObject()
+        .Field("width", c.width)
+        .Field("height", c.height)
+        .Field("fx", c.fx)
+        .Field("fy", c.fy)
+        .Field("cx", c.cx)
+        .Field("cy", c.cy)
+        .Field("k1", c.k1)
+        .Field("k2", c.k2)
+        .Field("p1", c.p1)
+        .Field("p2", c.p2)
+        .Field("k3", c.k3)
+        .EndObject();
+    json.Key("origin")
+        .BeginObject()
+        .Field("utm_zone", survey.origin.utm_zone)
+        .Field("easting", survey.origin.easting)
+        .Field("northing", survey.origin.northing)
+        .EndObject();
     WriteDiagnostics(json, "warnings", diags.warnings());
     WriteDiagnostics(json, "errors", diags.errors());
     if (args.Flag("frames")) {
       json.Key("frame_list").BeginArray();
       for (const Frame& f : survey.frames) {
         const Eigen::Vector3d dir = survey.ViewDirection(f);
-        json.BeginObject().Field("seq", static_cast<int64_t>(f.seq)).Field("t", f.t).Field("x", f.x)
-            .Field("y", f.y).Field("yaw", f.theta).Field("pan", f.pan).Field("tilt", f.tilt)
-            .Field("valid", f.valid()).Field("flags", FlagList(f.flags)).Field("image", f.image);
+        json.BeginObject()
+            .Field("seq", static_cast<int64_t>(f.seq))
+            .Field("t", f.t)
+            .Field("x", f.x)
+            .Field("y", f.y)
+            .Field("yaw", f.theta)
+            .Field("pan", f.pan)
+            .Field("tilt", f.tilt)
+            .Field("valid", f.valid())
+            .Field("flags", FlagList(f.flags))
+            .Field("image", f.image);
         json.Key("view_dir").BeginArray().Value(dir.x()).Value(dir.y()).Value(dir.z()).EndArray();
         json.EndObject();
       }
@@ -92,14 +122,17 @@ int RunInfo(int argc, char** argv) {
     json.EndObject();
     std::fputs(json.str().c_str(), stdout);
   } else {
-    std::printf("survey %s%s\n", survey.id.c_str(), survey.date ? (" (" + survey.date->ToIso() + ")").c_str() : "");
+    std::printf("survey %s%s\n", survey.id.c_str(),
+                survey.date ? (" (" + survey.date->ToIso() + ")").c_str() : "");
     std::printf("  source          %s\n", report.source.c_str());
     std::printf("  rows read       %d\n", report.rows);
     std::printf("  frames          %zu\n", survey.frames.size());
     std::printf("  rejected rows   %d\n", report.rejected);
-    std::printf("  images          %d found, %d missing\n", report.images_found, report.images_missing);
+    std::printf("  images          %d found, %d missing\n", report.images_found,
+                report.images_missing);
     std::printf("  flagged frames  %d\n", report.flagged);
-    for (const auto& [name, count] : report.flag_counts) std::printf("    %-20s %d\n", name.c_str(), count);
+    for (const auto& [name, count] : report.flag_counts)
+      std::printf("    %-20s %d\n", name.c_str(), count);
     for (const Diagnostic& d : diags.errors()) std::fprintf(stderr, "%s\n", d.ToString().c_str());
     for (const Diagnostic& d : diags.warnings()) std::fprintf(stderr, "%s\n", d.ToString().c_str());
   }

@@ -7,7 +7,9 @@
 namespace rivage::cli {
 
 ProgressBar::ProgressBar(std::string label)
-    : label_(std::move(label)), tty_(::isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
+    : label_(std::move(label)),
+      tty_(::isatty(STDERR_FILENO) != 0),
+      start_(std::chrono::steady_clock::now()) {}
 
 ProgressBar::~ProgressBar() { Finish(); }
 
@@ -20,7 +22,8 @@ void ProgressBar::Update(double fraction, const std::string& message) {
     const int decile = static_cast<int>(fraction * 10.0);
     if (decile == last_decile_) return;
     last_decile_ = decile;
-    std::fprintf(stderr, "%s: %3.0f%% %s (%.1f s)\n", label_.c_str(), fraction * 100.0, message.c_str(), elapsed);
+    std::fprintf(stderr, "%s: %3.0f%% %s (%.1f s)\n", label_.c_str(), fraction * 100.0,
+                 message.c_str(), elapsed);
     return;
   }
   if (now - last_draw_ < std::chrono::milliseconds(100) && fraction < 1.0) return;
@@ -29,8 +32,8 @@ void ProgressBar::Update(double fraction, const std::string& message) {
   const int filled = static_cast<int>(fraction * kWidth + 0.5);
   std::string bar(filled, '#');
   bar.append(kWidth - filled, '.');
-  std::fprintf(stderr, "\r%s [%s] %3.0f%% %-32.32s %6.1f s", label_.c_str(), bar.c_str(), fraction * 100.0,
-               message.c_str(), elapsed);
+  std::fprintf(stderr, "\r%s [%s] %3.0f%% %-32.32s %6.1f s", label_.c_str(), bar.c_str(),
+               fraction * 100.0, message.c_str(), elapsed);
   std::fflush(stderr);
 }
 

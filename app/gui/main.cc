@@ -13,7 +13,6 @@
 #include "widgets/tasks/task_manager.h"
 #include "widgets/vtk/vtk_opengl_widget.h"
 
-
 int main(int argc, char** argv) {
   rivage::VtkOpenGLWidget::SetDefaultSurfaceFormat();
   QApplication app(argc, argv);
@@ -22,21 +21,26 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName(QStringLiteral("Rivage"));
 
   QCommandLineParser parser;
-  parser.setApplicationDescription(QStringLiteral("Rivage lakeshore survey inspection workstation"));
+  parser.setApplicationDescription(
+      QStringLiteral("Rivage lakeshore survey inspection workstation"));
   parser.addHelpOption();
   parser.addVersionOption();
-  parser.addPositionalArgument(QStringLiteral("path"), QStringLiteral("survey folder or folder of surveys"),
+  parser.addPositionalArgument(QStringLiteral("path"),
+                               QStringLiteral("survey folder or folder of surveys"),
                                QStringLiteral("[SURVEY_OR_PROJECT_DIR]"));
-  QCommandLineOption screenshot(QStringLiteral("screenshot"),
-                                QStringLiteral("render the window to FILE (PNG) once drawn, then exit"),
-                                QStringLiteral("FILE"));
-  QCommandLineOption lang(QStringLiteral("lang"), QStringLiteral("interface language (e.g. fr, en)"),
+  QCommandLineOption screenshot(
+      QStringLiteral("screenshot"),
+      QStringLiteral("render the window to FILE (PNG) once drawn, then exit"),
+      QStringLiteral("FILE"));
+  QCommandLineOption lang(QStringLiteral("lang"),
+                          QStringLiteral("interface language (e.g. fr, en)"),
                           QStringLiteral("LANG"));
   parser.addOption(screenshot);
   parser.addOption(lang);
   parser.process(app);
 
-  rivage::InstallTranslations(app, parser.isSet(lang) ? parser.value(lang) : QLocale::system().name());
+  rivage::InstallTranslations(app,
+                              parser.isSet(lang) ? parser.value(lang) : QLocale::system().name());
 
   rivage::MainWindow window;
   const QStringList paths = parser.positionalArguments();

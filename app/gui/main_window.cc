@@ -15,19 +15,21 @@
 
 #include "core/util/error.h"
 #include "core/util/feedback.h"
-#include "widgets/tasks/task_manager.h"
-#include "widgets/tasks/task_progress_widget.h"
 #include "widgets/common/survey_model.h"
 #include "widgets/common/time_cursor.h"
 #include "widgets/map/trajectory_map_view.h"
 #include "widgets/plots/survey_plot.h"
+#include "widgets/tasks/task_manager.h"
+#include "widgets/tasks/task_progress_widget.h"
 #include "widgets/timeline/survey_timeline.h"
 #include "widgets/viewers/frame_view.h"
 
 namespace rivage {
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), model_(new SurveyModel(this)), tasks_(new TaskManager(this)),
+    : QMainWindow(parent),
+      model_(new SurveyModel(this)),
+      tasks_(new TaskManager(this)),
       cursor_(new TimeCursor(this)) {
   setWindowTitle(tr("Rivage — lakeshore survey inspection"));
   map_ = new TrajectoryMapView(model_, cursor_);
@@ -113,10 +115,13 @@ class OpenSurveysTask : public Task {
 void MainWindow::openPath(const QString& path) {
   problems_->clear();
   statusBar()->showMessage(tr("Opening %1…").arg(path));
-  tasks_->addTask(std::make_unique<OpenSurveysTask>(path, [this, path](bool ok, const QString& error, SurveySet set) {
-    if (ok) showOpened(path, std::move(set));
-    else showOpenFailure(path, error);
-  }));
+  tasks_->addTask(std::make_unique<OpenSurveysTask>(
+      path, [this, path](bool ok, const QString& error, SurveySet set) {
+        if (ok)
+          showOpened(path, std::move(set));
+        else
+          showOpenFailure(path, error);
+      }));
 }
 
 void MainWindow::showOpened(const QString& path, SurveySet set) {
@@ -132,7 +137,8 @@ void MainWindow::showOpened(const QString& path, SurveySet set) {
       ++warnings;
     }
   }
-  for (const std::string& failure : set.failures) problems_->addItem(QString::fromStdString(failure));
+  for (const std::string& failure : set.failures)
+    problems_->addItem(QString::fromStdString(failure));
   const int count = static_cast<int>(set.surveys.size());
   model_->setSurveys(std::move(set), path);
   cursor_->setCurrent(0, 0);
@@ -152,7 +158,11 @@ void MainWindow::showOpenFailure(const QString& path, const QString& error) {
 void MainWindow::keyPressEvent(QKeyEvent* event) {
   const int f = cursor_->frame();
   if (event->key() == Qt::Key_Right || event->key() == Qt::Key_Period) {
-    cursor_->setFrame(f + 1 < static_cast<int>(model_->count() > 0 ? model_->survey(cursor_->survey()).frames.size() : 0) ? f + 1 : f);
+    cursor_->setFrame(f + 1 < static_cast<int>(model_->count() > 0
+                                                   ? model_->survey(cursor_->survey()).frames.size()
+                                                   : 0)
+                          ? f + 1
+                          : f);
   } else if (event->key() == Qt::Key_Left || event->key() == Qt::Key_Comma) {
     cursor_->setFrame(f > 0 ? f - 1 : f);
   } else {

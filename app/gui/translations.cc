@@ -16,7 +16,8 @@ bool InstallTranslations(QCoreApplication& app, const QString& language) {
     app.installTranslator(qt);
   auto* rivage = new QTranslator(&app);
   // The catalogues are compiled into the binary under :/i18n (translations/*.ts).
-  if (!rivage->load(locale, QStringLiteral("rivage"), QStringLiteral("_"), QStringLiteral(":/i18n"))) {
+  if (!rivage->load(locale, QStringLiteral("rivage"), QStringLiteral("_"),
+                    QStringLiteral(":/i18n"))) {
     delete rivage;
     return false;
   }

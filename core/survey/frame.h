@@ -20,9 +20,8 @@ enum FrameFlag : uint32_t {
 
 // Stable machine names for JSON and reports, one per flag bit.
 const char* FrameFlagName(FrameFlag flag);
-inline constexpr FrameFlag kAllFrameFlags[] = {kFlagCameraMoving, kFlagGpsRepeat,
-                                               kFlagTimeNotMonotonic, kFlagTiltUnset,
-                                               kFlagImageMissing};
+inline constexpr FrameFlag kAllFrameFlags[] = {
+    kFlagCameraMoving, kFlagGpsRepeat, kFlagTimeNotMonotonic, kFlagTiltUnset, kFlagImageMissing};
 
 // One reading of the boat: time, image, boat pose, camera angles and rates. Positions are in
 // the survey's local metric frame (east, north; metres from the survey's GeoOrigin).

@@ -18,8 +18,8 @@ std::string JpegProblem(const std::string& path) {
   std::string problem;
   if (got_head < 3 || head[0] != 0xFF || head[1] != 0xD8 || head[2] != 0xFF) {
     problem = "not a JPEG file (no start-of-image marker)";
-  } else if (std::fseek(file, -2, SEEK_END) != 0 || std::fread(tail, 1, 2, file) != 2 || tail[0] != 0xFF ||
-             tail[1] != 0xD9) {
+  } else if (std::fseek(file, -2, SEEK_END) != 0 || std::fread(tail, 1, 2, file) != 2 ||
+             tail[0] != 0xFF || tail[1] != 0xD9) {
     problem = "truncated JPEG (no end-of-image marker)";
   }
   std::fclose(file);
@@ -50,8 +50,9 @@ int VerifyFrameImages(Survey* survey, ImportReport* report, Feedback* feedback) 
     const std::string problem = JpegProblem(path);
     if (problem.empty()) continue;
     ++bad;
-    report->diagnostics.Warn(path, 0, problem + " (frame of " + report->source + " line " +
-                                          std::to_string(f.source_line) + ")");
+    report->diagnostics.Warn(
+        path, 0,
+        problem + " (frame of " + report->source + " line " + std::to_string(f.source_line) + ")");
     if (f.valid()) ++report->flagged;
     f.flags |= kFlagImageMissing;
     --report->images_found;

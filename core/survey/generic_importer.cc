@@ -15,7 +15,7 @@ namespace {
 void ReadCamera(const std::string& path, CameraModel* camera, ImportReport* report) {
   const std::string text = ReadTextFile(path);
   std::map<std::string, double*> keys = {
-      {"width", nullptr}, {"height", nullptr}, {"fx", &camera->fx}, {"fy", &camera->fy},
+      {"width", nullptr},  {"height", nullptr}, {"fx", &camera->fx}, {"fy", &camera->fy},
       {"cx", &camera->cx}, {"cy", &camera->cy}, {"k1", &camera->k1}, {"k2", &camera->k2},
       {"p1", &camera->p1}, {"p2", &camera->p2}, {"k3", &camera->k3}};
   int line_number = 0;
@@ -59,8 +59,10 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
   survey.id = slash == std::string::npos ? survey.root : survey.root.substr(slash + 1);
   survey.date = DateFromSurveyId(survey.id);
   const std::string camera_path = JoinPath(survey_dir, kGenericCameraFile);
-  if (FileExists(camera_path)) ReadCamera(camera_path, &survey.camera, report);
-  else report->diagnostics.Warn(camera_path, 0, "no camera.txt: assuming the Axis P5512-E intrinsics");
+  if (FileExists(camera_path))
+    ReadCamera(camera_path, &survey.camera, report);
+  else
+    report->diagnostics.Warn(camera_path, 0, "no camera.txt: assuming the Axis P5512-E intrinsics");
 
   const std::string text = ReadTextFile(csv);
   report->source = csv;
@@ -73,7 +75,10 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
   bool origin_set = options.has_origin;
   survey.origin = options.origin;
   const Frame* previous = nullptr;
-  auto col = [&](const char* name) { auto it = column.find(name); return it == column.end() ? -1 : it->second; };
+  auto col = [&](const char* name) {
+    auto it = column.find(name);
+    return it == column.end() ? -1 : it->second;
+  };
   while (pos < text.size()) {
     size_t end = text.find('\n', pos);
     if (end == std::string::npos) end = text.size();
@@ -95,7 +100,8 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
       if (col("image") < 0) missing += " image";
       if (!latlon && (col("x") < 0 || col("y") < 0)) missing += " x,y (or lat,lon)";
       if (!missing.empty())
-        throw Error(csv + ":" + std::to_string(line_number) + ": header lacks the column(s)" + missing);
+        throw Error(csv + ":" + std::to_string(line_number) + ": header lacks the column(s)" +
+                    missing);
       continue;
     }
     ++report->rows;
@@ -103,14 +109,16 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
       const int c = col(name);
       if (c < 0) return fallback;
       if (c >= static_cast<int>(fields.size())) {
-        report->diagnostics.Fail(csv, line_number, std::string("missing value for column '") + name + "'");
+        report->diagnostics.Fail(csv, line_number,
+                                 std::string("missing value for column '") + name + "'");
         *ok = false;
         return 0.0;
       }
       const auto v = ParseDouble(fields[c]);
       if (!v || !std::isfinite(*v)) {
-        report->diagnostics.Fail(csv, line_number, std::string("column '") + name + "' is not a finite number: '" +
-                                                       std::string(fields[c]) + "'");
+        report->diagnostics.Fail(csv, line_number,
+                                 std::string("column '") + name + "' is not a finite number: '" +
+                                     std::string(fields[c]) + "'");
         *ok = false;
         return 0.0;
       }
@@ -128,7 +136,8 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
         double e = 0, n = 0;
         const int zone = LatLonToUtm(lat, lon, origin_set ? survey.origin.utm_zone : 0, &e, &n);
         if (!origin_set) {
-          survey.origin = GeoOrigin{zone, lat >= 0, std::round(e / 100.0) * 100.0, std::round(n / 100.0) * 100.0};
+          survey.origin = GeoOrigin{zone, lat >= 0, std::round(e / 100.0) * 100.0,
+                                    std::round(n / 100.0) * 100.0};
           origin_set = true;
         }
         f.x = e - survey.origin.easting;
@@ -144,7 +153,8 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
     f.tilt = tilt_degrees ? number("tilt_deg", 0.0, &ok) * to_rad : number("tilt", 0.0, &ok);
     f.omega = number("omega", 0.0, &ok);
     const int ic = col("image");
-    if (ic < static_cast<int>(fields.size()) && !fields[ic].empty()) f.image = std::string(fields[ic]);
+    if (ic < static_cast<int>(fields.size()) && !fields[ic].empty())
+      f.image = std::string(fields[ic]);
     else {
       report->diagnostics.Fail(csv, line_number, "missing value for column 'image'");
       ok = false;
@@ -167,7 +177,10 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
   }
   if (!have_header) throw Error(csv + ": empty file (no header line)");
   for (const Frame& f : survey.frames) {
-    if (f.has_image()) ++report->images_found; else ++report->images_missing;
+    if (f.has_image())
+      ++report->images_found;
+    else
+      ++report->images_missing;
     if (!f.valid()) ++report->flagged;
     for (FrameFlag flag : kAllFrameFlags)
       if (f.flags & flag) ++report->flag_counts[FrameFlagName(flag)];

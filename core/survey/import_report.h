@@ -9,12 +9,12 @@ namespace rivage {
 
 // What an import read, kept and refused, and why: shown by `rivage-cli info` and the GUI.
 struct ImportReport {
-  std::string source;      // the file read
-  int rows = 0;            // data rows seen (comments and blank lines excluded)
-  int rejected = 0;        // rows refused (malformed, non-finite values)
+  std::string source;  // the file read
+  int rows = 0;        // data rows seen (comments and blank lines excluded)
+  int rejected = 0;    // rows refused (malformed, non-finite values)
   int images_found = 0;
   int images_missing = 0;
-  int flagged = 0;         // frames with at least one flag
+  int flagged = 0;                             // frames with at least one flag
   std::map<std::string, int> flag_counts;      // flag name -> frames
   std::map<std::string, int> rejected_counts;  // reason -> rows
   Diagnostics diagnostics;

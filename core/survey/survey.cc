@@ -10,12 +10,18 @@ namespace rivage {
 
 const char* FrameFlagName(FrameFlag flag) {
   switch (flag) {
-    case kFlagCameraMoving: return "camera_moving";
-    case kFlagGpsRepeat: return "gps_repeat";
-    case kFlagTimeNotMonotonic: return "time_not_monotonic";
-    case kFlagTiltUnset: return "tilt_unset";
-    case kFlagImageMissing: return "image_missing";
-    case kFlagNone: break;
+    case kFlagCameraMoving:
+      return "camera_moving";
+    case kFlagGpsRepeat:
+      return "gps_repeat";
+    case kFlagTimeNotMonotonic:
+      return "time_not_monotonic";
+    case kFlagTiltUnset:
+      return "tilt_unset";
+    case kFlagImageMissing:
+      return "image_missing";
+    case kFlagNone:
+      break;
   }
   return "none";
 }

@@ -27,13 +27,16 @@ SurveySet LoadSurveySet(const std::string& path) {
   } else {
     std::error_code ec;
     for (const auto& entry : std::filesystem::directory_iterator(path, ec)) {
-      if (entry.is_directory() && LooksLikeSurvey(entry.path().string())) dirs.push_back(entry.path().string());
+      if (entry.is_directory() && LooksLikeSurvey(entry.path().string()))
+        dirs.push_back(entry.path().string());
     }
     if (ec) throw Error(path + ": cannot list folder: " + ec.message());
     std::sort(dirs.begin(), dirs.end());
   }
   if (dirs.empty())
-    throw Error(path + ": no survey here (expected image_auxilliary.csv or survey.csv, in this folder or its sub-folders)");
+    throw Error(path +
+                ": no survey here (expected image_auxilliary.csv or survey.csv, in this folder or "
+                "its sub-folders)");
   for (const std::string& dir : dirs) {
     ImportReport report;
     try {

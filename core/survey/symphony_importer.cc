@@ -12,8 +12,8 @@
 namespace rivage {
 namespace {
 
-constexpr const char* kColumns[] = {"t_sec", "seq",   "x",  "y",  "theta", "pan",
-                                    "tilt",  "fx",    "fy", "cx", "cy",    "width",
+constexpr const char* kColumns[] = {"t_sec",  "seq",   "x",       "y",  "theta", "pan",
+                                    "tilt",   "fx",    "fy",      "cx", "cy",    "width",
                                     "height", "omega", "battery", "rc"};
 constexpr int kMinColumns = 14;
 constexpr int kMaxColumns = 16;
@@ -44,7 +44,8 @@ std::unordered_set<seq_t> ListImages(const std::string& root, const std::vector<
 }  // namespace
 
 void SymphonyImportOptions::Check() const {
-  RIVAGE_CHECK(pan_tolerance > 0 && pan_tolerance < 1, "SymphonyImportOptions.pan_tolerance must be in (0, 1)");
+  RIVAGE_CHECK(pan_tolerance > 0 && pan_tolerance < 1,
+               "SymphonyImportOptions.pan_tolerance must be in (0, 1)");
   RIVAGE_CHECK(tilt_tolerance > 0, "SymphonyImportOptions.tilt_tolerance must be positive");
 }
 
@@ -115,7 +116,8 @@ void ParseSymphonyCsv(const std::string& text, const std::string& file_name,
     if (!ok) continue;
     const double seq_value = values[1];
     if (seq_value < 0 || seq_value != std::floor(seq_value) || seq_value > 1e9) {
-      reject(line_number, "bad_seq", StringPrintf("column 2 (seq) is not an image number: %g", seq_value));
+      reject(line_number, "bad_seq",
+             StringPrintf("column 2 (seq) is not an image number: %g", seq_value));
       continue;
     }
 
@@ -142,7 +144,8 @@ void ParseSymphonyCsv(const std::string& text, const std::string& file_name,
       c.height = static_cast<int>(values[12]);
       have_camera = true;
       if (c.fx <= 0 || c.fy <= 0 || c.width <= 0 || c.height <= 0) {
-        report->diagnostics.Warn(file_name, line_number, "implausible camera intrinsics; using the Axis P5512-E defaults");
+        report->diagnostics.Warn(file_name, line_number,
+                                 "implausible camera intrinsics; using the Axis P5512-E defaults");
         survey->camera = CameraModel::SymphonyAxis();
       }
     }
@@ -153,9 +156,10 @@ void ParseSymphonyCsv(const std::string& text, const std::string& file_name,
       if (f.x == previous->x && f.y == previous->y) f.flags |= kFlagGpsRepeat;
       if (f.t <= previous->t) {
         f.flags |= kFlagTimeNotMonotonic;
-        report->diagnostics.Warn(file_name, line_number,
-                                 StringPrintf("time %.3f is not after the previous row's %.3f (line %d)",
-                                              f.t, previous->t, previous->source_line));
+        report->diagnostics.Warn(
+            file_name, line_number,
+            StringPrintf("time %.3f is not after the previous row's %.3f (line %d)", f.t,
+                         previous->t, previous->source_line));
       }
     }
     survey->frames.push_back(std::move(f));
@@ -166,7 +170,8 @@ void ParseSymphonyCsv(const std::string& text, const std::string& file_name,
 
 Survey ImportSymphonySurvey(const std::string& survey_dir, const SymphonyImportOptions& options,
                             ImportReport* report) {
-  if (!IsDirectory(survey_dir)) throw Error(survey_dir + ": not a survey folder (no such directory)");
+  if (!IsDirectory(survey_dir))
+    throw Error(survey_dir + ": not a survey folder (no such directory)");
   const std::string csv = FindSymphonyCsv(survey_dir);
   if (csv.empty())
     throw Error(survey_dir + ": no image_auxilliary.csv (nor image_auxiliary.csv) in this folder");
@@ -189,14 +194,18 @@ Survey ImportSymphonySurvey(const std::string& survey_dir, const SymphonyImportO
     }
   }
   for (const Frame& f : survey.frames) {
-    if (f.has_image()) ++report->images_found; else ++report->images_missing;
+    if (f.has_image())
+      ++report->images_found;
+    else
+      ++report->images_missing;
     if (!f.valid()) ++report->flagged;
     for (FrameFlag flag : kAllFrameFlags)
       if (f.flags & flag) ++report->flag_counts[FrameFlagName(flag)];
   }
   if (report->images_missing > 0 && options.check_images)
-    report->diagnostics.Warn(root, 0, StringPrintf("%d of %zu images are missing", report->images_missing,
-                                                   survey.frames.size()));
+    report->diagnostics.Warn(
+        root, 0,
+        StringPrintf("%d of %zu images are missing", report->images_missing, survey.frames.size()));
   return survey;
 }
 
@@ -205,10 +214,12 @@ std::string FormatSymphonyCsv(const Survey& survey) {
   out.reserve(out.size() + survey.frames.size() * 160);
   const CameraModel& c = survey.camera;
   for (const Frame& f : survey.frames) {
-    out += StringPrintf("%.6f,%lld.000000,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d.000000,%d.000000,%.6f,%.6f,%.6f\n",
-                        f.t, static_cast<long long>(f.seq), f.x + survey.origin.easting,
-                        f.y + survey.origin.northing, f.theta, f.pan, f.tilt, c.fx, c.fy, c.cx, c.cy,
-                        c.width, c.height, f.omega, f.battery, f.rc);
+    out += StringPrintf(
+        "%.6f,%lld.000000,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d.000000,%d.000000,%.6f,%."
+        "6f,%.6f\n",
+        f.t, static_cast<long long>(f.seq), f.x + survey.origin.easting,
+        f.y + survey.origin.northing, f.theta, f.pan, f.tilt, c.fx, c.fy, c.cx, c.cy, c.width,
+        c.height, f.omega, f.battery, f.rc);
   }
   return out;
 }

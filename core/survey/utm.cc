@@ -12,8 +12,7 @@ int LatLonToUtm(double lat_deg, double lon_deg, int zone, double* easting, doubl
   const double n = f / (2.0 - f);
   const double A = a / (1.0 + n) * (1.0 + n * n / 4.0 + n * n * n * n / 64.0);
   const double alpha[3] = {n / 2.0 - 2.0 / 3.0 * n * n + 5.0 / 16.0 * n * n * n,
-                           13.0 / 48.0 * n * n - 3.0 / 5.0 * n * n * n,
-                           61.0 / 240.0 * n * n * n};
+                           13.0 / 48.0 * n * n - 3.0 / 5.0 * n * n * n, 61.0 / 240.0 * n * n * n};
   const double lat = lat_deg * M_PI / 180.0;
   const double lon0 = ((zone - 1) * 6 - 180 + 3) * M_PI / 180.0;
   const double dlon = lon_deg * M_PI / 180.0 - lon0;

@@ -22,7 +22,7 @@ class Cancelled : public Error {
 
 // Throws rivage::Error with `message` when `condition` is false. For option checks and
 // input validation, not for internal invariants.
-#define RIVAGE_CHECK(condition, message)                         \
-  do {                                                           \
+#define RIVAGE_CHECK(condition, message)                           \
+  do {                                                             \
     if (!(condition)) throw ::rivage::Error(std::string(message)); \
   } while (false)

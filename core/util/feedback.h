@@ -42,7 +42,8 @@ class Feedback {
 // parent. A null parent is allowed (everything becomes a no-op).
 class FeedbackStage {
  public:
-  FeedbackStage(Feedback* parent, double begin, double end) : parent_(parent), begin_(begin), end_(end) {}
+  FeedbackStage(Feedback* parent, double begin, double end)
+      : parent_(parent), begin_(begin), end_(end) {}
   void SetProgress(double fraction, const std::string& message = {}) const;
   bool IsCancelled() const { return parent_ != nullptr && parent_->IsCancelled(); }
   void ThrowIfCancelled() const;

@@ -1,11 +1,11 @@
 #include "core/util/file.h"
 
+#include <sys/stat.h>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/stat.h>
 
 #include "core/util/error.h"
 

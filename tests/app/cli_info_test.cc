@@ -39,11 +39,13 @@ TEST(CliInfo, MalformedCsvExitsOneAndNamesLines) {
   TempDir dir;
   dir.Write("140107/image_auxilliary.csv",
             "%t_sec,seq,x,y,theta,pan,tilt,fx,fy,cx,cy,width,height,omega,battery,rc\n"
-            "1.0,1.0,296869.3,5442697.5,-1.9,1.569978,0.199948,759.3,690.4,370.9,250.9,704,480,0.01,15.6,1\n"
+            "1.0,1.0,296869.3,5442697.5,-1.9,1.569978,0.199948,759.3,690.4,370.9,250.9,704,480,0."
+            "01,15.6,1\n"
             "2.0,2.0,296869.3\n");
   const auto r = RunProcess(Cli() + " info " + (dir / "140107"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("image_auxilliary.csv:3: error: expected 14 to 16"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("image_auxilliary.csv:3: error: expected 14 to 16"), std::string::npos)
+      << r.output;
 }
 
 TEST(CliInfo, MissingFolderIsAFailureNotACrash) {

@@ -21,7 +21,8 @@ int CountNear(const QImage& image, const QRect& area, QColor colour, int toleran
   for (int y = area.top(); y <= area.bottom(); ++y)
     for (int x = area.left(); x <= area.right(); ++x) {
       const QColor c = image.pixelColor(x, y);
-      if (std::abs(c.red() - colour.red()) <= tolerance && std::abs(c.green() - colour.green()) <= tolerance &&
+      if (std::abs(c.red() - colour.red()) <= tolerance &&
+          std::abs(c.green() - colour.green()) <= tolerance &&
           std::abs(c.blue() - colour.blue()) <= tolerance)
         ++n;
     }
@@ -31,7 +32,8 @@ int CountNear(const QImage& image, const QRect& area, QColor colour, int toleran
 TEST(GuiApp, ScreenshotShowsTheSampleTrajectory) {
   TempDir dir;
   const std::string shot = dir / "shot.png";
-  const auto r = RunProcess(BinaryPath("rivage") + " " + testing::SymphonySample() + " --screenshot " + shot);
+  const auto r =
+      RunProcess(BinaryPath("rivage") + " " + testing::SymphonySample() + " --screenshot " + shot);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   QImage image(QString::fromStdString(shot));
   ASSERT_FALSE(image.isNull());
@@ -58,7 +60,8 @@ TEST(GuiApp, ScreenshotShowsTheSampleTrajectory) {
 TEST(GuiApp, UnreadableFolderStillOpensAndSaysWhy) {
   TempDir dir;
   const std::string shot = dir / "none.png";
-  const auto r = RunProcess(BinaryPath("rivage") + " " + (dir / "missing") + " --screenshot " + shot);
+  const auto r =
+      RunProcess(BinaryPath("rivage") + " " + (dir / "missing") + " --screenshot " + shot);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_FALSE(QImage(QString::fromStdString(shot)).isNull());
 }

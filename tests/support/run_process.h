@@ -20,13 +20,18 @@ inline ProcessResult RunProcess(const std::string& command) {
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer;
   size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.output.append(buffer.data(), n);
   const int status = ::pclose(pipe);
-  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
-  else if (WIFSIGNALED(status)) result.exit_code = 128 + WTERMSIG(status);
+  if (WIFEXITED(status))
+    result.exit_code = WEXITSTATUS(status);
+  else if (WIFSIGNALED(status))
+    result.exit_code = 128 + WTERMSIG(status);
   return result;
 }
 
-inline std::string BinaryPath(const std::string& name) { return std::string(RIVAGE_BINARY_DIR) + "/bin/" + name; }
+inline std::string BinaryPath(const std::string& name) {
+  return std::string(RIVAGE_BINARY_DIR) + "/bin/" + name;
+}
 
 }  // namespace rivage::testing

@@ -42,7 +42,8 @@ TEST(TaskManager, RunsInBackgroundAndFinishesOnTheGuiThread) {
   testing::App();
   TaskManager manager;
   double last = -1;
-  QObject::connect(&manager, &TaskManager::progressChanged, [&](const QString&, double f) { last = f; });
+  QObject::connect(&manager, &TaskManager::progressChanged,
+                   [&](const QString&, double f) { last = f; });
   Qt::HANDLE thread = nullptr;
   QString outcome;
   manager.addTask(std::make_unique<CountingTask>(50, false, &thread, &outcome));
@@ -58,7 +59,8 @@ TEST(TaskManager, ErrorsArriveWithTheirMessage) {
   TaskManager manager;
   Qt::HANDLE thread = nullptr;
   QString outcome, signalled;
-  QObject::connect(&manager, &TaskManager::taskFinished, [&](const QString&, bool, const QString& e) { signalled = e; });
+  QObject::connect(&manager, &TaskManager::taskFinished,
+                   [&](const QString&, bool, const QString& e) { signalled = e; });
   manager.addTask(std::make_unique<CountingTask>(3, true, &thread, &outcome));
   ASSERT_TRUE(manager.waitForIdle(10000));
   EXPECT_EQ(outcome, "data.csv:3: broken");

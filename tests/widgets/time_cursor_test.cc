@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <qcustomplot.h>
 #include <QComboBox>
 #include <QSlider>
-#include <qcustomplot.h>
 
 #include "tests/widgets/test_app.h"
 #include "widgets/common/survey_model.h"

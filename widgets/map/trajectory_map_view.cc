@@ -25,8 +25,8 @@
 namespace rivage {
 namespace {
 
-vtkSmartPointer<vtkActor> PolylineActor(const std::vector<Eigen::Vector3d>& points, const QColor& color,
-                                        float width) {
+vtkSmartPointer<vtkActor> PolylineActor(const std::vector<Eigen::Vector3d>& points,
+                                        const QColor& color, float width) {
   vtkNew<vtkPoints> pts;
   vtkNew<vtkCellArray> lines;
   // Breaks the line where consecutive points jump (e.g. a survey restarted elsewhere).
@@ -89,7 +89,8 @@ void TrajectoryMapView::rebuild() {
     auto actor = PolylineActor(points, SurveyColor(s), 3.0f);
     renderer()->AddActor(actor);
     scene_->trajectories.push_back(actor);
-    legend += tr("%1 — %n frame(s)", nullptr, static_cast<int>(survey.frames.size())).arg(QString::fromStdString(survey.id));
+    legend += tr("%1 — %n frame(s)", nullptr, static_cast<int>(survey.frames.size()))
+                  .arg(QString::fromStdString(survey.id));
     legend += QLatin1Char('\n');
   }
   scene_->legend->SetInput(legend.trimmed().toUtf8().constData());
@@ -116,7 +117,8 @@ void TrajectoryMapView::resetView() {
     }
   const double cx = 0.5 * (bounds[0] + bounds[1]), cy = 0.5 * (bounds[2] + bounds[3]);
   const double aspect = height() > 0 ? static_cast<double>(width()) / height() : 1.0;
-  const double half = std::max({0.5 * (bounds[3] - bounds[2]), 0.5 * (bounds[1] - bounds[0]) / aspect, 5.0});
+  const double half =
+      std::max({0.5 * (bounds[3] - bounds[2]), 0.5 * (bounds[1] - bounds[0]) / aspect, 5.0});
   vtkCamera* camera = renderer()->GetActiveCamera();
   camera->ParallelProjectionOn();
   camera->SetFocalPoint(cx, cy, 0);
@@ -147,7 +149,8 @@ void TrajectoryMapView::updateCursor() {
   if (scene_->cursor) renderer()->RemoveActor(scene_->cursor);
   scene_->cursor = nullptr;
   const int s = cursor_->survey(), f = cursor_->frame();
-  if (s >= 0 && s < model_->count() && f >= 0 && f < static_cast<int>(model_->survey(s).frames.size())) {
+  if (s >= 0 && s < model_->count() && f >= 0 &&
+      f < static_cast<int>(model_->survey(s).frames.size())) {
     const Survey& survey = model_->survey(s);
     const Frame& frame = survey.frames[f];
     const Eigen::Vector3d origin(frame.x, frame.y, 0.1);

@@ -1,8 +1,8 @@
 #include "widgets/plots/survey_plot.h"
 
+#include <qcustomplot.h>
 #include <QVBoxLayout>
 #include <cmath>
-#include <qcustomplot.h>
 
 #include "widgets/common/survey_model.h"
 #include "widgets/common/survey_palette.h"
@@ -62,7 +62,8 @@ void SurveyPlot::rebuild() {
       pan.push_back(f.pan * 180.0 / M_PI);
     }
     plot_->graph(0)->setPen(QPen(SurveyColor(s).darker(120), 2.0));
-    plot_->graph(0)->setName(tr("Boat heading (°), survey %1").arg(QString::fromStdString(survey.id)));
+    plot_->graph(0)->setName(
+        tr("Boat heading (°), survey %1").arg(QString::fromStdString(survey.id)));
   }
   plot_->graph(0)->setData(t, heading, true);
   plot_->graph(1)->setData(t, pan, true);
@@ -76,7 +77,8 @@ void SurveyPlot::updateCursor() {
     rebuild();
     return;
   }
-  if (s >= 0 && s < model_->count() && f >= 0 && f < static_cast<int>(model_->survey(s).frames.size())) {
+  if (s >= 0 && s < model_->count() && f >= 0 &&
+      f < static_cast<int>(model_->survey(s).frames.size())) {
     const Survey& survey = model_->survey(s);
     const double t = survey.frames[f].t - survey.frames.front().t;
     cursor_line_->point1->setCoords(t, 0);

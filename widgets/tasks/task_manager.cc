@@ -40,7 +40,12 @@ void TaskManager::addTask(std::unique_ptr<Task> task) {
   r->feedback = std::make_unique<Feedback>([self, r](double fraction, const std::string&) {
     const int percent = static_cast<int>(fraction * 100.0);
     if (r->last_percent.exchange(percent) == percent) return;
-    QMetaObject::invokeMethod(self, [self, r, fraction] { if (self) self->onProgress(r, fraction); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        self,
+        [self, r, fraction] {
+          if (self) self->onProgress(r, fraction);
+        },
+        Qt::QueuedConnection);
   });
   running_.push_back(std::move(running));
   emit activeCountChanged(activeCount());
@@ -58,9 +63,12 @@ void TaskManager::addTask(std::unique_ptr<Task> task) {
       ok = false;
       error = QString::fromUtf8(e.what());
     }
-    QMetaObject::invokeMethod(self, [self, r, ok, cancelled, error] {
-      if (self) self->onDone(r, ok, cancelled, error);
-    }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        self,
+        [self, r, ok, cancelled, error] {
+          if (self) self->onDone(r, ok, cancelled, error);
+        },
+        Qt::QueuedConnection);
     r->done.store(true);
   });
 }

@@ -10,7 +10,10 @@
 namespace rivage {
 
 TaskProgressWidget::TaskProgressWidget(TaskManager* manager, QWidget* parent)
-    : QWidget(parent), label_(new QLabel(this)), bar_(new QProgressBar(this)), cancel_(new QToolButton(this)) {
+    : QWidget(parent),
+      label_(new QLabel(this)),
+      bar_(new QProgressBar(this)),
+      cancel_(new QToolButton(this)) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(label_);
@@ -21,11 +24,13 @@ TaskProgressWidget::TaskProgressWidget(TaskManager* manager, QWidget* parent)
   cancel_->setText(tr("Cancel"));
   cancel_->setToolTip(tr("Stop the running work"));
   connect(cancel_, &QToolButton::clicked, manager, &TaskManager::cancelAll);
-  connect(manager, &TaskManager::progressChanged, this, [this](const QString& description, double fraction) {
-    label_->setText(description);
-    bar_->setValue(static_cast<int>(fraction * 1000.0));
-  });
-  connect(manager, &TaskManager::activeCountChanged, this, [this](int count) { setVisible(count > 0); });
+  connect(manager, &TaskManager::progressChanged, this,
+          [this](const QString& description, double fraction) {
+            label_->setText(description);
+            bar_->setValue(static_cast<int>(fraction * 1000.0));
+          });
+  connect(manager, &TaskManager::activeCountChanged, this,
+          [this](int count) { setVisible(count > 0); });
   setVisible(false);
 }
 

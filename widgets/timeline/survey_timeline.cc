@@ -12,8 +12,12 @@
 namespace rivage {
 
 SurveyTimeline::SurveyTimeline(SurveyModel* model, TimeCursor* cursor, QWidget* parent)
-    : QWidget(parent), model_(model), cursor_(cursor), survey_box_(new QComboBox(this)),
-      slider_(new QSlider(Qt::Horizontal, this)), label_(new QLabel(this)) {
+    : QWidget(parent),
+      model_(model),
+      cursor_(cursor),
+      survey_box_(new QComboBox(this)),
+      slider_(new QSlider(Qt::Horizontal, this)),
+      label_(new QLabel(this)) {
   auto* layout = new QHBoxLayout(this);
   layout->addWidget(new QLabel(tr("Survey:"), this));
   layout->addWidget(survey_box_);

@@ -19,7 +19,8 @@ FrameView::FrameView(SurveyModel* model, TimeCursor* cursor, QWidget* parent)
 void FrameView::load() {
   image_ = QImage();
   const int s = cursor_->survey(), f = cursor_->frame();
-  if (s < 0 || s >= model_->count() || f < 0 || f >= static_cast<int>(model_->survey(s).frames.size())) {
+  if (s < 0 || s >= model_->count() || f < 0 ||
+      f >= static_cast<int>(model_->survey(s).frames.size())) {
     status_ = tr("No frame selected");
   } else {
     const Survey& survey = model_->survey(s);
@@ -30,8 +31,10 @@ void FrameView::load() {
     } else {
       QImageReader reader(path);
       image_ = reader.read();
-      status_ = image_.isNull() ? tr("Cannot read %1: %2").arg(path, reader.errorString())
-                                : tr("Survey %1, image %2").arg(QString::fromStdString(survey.id)).arg(frame.seq);
+      status_ =
+          image_.isNull()
+              ? tr("Cannot read %1: %2").arg(path, reader.errorString())
+              : tr("Survey %1, image %2").arg(QString::fromStdString(survey.id)).arg(frame.seq);
     }
   }
   update();
@@ -47,7 +50,8 @@ void FrameView::paintEvent(QPaintEvent*) {
     painter.drawImage(target, image_);
   }
   painter.setPen(QColor(235, 235, 235));
-  painter.drawText(rect().adjusted(6, 4, -6, -4), Qt::AlignBottom | Qt::AlignLeft | Qt::TextWordWrap, status_);
+  painter.drawText(rect().adjusted(6, 4, -6, -4),
+                   Qt::AlignBottom | Qt::AlignLeft | Qt::TextWordWrap, status_);
 }
 
 }  // namespace rivage

@@ -112,8 +112,9 @@ void VtkOpenGLWidget::initializeGL() {
   impl_->window->SetSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
   impl_->window->InitializeFromCurrentContext();
   impl_->interactor->Initialize();
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { FinalizeVtk(); },
-          Qt::DirectConnection);
+  connect(
+      context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { FinalizeVtk(); },
+      Qt::DirectConnection);
 }
 
 void VtkOpenGLWidget::FinalizeVtk() {
@@ -140,7 +141,8 @@ void VtkOpenGLWidget::paintGL() {
   gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
   const qreal dpr = devicePixelRatioF();
   const int pw = static_cast<int>(width() * dpr), ph = static_cast<int>(height() * dpr);
-  impl_->window->BlitDisplayFramebuffer(0, 0, 0, pw, ph, 0, 0, pw, ph, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  impl_->window->BlitDisplayFramebuffer(0, 0, 0, pw, ph, 0, 0, pw, ph, GL_COLOR_BUFFER_BIT,
+                                        GL_NEAREST);
   // Mesa otherwise leaves a translucent alpha channel.
   gl->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
   gl->glClearColor(0, 0, 0, 1);
@@ -154,7 +156,8 @@ void VtkOpenGLWidget::paintGL() {
 void VtkOpenGLWidget::ForwardMouse(QMouseEvent* event, unsigned long vtk_event) {
   const qreal dpr = devicePixelRatioF();
   const QPointF p = event->position();
-  impl_->interactor->SetEventInformationFlipY(static_cast<int>(p.x() * dpr), static_cast<int>(p.y() * dpr),
+  impl_->interactor->SetEventInformationFlipY(static_cast<int>(p.x() * dpr),
+                                              static_cast<int>(p.y() * dpr),
                                               (event->modifiers() & Qt::ControlModifier) ? 1 : 0,
                                               (event->modifiers() & Qt::ShiftModifier) ? 1 : 0, 0,
                                               event->type() == QEvent::MouseButtonDblClick ? 1 : 0);
@@ -163,28 +166,45 @@ void VtkOpenGLWidget::ForwardMouse(QMouseEvent* event, unsigned long vtk_event) 
 
 void VtkOpenGLWidget::mousePressEvent(QMouseEvent* event) {
   switch (event->button()) {
-    case Qt::LeftButton: ForwardMouse(event, vtkCommand::LeftButtonPressEvent); break;
-    case Qt::MiddleButton: ForwardMouse(event, vtkCommand::MiddleButtonPressEvent); break;
-    case Qt::RightButton: ForwardMouse(event, vtkCommand::RightButtonPressEvent); break;
-    default: break;
+    case Qt::LeftButton:
+      ForwardMouse(event, vtkCommand::LeftButtonPressEvent);
+      break;
+    case Qt::MiddleButton:
+      ForwardMouse(event, vtkCommand::MiddleButtonPressEvent);
+      break;
+    case Qt::RightButton:
+      ForwardMouse(event, vtkCommand::RightButtonPressEvent);
+      break;
+    default:
+      break;
   }
 }
 
 void VtkOpenGLWidget::mouseReleaseEvent(QMouseEvent* event) {
   switch (event->button()) {
-    case Qt::LeftButton: ForwardMouse(event, vtkCommand::LeftButtonReleaseEvent); break;
-    case Qt::MiddleButton: ForwardMouse(event, vtkCommand::MiddleButtonReleaseEvent); break;
-    case Qt::RightButton: ForwardMouse(event, vtkCommand::RightButtonReleaseEvent); break;
-    default: break;
+    case Qt::LeftButton:
+      ForwardMouse(event, vtkCommand::LeftButtonReleaseEvent);
+      break;
+    case Qt::MiddleButton:
+      ForwardMouse(event, vtkCommand::MiddleButtonReleaseEvent);
+      break;
+    case Qt::RightButton:
+      ForwardMouse(event, vtkCommand::RightButtonReleaseEvent);
+      break;
+    default:
+      break;
   }
 }
 
-void VtkOpenGLWidget::mouseMoveEvent(QMouseEvent* event) { ForwardMouse(event, vtkCommand::MouseMoveEvent); }
+void VtkOpenGLWidget::mouseMoveEvent(QMouseEvent* event) {
+  ForwardMouse(event, vtkCommand::MouseMoveEvent);
+}
 
 void VtkOpenGLWidget::wheelEvent(QWheelEvent* event) {
   const qreal dpr = devicePixelRatioF();
   const QPointF p = event->position();
-  impl_->interactor->SetEventInformationFlipY(static_cast<int>(p.x() * dpr), static_cast<int>(p.y() * dpr), 0, 0);
+  impl_->interactor->SetEventInformationFlipY(static_cast<int>(p.x() * dpr),
+                                              static_cast<int>(p.y() * dpr), 0, 0);
   impl_->interactor->InvokeEvent(event->angleDelta().y() > 0 ? vtkCommand::MouseWheelForwardEvent
                                                              : vtkCommand::MouseWheelBackwardEvent,
                                  event);

@@ -49,7 +49,8 @@ TEST(SymphonyPose, PointOnTheStarboardShoreProjectsAtTheImageCentre) {
   // A point 10 m to starboard of a boat heading north (+y), on the camera's axis.
   const double theta = M_PI / 2;
   const Rigid3d world_from_camera = SymphonyWorldFromCamera(0, 0, theta, M_PI / 2, kSymphonyTilt);
-  const Eigen::Vector3d point_in_world(10.0 * std::cos(kSymphonyTilt), 0.0, -10.0 * std::sin(kSymphonyTilt));
+  const Eigen::Vector3d point_in_world(10.0 * std::cos(kSymphonyTilt), 0.0,
+                                       -10.0 * std::sin(kSymphonyTilt));
   const Eigen::Vector3d point_in_camera = world_from_camera.Inverse() * point_in_world;
   EXPECT_NEAR(point_in_camera.x(), 0.0, 1e-9);
   EXPECT_NEAR(point_in_camera.y(), 0.0, 1e-9);

@@ -20,7 +20,9 @@ TEST(GenericImporter, MetricPositionsWithDegrees) {
             "0.0,img/a.jpg,1.0,2.0,90,90,10\n"
             "0.5,img/b.jpg,1.5,2.0,90,90,10\n");
   dir.Write("boat/img/a.jpg", "x");
-  dir.Write("boat/camera.txt", "# my camera\nwidth = 640\nheight = 480\nfx = 500\nfy = 500\ncx = 320\ncy = 240\nk1 = 0\n");
+  dir.Write(
+      "boat/camera.txt",
+      "# my camera\nwidth = 640\nheight = 480\nfx = 500\nfy = 500\ncx = 320\ncy = 240\nk1 = 0\n");
   ImportReport report;
   const Survey survey = LoadSurvey(dir / "boat", &report);
   ASSERT_EQ(survey.frames.size(), 2u);

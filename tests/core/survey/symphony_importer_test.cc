@@ -17,12 +17,14 @@ namespace {
 using testing::TempDir;
 
 const char* kHeader = "%t_sec,seq,x,y,theta,pan,tilt,fx,fy,cx,cy,width,height,omega,battery,rc\n";
-std::string Row(double t, int seq, double x = 296869.3, double y = 5442697.5, double pan = 1.569978) {
+std::string Row(double t, int seq, double x = 296869.3, double y = 5442697.5,
+                double pan = 1.569978) {
   char buf[256];
-  std::snprintf(buf, sizeof(buf),
-                "%.3f,%d.000000,%.3f,%.3f,-1.9,%.6f,0.199948,759.308012,690.43984,370.91545,250.909693,"
-                "704.0,480.0,0.01,15.6,1.0\n",
-                t, seq, x, y, pan);
+  std::snprintf(
+      buf, sizeof(buf),
+      "%.3f,%d.000000,%.3f,%.3f,-1.9,%.6f,0.199948,759.308012,690.43984,370.91545,250.909693,"
+      "704.0,480.0,0.01,15.6,1.0\n",
+      t, seq, x, y, pan);
   return buf;
 }
 
@@ -34,7 +36,8 @@ bool HasDiagnostic(const std::vector<Diagnostic>& list, int line, const std::str
 
 TEST(SymphonyImporter, ReadsTheRealExcerpt) {
   ImportReport report;
-  const Survey survey = ImportSymphonySurvey(testing::SymphonySample(), SymphonyImportOptions(), &report);
+  const Survey survey =
+      ImportSymphonySurvey(testing::SymphonySample(), SymphonyImportOptions(), &report);
   EXPECT_EQ(survey.id, "140106");
   ASSERT_TRUE(survey.date);
   EXPECT_EQ(survey.date->ToIso(), "2014-01-06");
@@ -45,7 +48,8 @@ TEST(SymphonyImporter, ReadsTheRealExcerpt) {
   EXPECT_EQ(report.images_missing, 414);
   EXPECT_TRUE(report.diagnostics.errors().empty());
   // Images 5783..5789 are the ones present.
-  for (const Frame& f : survey.frames) EXPECT_EQ(f.has_image(), f.seq >= 5783 && f.seq <= 5789) << f.seq;
+  for (const Frame& f : survey.frames)
+    EXPECT_EQ(f.has_image(), f.seq >= 5783 && f.seq <= 5789) << f.seq;
   const Frame& first = survey.frames.front();
   EXPECT_EQ(first.image, "0005/0783.jpg");
   EXPECT_NEAR(first.x, 296869.354620 - kSymphonyOriginEasting, 1e-3);
@@ -61,9 +65,11 @@ TEST(SymphonyImporter, ImagePathSplitsTheSequenceNumber) {
 
 TEST(SymphonyImporter, MalformedRowsAreReportedWithFileAndLine) {
   const std::string text = std::string(kHeader) + Row(1.0, 1) +
-                           "2.0,2.0,296869.3,not-a-number,-1.9,1.569978,0.199948,759.3,690.4,370.9,250.9,704,480,0.01,15.6,1\n" +
-                           "3.0,3.0,296869.3\n" + Row(4.0, 4, NAN) + "%comment mid-file\n" + Row(5.0, 5) +
-                           "6.0,6.5,1,1,1,1,1,1,1,1,1,1,1,1\n" + "6.1,6.0,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1\n";
+                           "2.0,2.0,296869.3,not-a-number,-1.9,1.569978,0.199948,759.3,690.4,370.9,"
+                           "250.9,704,480,0.01,15.6,1\n" +
+                           "3.0,3.0,296869.3\n" + Row(4.0, 4, NAN) + "%comment mid-file\n" +
+                           Row(5.0, 5) + "6.0,6.5,1,1,1,1,1,1,1,1,1,1,1,1\n" +
+                           "6.1,6.0,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1\n";
   Survey survey;
   ImportReport report;
   ParseSymphonyCsv(text, "s/image_auxilliary.csv", SymphonyImportOptions(), &survey, &report);
@@ -96,8 +102,9 @@ TEST(SymphonyImporter, FlagsButKeepsUnusableFrames) {
 
 TEST(SymphonyImporter, AcceptsFourteenColumnsAndTheOtherSpelling) {
   TempDir dir;
-  dir.Write("150101/image_auxiliary.csv",
-            std::string(kHeader) + "1.0,1000.0,296869.3,5442697.5,0.1,-1.569978,0.199948,759.3,690.4,370.9,250.9,704,480,0.02\n");
+  dir.Write("150101/image_auxiliary.csv", std::string(kHeader) +
+                                              "1.0,1000.0,296869.3,5442697.5,0.1,-1.569978,0."
+                                              "199948,759.3,690.4,370.9,250.9,704,480,0.02\n");
   dir.Write("150101/0001/0000.jpg", "jpeg bytes are not decoded at import");
   ImportReport report;
   const Survey survey = ImportSymphonySurvey(dir / "150101", SymphonyImportOptions(), &report);
@@ -138,10 +145,12 @@ TEST(SymphonyImporter, TruncatedFileKeepsEveryCompleteRow) {
 
 TEST(SymphonyImporter, FormatRoundTrip) {
   ImportReport report;
-  const Survey survey = ImportSymphonySurvey(testing::SymphonySample(), SymphonyImportOptions(), &report);
+  const Survey survey =
+      ImportSymphonySurvey(testing::SymphonySample(), SymphonyImportOptions(), &report);
   Survey back;
   ImportReport back_report;
-  ParseSymphonyCsv(FormatSymphonyCsv(survey), "rt.csv", SymphonyImportOptions(), &back, &back_report);
+  ParseSymphonyCsv(FormatSymphonyCsv(survey), "rt.csv", SymphonyImportOptions(), &back,
+                   &back_report);
   ASSERT_EQ(back.frames.size(), survey.frames.size());
   for (size_t i = 0; i < survey.frames.size(); ++i) {
     EXPECT_EQ(back.frames[i].seq, survey.frames[i].seq);
@@ -179,8 +188,10 @@ TEST(FrameImages, CorruptAndTruncatedJpegsAreNamedAndFlagged) {
   EXPECT_FALSE(survey.frames[1].has_image());
   bool named_bad = false, named_truncated = false;
   for (const Diagnostic& d : report.diagnostics.warnings()) {
-    named_bad |= d.file == dir / "140101/0000/0001.jpg" && d.message.find("line 3") != std::string::npos;
-    named_truncated |= d.file == dir / "140101/0000/0002.jpg" && d.message.find("truncated") != std::string::npos;
+    named_bad |=
+        d.file == dir / "140101/0000/0001.jpg" && d.message.find("line 3") != std::string::npos;
+    named_truncated |=
+        d.file == dir / "140101/0000/0002.jpg" && d.message.find("truncated") != std::string::npos;
   }
   EXPECT_TRUE(named_bad);
   EXPECT_TRUE(named_truncated);
