@@ -1,10 +1,18 @@
 #!/usr/bin/env bash
-# README's first command: install, build, make the demo project if it is missing, and open
-# the workstation on it. Without a display it says so and writes a screenshot instead.
+# README's first command: install, build, make the demo project if it is missing (simulated
+# surveys of a lake across a year, with ground truth), and open the workstation on it.
+# Without a display it says so and writes a screenshot instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-demo=resources/data/symphony-sample/140106
+demo=${RIVAGE_DEMO_DIR:-$PWD/demo}
+cli=build/bin/rivage-cli
+if [ ! -f "$demo/.complete" ]; then
+  echo "demo: simulating the demo project into $demo (a few minutes, once)"
+  rm -rf "$demo"
+  "$cli" simulate --preset demo --out "$demo"
+  touch "$demo/.complete"
+fi
 if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
   exec build/bin/rivage "$demo" "$@"
 fi

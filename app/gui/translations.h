@@ -6,7 +6,7 @@ class QString;
 namespace rivage {
 
 // Installs Rivage's and Qt's own translations for `language` ("fr", "fr_FR", "en", ...).
-// Returns whether Rivage's catalogue was found (English needs none and returns false).
+// Returns whether a Rivage catalogue was installed (languages without one get English).
 bool InstallTranslations(QCoreApplication& app, const QString& language);
 
 }  // namespace rivage
