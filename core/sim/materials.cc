@@ -239,15 +239,17 @@ Vec3 Shader::Water(const World& world, const Vec3& point, const Vec3& dir, doubl
   // Ripples: two scales of drifting value noise; their slopes tilt the mirror.
   const uint64_t s = app_.weather_seed + 5;
   const double wind = 0.4 + 0.8 * app_.overcast;
-  auto height = [&](double x, double y) {
-    double hgt = 0.6 * ValueNoise2(s, x / 2.1 + 0.21 * time_s, y / 1.3);
-    if (footprint < 0.12) hgt += 0.25 * ValueNoise2(s + 1, x / 0.55 - 0.13 * time_s, y / 0.7 + 0.3 * time_s);
-    return hgt * 0.12 * wind;
-  };
-  const double eps = 0.06;
-  const double h0 = height(point.x(), point.y());
-  const double gx = (height(point.x() + eps, point.y()) - h0) / eps;
-  const double gy = (height(point.x(), point.y() + eps) - h0) / eps;
+  // Slope of the surface: analytic gradients of the two noise layers.
+  const double amp = 0.12 * wind;
+  double ax, ay, gx, gy;
+  ValueNoise2Gradient(s, point.x() / 2.1 + 0.21 * time_s, point.y() / 1.3, &ax, &ay);
+  gx = 0.6 * amp * ax / 2.1;
+  gy = 0.6 * amp * ay / 1.3;
+  if (footprint < 0.12) {
+    ValueNoise2Gradient(s + 1, point.x() / 0.55 - 0.13 * time_s, point.y() / 0.7 + 0.3 * time_s, &ax, &ay);
+    gx += 0.25 * amp * ax / 0.55;
+    gy += 0.25 * amp * ay / 0.7;
+  }
   const Vec3 n = Vec3(-gx, -gy, 1.0).normalized();
   Vec3 r = dir - 2.0 * dir.dot(n) * n;
   if (r.z() < 0.002) r.z() = 0.002;

@@ -5,10 +5,15 @@
 namespace rivage::sim {
 namespace {
 
+// One multiply-xorshift round over a linear mix of the coordinates: the noise's hot path,
+// and well enough mixed for textures (each octave also has its own seed).
 inline double Lattice3(uint64_t seed, int64_t x, int64_t y, int64_t z) {
-  uint64_t h = seed ^ (static_cast<uint64_t>(x) * 0x8DA6B343ull) ^ (static_cast<uint64_t>(y) * 0xD8163841ull) ^
-               (static_cast<uint64_t>(z) * 0xCB1AB31Full);
-  return HashToUnit(SplitMix64(h));
+  uint64_t h = seed + static_cast<uint64_t>(x) * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(y) * 0xC2B2AE3D27D4EB4Full +
+               static_cast<uint64_t>(z) * 0x165667B19E3779F9ull;
+  h ^= h >> 31;
+  h *= 0xBF58476D1CE4E5B9ull;
+  h ^= h >> 29;
+  return HashToUnit(h);
 }
 
 inline double Smooth(double t) { return t * t * (3.0 - 2.0 * t); }
@@ -30,6 +35,19 @@ double ValueNoise3(uint64_t seed, double x, double y, double z) {
   const double lo = c[0][0] + (c[0][1] - c[0][0]) * ty;
   const double hi = c[1][0] + (c[1][1] - c[1][0]) * ty;
   return lo + (hi - lo) * tz;
+}
+
+double ValueNoise2Gradient(uint64_t seed, double x, double y, double* gx, double* gy) {
+  const double fx = std::floor(x), fy = std::floor(y);
+  const int64_t ix = static_cast<int64_t>(fx), iy = static_cast<int64_t>(fy);
+  const double ux = x - fx, uy = y - fy;
+  const double tx = Smooth(ux), ty = Smooth(uy);
+  const double dtx = 6.0 * ux * (1.0 - ux), dty = 6.0 * uy * (1.0 - uy);
+  const double a = Lattice3(seed, ix, iy, 0), b = Lattice3(seed, ix + 1, iy, 0);
+  const double c = Lattice3(seed, ix, iy + 1, 0), d = Lattice3(seed, ix + 1, iy + 1, 0);
+  *gx = dtx * ((b - a) + (a - b - c + d) * ty);
+  *gy = dty * ((c - a) + (a - b - c + d) * tx);
+  return a + (b - a) * tx + (c - a) * ty + (a - b - c + d) * tx * ty;
 }
 
 double ValueNoise2(uint64_t seed, double x, double y) {

@@ -45,6 +45,8 @@ class Rng {
 // Seeded value noise in [0, 1] on the integer lattice, smoothly interpolated.
 double ValueNoise3(uint64_t seed, double x, double y, double z);
 double ValueNoise2(uint64_t seed, double x, double y);
+// ValueNoise2 and its gradient (d/dx, d/dy), in one evaluation.
+double ValueNoise2Gradient(uint64_t seed, double x, double y, double* gx, double* gy);
 // Fractal sum of value noise in [0, 1]. `base_wavelength` is the largest feature in metres;
 // octaves halve it. Octaves shorter than `min_wavelength` (about two pixel footprints) are
 // replaced by their mean, so distant surfaces do not alias into per-frame noise.
