@@ -8,4 +8,6 @@ rivage_add_executable(rivage-cli
   SOURCES
     main.cc
     info_command.cc
-  LINK rivage_cli_lib rivage_survey)
+    register_command.cc
+  LINK rivage_cli_lib rivage_survey
+    rivage_flow opencv_imgcodecs opencv_video opencv_optflow)

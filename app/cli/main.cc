@@ -18,6 +18,7 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"info", "import a survey and summarise it (frames, images, flags, problems)", rivage::cli::RunInfo},
+    {"register", "register image B onto image A with SIFT Flow (flow, warp, cost, report)", rivage::cli::RunRegister},
 };
 
 void PrintHelp() {

@@ -1,0 +1,266 @@
+// rivage-cli register: SIFT Flow registration of one image pair (paper §6.2–6.3).
+#include <malloc.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/optflow.hpp>
+#include <opencv2/video/tracking.hpp>
+
+#include "app/cli/arg_parser.h"
+#include "app/cli/commands.h"
+#include "app/cli/progress_bar.h"
+#include "core/flow/flicker_gif.h"
+#include "core/flow/flo_io.h"
+#include "core/flow/flow_eval.h"
+#include "core/flow/flow_tools.h"
+#include "core/flow/sift_flow.h"
+#include "core/util/error.h"
+#include "core/util/feedback.h"
+#include "core/util/file.h"
+#include "core/util/json_writer.h"
+#include "core/util/text.h"
+#include "core/util/timer.h"
+
+namespace rivage::cli {
+namespace {
+
+cv::Mat ReadImage(const std::string& path, int flags) {
+  if (!FileExists(path)) throw Error(path + ": no such file");
+  cv::Mat image;
+  try {
+    image = cv::imread(path, flags);
+  } catch (const cv::Exception&) {
+    image.release();
+  }
+  if (image.empty()) throw Error(path + ": cannot read image (unknown format or corrupt file)");
+  return image;
+}
+
+void ParseSize(const std::string& text, int* w, int* h) {
+  const size_t x = text.find('x');
+  const auto pw = x == std::string::npos ? std::nullopt : ParseInteger(text.substr(0, x));
+  const auto ph = x == std::string::npos ? std::nullopt : ParseInteger(text.substr(x + 1));
+  if (!pw || !ph || *pw < 16 || *ph < 16 || *pw > 8192 || *ph > 8192) {
+    throw Error("option --size: '" + text + "' is not WxH (e.g. 320x240, each 16..8192)");
+  }
+  *w = static_cast<int>(*pw);
+  *h = static_cast<int>(*ph);
+}
+
+void WriteImage(const std::string& path, const cv::Mat& image) {
+  bool ok = false;
+  try {
+    ok = cv::imwrite(path, image);
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (!ok) throw Error(path + ": cannot write image");
+}
+
+struct BenchRow {
+  std::string method;
+  double seconds = 0;
+  double energy = 0;
+  FlowErrorStats error;
+  bool has_error = false;
+};
+
+template <typename F>
+double MedianSeconds(int runs, F&& f) {
+  std::vector<double> t;
+  for (int i = 0; i < runs; ++i) {
+    Timer timer;
+    f();
+    t.push_back(timer.ElapsedSeconds());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+}  // namespace
+
+int RunRegister(int argc, char** argv) {
+  ArgParser args("register A B --out DIR",
+                 "Registers image B onto image A with SIFT Flow (shore-biased with --mask) and writes\n"
+                 "flow.flo (A's pixels -> B, Middlebury format), warped.png (B warped onto A), cost.png,\n"
+                 "consistency.png, flicker.gif and report.json into DIR.");
+  args.AddPositional("A", "reference image");
+  args.AddPositional("B", "image registered onto A");
+  args.AddOption("out", "DIR", "output folder (created)");
+  args.AddOption("mask", "M.png", "shore mask in A's frame: 8-bit, nonzero = shore (data term x1.5)");
+  args.AddOption("size", "WxH", "resize both images to exactly WxH first (area interpolation)");
+  args.AddOption("levels", "N", "pyramid levels", "4");
+  args.AddOption("threads", "N", "threads, 0 = all cores", "0");
+  args.AddOption("tolerance", "T", "early stop of a level: relative energy gain below T ...", "1e-3");
+  args.AddOption("patience", "K", "... for K iterations; 0 = run all iterations (the original)", "3");
+  args.AddFlag("no-consistency", "skip the backward flow and the forward-backward check");
+  args.AddFlag("bench", "also time OpenCV's DIS, Farneback and DeepFlow on the pair and print a table");
+  args.AddOption("runs", "N", "with --bench: timed runs per method (median)", "3");
+  args.AddOption("truth-disparity", "GT.png", "with --bench: stereo ground truth (8-bit, 0 = unknown) for EPE");
+  args.AddOption("truth-flo", "T.flo", "with --bench: dense ground-truth flow (at the registered size) for EPE");
+  args.AddFlag("quiet", "no progress bar");
+  if (const int code = HandleParse(args, argc, argv); code >= 0) return code;
+  if (!args.Has("out")) {
+    std::fprintf(stderr, "rivage-cli: --out DIR is required\n\n%s", args.Usage().c_str());
+    return kExitUsage;
+  }
+  Timer process_timer;
+  // Keep freed blocks in the heap: each pyramid level reallocates tens of MB, and on this
+  // VM a fresh page costs ~10 µs to fault in (a fifth of the run time otherwise).
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  const std::string path_a = args.positional()[0], path_b = args.positional()[1];
+  cv::Mat a = ReadImage(path_a, cv::IMREAD_COLOR);
+  cv::Mat b = ReadImage(path_b, cv::IMREAD_COLOR);
+  if (args.Has("size")) {
+    int w = 0, h = 0;
+    ParseSize(args.Get("size"), &w, &h);
+    a = ResizeArea(a, w, h);
+    b = ResizeArea(b, w, h);
+  } else if (a.size() != b.size()) {
+    throw Error(StringPrintf("%s is %dx%d but %s is %dx%d: give --size WxH to register them", path_a.c_str(), a.cols,
+                             a.rows, path_b.c_str(), b.cols, b.rows));
+  }
+  cv::Mat mask;
+  if (args.Has("mask")) {
+    const std::string path_m = args.Get("mask");
+    mask = ReadImage(path_m, cv::IMREAD_GRAYSCALE);
+    if (mask.size() != a.size()) {
+      if (!args.Has("size")) {
+        throw Error(StringPrintf("%s is %dx%d, not the size of %s (%dx%d)", path_m.c_str(), mask.cols, mask.rows,
+                                 path_a.c_str(), a.cols, a.rows));
+      }
+      cv::resize(mask, mask, a.size(), 0, 0, cv::INTER_NEAREST);
+    }
+  }
+  SiftFlowOptions options;
+  options.pyramid_levels = args.GetInt("levels");
+  options.num_threads = args.GetInt("threads");
+  options.tolerance = args.GetDouble("tolerance");
+  options.patience = args.GetInt("patience");
+  if (args.Flag("no-consistency")) options.consistency_threshold = 0;
+  options.Check();
+  const std::string out = args.Get("out");
+  CreateDirectories(out);
+
+  SiftFlowResult result;
+  {
+    const bool quiet = args.Flag("quiet") || args.Flag("bench");
+    ProgressBar bar("register");
+    Feedback feedback([&](double f, const std::string& m) {
+      if (!quiet) bar.Update(f, m);
+    });
+    result = ComputeSiftFlow(a, b, mask, options, &feedback);
+    if (!quiet) bar.Finish();
+  }
+  const cv::Mat warped = WarpByFlow(b, result.flow);
+  WriteFlo(JoinPath(out, "flow.flo"), result.flow);
+  WriteImage(JoinPath(out, "warped.png"), warped);
+  // Full scale 4000: a poor match of two unit-norm 128-D descriptors scaled by 255.
+  WriteImage(JoinPath(out, "cost.png"), CostToImage(result.cost, 4000.0f));
+  if (!result.consistency.empty()) WriteImage(JoinPath(out, "consistency.png"), result.consistency);
+  WriteFlickerGif(JoinPath(out, "flicker.gif"), {a, warped}, 50);
+
+  std::vector<BenchRow> rows;
+  if (args.Flag("bench")) {
+    const int runs = std::max(1, args.GetInt("runs"));
+    cv::Mat truth_disp, truth_flo;
+    if (args.Has("truth-disparity")) truth_disp = ReadImage(args.Get("truth-disparity"), cv::IMREAD_GRAYSCALE);
+    if (args.Has("truth-flo")) truth_flo = ReadFlo(args.Get("truth-flo"));
+    const SiftPyramid pa = BuildSiftPyramid(a, options), pb = BuildSiftPyramid(b, options);
+    auto add_row = [&](const std::string& name, double seconds, const cv::Mat& flow) {
+      BenchRow row;
+      row.method = name;
+      row.seconds = seconds;
+      row.energy = SiftFlowEnergyOf(pa.levels[0], pb.levels[0], flow, mask, options);
+      if (!truth_disp.empty()) {
+        row.error = EvaluateAgainstDisparity(flow, truth_disp);
+        row.has_error = true;
+      } else if (!truth_flo.empty()) {
+        row.error = EvaluateAgainstFlow(flow, truth_flo);
+        row.has_error = true;
+      }
+      rows.push_back(row);
+    };
+    SiftFlowOptions no_check = options;
+    no_check.consistency_threshold = 0;
+    SiftFlowResult r;
+    double t = MedianSeconds(runs, [&] { r = ComputeSiftFlow(a, b, mask, no_check); });
+    add_row("rivage-siftflow", t, r.flow);
+    t = MedianSeconds(runs, [&] { r = ComputeSiftFlow(a, b, mask, options); });
+    add_row("rivage-siftflow+fb-check", t, r.flow);
+    cv::Mat ga, gb, flow;
+    cv::cvtColor(a, ga, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(b, gb, cv::COLOR_BGR2GRAY);
+    cv::Ptr<cv::DISOpticalFlow> dis = cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM);
+    t = MedianSeconds(runs, [&] { dis->calc(ga, gb, flow); });
+    add_row("opencv-dis-medium", t, flow);
+    t = MedianSeconds(runs, [&] { cv::calcOpticalFlowFarneback(ga, gb, flow, 0.5, 5, 15, 5, 7, 1.5, 0); });
+    add_row("opencv-farneback", t, flow);
+    cv::Ptr<cv::DenseOpticalFlow> deep = cv::optflow::createOptFlow_DeepFlow();
+    t = MedianSeconds(runs, [&] { deep->calc(ga, gb, flow); });
+    add_row("opencv-deepflow", t, flow);
+    std::printf("pair %s / %s at %dx%d, %d run(s) each (median)\n", path_a.c_str(), path_b.c_str(), a.cols, a.rows, runs);
+    std::printf("%-26s %10s %14s %10s %10s %10s\n", "method", "time_s", "siftflow_E", "med_EPE", "<=1px", "<=3px");
+    for (const BenchRow& row : rows) {
+      if (row.has_error) {
+        std::printf("%-26s %10.4f %14.4g %10.3f %9.1f%% %9.1f%%\n", row.method.c_str(), row.seconds, row.energy,
+                    row.error.median_epe, 100 * row.error.within_1px, 100 * row.error.within_3px);
+      } else {
+        std::printf("%-26s %10.4f %14.4g %10s %10s %10s\n", row.method.c_str(), row.seconds, row.energy, "-", "-", "-");
+      }
+    }
+  }
+
+  JsonWriter json;
+  json.BeginObject();
+  json.Field("image_a", path_a).Field("image_b", path_b);
+  json.Field("width", a.cols).Field("height", a.rows);
+  json.Field("mask", args.Has("mask") ? args.Get("mask") : std::string());
+  json.Field("energy", result.energy).Field("normalized_energy", result.normalized_energy);
+  json.Field("data_energy", result.data_energy);
+  json.Key("consistency");
+  result.consistent_fraction >= 0 ? json.Value(result.consistent_fraction) : json.Null();
+  json.Field("sift_s", result.sift_seconds).Field("flow_s", result.total_seconds);
+  json.Field("time_s", process_timer.ElapsedSeconds());
+  json.Key("levels").BeginArray();
+  for (const SiftFlowLevel& l : result.levels) {
+    json.BeginObject().Field("width", l.width).Field("height", l.height).Field("radius", l.radius)
+        .Field("iterations", l.iterations).Field("energy", l.energy).Field("seconds", l.seconds).EndObject();
+  }
+  json.EndArray();
+  json.Key("options").BeginObject().Field("alpha", static_cast<double>(options.alpha))
+      .Field("d", static_cast<double>(options.truncation)).Field("eta", static_cast<double>(options.eta))
+      .Field("pyramid_levels", options.pyramid_levels).Field("top_radius", options.top_radius)
+      .Field("lower_radius", options.lower_radius).Field("top_iterations", options.top_iterations)
+      .Field("lower_iterations", options.lower_iterations).Field("mask_weight", static_cast<double>(options.mask_weight))
+      .EndObject();
+  if (!rows.empty()) {
+    json.Key("bench").BeginArray();
+    for (const BenchRow& row : rows) {
+      json.BeginObject().Field("method", row.method).Field("seconds", row.seconds).Field("siftflow_energy", row.energy);
+      if (row.has_error) {
+        json.Field("median_epe", row.error.median_epe).Field("within_1px", row.error.within_1px)
+            .Field("within_3px", row.error.within_3px).Field("pixels", static_cast<int64_t>(row.error.pixels));
+      }
+      json.EndObject();
+    }
+    json.EndArray();
+  }
+  json.EndObject();
+  WriteTextFile(JoinPath(out, "report.json"), json.str() + "\n");
+  if (!args.Flag("bench")) {
+    std::printf("registered %s onto %s (%dx%d): energy %.6g, consistency %s, %.3f s\n", path_b.c_str(), path_a.c_str(),
+                a.cols, a.rows, result.energy,
+                result.consistent_fraction >= 0 ? StringPrintf("%.3f", result.consistent_fraction).c_str() : "n/a",
+                process_timer.ElapsedSeconds());
+  }
+  return kExitOk;
+}
+
+}  // namespace rivage::cli

@@ -1,0 +1,196 @@
+#include "core/flow/dense_sift.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/flow/parallel.h"
+#include "core/util/error.h"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace rivage {
+namespace {
+
+constexpr int kBins = 8;
+constexpr int kCells = 4;
+
+}  // namespace
+
+void DenseSiftOptions::Check() const {
+  RIVAGE_CHECK(cell_size >= 1 && cell_size <= 16, "dense SIFT: cell_size must be in [1, 16]");
+  RIVAGE_CHECK(blur_sigma >= 0, "dense SIFT: blur_sigma must be >= 0");
+  RIVAGE_CHECK(blur_sigma == 0 || (blur_size >= 1 && blur_size % 2 == 1), "dense SIFT: blur_size must be odd");
+  RIVAGE_CHECK(norm_floor > 0, "dense SIFT: norm_floor must be > 0");
+}
+
+int SiftDistance(const uint8_t* a, const uint8_t* b) {
+#if defined(__SSE2__)
+  __m128i acc = _mm_setzero_si128();
+  for (int i = 0; i < SiftImage::kDims; i += 16) {
+    const __m128i va = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + i));
+    const __m128i vb = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + i));
+    acc = _mm_add_epi64(acc, _mm_sad_epu8(va, vb));
+  }
+  return _mm_cvtsi128_si32(acc) + _mm_extract_epi16(acc, 4);
+#else
+  int s = 0;
+  for (int i = 0; i < SiftImage::kDims; ++i) s += std::abs(int{a[i]} - int{b[i]});
+  return s;
+#endif
+}
+
+SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options, int num_threads) {
+  options.Check();
+  RIVAGE_CHECK(!image.empty(), "dense SIFT: empty image");
+  RIVAGE_CHECK(image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3),
+               "dense SIFT: expects an 8-bit gray or BGR image");
+  const int threads = flow_internal::ResolveThreads(num_threads);
+  cv::Mat gray;
+  if (image.channels() == 3) {
+    cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+  } else {
+    gray = image;
+  }
+  cv::Mat f;
+  gray.convertTo(f, CV_32F, 1.0 / 255.0);
+  if (options.blur_sigma > 0) {
+    cv::GaussianBlur(f, f, cv::Size(options.blur_size, options.blur_size), options.blur_sigma,
+                     options.blur_sigma, cv::BORDER_REPLICATE);
+  }
+  const int w = f.cols, h = f.rows;
+
+  // Gradient orientation, soft-assigned to the two nearest of 8 bins, one plane per bin.
+  std::vector<cv::Mat> planes(kBins);
+  for (auto& p : planes) p = cv::Mat::zeros(h, w, CV_32F);
+  const float bin_scale = kBins / (2.0f * static_cast<float>(CV_PI));
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (int y = 0; y < h; ++y) {
+    const float* up = f.ptr<float>(std::max(y - 1, 0));
+    const float* row = f.ptr<float>(y);
+    const float* down = f.ptr<float>(std::min(y + 1, h - 1));
+    float* out[kBins];
+    for (int b = 0; b < kBins; ++b) out[b] = planes[b].ptr<float>(y);
+    for (int x = 0; x < w; ++x) {
+      const float gx = 0.5f * (row[std::min(x + 1, w - 1)] - row[std::max(x - 1, 0)]);
+      const float gy = 0.5f * (down[x] - up[x]);
+      const float mag = std::sqrt(gx * gx + gy * gy);
+      if (mag == 0.0f) continue;
+      float angle = std::atan2(gy, gx);
+      if (angle < 0) angle += 2.0f * static_cast<float>(CV_PI);
+      const float bin = angle * bin_scale;
+      int b0 = static_cast<int>(bin);
+      const float frac = bin - static_cast<float>(b0);
+      b0 %= kBins;
+      out[b0][x] += mag * (1.0f - frac);
+      out[(b0 + 1) % kBins][x] += mag * frac;
+    }
+  }
+
+  // Cell pooling with a triangular (bilinear) spatial weight of width 2·cell − 1, so a
+  // gradient is shared between the two nearest cells as in SIFT.
+  const int cs = options.cell_size;
+  cv::Mat kernel(2 * cs - 1, 1, CV_32F);
+  for (int i = 0; i < 2 * cs - 1; ++i) kernel.at<float>(i) = static_cast<float>(cs - std::abs(i - (cs - 1))) / (cs * cs);
+  for (auto& p : planes) cv::sepFilter2D(p, p, CV_32F, kernel, kernel, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+  // Interleave: 8 bins contiguous per pixel, so one cell is one 32-byte read.
+  std::vector<float> cells(static_cast<size_t>(w) * h * kBins);
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (int y = 0; y < h; ++y) {
+    for (int b = 0; b < kBins; ++b) {
+      const float* src = planes[b].ptr<float>(y);
+      float* dst = cells.data() + static_cast<size_t>(y) * w * kBins + b;
+      for (int x = 0; x < w; ++x) dst[x * kBins] = src[x];
+    }
+  }
+  planes.clear();
+
+  // Cell centres at offsets round((i − 1.5)·cell): −4, −1, 2, 5 for cell 3.
+  int offset[kCells];
+  for (int i = 0; i < kCells; ++i) offset[i] = static_cast<int>(std::floor((i - 1.5) * cs + 0.5));
+
+  SiftImage sift;
+  sift.width = w;
+  sift.height = h;
+  sift.data.resize(static_cast<size_t>(w) * h * SiftImage::kDims);
+  const float floor_norm = options.norm_floor;
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (int y = 0; y < h; ++y) {
+    float desc[SiftImage::kDims];
+    int cy[kCells];
+    for (int i = 0; i < kCells; ++i) cy[i] = std::clamp(y + offset[i], 0, h - 1);
+    for (int x = 0; x < w; ++x) {
+      float* d = desc;
+      for (int j = 0; j < kCells; ++j) {
+        const float* crow = cells.data() + static_cast<size_t>(cy[j]) * w * kBins;
+        for (int i = 0; i < kCells; ++i) {
+          const float* c = crow + std::clamp(x + offset[i], 0, w - 1) * kBins;
+          for (int b = 0; b < kBins; ++b) *d++ = c[b];
+        }
+      }
+      float n2 = 0;
+      for (float v : desc) n2 += v * v;
+      const float norm = std::sqrt(n2);
+      const float scale = 1.0f / std::max(norm, floor_norm);
+      float c2 = 0;
+      for (float& v : desc) {
+        v = std::min(v * scale, 0.2f);
+        c2 += v * v;
+      }
+      // Renormalise to the pre-clip norm: 1 for a normal patch, below 1 for a flat one, so
+      // flat patches keep their low contrast.
+      const float out_scale = c2 > 0 ? 255.0f * std::min(1.0f, norm / floor_norm) / std::sqrt(c2) : 0.0f;
+      uint8_t* out = sift.at(x, y);
+      for (int k = 0; k < SiftImage::kDims; ++k) {
+        out[k] = static_cast<uint8_t>(std::min(255.0f, desc[k] * out_scale + 0.5f));
+      }
+    }
+  }
+  return sift;
+}
+
+SiftImage DownsampleSift(const SiftImage& in, int num_threads) {
+  RIVAGE_CHECK(!in.empty(), "SIFT pyramid: empty descriptor image");
+  const int threads = flow_internal::ResolveThreads(num_threads);
+  // 5-tap Gaussian, σ = 0.67, normalised.
+  float k[5];
+  float sum = 0;
+  for (int i = -2; i <= 2; ++i) sum += (k[i + 2] = std::exp(-(i * i) / (2.0f * 0.67f * 0.67f)));
+  for (float& v : k) v /= sum;
+  SiftImage out;
+  out.width = (in.width + 1) / 2;
+  out.height = (in.height + 1) / 2;
+  out.data.resize(static_cast<size_t>(out.width) * out.height * SiftImage::kDims);
+  constexpr int kD = SiftImage::kDims;
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    std::vector<float> col(static_cast<size_t>(in.width) * kD);
+#pragma omp for schedule(static)
+    for (int y = 0; y < out.height; ++y) {
+      // Vertical pass on the rows around 2y, then horizontal taps around 2x.
+      std::fill(col.begin(), col.end(), 0.0f);
+      for (int t = -2; t <= 2; ++t) {
+        const int sy = std::clamp(2 * y + t, 0, in.height - 1);
+        const uint8_t* src = in.at(0, sy);
+        const float wt = k[t + 2];
+        for (size_t i = 0; i < col.size(); ++i) col[i] += wt * src[i];
+      }
+      for (int x = 0; x < out.width; ++x) {
+        float acc[kD] = {};
+        for (int t = -2; t <= 2; ++t) {
+          const float* c = col.data() + static_cast<size_t>(std::clamp(2 * x + t, 0, in.width - 1)) * kD;
+          const float wt = k[t + 2];
+          for (int d = 0; d < kD; ++d) acc[d] += wt * c[d];
+        }
+        uint8_t* o = out.at(x, y);
+        for (int d = 0; d < kD; ++d) o[d] = static_cast<uint8_t>(std::min(255.0f, acc[d] + 0.5f));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace rivage

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+namespace rivage {
+
+// Dense SIFT as in the SIFT Flow demo: one 128-D descriptor (4×4 cells × 8 orientations)
+// at every pixel, grid spacing 1.
+struct DenseSiftOptions {
+  int cell_size = 3;  // pixels per cell side (the demo's value); a descriptor spans 4 cells
+  // Pre-blur before gradients (the demo: 7×7 Gaussian, σ = 1). It changes the energy scale
+  // a lot, so the energy defaults assume it. 0 disables.
+  double blur_sigma = 1.0;
+  int blur_size = 7;
+  // Descriptors are L2-normalised, clipped at 0.2 and renormalised (Lowe's scheme), then
+  // scaled by 255 into bytes. Patches whose gradient norm is below this floor (flat water,
+  // sky) are divided by the floor instead, so noise is not blown up to full contrast.
+  float norm_floor = 0.05f;
+  void Check() const;
+};
+
+// A dense descriptor image: 128 contiguous bytes per pixel, row-major (SIMD-friendly: one
+// descriptor is eight 16-byte vectors).
+struct SiftImage {
+  static constexpr int kDims = 128;
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> data;
+
+  bool empty() const { return data.empty(); }
+  const uint8_t* at(int x, int y) const { return data.data() + (static_cast<size_t>(y) * width + x) * kDims; }
+  uint8_t* at(int x, int y) { return data.data() + (static_cast<size_t>(y) * width + x) * kDims; }
+};
+
+// image: 8-bit gray or BGR (converted to gray). num_threads 0 = all cores.
+SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options, int num_threads = 0);
+
+// One pyramid step on descriptors (as the original builds its pyramid on SIFT images):
+// a 5×5 Gaussian (σ = 0.67) then ×0.5 decimation; size becomes ceil(w/2) × ceil(h/2).
+SiftImage DownsampleSift(const SiftImage& sift, int num_threads = 0);
+
+// L1 distance between two descriptors (SSE2 SAD when available).
+int SiftDistance(const uint8_t* a, const uint8_t* b);
+
+}  // namespace rivage

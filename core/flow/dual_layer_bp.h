@@ -1,0 +1,57 @@
+#pragma once
+
+#include <vector>
+
+namespace rivage {
+
+class FeedbackStage;
+
+// One level of the SIFT Flow energy, ready for the dual-layer loopy belief propagation of
+// Liu et al. (TPAMI 2011, §3.2). Each pixel p has a horizontal node u and a vertical node v,
+// each with `num_labels` = 2r+1 integer labels; label l stands for the displacement
+// centre(p) + l - r, so windows follow a per-pixel centre (the upsampled coarser flow).
+//   E = Σ_p D_p(l_u, l_v) + η Σ_p (|u_p| + |v_p|)
+//     + Σ_{p~q} min(α|u_p − u_q|, d) + min(α|v_p − v_q|, d)      (4-neighbours)
+struct BpProblem {
+  int width = 0;
+  int height = 0;
+  int radius = 0;  // num_labels = 2 * radius + 1 per layer
+  // D_p(l_u, l_v) at data_cost[(p * n + l_v) * n + l_u], n = num_labels; width*height*n*n.
+  const float* data_cost = nullptr;
+  // Per-pixel window centres (displacements); null means all zero.
+  const int* centre_u = nullptr;
+  const int* centre_v = nullptr;
+  float alpha = 2.0f * 255.0f;      // smoothness slope
+  float truncation = 40.0f * 255.0f;  // smoothness cap d
+  float eta = 0.005f * 255.0f;      // small-displacement weight
+  int iterations = 30;
+  // Early stop: after `patience` iterations without lowering the best energy by more than
+  // tolerance * |best|. patience <= 0 runs every iteration (the original's behaviour).
+  double tolerance = 0.0;
+  int patience = 0;
+  int num_threads = 0;  // 0 = all cores
+
+  int num_labels() const { return 2 * radius + 1; }
+};
+
+struct BpSolution {
+  // Chosen labels (0 .. num_labels-1) per pixel; displacement = centre + label - radius.
+  std::vector<int> label_u;
+  std::vector<int> label_v;
+  double energy = 0.0;
+  int iterations_run = 0;
+  std::vector<double> energy_per_iteration;
+};
+
+// Min-sum BP with forward/backward sweeps per layer (the O(n) truncated-L1 distance transform
+// for spatial messages, an n² min for the u↔v message). Unlike the original release, returns
+// the lowest-energy labelling seen over the iterations, not the last one. Throws
+// rivage::Cancelled through `stage` when cancelled; reports iterations as progress from
+// progress_begin to progress_end of the stage.
+BpSolution SolveDualLayerBp(const BpProblem& problem, const FeedbackStage* stage = nullptr,
+                            double progress_begin = 0.0, double progress_end = 1.0);
+
+// The energy above for given labels (the exact objective the solver minimises).
+double DualLayerEnergy(const BpProblem& problem, const int* label_u, const int* label_v);
+
+}  // namespace rivage

@@ -1,0 +1,16 @@
+#pragma once
+
+#include <string>
+
+#include <opencv2/core/mat.hpp>
+
+namespace rivage {
+
+// Middlebury .flo files (readable by every optical-flow tool): the float 202021.25 ("PIEH"),
+// int32 width, int32 height, then width*height (u, v) float pairs, row-major, little endian.
+// Flows are CV_32FC2 images: (u, v) = displacement from a pixel of image 1 to its match.
+void WriteFlo(const std::string& path, const cv::Mat& flow);
+// Throws rivage::Error naming the file when it is missing, truncated or not a .flo.
+cv::Mat ReadFlo(const std::string& path);
+
+}  // namespace rivage

@@ -1,0 +1,24 @@
+#pragma once
+
+#include <opencv2/core/mat.hpp>
+
+namespace rivage {
+
+// Endpoint-error statistics of a flow against ground truth (the figures of docs/benchmarks.md).
+struct FlowErrorStats {
+  long pixels = 0;  // pixels with known truth
+  double median_epe = 0.0;
+  double mean_epe = 0.0;
+  double within_1px = 0.0;  // fractions of `pixels`
+  double within_3px = 0.0;
+};
+
+// Stereo truth (Middlebury): 8-bit disparity at its own resolution, 0 = unknown; the flow is
+// left → right, so the true flow is (−d, 0) scaled to the flow's size. Sampled as
+// shared/checks/flow_eval.py does.
+FlowErrorStats EvaluateAgainstDisparity(const cv::Mat& flow, const cv::Mat& disparity);
+// Dense truth (CV_32FC2, same size); non-finite or |value| > 1e9 = unknown. valid (optional,
+// CV_8U) restricts the scored pixels, e.g. to the shore.
+FlowErrorStats EvaluateAgainstFlow(const cv::Mat& flow, const cv::Mat& truth, const cv::Mat& valid = cv::Mat());
+
+}  // namespace rivage

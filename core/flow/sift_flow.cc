@@ -1,0 +1,296 @@
+#include "core/flow/sift_flow.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/flow/dual_layer_bp.h"
+#include "core/flow/flow_tools.h"
+#include "core/flow/parallel.h"
+#include "core/util/error.h"
+#include "core/util/feedback.h"
+#include "core/util/timer.h"
+
+namespace rivage {
+namespace {
+
+// Per-pixel data-term weights at a level's size: 1 off the mask, mask_weight on it.
+cv::Mat MaskWeights(const cv::Mat& mask, int width, int height, float mask_weight) {
+  if (mask.empty()) return {};
+  cv::Mat w(mask.size(), CV_32F);
+  for (int y = 0; y < mask.rows; ++y) {
+    const uint8_t* m = mask.ptr<uint8_t>(y);
+    float* o = w.ptr<float>(y);
+    for (int x = 0; x < mask.cols; ++x) o[x] = m[x] ? mask_weight : 1.0f;
+  }
+  if (w.cols != width || w.rows != height) cv::resize(w, w, cv::Size(width, height), 0, 0, cv::INTER_AREA);
+  return w;
+}
+
+// D_p(l_u, l_v) = weight_p · min(‖a(p) − b(p + c_p + l − r)‖₁, cap). A match outside b costs
+// the median in-image cost (the release's rule), so borders neither attract nor repel.
+void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int>& cu,
+                   const std::vector<int>& cv, int radius, const cv::Mat& weights, float cap,
+                   int threads, std::vector<float>* cost) {
+  const int w = a.width, h = a.height, n = 2 * radius + 1, nn = n * n;
+  cost->resize(static_cast<size_t>(w) * h * nn);
+  float* out = cost->data();
+#pragma omp parallel for schedule(dynamic, 4) num_threads(threads) if (threads > 1)
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const int p = y * w + x;
+      const uint8_t* da = a.at(x, y);
+      float* o = out + static_cast<size_t>(p) * nn;
+      const int bx0 = x + cu[p] - radius, by0 = y + cv[p] - radius;
+      for (int lv = 0; lv < n; ++lv) {
+        const int by = by0 + lv;
+        if (by < 0 || by >= b.height) {
+          std::fill(o + lv * n, o + lv * n + n, -1.0f);
+          continue;
+        }
+        for (int lu = 0; lu < n; ++lu) {
+          const int bx = bx0 + lu;
+          o[lv * n + lu] = (bx < 0 || bx >= b.width) ? -1.0f : static_cast<float>(SiftDistance(da, b.at(bx, by)));
+        }
+      }
+    }
+  }
+  // Median of in-image costs from a regular sample.
+  std::vector<float> sample;
+  const size_t total = cost->size(), step = std::max<size_t>(1, total / 200000);
+  sample.reserve(total / step + 1);
+  for (size_t i = 0; i < total; i += step) {
+    if (out[i] >= 0) sample.push_back(out[i]);
+  }
+  float median = 0;
+  if (!sample.empty()) {
+    std::nth_element(sample.begin(), sample.begin() + sample.size() / 2, sample.end());
+    median = sample[sample.size() / 2];
+  }
+  const bool weighted = !weights.empty();
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (int p = 0; p < w * h; ++p) {
+    const float wt = weighted ? weights.ptr<float>(p / w)[p % w] : 1.0f;
+    float* o = out + static_cast<size_t>(p) * nn;
+    for (int i = 0; i < nn; ++i) {
+      float c = o[i] < 0 ? median : o[i];
+      if (cap > 0) c = std::min(c, cap);
+      o[i] = wt * c;
+    }
+  }
+}
+
+// Window centres at level k from the flow of level k+1: twice the bilinearly upsampled flow.
+void UpsampleCentres(const std::vector<int>& fu, const std::vector<int>& fv, int cw, int ch, int w, int h,
+                     std::vector<int>* cu, std::vector<int>* cv) {
+  cu->resize(static_cast<size_t>(w) * h);
+  cv->resize(static_cast<size_t>(w) * h);
+  for (int y = 0; y < h; ++y) {
+    const float sy = std::min(0.5f * y, static_cast<float>(ch - 1));
+    const int y0 = static_cast<int>(sy), y1 = std::min(y0 + 1, ch - 1);
+    const float ty = sy - y0;
+    for (int x = 0; x < w; ++x) {
+      const float sx = std::min(0.5f * x, static_cast<float>(cw - 1));
+      const int x0 = static_cast<int>(sx), x1 = std::min(x0 + 1, cw - 1);
+      const float tx = sx - x0;
+      auto lerp = [&](const std::vector<int>& f) {
+        const float top = (1 - tx) * f[y0 * cw + x0] + tx * f[y0 * cw + x1];
+        const float bot = (1 - tx) * f[y1 * cw + x0] + tx * f[y1 * cw + x1];
+        return (1 - ty) * top + ty * bot;
+      };
+      (*cu)[y * w + x] = static_cast<int>(std::lround(2.0f * lerp(fu)));
+      (*cv)[y * w + x] = static_cast<int>(std::lround(2.0f * lerp(fv)));
+    }
+  }
+}
+
+}  // namespace
+
+void SiftFlowOptions::Check() const {
+  sift.Check();
+  RIVAGE_CHECK(pyramid_levels >= 1 && pyramid_levels <= 8, "SIFT Flow: pyramid_levels must be in [1, 8]");
+  RIVAGE_CHECK(alpha >= 0 && truncation >= 0 && eta >= 0, "SIFT Flow: alpha, d and eta must be >= 0");
+  RIVAGE_CHECK(data_truncation >= 0, "SIFT Flow: data_truncation must be >= 0");
+  RIVAGE_CHECK(top_radius >= 0 && top_radius <= 40 && lower_radius >= 0 && lower_radius + pyramid_levels <= 40,
+               "SIFT Flow: search radii must be in [0, 40]");
+  RIVAGE_CHECK(top_iterations >= 0 && lower_iterations >= 0, "SIFT Flow: iterations must be >= 0");
+  RIVAGE_CHECK(tolerance >= 0, "SIFT Flow: tolerance must be >= 0");
+  RIVAGE_CHECK(mask_weight > 0, "SIFT Flow: mask_weight must be > 0");
+  RIVAGE_CHECK(consistency_threshold >= 0, "SIFT Flow: consistency_threshold must be >= 0");
+}
+
+SiftPyramid BuildSiftPyramid(const cv::Mat& image, const SiftFlowOptions& options) {
+  options.Check();
+  SiftPyramid pyr;
+  pyr.levels.push_back(ComputeDenseSift(image, options.sift, options.num_threads));
+  for (int k = 1; k < options.pyramid_levels; ++k) {
+    const SiftImage& prev = pyr.levels.back();
+    RIVAGE_CHECK(prev.width >= 4 && prev.height >= 4,
+                 "SIFT Flow: image too small for " + std::to_string(options.pyramid_levels) + " pyramid levels");
+    pyr.levels.push_back(DownsampleSift(prev, options.num_threads));
+  }
+  return pyr;
+}
+
+SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, const cv::Mat& mask,
+                                  const SiftFlowOptions& options, int first_level, const FeedbackStage* stage) {
+  options.Check();
+  const int levels = static_cast<int>(a.levels.size());
+  RIVAGE_CHECK(levels >= 1 && b.levels.size() == a.levels.size(), "SIFT Flow: pyramids differ in depth");
+  RIVAGE_CHECK(a.levels[0].width == b.levels[0].width && a.levels[0].height == b.levels[0].height,
+               "SIFT Flow: images must have the same size");
+  RIVAGE_CHECK(mask.empty() || (mask.type() == CV_8U && mask.cols == a.levels[0].width && mask.rows == a.levels[0].height),
+               "SIFT Flow: the mask must be 8-bit, the size of image 1");
+  first_level = std::clamp(first_level, 0, levels - 1);
+  const int threads = flow_internal::ResolveThreads(options.num_threads);
+  Timer total_timer;
+  SiftFlowResult result;
+  std::vector<int> fu, fv, cu, cv;
+  std::vector<float> cost;
+  int fw = 0, fh = 0;
+  // Work per level grows ~4× per finer level; weights for progress.
+  double work_total = 0, work_done = 0;
+  for (int k = levels - 1; k >= first_level; --k) work_total += std::pow(4.0, levels - 1 - k);
+  cv::Mat weights;
+  BpProblem pb;
+  for (int k = levels - 1; k >= first_level; --k) {
+    Timer level_timer;
+    const SiftImage& sa = a.levels[k];
+    const SiftImage& sb = b.levels[k];
+    const int w = sa.width, h = sa.height;
+    if (k == levels - 1) {
+      cu.assign(static_cast<size_t>(w) * h, 0);
+      cv.assign(static_cast<size_t>(w) * h, 0);
+    } else {
+      UpsampleCentres(fu, fv, fw, fh, w, h, &cu, &cv);
+    }
+    const int radius = options.RadiusAt(k, levels);
+    weights = MaskWeights(mask, w, h, options.mask_weight);
+    BuildDataCost(sa, sb, cu, cv, radius, weights, options.data_truncation, threads, &cost);
+    if (stage != nullptr) stage->ThrowIfCancelled();
+
+    pb = BpProblem();
+    pb.width = w;
+    pb.height = h;
+    pb.radius = radius;
+    pb.data_cost = cost.data();
+    pb.centre_u = cu.data();
+    pb.centre_v = cv.data();
+    pb.alpha = options.alpha;
+    pb.truncation = options.truncation;
+    pb.eta = options.eta * static_cast<float>(1 << k);
+    pb.iterations = k == levels - 1 ? options.top_iterations : options.lower_iterations;
+    pb.tolerance = options.tolerance;
+    pb.patience = options.patience;
+    pb.num_threads = options.num_threads;
+    const double level_work = std::pow(4.0, levels - 1 - k);
+    const BpSolution sol = SolveDualLayerBp(pb, stage, work_done / work_total, (work_done + level_work) / work_total);
+    fu.resize(static_cast<size_t>(w) * h);
+    fv.resize(static_cast<size_t>(w) * h);
+    for (int p = 0; p < w * h; ++p) {
+      fu[p] = cu[p] + sol.label_u[p] - radius;
+      fv[p] = cv[p] + sol.label_v[p] - radius;
+    }
+    fw = w;
+    fh = h;
+    SiftFlowLevel stats;
+    stats.width = w;
+    stats.height = h;
+    stats.radius = radius;
+    stats.iterations = sol.iterations_run;
+    stats.energy = sol.energy;
+    stats.seconds = level_timer.ElapsedSeconds();
+    result.levels.push_back(stats);
+    result.energy = sol.energy;
+    if (k == first_level) {
+      const int n = pb.num_labels();
+      double data = 0;
+      for (int p = 0; p < w * h; ++p) data += cost[(static_cast<size_t>(p) * n + sol.label_v[p]) * n + sol.label_u[p]];
+      result.data_energy = data;
+    }
+    work_done += level_work;
+    if (stage != nullptr) {
+      stage->SetProgress(work_done / work_total, "SIFT Flow level " + std::to_string(k));
+    }
+  }
+  const SiftImage& sa = a.levels[first_level];
+  const SiftImage& sb = b.levels[first_level];
+  result.flow.create(fh, fw, CV_32FC2);
+  result.cost.create(fh, fw, CV_32F);
+  for (int y = 0; y < fh; ++y) {
+    cv::Vec2f* f = result.flow.ptr<cv::Vec2f>(y);
+    float* c = result.cost.ptr<float>(y);
+    for (int x = 0; x < fw; ++x) {
+      const int p = y * fw + x;
+      f[x] = cv::Vec2f(static_cast<float>(fu[p]), static_cast<float>(fv[p]));
+      const int qx = x + fu[p], qy = y + fv[p];
+      c[x] = (qx < 0 || qy < 0 || qx >= sb.width || qy >= sb.height)
+                 ? -1.0f
+                 : static_cast<float>(SiftDistance(sa.at(x, y), sb.at(qx, qy)));
+    }
+  }
+  result.normalized_energy = result.energy / (static_cast<double>(fw) * fh);
+  result.total_seconds = total_timer.ElapsedSeconds();
+  return result;
+}
+
+SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, const cv::Mat& mask,
+                               const SiftFlowOptions& options, Feedback* feedback) {
+  options.Check();
+  RIVAGE_CHECK(!image1.empty() && !image2.empty(), "SIFT Flow: empty image");
+  RIVAGE_CHECK(image1.size() == image2.size(),
+               "SIFT Flow: images differ in size (" + std::to_string(image1.cols) + "x" + std::to_string(image1.rows) +
+                   " vs " + std::to_string(image2.cols) + "x" + std::to_string(image2.rows) + ")");
+  Timer timer;
+  const bool backward = options.consistency_threshold > 0;
+  const SiftPyramid pa = BuildSiftPyramid(image1, options);
+  const SiftPyramid pb = BuildSiftPyramid(image2, options);
+  const double sift_seconds = timer.ElapsedSeconds();
+  if (feedback != nullptr) feedback->SetProgress(0.1, "dense SIFT");
+  const FeedbackStage fwd_stage(feedback, 0.1, backward ? 0.55 : 1.0);
+  SiftFlowResult result = SiftFlowOnPyramids(pa, pb, mask, options, 0, &fwd_stage);
+  if (backward) {
+    const FeedbackStage bwd_stage(feedback, 0.55, 1.0);
+    // The shore mask lives in image 1; the backward flow runs unbiased.
+    const SiftFlowResult back = SiftFlowOnPyramids(pb, pa, cv::Mat(), options, 0, &bwd_stage);
+    result.consistency = ConsistencyMap(result.flow, back.flow, options.consistency_threshold,
+                                        &result.consistent_fraction);
+  }
+  result.sift_seconds = sift_seconds;
+  result.total_seconds = timer.ElapsedSeconds();
+  if (feedback != nullptr) feedback->SetProgress(1.0, "SIFT Flow done");
+  return result;
+}
+
+double SiftFlowEnergyOf(const SiftImage& a, const SiftImage& b, const cv::Mat& flow, const cv::Mat& mask,
+                        const SiftFlowOptions& options) {
+  RIVAGE_CHECK(flow.type() == CV_32FC2 && flow.cols == a.width && flow.rows == a.height,
+               "SIFT Flow energy: flow must be CV_32FC2 of the descriptor image's size");
+  const int w = a.width, h = a.height;
+  std::vector<int> cu(static_cast<size_t>(w) * h), cv(cu.size()), zero(cu.size(), 0);
+  for (int y = 0; y < h; ++y) {
+    const cv::Vec2f* f = flow.ptr<cv::Vec2f>(y);
+    for (int x = 0; x < w; ++x) {
+      cu[y * w + x] = static_cast<int>(std::lround(f[x][0]));
+      cv[y * w + x] = static_cast<int>(std::lround(f[x][1]));
+    }
+  }
+  // A radius-0 problem centred on the flow: its only labelling is the flow itself.
+  std::vector<float> cost;
+  const cv::Mat weights = MaskWeights(mask, w, h, options.mask_weight);
+  BuildDataCost(a, b, cu, cv, 0, weights, options.data_truncation, flow_internal::ResolveThreads(options.num_threads), &cost);
+  BpProblem pb;
+  pb.width = w;
+  pb.height = h;
+  pb.radius = 0;
+  pb.data_cost = cost.data();
+  pb.centre_u = cu.data();
+  pb.centre_v = cv.data();
+  pb.alpha = options.alpha;
+  pb.truncation = options.truncation;
+  pb.eta = options.eta;
+  return DualLayerEnergy(pb, zero.data(), zero.data());
+}
+
+}  // namespace rivage

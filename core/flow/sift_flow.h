@@ -1,0 +1,95 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "core/flow/dense_sift.h"
+
+namespace rivage {
+
+class Feedback;
+class FeedbackStage;
+
+// SIFT Flow (Liu, Yuen & Torralba, TPAMI 2011) as tailored in the paper (§6.2, §6.3).
+// Defaults are those of the original release's demo; see docs/benchmarks.md for what they
+// cost and how accurate they are.
+struct SiftFlowOptions {
+  DenseSiftOptions sift;
+  int pyramid_levels = 4;  // coarse-to-fine levels, built on the descriptor images
+  float alpha = 2.0f * 255.0f;        // smoothness slope α, per pixel of flow difference
+  float truncation = 40.0f * 255.0f;  // smoothness cap d
+  float eta = 0.005f * 255.0f;        // small-displacement weight η (doubled per coarser level)
+  // Data-term cap: min(‖s1 − s2‖₁, data_truncation); 0 = none (the release's default).
+  float data_truncation = 0.0f;
+  int top_radius = 10;    // search window radius at the coarsest level (centred on 0)
+  // At finer level k (0 = finest) the radius is lower_radius + k: 4, 3, 2 for 4 levels.
+  int lower_radius = 2;
+  int top_iterations = 60;
+  int lower_iterations = 30;
+  // Early stop of a level's BP after `patience` iterations without lowering the best energy by
+  // more than `tolerance` (relative). The release always runs every iteration (patience 0);
+  // on the aloe pair these defaults cost +0.2 % energy, the same EPE, 40 % less time.
+  double tolerance = 1e-3;
+  int patience = 3;
+  // §6.2 shore bias: the data term at mask pixels is multiplied by this.
+  float mask_weight = 1.5f;
+  // Forward–backward check: a second flow from image 2 to image 1; a pixel is consistent when
+  // the two flows cancel within this many pixels. 0 skips the backward flow.
+  float consistency_threshold = 1.0f;
+  int num_threads = 0;  // 0 = all cores
+
+  void Check() const;
+  // Window radius at level k (0 = finest) of a `levels`-level pyramid.
+  int RadiusAt(int level, int levels) const { return level == levels - 1 ? top_radius : lower_radius + level; }
+};
+
+// Per-level statistics (coarsest first).
+struct SiftFlowLevel {
+  int width = 0;
+  int height = 0;
+  int radius = 0;
+  int iterations = 0;
+  double energy = 0.0;
+  double seconds = 0.0;
+};
+
+struct SiftFlowResult {
+  cv::Mat flow;         // CV_32FC2, integer-valued: image 1 pixel p matches image 2 at p + flow
+  cv::Mat cost;         // CV_32F, ‖s1(p) − s2(p + w)‖₁ (unweighted), -1 where p + w is outside
+  double energy = 0.0;  // the full energy at the finest level (mask weights included)
+  double normalized_energy = 0.0;  // energy / pixels
+  double data_energy = 0.0;        // Σ weighted data term alone
+  cv::Mat consistency;  // CV_8U, 255 = forward–backward consistent, empty without the check
+  double consistent_fraction = -1.0;  // over pixels whose match is inside image 2; -1 = not run
+  std::vector<SiftFlowLevel> levels;
+  double sift_seconds = 0.0;
+  double total_seconds = 0.0;
+};
+
+// The descriptor pyramid of one image: levels[0] is full resolution.
+struct SiftPyramid {
+  std::vector<SiftImage> levels;
+};
+SiftPyramid BuildSiftPyramid(const cv::Mat& image, const SiftFlowOptions& options);
+
+// Registers image2 onto image1 (both 8-bit gray or BGR, same size). mask: empty or an 8-bit
+// image of image1's size, nonzero = shore (weighted by mask_weight). feedback may be null.
+SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, const cv::Mat& mask,
+                               const SiftFlowOptions& options, Feedback* feedback = nullptr);
+
+// The same on prebuilt pyramids (local search reuses them). first_level > 0 stops early at
+// that level (e.g. first_level = levels − 1: top level only); the flow is then at that
+// level's size. No consistency check here.
+SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, const cv::Mat& mask,
+                                  const SiftFlowOptions& options, int first_level,
+                                  const FeedbackStage* stage);
+
+// The SIFT Flow energy of any integer flow (e.g. another method's, rounded) between two
+// descriptor images, with the options' parameters at level 0: lets baselines be compared on
+// the objective Rivage minimises.
+double SiftFlowEnergyOf(const SiftImage& a, const SiftImage& b, const cv::Mat& flow, const cv::Mat& mask,
+                        const SiftFlowOptions& options);
+
+}  // namespace rivage

@@ -1,0 +1,22 @@
+rivage_add_test(rivage_flow_tests
+  SOURCES
+    dense_sift_test.cc
+    dual_layer_bp_test.cc
+    flicker_gif_test.cc
+    flo_io_test.cc
+    local_search_test.cc
+    shore_mask_test.cc
+    sift_flow_test.cc
+  LINK rivage_flow
+  LABELS flow)
+
+rivage_add_test(rivage_flow_aloe_test
+  SOURCES aloe_test.cc
+  LINK rivage_flow opencv_imgcodecs
+  LABELS flow)
+
+rivage_add_test(rivage_register_cli_test
+  SOURCES register_cli_test.cc
+  LINK rivage_flow opencv_imgcodecs
+  LABELS flow)
+add_dependencies(rivage_register_cli_test rivage-cli)

@@ -1,0 +1,203 @@
+#include "core/flow/dual_layer_bp.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/util/error.h"
+#include "core/util/feedback.h"
+
+namespace rivage {
+namespace {
+
+// Exhaustive minimum of the energy over every labelling (tiny problems only).
+double ExhaustiveMinimum(const BpProblem& pb) {
+  const int p = pb.width * pb.height, n = pb.num_labels();
+  std::vector<int> lu(p, 0), lv(p, 0);
+  double best = std::numeric_limits<double>::infinity();
+  while (true) {
+    best = std::min(best, DualLayerEnergy(pb, lu.data(), lv.data()));
+    int i = 0;
+    for (; i < 2 * p; ++i) {  // odometer over (u labels, v labels)
+      int& digit = i < p ? lu[i] : lv[i - p];
+      if (++digit < n) break;
+      digit = 0;
+    }
+    if (i == 2 * p) break;
+  }
+  return best;
+}
+
+double WinnerTakeAll(const BpProblem& pb) {
+  const int p = pb.width * pb.height, n = pb.num_labels();
+  std::vector<int> lu(p), lv(p);
+  for (int i = 0; i < p; ++i) {
+    const float* d = pb.data_cost + static_cast<size_t>(i) * n * n;
+    const int best = static_cast<int>(std::min_element(d, d + n * n) - d);
+    lu[i] = best % n;
+    lv[i] = best / n;
+  }
+  return DualLayerEnergy(pb, lu.data(), lv.data());
+}
+
+// The straightforward reference: per-pixel winner-take-all, then iterated conditional modes
+// (each node moved to its best label given its neighbours) until nothing changes.
+double IcmMinimum(const BpProblem& pb) {
+  const int p = pb.width * pb.height, n = pb.num_labels();
+  std::vector<int> lu(p), lv(p);
+  for (int i = 0; i < p; ++i) {
+    const float* d = pb.data_cost + static_cast<size_t>(i) * n * n;
+    const int best = static_cast<int>(std::min_element(d, d + n * n) - d);
+    lu[i] = best % n;
+    lv[i] = best / n;
+  }
+  double e = DualLayerEnergy(pb, lu.data(), lv.data());
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int i = 0; i < p; ++i) {
+      for (int layer = 0; layer < 2; ++layer) {
+        int& l = layer == 0 ? lu[i] : lv[i];
+        int best = l;
+        for (int c = 0; c < n; ++c) {
+          l = c;
+          const double ec = DualLayerEnergy(pb, lu.data(), lv.data());
+          if (ec < e - 1e-6) {
+            e = ec;
+            best = c;
+            changed = true;
+          }
+        }
+        l = best;
+      }
+    }
+  }
+  return e;
+}
+
+std::vector<float> RandomCosts(int pixels, int n, bool separable, uint32_t seed, float scale) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> dist(0.0f, scale);
+  std::vector<float> cost(static_cast<size_t>(pixels) * n * n);
+  for (int p = 0; p < pixels; ++p) {
+    std::vector<float> cu(n), cv(n);
+    for (auto& c : cu) c = std::round(dist(rng));
+    for (auto& c : cv) c = std::round(dist(rng));
+    for (int lv = 0; lv < n; ++lv) {
+      for (int lu = 0; lu < n; ++lu) {
+        cost[(static_cast<size_t>(p) * n + lv) * n + lu] = separable ? cu[lu] + cv[lv] : std::round(dist(rng));
+      }
+    }
+  }
+  return cost;
+}
+
+BpProblem Problem(int w, int h, int radius, const std::vector<float>& cost) {
+  BpProblem pb;
+  pb.width = w;
+  pb.height = h;
+  pb.radius = radius;
+  pb.data_cost = cost.data();
+  pb.alpha = 3.0f;
+  pb.truncation = 10.0f;
+  pb.eta = 0.5f;
+  pb.iterations = 40;
+  pb.num_threads = 1;
+  return pb;
+}
+
+// On a chain with a separable data term the two layers are two trees, where min-sum BP is
+// exact: it must find the exhaustive minimum.
+TEST(DualLayerBp, ChainMatchesExhaustiveMinimum) {
+  for (uint32_t seed = 1; seed <= 6; ++seed) {
+    const std::vector<float> cost = RandomCosts(4, 5, /*separable=*/true, seed, 20.0f);
+    const BpProblem pb = Problem(4, 1, 2, cost);
+    const BpSolution sol = SolveDualLayerBp(pb);
+    EXPECT_NEAR(sol.energy, ExhaustiveMinimum(pb), 1e-3) << "seed " << seed;
+    EXPECT_NEAR(sol.energy, DualLayerEnergy(pb, sol.label_u.data(), sol.label_v.data()), 1e-3);
+  }
+}
+
+// The same with per-pixel window centres: exercises the shifted distance transform.
+TEST(DualLayerBp, ChainWithMovingWindowsMatchesExhaustiveMinimum) {
+  for (uint32_t seed = 11; seed <= 16; ++seed) {
+    const std::vector<float> cost = RandomCosts(4, 5, true, seed, 20.0f);
+    std::mt19937 rng(seed);
+    std::vector<int> cu(4), cv(4);
+    for (auto& c : cu) c = static_cast<int>(rng() % 9) - 4;
+    for (auto& c : cv) c = static_cast<int>(rng() % 9) - 4;
+    BpProblem pb = Problem(4, 1, 2, cost);
+    pb.centre_u = cu.data();
+    pb.centre_v = cv.data();
+    // A vertical chain too, for the vertical sweeps.
+    BpProblem column = pb;
+    column.width = 1;
+    column.height = 4;
+    for (const BpProblem* p : {&pb, &column}) {
+      const BpSolution sol = SolveDualLayerBp(*p);
+      EXPECT_NEAR(sol.energy, ExhaustiveMinimum(*p), 1e-3) << "seed " << seed;
+    }
+  }
+}
+
+// On loopy graphs with a coupled data term BP is not exact: it must never lose to per-pixel
+// winner-take-all, beat iterated conditional modes overall and stay close to the minimum.
+TEST(DualLayerBp, BeatsNaiveReferenceOnTinyGrids) {
+  double bp_total = 0, icm_total = 0, exact_total = 0;
+  for (uint32_t seed = 21; seed <= 30; ++seed) {
+    const std::vector<float> cost = RandomCosts(4, 3, /*separable=*/false, seed, 25.0f);
+    const BpProblem pb = Problem(2, 2, 1, cost);
+    const double bp = SolveDualLayerBp(pb).energy;
+    const double icm = IcmMinimum(pb);
+    const double wta = WinnerTakeAll(pb);
+    const double exact = ExhaustiveMinimum(pb);
+    EXPECT_LE(bp, wta + 1e-3) << "seed " << seed;
+    EXPECT_GE(bp, exact - 1e-3);
+    bp_total += bp;
+    icm_total += icm;
+    exact_total += exact;
+  }
+  EXPECT_LE(bp_total, 1.02 * exact_total);
+  EXPECT_LE(bp_total, icm_total);
+}
+
+TEST(DualLayerBp, SmoothnessFillsInAmbiguousPixels) {
+  // 12×1 chain: every pixel prefers u-label 3 weakly, except a middle pixel with a stronger
+  // (but isolated) preference for 0: the smoothness cost must override it.
+  const int w = 12, n = 5;
+  std::vector<float> cost(static_cast<size_t>(w) * n * n);
+  for (int p = 0; p < w; ++p) {
+    for (int lv = 0; lv < n; ++lv) {
+      for (int lu = 0; lu < n; ++lu) {
+        float c = (lu == 3 ? 0.0f : 4.0f) + (lv == 2 ? 0.0f : 4.0f);
+        if (p == 6) c = (lu == 0 ? 0.0f : 5.0f) + (lv == 2 ? 0.0f : 4.0f);
+        cost[(static_cast<size_t>(p) * n + lv) * n + lu] = c;
+      }
+    }
+  }
+  BpProblem pb = Problem(w, 1, 2, cost);
+  pb.alpha = 2.0f;
+  pb.truncation = 100.0f;
+  pb.eta = 0.0f;
+  const BpSolution sol = SolveDualLayerBp(pb);
+  for (int p = 0; p < w; ++p) EXPECT_EQ(sol.label_u[p], 3) << p;
+}
+
+TEST(DualLayerBp, CancelThrows) {
+  const std::vector<float> cost = RandomCosts(16, 5, false, 5, 10.0f);
+  const BpProblem pb = Problem(4, 4, 2, cost);
+  Feedback feedback;
+  feedback.Cancel();
+  const FeedbackStage stage(&feedback, 0, 1);
+  EXPECT_THROW(SolveDualLayerBp(pb, &stage), Cancelled);
+  BpProblem bad = pb;
+  bad.data_cost = nullptr;
+  EXPECT_THROW(SolveDualLayerBp(bad), Error);
+}
+
+}  // namespace
+}  // namespace rivage

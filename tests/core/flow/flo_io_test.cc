@@ -1,0 +1,75 @@
+#include "core/flow/flo_io.h"
+
+#include <cstdio>
+#include <cstring>
+#include <iterator>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "core/util/error.h"
+
+namespace rivage {
+namespace {
+
+std::string TempPath(const std::string& name) { return ::testing::TempDir() + "/" + name; }
+
+TEST(FloIo, RoundTripIsBitExact) {
+  cv::Mat flow(7, 11, CV_32FC2);
+  cv::randu(flow, -50.0f, 50.0f);
+  flow.at<cv::Vec2f>(3, 4) = cv::Vec2f(1e10f, -0.125f);  // large "unknown" values survive
+  const std::string path = TempPath("round_trip.flo");
+  WriteFlo(path, flow);
+  const cv::Mat back = ReadFlo(path);
+  ASSERT_EQ(back.size(), flow.size());
+  ASSERT_EQ(back.type(), CV_32FC2);
+  EXPECT_EQ(cv::norm(back, flow, cv::NORM_INF), 0.0);
+  // Header as the Middlebury spec defines it: "PIEH" magic, width, height.
+  std::ifstream in(path, std::ios::binary);
+  char head[12];
+  in.read(head, 12);
+  EXPECT_EQ(std::string(head, 4), "PIEH");
+  int32_t w, h;
+  std::memcpy(&w, head + 4, 4);
+  std::memcpy(&h, head + 8, 4);
+  EXPECT_EQ(w, 11);
+  EXPECT_EQ(h, 7);
+  in.seekg(0, std::ios::end);
+  EXPECT_EQ(static_cast<long>(in.tellg()), 12 + 7 * 11 * 8);
+}
+
+TEST(FloIo, ErrorsNameTheFile) {
+  const std::string missing = TempPath("no_such.flo");
+  try {
+    ReadFlo(missing);
+    FAIL() << "no error for a missing file";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such.flo"), std::string::npos) << e.what();
+  }
+  const std::string bad = TempPath("bad_magic.flo");
+  std::ofstream(bad, std::ios::binary) << "not a flow file at all";
+  try {
+    ReadFlo(bad);
+    FAIL() << "no error for a bad magic number";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad_magic.flo"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("magic"), std::string::npos);
+  }
+  // A valid header followed by too little data.
+  cv::Mat flow(4, 4, CV_32FC2, cv::Scalar(1, 2));
+  const std::string cut = TempPath("truncated.flo");
+  WriteFlo(cut, flow);
+  std::string bytes;
+  {
+    std::ifstream in(cut, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ofstream(cut, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() - 9);
+  EXPECT_THROW(ReadFlo(cut), Error);
+  EXPECT_THROW(WriteFlo(TempPath("x.flo"), cv::Mat(3, 3, CV_32F)), Error);
+}
+
+}  // namespace
+}  // namespace rivage

@@ -1,0 +1,159 @@
+#include "core/flow/sift_flow.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "core/flow/dual_layer_bp.h"
+#include "core/flow/flow_eval.h"
+#include "core/flow/flow_tools.h"
+#include "core/util/error.h"
+#include "core/util/feedback.h"
+#include "tests/core/flow/test_images.h"
+
+namespace rivage {
+namespace {
+
+SiftFlowOptions SmallOptions() {
+  SiftFlowOptions o;
+  o.pyramid_levels = 3;
+  return o;
+}
+
+// Fraction of pixels at least `margin` from the border whose flow is (u, v) exactly.
+double ShareWithFlow(const cv::Mat& flow, float u, float v, int margin) {
+  int good = 0, total = 0;
+  for (int y = margin; y < flow.rows - margin; ++y) {
+    for (int x = margin; x < flow.cols - margin; ++x) {
+      const cv::Vec2f f = flow.at<cv::Vec2f>(y, x);
+      good += f[0] == u && f[1] == v;
+      ++total;
+    }
+  }
+  return static_cast<double>(good) / total;
+}
+
+TEST(SiftFlow, RecoversATranslation) {
+  const cv::Mat big = testing::Texture(140, 110, 7);
+  const cv::Mat a = testing::Crop(big, 20, 20, 96, 72);
+  const cv::Mat b = testing::Crop(big, 14, 23, 96, 72);  // a(p) = b(p + (6, −3))
+  const SiftFlowResult r = ComputeSiftFlow(a, b, cv::Mat(), SmallOptions());
+  ASSERT_EQ(r.flow.size(), a.size());
+  EXPECT_GT(ShareWithFlow(r.flow, 6, -3, 8), 0.97);
+  EXPECT_GT(r.consistent_fraction, 0.95);
+  EXPECT_EQ(r.levels.size(), 3u);
+  EXPECT_NEAR(r.normalized_energy, r.energy / (96.0 * 72.0), 1e-9);
+  // The warped image reproduces a where the match is inside b.
+  const cv::Mat warped = WarpByFlow(b, r.flow);
+  cv::Mat diff;
+  cv::absdiff(warped(cv::Rect(8, 8, 80, 56)), a(cv::Rect(8, 8, 80, 56)), diff);
+  EXPECT_LT(cv::mean(diff)[0], 2.0);
+}
+
+TEST(SiftFlow, RecoversASmoothWarp) {
+  // b = a zoomed by 4 % and rotated 2° about the centre: true flow varies per pixel.
+  const cv::Mat a = testing::Texture(112, 84, 8, 2.0);
+  const cv::Point2f c(56, 42);
+  const cv::Mat m = cv::getRotationMatrix2D(c, 2.0, 1.04);  // maps a's pixels to b's
+  cv::Mat b;
+  cv::warpAffine(a, b, m, a.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+  cv::Mat truth(a.size(), CV_32FC2);
+  for (int y = 0; y < a.rows; ++y) {
+    for (int x = 0; x < a.cols; ++x) {
+      const double bx = m.at<double>(0, 0) * x + m.at<double>(0, 1) * y + m.at<double>(0, 2);
+      const double by = m.at<double>(1, 0) * x + m.at<double>(1, 1) * y + m.at<double>(1, 2);
+      truth.at<cv::Vec2f>(y, x) = cv::Vec2f(static_cast<float>(bx - x), static_cast<float>(by - y));
+    }
+  }
+  cv::Mat inner = cv::Mat::zeros(a.size(), CV_8U);
+  inner(cv::Rect(10, 10, a.cols - 20, a.rows - 20)).setTo(255);
+  const SiftFlowResult r = ComputeSiftFlow(a, b, cv::Mat(), SmallOptions());
+  const FlowErrorStats s = EvaluateAgainstFlow(r.flow, truth, inner);
+  EXPECT_LT(s.median_epe, 0.8);
+  EXPECT_GT(s.within_1px, 0.85);
+}
+
+TEST(SiftFlow, EnergyNoWorseThanNaiveReference) {
+  // The naive reference: per-pixel best match in the same top-level window (winner-take-all)
+  // scored with the same energy. BP must not lose to it.
+  const cv::Mat big = testing::Texture(80, 60, 9);
+  const cv::Mat a = testing::Crop(big, 10, 10, 40, 30);
+  cv::Mat b = testing::Crop(big, 13, 8, 40, 30);
+  cv::Mat noise(b.size(), CV_8U);
+  cv::randu(noise, 0, 40);
+  b = b + noise;  // make the data term ambiguous in places
+  SiftFlowOptions o;
+  o.pyramid_levels = 1;
+  o.consistency_threshold = 0;
+  const SiftPyramid pa = BuildSiftPyramid(a, o), pb = BuildSiftPyramid(b, o);
+  const SiftFlowResult r = SiftFlowOnPyramids(pa, pb, cv::Mat(), o, 0, nullptr);
+  cv::Mat naive(a.size(), CV_32FC2);
+  for (int y = 0; y < a.rows; ++y) {
+    for (int x = 0; x < a.cols; ++x) {
+      int best = 1 << 30;
+      cv::Vec2f bf(0, 0);
+      for (int v = -o.top_radius; v <= o.top_radius; ++v) {
+        for (int u = -o.top_radius; u <= o.top_radius; ++u) {
+          if (x + u < 0 || y + v < 0 || x + u >= b.cols || y + v >= b.rows) continue;
+          const int d = SiftDistance(pa.levels[0].at(x, y), pb.levels[0].at(x + u, y + v));
+          if (d < best) {
+            best = d;
+            bf = cv::Vec2f(static_cast<float>(u), static_cast<float>(v));
+          }
+        }
+      }
+      naive.at<cv::Vec2f>(y, x) = bf;
+    }
+  }
+  const double naive_energy = SiftFlowEnergyOf(pa.levels[0], pb.levels[0], naive, cv::Mat(), o);
+  EXPECT_LT(r.energy, naive_energy);
+  // SiftFlowEnergyOf agrees with the solver's own energy on the solver's flow (the only
+  // difference would be the out-of-image median, absent here for interior flows).
+  EXPECT_GT(ShareWithFlow(r.flow, -3, 2, 6), 0.9);  // a(p) = b(p + (−3, 2))
+}
+
+TEST(SiftFlow, MaskChangesTheResult) {
+  const cv::Mat big = testing::Texture(120, 100, 10);
+  const cv::Mat a = testing::Crop(big, 10, 10, 64, 48);
+  cv::Mat b = testing::Crop(big, 12, 10, 64, 48);
+  cv::Mat noise(b.size(), CV_8U);
+  cv::randu(noise, 0, 60);
+  b = b + noise;
+  cv::Mat mask = cv::Mat::zeros(a.size(), CV_8U);
+  mask(cv::Rect(0, 24, 64, 24)).setTo(255);
+  SiftFlowOptions o = SmallOptions();
+  o.consistency_threshold = 0;
+  const SiftFlowResult plain = ComputeSiftFlow(a, b, cv::Mat(), o);
+  const SiftFlowResult masked = ComputeSiftFlow(a, b, mask, o);
+  EXPECT_GT(masked.data_energy, plain.data_energy);  // the bias weighs the data term up
+  EXPECT_THROW(ComputeSiftFlow(a, b, cv::Mat::zeros(10, 10, CV_8U), o), Error);
+}
+
+TEST(SiftFlow, RejectsBadInputAndCancels) {
+  const cv::Mat a = testing::Texture(64, 48, 11);
+  EXPECT_THROW(ComputeSiftFlow(a, testing::Texture(60, 48, 12), cv::Mat(), SmallOptions()), Error);
+  EXPECT_THROW(ComputeSiftFlow(a, cv::Mat(), cv::Mat(), SmallOptions()), Error);
+  SiftFlowOptions deep = SmallOptions();
+  deep.pyramid_levels = 8;
+  EXPECT_THROW(ComputeSiftFlow(a, a, cv::Mat(), deep), Error);
+  Feedback feedback;
+  feedback.Cancel();
+  EXPECT_THROW(ComputeSiftFlow(a, a, cv::Mat(), SmallOptions(), &feedback), Cancelled);
+}
+
+TEST(SiftFlow, ReportsProgress) {
+  const cv::Mat a = testing::Texture(64, 48, 13);
+  double last = -1;
+  bool monotone = true;
+  Feedback feedback([&](double f, const std::string&) {
+    monotone = monotone && f >= last - 1e-12;
+    last = f;
+  });
+  ComputeSiftFlow(a, a, cv::Mat(), SmallOptions(), &feedback);
+  EXPECT_TRUE(monotone);
+  EXPECT_DOUBLE_EQ(last, 1.0);
+}
+
+}  // namespace
+}  // namespace rivage
