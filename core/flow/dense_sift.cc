@@ -97,7 +97,7 @@ SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options
   for (int i = 0; i < 2 * cs - 1; ++i) kernel.at<float>(i) = static_cast<float>(cs - std::abs(i - (cs - 1))) / (cs * cs);
   for (auto& p : planes) cv::sepFilter2D(p, p, CV_32F, kernel, kernel, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
   // Interleave: 8 bins contiguous per pixel, so one cell is one 32-byte read.
-  std::vector<float> cells(static_cast<size_t>(w) * h * kBins);
+  std::vector<float, HugePageAllocator<float>> cells(static_cast<size_t>(w) * h * kBins);
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (int y = 0; y < h; ++y) {
     for (int b = 0; b < kBins; ++b) {

@@ -5,6 +5,8 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include "core/flow/huge_page_allocator.h"
+
 namespace rivage {
 
 // Dense SIFT as in the SIFT Flow demo: one 128-D descriptor (4×4 cells × 8 orientations)
@@ -28,7 +30,7 @@ struct SiftImage {
   static constexpr int kDims = 128;
   int width = 0;
   int height = 0;
-  std::vector<uint8_t> data;
+  std::vector<uint8_t, HugePageAllocator<uint8_t>> data;
 
   bool empty() const { return data.empty(); }
   const uint8_t* at(int x, int y) const { return data.data() + (static_cast<size_t>(y) * width + x) * kDims; }

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <limits>
 
+#include "core/flow/huge_page_allocator.h"
 #include "core/flow/parallel.h"
 #include "core/util/error.h"
 #include "core/util/feedback.h"
@@ -267,11 +268,12 @@ class DualLayerSolver {
   const int n_;
   const int w_, h_, p_;
   int threads_ = 1;
-  std::vector<float> msg_[2][4];  // [layer][direction the message came from]
-  std::vector<float> cross_[2];   // message received by a layer from the other one
-  std::vector<float> self_[2];    // η |displacement|
+  using Buffer = std::vector<float, HugePageAllocator<float>>;
+  Buffer msg_[2][4];  // [layer][direction the message came from]
+  Buffer cross_[2];   // message received by a layer from the other one
+  Buffer self_[2];    // η |displacement|
   std::vector<int> centre_[2];
-  std::vector<float> base_;       // scratch of SweepVertical
+  Buffer base_;       // scratch of SweepVertical
 };
 
 template <int kN>

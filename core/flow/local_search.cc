@@ -67,9 +67,13 @@ LocalSearchResult LocalSearch(const LocalSearchFrames& frames, const LocalSearch
     result.pairs.push_back(pair);
   }
   RIVAGE_CHECK(best_k >= 0, "local search: no offset pair has frames from both surveys");
-  if (feedback != nullptr) feedback->SetProgress(0.5, "local search: full pyramid on the best pair");
   result.image1 = images[0][best_k / n];
   result.image2 = images[1][best_k % n];
+  if (!options.full_pyramid) {
+    if (feedback != nullptr) feedback->SetProgress(1.0, "local search done");
+    return result;
+  }
+  if (feedback != nullptr) feedback->SetProgress(0.5, "local search: full pyramid on the best pair");
   const FeedbackStage full_stage(feedback, 0.5, 1.0);
   result.flow = SiftFlowOnPyramids(pyramids[best_k / n], pyramids[n + best_k % n], cv::Mat(), options.flow, 0,
                                    &full_stage);

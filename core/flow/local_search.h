@@ -17,6 +17,7 @@ class Feedback;
 struct LocalSearchOptions {
   std::vector<double> offsets_s = {0.0, -1.5, 1.5, -3.0, 3.0};  // 5 × 5 = 25 alignments
   SiftFlowOptions flow;
+  bool full_pyramid = true;  // false: stop after the 25 top-level alignments (flow left empty)
   void Check() const;
 };
 

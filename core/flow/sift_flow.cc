@@ -32,7 +32,7 @@ cv::Mat MaskWeights(const cv::Mat& mask, int width, int height, float mask_weigh
 // the median in-image cost (the release's rule), so borders neither attract nor repel.
 void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int>& cu,
                    const std::vector<int>& cv, int radius, const cv::Mat& weights, float cap,
-                   int threads, std::vector<float>* cost) {
+                   int threads, std::vector<float, HugePageAllocator<float>>* cost) {
   const int w = a.width, h = a.height, n = 2 * radius + 1, nn = n * n;
   cost->resize(static_cast<size_t>(w) * h * nn);
   float* out = cost->data();
@@ -147,7 +147,7 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
   Timer total_timer;
   SiftFlowResult result;
   std::vector<int> fu, fv, cu, cv;
-  std::vector<float> cost;
+  std::vector<float, HugePageAllocator<float>> cost;
   int fw = 0, fh = 0;
   // Work per level grows ~4× per finer level; weights for progress.
   double work_total = 0, work_done = 0;
@@ -277,7 +277,7 @@ double SiftFlowEnergyOf(const SiftImage& a, const SiftImage& b, const cv::Mat& f
     }
   }
   // A radius-0 problem centred on the flow: its only labelling is the flow itself.
-  std::vector<float> cost;
+  std::vector<float, HugePageAllocator<float>> cost;
   const cv::Mat weights = MaskWeights(mask, w, h, options.mask_weight);
   BuildDataCost(a, b, cu, cv, 0, weights, options.data_truncation, flow_internal::ResolveThreads(options.num_threads), &cost);
   BpProblem pb;
