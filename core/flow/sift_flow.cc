@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 
 #include <opencv2/imgproc.hpp>
 
@@ -102,6 +103,35 @@ void UpsampleCentres(const std::vector<int>& fu, const std::vector<int>& fv, int
       (*cu)[y * w + x] = static_cast<int>(std::lround(2.0f * lerp(fu)));
       (*cv)[y * w + x] = static_cast<int>(std::lround(2.0f * lerp(fv)));
     }
+  }
+}
+
+// Runs two jobs, concurrently when `parallel`; an exception of either is rethrown here
+// (exceptions must not escape an OpenMP section).
+template <typename F1, typename F2>
+void RunBoth(bool parallel, F1&& f1, F2&& f2) {
+  std::exception_ptr error[2];
+#pragma omp parallel sections num_threads(2) if (parallel)
+  {
+#pragma omp section
+    {
+      try {
+        f1();
+      } catch (...) {
+        error[0] = std::current_exception();
+      }
+    }
+#pragma omp section
+    {
+      try {
+        f2();
+      } catch (...) {
+        error[1] = std::current_exception();
+      }
+    }
+  }
+  for (const auto& e : error) {
+    if (e) std::rethrow_exception(e);
   }
 }
 
@@ -244,18 +274,31 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
                    " vs " + std::to_string(image2.cols) + "x" + std::to_string(image2.rows) + ")");
   Timer timer;
   const bool backward = options.consistency_threshold > 0;
-  const SiftPyramid pa = BuildSiftPyramid(image1, options);
-  const SiftPyramid pb = BuildSiftPyramid(image2, options);
+  // Two independent jobs per stage (both pyramids, then forward and backward flows): with two
+  // or more cores each job gets half of them, which scales better than splitting sweeps.
+  const int threads = flow_internal::ResolveThreads(options.num_threads);
+  const bool split = threads >= 2;
+  SiftFlowOptions half = options;
+  half.num_threads = split ? threads / 2 : threads;
+  SiftPyramid pa, pb;
+  RunBoth(split, [&] { pa = BuildSiftPyramid(image1, half); }, [&] { pb = BuildSiftPyramid(image2, half); });
   const double sift_seconds = timer.ElapsedSeconds();
   if (feedback != nullptr) feedback->SetProgress(0.1, "dense SIFT");
-  const FeedbackStage fwd_stage(feedback, 0.1, backward ? 0.55 : 1.0);
-  SiftFlowResult result = SiftFlowOnPyramids(pa, pb, mask, options, 0, &fwd_stage);
+  SiftFlowResult result, back;
+  const FeedbackStage fwd_stage(feedback, 0.1, 1.0);
+  const SiftFlowOptions& job = split ? half : options;
   if (backward) {
-    const FeedbackStage bwd_stage(feedback, 0.55, 1.0);
-    // The shore mask lives in image 1; the backward flow runs unbiased.
-    const SiftFlowResult back = SiftFlowOnPyramids(pb, pa, cv::Mat(), options, 0, &bwd_stage);
+    // Progress and cancellation go through the forward job (a Feedback listener runs on the
+    // worker's thread); a cancel is raised once the backward job is done too.
+    RunBoth(
+        split, [&] { result = SiftFlowOnPyramids(pa, pb, mask, job, 0, &fwd_stage); },
+        // The shore mask lives in image 1; the backward flow runs unbiased.
+        [&] { back = SiftFlowOnPyramids(pb, pa, cv::Mat(), job, 0, nullptr); });
+    if (feedback != nullptr) feedback->ThrowIfCancelled();
     result.consistency = ConsistencyMap(result.flow, back.flow, options.consistency_threshold,
                                         &result.consistent_fraction);
+  } else {
+    result = SiftFlowOnPyramids(pa, pb, mask, options, 0, &fwd_stage);
   }
   result.sift_seconds = sift_seconds;
   result.total_seconds = timer.ElapsedSeconds();
@@ -276,14 +319,18 @@ double SiftFlowEnergyOf(const SiftImage& a, const SiftImage& b, const cv::Mat& f
       cv[y * w + x] = static_cast<int>(std::lround(f[x][1]));
     }
   }
-  // A radius-0 problem centred on the flow: its only labelling is the flow itself.
+  // The finest level's window centred on the flow, evaluated at its centre label: the
+  // solver's data term; only the out-of-image cost (median over the windows) can differ a
+  // little, the solver's windows being centred on the coarser flow instead.
+  const int r = options.RadiusAt(0, options.pyramid_levels);
   std::vector<float, HugePageAllocator<float>> cost;
   const cv::Mat weights = MaskWeights(mask, w, h, options.mask_weight);
-  BuildDataCost(a, b, cu, cv, 0, weights, options.data_truncation, flow_internal::ResolveThreads(options.num_threads), &cost);
+  BuildDataCost(a, b, cu, cv, r, weights, options.data_truncation, flow_internal::ResolveThreads(options.num_threads), &cost);
+  std::fill(zero.begin(), zero.end(), r);
   BpProblem pb;
   pb.width = w;
   pb.height = h;
-  pb.radius = 0;
+  pb.radius = r;
   pb.data_cost = cost.data();
   pb.centre_u = cu.data();
   pb.centre_v = cv.data();

@@ -108,8 +108,9 @@ TEST(SiftFlow, EnergyNoWorseThanNaiveReference) {
   }
   const double naive_energy = SiftFlowEnergyOf(pa.levels[0], pb.levels[0], naive, cv::Mat(), o);
   EXPECT_LT(r.energy, naive_energy);
-  // SiftFlowEnergyOf agrees with the solver's own energy on the solver's flow (the only
-  // difference would be the out-of-image median, absent here for interior flows).
+  // SiftFlowEnergyOf scores the solver's own flow as the solver does, up to the out-of-image
+  // cost (a median over differently centred windows).
+  EXPECT_NEAR(SiftFlowEnergyOf(pa.levels[0], pb.levels[0], r.flow, cv::Mat(), o), r.energy, 0.05 * r.energy);
   EXPECT_GT(ShareWithFlow(r.flow, -3, 2, 6), 0.9);  // a(p) = b(p + (−3, 2))
 }
 
