@@ -1,5 +1,9 @@
+# Benchmarks (Google Benchmark). Run: build/bench/<name>; figures go to docs/benchmarks.md.
+rivage_add_benchmark(import_bench
+  SOURCES import_bench.cc
+  LINK rivage_survey)
 
-rivage_add_benchmark(rivage_flow_bench
+rivage_add_benchmark(flow_bench
   SOURCES flow_bench.cc
   LINK rivage_flow opencv_imgcodecs opencv_video opencv_optflow)
-target_compile_definitions(rivage_flow_bench PRIVATE RIVAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(flow_bench PRIVATE RIVAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

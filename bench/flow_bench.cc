@@ -1,6 +1,6 @@
 // Google Benchmark of the SIFT Flow engine against OpenCV's dense flows on the same pairs.
 // Pairs: Middlebury "aloe" (opencv-doc) and two consecutive Lake Symphony frames, at 320×240
-// and 704×480. Run: build/bench/rivage_flow_bench [--benchmark_filter=...]
+// and 704×480. Run: build/bench/flow_bench [--benchmark_filter=...]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

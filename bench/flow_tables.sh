@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Produces the SIFT Flow tables of docs/benchmarks.md. Run from the project root after
-# building rivage-cli and rivage_flow_bench (RIVAGE_BUILD, default build). Takes ~2 minutes.
+# building rivage-cli and flow_bench (RIVAGE_BUILD, default build). Takes ~2 minutes.
 set -euo pipefail
 BUILD=${RIVAGE_BUILD:-build}
 CLI=$BUILD/bin/rivage-cli
@@ -58,4 +58,4 @@ for size in 704x480 320x240; do
 done
 
 echo "## Google Benchmark"
-"$BUILD/bench/rivage_flow_bench" --benchmark_min_time=0.5
+"$BUILD/bench/flow_bench" --benchmark_min_time=0.5
