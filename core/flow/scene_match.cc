@@ -10,9 +10,11 @@ namespace {
 SiftFlowOptions FlowOptions(const SceneMatchOptions& o) {
   SiftFlowOptions f;
   f.sift = o.sift;
-  f.pyramid_levels = 1;
+  f.pyramid_levels = o.pyramid_levels;
   f.top_radius = o.radius;
+  f.lower_radius = o.lower_radius;
   f.top_iterations = o.iterations;
+  f.lower_iterations = o.lower_iterations;
   f.tolerance = o.tolerance;
   f.patience = o.patience;
   f.alpha = o.alpha;
@@ -27,7 +29,7 @@ SiftFlowOptions FlowOptions(const SceneMatchOptions& o) {
 
 void SceneMatchOptions::Check() const {
   RIVAGE_CHECK(width >= 8 && height >= 8, "scene matching: size must be at least 8x8");
-  RIVAGE_CHECK(radius >= 0 && radius <= 40, "scene matching: radius must be in [0, 40]");
+  RIVAGE_CHECK(pyramid_levels >= 1 && pyramid_levels <= 3, "scene matching: pyramid_levels must be in [1, 3]");
   FlowOptions(*this).Check();
 }
 
@@ -35,17 +37,19 @@ SceneDescriptor ComputeSceneDescriptor(const cv::Mat& image, const SceneMatchOpt
   options.Check();
   RIVAGE_CHECK(!image.empty(), "scene matching: empty image");
   SceneDescriptor d;
-  d.sift = ComputeDenseSift(ResizeArea(image, options.width, options.height), options.sift, 1);
+  SiftFlowOptions f = FlowOptions(options);
+  d.pyramid = BuildSiftPyramid(ResizeArea(image, options.width, options.height), f);
+  d.sift = d.pyramid.levels[0];
   return d;
 }
 
 double SceneMatchingEnergy(const SceneDescriptor& a, const SceneDescriptor& b, const SceneMatchOptions& options) {
   RIVAGE_CHECK(a.sift.width == b.sift.width && a.sift.height == b.sift.height && !a.sift.empty(),
                "scene matching: descriptors differ in size");
-  SiftPyramid pa, pb;
-  pa.levels.push_back(a.sift);
-  pb.levels.push_back(b.sift);
-  return SiftFlowOnPyramids(pa, pb, cv::Mat(), FlowOptions(options), 0, nullptr).energy;
+  RIVAGE_CHECK(static_cast<int>(a.pyramid.levels.size()) == options.pyramid_levels &&
+                   b.pyramid.levels.size() == a.pyramid.levels.size(),
+               "scene matching: descriptors were computed with other options");
+  return SiftFlowOnPyramids(a.pyramid, b.pyramid, cv::Mat(), FlowOptions(options), 0, nullptr).energy;
 }
 
 double SceneMatchingEnergy(const cv::Mat& a, const cv::Mat& b, const SceneMatchOptions& options) {

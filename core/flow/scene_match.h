@@ -3,18 +3,24 @@
 #include <opencv2/core/mat.hpp>
 
 #include "core/flow/dense_sift.h"
+#include "core/flow/sift_flow.h"
 
 namespace rivage {
 
 // The paper's scene-matching score (§5.3): the energy of a SIFT Flow alignment of two images
-// shrunk to 44 × 30 px, one pyramid level; low = same scene. Used to fill coarse-alignment
+// shrunk to 44 × 30 px; low = same scene. Used to fill coarse-alignment
 // cost matrices, so descriptors are computed once per frame.
 struct SceneMatchOptions {
   int width = 44;
   int height = 30;
   DenseSiftOptions sift;
-  int radius = 10;      // the SIFT Flow demo's top-level window
-  int iterations = 60;  // the demo's top-level iteration count; early stop below
+  // Two levels: 22×15 with a radius-5 window, then 44×30 with radius 2; the coarse window
+  // reaches ±10 px at 44×30, as the demo's radius-10 window would, at a quarter of the cost.
+  int pyramid_levels = 2;
+  int radius = 5;        // top-level window radius
+  int lower_radius = 2;  // finer levels: lower_radius + level
+  int iterations = 60;   // top-level iterations (the demo's), with the early stop below
+  int lower_iterations = 30;
   double tolerance = 1e-4;
   int patience = 5;
   float alpha = 2.0f * 255.0f;
@@ -24,7 +30,8 @@ struct SceneMatchOptions {
 };
 
 struct SceneDescriptor {
-  SiftImage sift;
+  SiftPyramid pyramid;  // 44×30 first
+  SiftImage sift;       // = pyramid.levels[0]
 };
 
 SceneDescriptor ComputeSceneDescriptor(const cv::Mat& image, const SceneMatchOptions& options);
