@@ -7,3 +7,4 @@ rivage_add_benchmark(flow_bench
   SOURCES flow_bench.cc
   LINK rivage_flow opencv_imgcodecs opencv_video opencv_optflow)
 target_compile_definitions(flow_bench PRIVATE RIVAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+rivage_add_benchmark(sim_bench SOURCES sim_bench.cc LINK rivage_sim)

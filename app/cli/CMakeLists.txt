@@ -9,5 +9,7 @@ rivage_add_executable(rivage-cli
     main.cc
     info_command.cc
     register_command.cc
-  LINK rivage_cli_lib rivage_survey
+    simulate_command.cc
+    truth_flow_command.cc
+  LINK rivage_cli_lib rivage_survey rivage_sim
     rivage_flow opencv_imgcodecs opencv_video opencv_optflow)

@@ -6,5 +6,7 @@ namespace rivage::cli {
 
 int RunInfo(int argc, char** argv);
 int RunRegister(int argc, char** argv);
+int RunSimulate(int argc, char** argv);
+int RunTruthFlow(int argc, char** argv);
 
 }  // namespace rivage::cli

@@ -19,6 +19,8 @@ struct Command {
 constexpr Command kCommands[] = {
     {"info", "import a survey and summarise it (frames, images, flags, problems)", rivage::cli::RunInfo},
     {"register", "register image B onto image A with SIFT Flow (flow, warp, cost, report)", rivage::cli::RunRegister},
+    {"simulate", "simulate lakeshore surveys across the seasons, with ground truth", rivage::cli::RunSimulate},
+    {"truth-flow", "write the true dense correspondence between two simulated frames (.flo)", rivage::cli::RunTruthFlow},
 };
 
 void PrintHelp() {
