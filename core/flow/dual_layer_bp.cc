@@ -15,6 +15,7 @@ namespace {
 
 constexpr int kMaxLabels = 161;  // radius 80
 
+
 // kN > 0: label count known at compile time (loops unrolled and vectorised);
 // kN == 0: run-time count, for unusual radii.
 template <int kN>
@@ -126,33 +127,45 @@ class DualLayerSolver {
     for (int l = 0; l < n_; ++l) base[l] = s[l] + c[l] + ma[l] + mb[l];
   }
 
-  // Forward (send right) then backward (send left) along each row.
+  // Forward (send right) then backward (send left) along each row. Along a row every message
+  // waits for the previous one (a latency-bound chain of mins), so kRows rows advance in
+  // lockstep and the CPU overlaps their independent chains.
   void SweepHorizontal(int layer) {
+    constexpr int kRows = 4;
     const int* c = centre_[layer].data();
     float* from_left = msg_[layer][kFromLeft].data();
     float* from_right = msg_[layer][kFromRight].data();
     const int n = n_;
+    const int blocks = (h_ + kRows - 1) / kRows;
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
     {
-      std::vector<float> base(static_cast<size_t>(w_) * n);
+      std::vector<float> base(static_cast<size_t>(w_) * n * kRows);
       float hbuf[kN > 0 ? kN : kMaxLabels];
 #pragma omp for schedule(static)
-      for (int y = 0; y < h_; ++y) {
-        const int row = y * w_;
-        for (int x = 0; x < w_; ++x) Base(layer, row + x, kFromUp, kFromDown, base.data() + static_cast<size_t>(x) * n);
+      for (int blk = 0; blk < blocks; ++blk) {
+        const int y0 = blk * kRows, rows = std::min(kRows, h_ - y0);
+        for (int r = 0; r < rows; ++r) {
+          for (int x = 0; x < w_; ++x) {
+            Base(layer, (y0 + r) * w_ + x, kFromUp, kFromDown, base.data() + (static_cast<size_t>(r) * w_ + x) * n);
+          }
+        }
         for (int x = 0; x + 1 < w_; ++x) {
-          const int p = row + x;
-          const float* b = base.data() + static_cast<size_t>(x) * n;
-          const float* m = from_left + static_cast<size_t>(p) * n;
-          for (int l = 0; l < n; ++l) hbuf[l] = b[l] + m[l];
-          Send(hbuf, c[p] - c[p + 1], from_left + static_cast<size_t>(p + 1) * n);
+          for (int r = 0; r < rows; ++r) {
+            const int p = (y0 + r) * w_ + x;
+            const float* b = base.data() + (static_cast<size_t>(r) * w_ + x) * n;
+            const float* m = from_left + static_cast<size_t>(p) * n;
+            for (int l = 0; l < n; ++l) hbuf[l] = b[l] + m[l];
+            Send(hbuf, c[p] - c[p + 1], from_left + static_cast<size_t>(p + 1) * n);
+          }
         }
         for (int x = w_ - 1; x > 0; --x) {
-          const int p = row + x;
-          const float* b = base.data() + static_cast<size_t>(x) * n;
-          const float* m = from_right + static_cast<size_t>(p) * n;
-          for (int l = 0; l < n; ++l) hbuf[l] = b[l] + m[l];
-          Send(hbuf, c[p] - c[p - 1], from_right + static_cast<size_t>(p - 1) * n);
+          for (int r = 0; r < rows; ++r) {
+            const int p = (y0 + r) * w_ + x;
+            const float* b = base.data() + (static_cast<size_t>(r) * w_ + x) * n;
+            const float* m = from_right + static_cast<size_t>(p) * n;
+            for (int l = 0; l < n; ++l) hbuf[l] = b[l] + m[l];
+            Send(hbuf, c[p] - c[p - 1], from_right + static_cast<size_t>(p - 1) * n);
+          }
         }
       }
     }
