@@ -96,8 +96,8 @@ int RunRegister(int argc, char** argv) {
   args.AddOption("size", "WxH", "resize both images to exactly WxH first (area interpolation)");
   args.AddOption("levels", "N", "pyramid levels", "4");
   args.AddOption("threads", "N", "threads, 0 = all cores", "0");
-  args.AddOption("tolerance", "T", "early stop of a level: relative energy gain below T ...", "1e-3");
-  args.AddOption("patience", "K", "... for K iterations; 0 = run all iterations (the original)", "3");
+  args.AddOption("tolerance", "T", "a level stops when its energy gains less than T (relative)", "1e-3");
+  args.AddOption("patience", "K", "for K iterations in a row; 0 = every iteration, as the original", "3");
   args.AddFlag("no-consistency", "skip the backward flow and the forward-backward check");
   args.AddFlag("bench", "also time OpenCV's DIS, Farneback and DeepFlow on the pair and print a table");
   args.AddOption("runs", "N", "with --bench: timed runs per method (median)", "3");
@@ -110,8 +110,8 @@ int RunRegister(int argc, char** argv) {
     return kExitUsage;
   }
   Timer process_timer;
-  // Keep freed blocks in the heap: each pyramid level reallocates tens of MB, and on this
-  // VM a fresh page costs ~10 µs to fault in (a fifth of the run time otherwise).
+  // Keep freed blocks in the heap: each pyramid level reallocates tens of MB, and fresh
+  // pages are costly to fault in on this project's VMs.
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   const std::string path_a = args.positional()[0], path_b = args.positional()[1];
