@@ -16,6 +16,7 @@
 #include <opencv2/video/tracking.hpp>
 
 #include "core/flow/dense_sift.h"
+#include "core/flow/dual_layer_bp.h"
 #include "core/flow/flow_tools.h"
 #include "core/flow/local_search.h"
 #include "core/flow/scene_match.h"
@@ -119,7 +120,8 @@ void BM_SceneMatchScore(benchmark::State& state) {
   const rivage::SceneDescriptor a = rivage::ComputeSceneDescriptor(p.a, o);
   const rivage::SceneDescriptor b = rivage::ComputeSceneDescriptor(p.b, o);
   double e = 0;
-  for (auto _ : state) e = rivage::SceneMatchingEnergy(a, b, o);
+  rivage::BpWorkspace workspace;  // as a cost-matrix loop keeps one per thread
+  for (auto _ : state) e = rivage::SceneMatchingEnergy(a, b, o, &workspace);
   state.counters["energy"] = e;
 }
 

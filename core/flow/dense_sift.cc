@@ -8,9 +8,6 @@
 #include "core/flow/parallel.h"
 #include "core/util/error.h"
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace rivage {
 namespace {
@@ -25,22 +22,6 @@ void DenseSiftOptions::Check() const {
   RIVAGE_CHECK(blur_sigma >= 0, "dense SIFT: blur_sigma must be >= 0");
   RIVAGE_CHECK(blur_sigma == 0 || (blur_size >= 1 && blur_size % 2 == 1), "dense SIFT: blur_size must be odd");
   RIVAGE_CHECK(norm_floor > 0, "dense SIFT: norm_floor must be > 0");
-}
-
-int SiftDistance(const uint8_t* a, const uint8_t* b) {
-#if defined(__SSE2__)
-  __m128i acc = _mm_setzero_si128();
-  for (int i = 0; i < SiftImage::kDims; i += 16) {
-    const __m128i va = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + i));
-    const __m128i vb = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + i));
-    acc = _mm_add_epi64(acc, _mm_sad_epu8(va, vb));
-  }
-  return _mm_cvtsi128_si32(acc) + _mm_extract_epi16(acc, 4);
-#else
-  int s = 0;
-  for (int i = 0; i < SiftImage::kDims; ++i) s += std::abs(int{a[i]} - int{b[i]});
-  return s;
-#endif
 }
 
 SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options, int num_threads) {

@@ -7,6 +7,10 @@
 
 #include "core/flow/huge_page_allocator.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace rivage {
 
 // Dense SIFT as in the SIFT Flow demo: one 128-D descriptor (4×4 cells × 8 orientations)
@@ -44,7 +48,22 @@ SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options
 // a 5×5 Gaussian (σ = 0.67) then ×0.5 decimation; size becomes ceil(w/2) × ceil(h/2).
 SiftImage DownsampleSift(const SiftImage& sift, int num_threads = 0);
 
-// L1 distance between two descriptors (SSE2 SAD when available).
-int SiftDistance(const uint8_t* a, const uint8_t* b);
+// L1 distance between two descriptors: eight SSE2 SADs (x86-64 baseline), inline because the
+// data term calls it n² times per pixel.
+inline int SiftDistance(const uint8_t* a, const uint8_t* b) {
+#if defined(__SSE2__)
+  __m128i acc = _mm_setzero_si128();
+  for (int i = 0; i < SiftImage::kDims; i += 16) {
+    const __m128i va = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + i));
+    const __m128i vb = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + i));
+    acc = _mm_add_epi64(acc, _mm_sad_epu8(va, vb));
+  }
+  return _mm_cvtsi128_si32(acc) + _mm_extract_epi16(acc, 4);
+#else
+  int s = 0;
+  for (int i = 0; i < SiftImage::kDims; ++i) s += a[i] > b[i] ? a[i] - b[i] : b[i] - a[i];
+  return s;
+#endif
+}
 
 }  // namespace rivage

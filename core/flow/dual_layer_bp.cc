@@ -21,24 +21,30 @@ constexpr int kMaxLabels = 161;  // radius 80
 template <int kN>
 class DualLayerSolver {
  public:
-  explicit DualLayerSolver(const BpProblem& pb)
-      : pb_(pb), n_(kN > 0 ? kN : pb.num_labels()), w_(pb.width), h_(pb.height), p_(w_ * h_) {
+  DualLayerSolver(const BpProblem& pb, BpWorkspace* ws)
+      : pb_(pb), n_(kN > 0 ? kN : pb.num_labels()), w_(pb.width), h_(pb.height), p_(w_ * h_),
+        ws_(ws != nullptr ? ws : &own_),
+        msg_{{&ws_->buffers[0], &ws_->buffers[1], &ws_->buffers[2], &ws_->buffers[3]},
+             {&ws_->buffers[4], &ws_->buffers[5], &ws_->buffers[6], &ws_->buffers[7]}},
+        cross_{&ws_->buffers[8], &ws_->buffers[9]},
+        self_{&ws_->buffers[10], &ws_->buffers[11]},
+        base_(&ws_->buffers[12]) {
     threads_ = flow_internal::ResolveThreads(pb.num_threads);
     // Thread start-up costs more than a small image's sweep.
     if (static_cast<long>(p_) * n_ < 20000) threads_ = 1;
     const size_t size = static_cast<size_t>(p_) * n_;
+    base_->resize(size);
     for (int layer = 0; layer < 2; ++layer) {
-      for (auto& m : msg_[layer]) m.assign(size, 0.0f);
-      cross_[layer].assign(size, 0.0f);
-      base_.resize(size);
-      self_[layer].resize(size);
+      for (auto* m : msg_[layer]) m->assign(size, 0.0f);
+      cross_[layer]->assign(size, 0.0f);
+      self_[layer]->resize(size);
       centre_[layer].assign(p_, 0);
       const int* c = layer == 0 ? pb.centre_u : pb.centre_v;
       if (c != nullptr) std::copy(c, c + p_, centre_[layer].begin());
+      float* self = self_[layer]->data();
       for (int p = 0; p < p_; ++p) {
         for (int l = 0; l < n_; ++l) {
-          self_[layer][static_cast<size_t>(p) * n_ + l] =
-              pb.eta * static_cast<float>(std::abs(centre_[layer][p] + l - pb.radius));
+          self[static_cast<size_t>(p) * n_ + l] = pb.eta * static_cast<float>(std::abs(centre_[layer][p] + l - pb.radius));
         }
       }
     }
@@ -120,10 +126,10 @@ class DualLayerSolver {
   // the sweeps along one axis run; each sweep then adds one message.
   inline void Base(int layer, int p, int da, int db, float* base) const {
     const size_t o = static_cast<size_t>(p) * n_;
-    const float* s = self_[layer].data() + o;
-    const float* c = cross_[layer].data() + o;
-    const float* ma = msg_[layer][da].data() + o;
-    const float* mb = msg_[layer][db].data() + o;
+    const float* s = self_[layer]->data() + o;
+    const float* c = cross_[layer]->data() + o;
+    const float* ma = msg_[layer][da]->data() + o;
+    const float* mb = msg_[layer][db]->data() + o;
     for (int l = 0; l < n_; ++l) base[l] = s[l] + c[l] + ma[l] + mb[l];
   }
 
@@ -133,8 +139,8 @@ class DualLayerSolver {
   void SweepHorizontal(int layer) {
     constexpr int kRows = 4;
     const int* c = centre_[layer].data();
-    float* from_left = msg_[layer][kFromLeft].data();
-    float* from_right = msg_[layer][kFromRight].data();
+    float* from_left = msg_[layer][kFromLeft]->data();
+    float* from_right = msg_[layer][kFromRight]->data();
     const int n = n_;
     const int blocks = (h_ + kRows - 1) / kRows;
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
@@ -174,9 +180,9 @@ class DualLayerSolver {
   // Down then up along each column, columns split among threads.
   void SweepVertical(int layer) {
     const int* c = centre_[layer].data();
-    float* from_up = msg_[layer][kFromUp].data();
-    float* from_down = msg_[layer][kFromDown].data();
-    float* base = base_.data();
+    float* from_up = msg_[layer][kFromUp]->data();
+    float* from_down = msg_[layer][kFromDown]->data();
+    float* base = base_->data();
     const int n = n_;
     const int chunks = threads_;
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
@@ -209,11 +215,11 @@ class DualLayerSolver {
   // self + all four spatial messages: a layer's belief without the cross message.
   inline void Spatial(int layer, int p, float* h) const {
     const size_t o = static_cast<size_t>(p) * n_;
-    const float* s = self_[layer].data() + o;
-    const float* m0 = msg_[layer][0].data() + o;
-    const float* m1 = msg_[layer][1].data() + o;
-    const float* m2 = msg_[layer][2].data() + o;
-    const float* m3 = msg_[layer][3].data() + o;
+    const float* s = self_[layer]->data() + o;
+    const float* m0 = msg_[layer][0]->data() + o;
+    const float* m1 = msg_[layer][1]->data() + o;
+    const float* m2 = msg_[layer][2]->data() + o;
+    const float* m3 = msg_[layer][3]->data() + o;
     for (int l = 0; l < n_; ++l) h[l] = s[l] + m0[l] + m1[l] + m2[l] + m3[l];
   }
 
@@ -228,7 +234,7 @@ class DualLayerSolver {
       // The sender's belief without what the receiver told it.
       Spatial(from, p, hf);
       const float* d = pb_.data_cost + o * n;
-      float* out = cross_[to_layer].data() + o;
+      float* out = cross_[to_layer]->data() + o;
       if (to_layer == 1) {  // out[lv] = min_lu D[lv][lu] + hu[lu]
         for (int lv = 0; lv < n; ++lv) {
           const float* row = d + static_cast<size_t>(lv) * n;
@@ -282,22 +288,25 @@ class DualLayerSolver {
   const int w_, h_, p_;
   int threads_ = 1;
   using Buffer = std::vector<float, HugePageAllocator<float>>;
-  Buffer msg_[2][4];  // [layer][direction the message came from]
-  Buffer cross_[2];   // message received by a layer from the other one
-  Buffer self_[2];    // η |displacement|
+  BpWorkspace own_;  // used when the caller gives no workspace
+  BpWorkspace* ws_;
+  Buffer* msg_[2][4];  // [layer][direction the message came from]
+  Buffer* cross_[2];   // message received by a layer from the other one
+  Buffer* self_[2];    // η |displacement|
+  Buffer* base_;       // scratch of SweepVertical
   std::vector<int> centre_[2];
-  Buffer base_;       // scratch of SweepVertical
 };
 
 template <int kN>
-BpSolution Run(const BpProblem& pb, const FeedbackStage* stage, double begin, double end) {
-  DualLayerSolver<kN> solver(pb);
+BpSolution Run(const BpProblem& pb, const FeedbackStage* stage, double begin, double end, BpWorkspace* ws) {
+  DualLayerSolver<kN> solver(pb, ws);
   return solver.Solve(stage, begin, end);
 }
 
 }  // namespace
 
-BpSolution SolveDualLayerBp(const BpProblem& pb, const FeedbackStage* stage, double begin, double end) {
+BpSolution SolveDualLayerBp(const BpProblem& pb, const FeedbackStage* stage, double begin, double end,
+                            BpWorkspace* ws) {
   RIVAGE_CHECK(pb.width > 0 && pb.height > 0, "dual-layer BP: empty problem");
   RIVAGE_CHECK(pb.radius >= 0 && pb.num_labels() <= kMaxLabels,
                "dual-layer BP: search radius must be in [0, 80]");
@@ -305,14 +314,14 @@ BpSolution SolveDualLayerBp(const BpProblem& pb, const FeedbackStage* stage, dou
   RIVAGE_CHECK(pb.alpha >= 0 && pb.truncation >= 0 && pb.eta >= 0,
                "dual-layer BP: alpha, d and eta must be >= 0");
   switch (pb.num_labels()) {
-    case 3: return Run<3>(pb, stage, begin, end);
-    case 5: return Run<5>(pb, stage, begin, end);
-    case 7: return Run<7>(pb, stage, begin, end);
-    case 9: return Run<9>(pb, stage, begin, end);
-    case 11: return Run<11>(pb, stage, begin, end);
-    case 13: return Run<13>(pb, stage, begin, end);
-    case 21: return Run<21>(pb, stage, begin, end);
-    default: return Run<0>(pb, stage, begin, end);
+    case 3: return Run<3>(pb, stage, begin, end, ws);
+    case 5: return Run<5>(pb, stage, begin, end, ws);
+    case 7: return Run<7>(pb, stage, begin, end, ws);
+    case 9: return Run<9>(pb, stage, begin, end, ws);
+    case 11: return Run<11>(pb, stage, begin, end, ws);
+    case 13: return Run<13>(pb, stage, begin, end, ws);
+    case 21: return Run<21>(pb, stage, begin, end, ws);
+    default: return Run<0>(pb, stage, begin, end, ws);
   }
 }
 

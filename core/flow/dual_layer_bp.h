@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "core/flow/huge_page_allocator.h"
+
 namespace rivage {
 
 class FeedbackStage;
@@ -43,13 +45,26 @@ struct BpSolution {
   std::vector<double> energy_per_iteration;
 };
 
+// Scratch memory of the solver, reusable across calls (e.g. the levels of one pyramid):
+// fresh pages are expensive to fault in, so reserve once for the largest level.
+struct BpWorkspace {
+  static constexpr int kBuffers = 13;  // 8 spatial + 2 cross + 2 self messages + 1 scratch
+  std::vector<float, HugePageAllocator<float>> buffers[kBuffers];
+  std::vector<float, HugePageAllocator<float>> data_cost;  // the caller's D_p(l_u, l_v)
+  // Reserves room for problems of up to `values` = pixels × labels per layer.
+  void Reserve(size_t values) {
+    for (auto& b : buffers) b.reserve(values);
+  }
+};
+
 // Min-sum BP with forward/backward sweeps per layer (the O(n) truncated-L1 distance transform
 // for spatial messages, an n² min for the u↔v message). Unlike the original release, returns
 // the lowest-energy labelling seen over the iterations, not the last one. Throws
 // rivage::Cancelled through `stage` when cancelled; reports iterations as progress from
 // progress_begin to progress_end of the stage.
 BpSolution SolveDualLayerBp(const BpProblem& problem, const FeedbackStage* stage = nullptr,
-                            double progress_begin = 0.0, double progress_end = 1.0);
+                            double progress_begin = 0.0, double progress_end = 1.0,
+                            BpWorkspace* workspace = nullptr);
 
 // The energy above for given labels (the exact objective the solver minimises).
 double DualLayerEnergy(const BpProblem& problem, const int* label_u, const int* label_v);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/flow/dual_layer_bp.h"
 #include "core/flow/parallel.h"
 #include "core/util/error.h"
 #include "core/util/feedback.h"
@@ -44,12 +45,18 @@ LocalSearchResult LocalSearch(const LocalSearchFrames& frames, const LocalSearch
   const int top = options.flow.pyramid_levels - 1;
   std::vector<double> energy(static_cast<size_t>(n) * n, std::numeric_limits<double>::quiet_NaN());
   const FeedbackStage cancel_only(feedback, 0.2, 0.2);
+  std::vector<BpWorkspace> workspaces(threads);  // one per thread, reused across pairs
 #pragma omp parallel for schedule(dynamic) num_threads(threads) if (threads > 1)
   for (int k = 0; k < n * n; ++k) {
     const SiftPyramid& a = pyramids[k / n];
     const SiftPyramid& b = pyramids[n + k % n];
     if (a.levels.empty() || b.levels.empty() || cancel_only.IsCancelled()) continue;
-    energy[k] = SiftFlowOnPyramids(a, b, cv::Mat(), single, top, nullptr).energy;
+#ifdef _OPENMP
+    BpWorkspace* ws = &workspaces[omp_get_thread_num()];
+#else
+    BpWorkspace* ws = &workspaces[0];
+#endif
+    energy[k] = SiftFlowOnPyramids(a, b, cv::Mat(), single, top, nullptr, ws).energy;
   }
   cancel_only.ThrowIfCancelled();
   LocalSearchResult result;

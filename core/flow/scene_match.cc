@@ -43,13 +43,14 @@ SceneDescriptor ComputeSceneDescriptor(const cv::Mat& image, const SceneMatchOpt
   return d;
 }
 
-double SceneMatchingEnergy(const SceneDescriptor& a, const SceneDescriptor& b, const SceneMatchOptions& options) {
+double SceneMatchingEnergy(const SceneDescriptor& a, const SceneDescriptor& b, const SceneMatchOptions& options,
+                           BpWorkspace* workspace) {
   RIVAGE_CHECK(a.sift.width == b.sift.width && a.sift.height == b.sift.height && !a.sift.empty(),
                "scene matching: descriptors differ in size");
   RIVAGE_CHECK(static_cast<int>(a.pyramid.levels.size()) == options.pyramid_levels &&
                    b.pyramid.levels.size() == a.pyramid.levels.size(),
                "scene matching: descriptors were computed with other options");
-  return SiftFlowOnPyramids(a.pyramid, b.pyramid, cv::Mat(), FlowOptions(options), 0, nullptr).energy;
+  return SiftFlowOnPyramids(a.pyramid, b.pyramid, cv::Mat(), FlowOptions(options), 0, nullptr, workspace).energy;
 }
 
 double SceneMatchingEnergy(const cv::Mat& a, const cv::Mat& b, const SceneMatchOptions& options) {

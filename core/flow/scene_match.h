@@ -7,6 +7,8 @@
 
 namespace rivage {
 
+struct BpWorkspace;
+
 // The paper's scene-matching score (§5.3): the energy of a SIFT Flow alignment of two images
 // shrunk to 44 × 30 px; low = same scene. Used to fill coarse-alignment
 // cost matrices, so descriptors are computed once per frame.
@@ -35,8 +37,10 @@ struct SceneDescriptor {
 };
 
 SceneDescriptor ComputeSceneDescriptor(const cv::Mat& image, const SceneMatchOptions& options);
-// Energy of aligning b onto a (single thread: cost matrices parallelise over pairs).
-double SceneMatchingEnergy(const SceneDescriptor& a, const SceneDescriptor& b, const SceneMatchOptions& options);
+// Energy of aligning b onto a (single thread: cost matrices parallelise over pairs; give
+// each thread a workspace to reuse its memory across pairs).
+double SceneMatchingEnergy(const SceneDescriptor& a, const SceneDescriptor& b, const SceneMatchOptions& options,
+                           BpWorkspace* workspace = nullptr);
 double SceneMatchingEnergy(const cv::Mat& a, const cv::Mat& b, const SceneMatchOptions& options);
 
 }  // namespace rivage

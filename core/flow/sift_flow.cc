@@ -57,9 +57,9 @@ void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int
       }
     }
   }
-  // Median of in-image costs from a regular sample.
+  // Median of in-image costs from a regular sample (8k values estimate it well).
   std::vector<float> sample;
-  const size_t total = cost->size(), step = std::max<size_t>(1, total / 200000);
+  const size_t total = cost->size(), step = std::max<size_t>(1, total / 8192);
   sample.reserve(total / step + 1);
   for (size_t i = 0; i < total; i += step) {
     if (out[i] >= 0) sample.push_back(out[i]);
@@ -70,6 +70,21 @@ void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int
     median = sample[sample.size() / 2];
   }
   const bool weighted = !weights.empty();
+  if (!weighted && cap <= 0) {  // only the outside entries change
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const int p = y * w + x;
+        if (x + cu[p] - radius >= 0 && x + cu[p] + radius < b.width && y + cv[p] - radius >= 0 &&
+            y + cv[p] + radius < b.height) {
+          continue;  // the whole window lies inside b
+        }
+        float* o = out + static_cast<size_t>(p) * nn;
+        for (int i = 0; i < nn; ++i) o[i] = o[i] < 0 ? median : o[i];
+      }
+    }
+    return;
+  }
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (int p = 0; p < w * h; ++p) {
     const float wt = weighted ? weights.ptr<float>(p / w)[p % w] : 1.0f;
@@ -164,7 +179,8 @@ SiftPyramid BuildSiftPyramid(const cv::Mat& image, const SiftFlowOptions& option
 }
 
 SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, const cv::Mat& mask,
-                                  const SiftFlowOptions& options, int first_level, const FeedbackStage* stage) {
+                                  const SiftFlowOptions& options, int first_level, const FeedbackStage* stage,
+                                  BpWorkspace* caller_workspace) {
   options.Check();
   const int levels = static_cast<int>(a.levels.size());
   RIVAGE_CHECK(levels >= 1 && b.levels.size() == a.levels.size(), "SIFT Flow: pyramids differ in depth");
@@ -177,13 +193,25 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
   Timer total_timer;
   SiftFlowResult result;
   std::vector<int> fu, fv, cu, cv;
-  std::vector<float, HugePageAllocator<float>> cost;
   int fw = 0, fh = 0;
   // Work per level grows ~4× per finer level; weights for progress.
   double work_total = 0, work_done = 0;
   for (int k = levels - 1; k >= first_level; --k) work_total += std::pow(4.0, levels - 1 - k);
   cv::Mat weights;
   BpProblem pb;
+  // One allocation per buffer for the whole pyramid, sized for its largest level.
+  BpWorkspace own_workspace;
+  BpWorkspace& workspace = caller_workspace != nullptr ? *caller_workspace : own_workspace;
+  size_t max_values = 0, max_cost = 0;
+  for (int k = levels - 1; k >= first_level; --k) {
+    const size_t pixels = static_cast<size_t>(a.levels[k].width) * a.levels[k].height;
+    const size_t n = 2 * options.RadiusAt(k, levels) + 1;
+    max_values = std::max(max_values, pixels * n);
+    max_cost = std::max(max_cost, pixels * n * n);
+  }
+  workspace.Reserve(max_values);
+  std::vector<float, HugePageAllocator<float>>& cost = workspace.data_cost;
+  cost.reserve(max_cost);
   for (int k = levels - 1; k >= first_level; --k) {
     Timer level_timer;
     const SiftImage& sa = a.levels[k];
@@ -215,7 +243,8 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
     pb.patience = options.patience;
     pb.num_threads = options.num_threads;
     const double level_work = std::pow(4.0, levels - 1 - k);
-    const BpSolution sol = SolveDualLayerBp(pb, stage, work_done / work_total, (work_done + level_work) / work_total);
+    const BpSolution sol =
+        SolveDualLayerBp(pb, stage, work_done / work_total, (work_done + level_work) / work_total, &workspace);
     fu.resize(static_cast<size_t>(w) * h);
     fv.resize(static_cast<size_t>(w) * h);
     for (int p = 0; p < w * h; ++p) {

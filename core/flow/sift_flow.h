@@ -11,6 +11,7 @@ namespace rivage {
 
 class Feedback;
 class FeedbackStage;
+struct BpWorkspace;
 
 // SIFT Flow (Liu, Yuen & Torralba, TPAMI 2011) as tailored in the paper (§6.2, §6.3).
 // Defaults are those of the original release's demo; see docs/benchmarks.md for what they
@@ -81,10 +82,11 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
 
 // The same on prebuilt pyramids (local search reuses them). first_level > 0 stops early at
 // that level (e.g. first_level = levels − 1: top level only); the flow is then at that
-// level's size. No consistency check here.
+// level's size. No consistency check here. workspace (optional): solver memory kept by the
+// caller across calls (loops over many pairs), one per thread.
 SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, const cv::Mat& mask,
                                   const SiftFlowOptions& options, int first_level,
-                                  const FeedbackStage* stage);
+                                  const FeedbackStage* stage, BpWorkspace* workspace = nullptr);
 
 // The SIFT Flow energy of any integer flow (e.g. another method's, rounded) between two
 // descriptor images, with the options' parameters at level 0: lets baselines be compared on
