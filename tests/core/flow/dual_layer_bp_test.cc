@@ -187,6 +187,21 @@ TEST(DualLayerBp, SmoothnessFillsInAmbiguousPixels) {
   for (int p = 0; p < w; ++p) EXPECT_EQ(sol.label_u[p], 3) << p;
 }
 
+TEST(DualLayerBp, WorkspaceReuseGivesTheSameResult) {
+  const std::vector<float> big = RandomCosts(30, 5, false, 41, 30.0f);
+  const std::vector<float> small = RandomCosts(6, 3, false, 42, 30.0f);
+  const BpProblem pa = Problem(6, 5, 2, big), pb = Problem(3, 2, 1, small);
+  BpWorkspace ws;
+  const BpSolution a1 = SolveDualLayerBp(pa, nullptr, 0, 1, &ws);
+  const BpSolution b1 = SolveDualLayerBp(pb, nullptr, 0, 1, &ws);  // smaller, stale data around
+  const BpSolution a2 = SolveDualLayerBp(pa, nullptr, 0, 1, &ws);
+  const BpSolution b2 = SolveDualLayerBp(pb);
+  EXPECT_EQ(a1.label_u, a2.label_u);
+  EXPECT_EQ(a1.label_v, a2.label_v);
+  EXPECT_EQ(b1.label_u, b2.label_u);
+  EXPECT_DOUBLE_EQ(b1.energy, b2.energy);
+}
+
 TEST(DualLayerBp, CancelThrows) {
   const std::vector<float> cost = RandomCosts(16, 5, false, 5, 10.0f);
   const BpProblem pb = Problem(4, 4, 2, cost);
