@@ -15,7 +15,6 @@ namespace {
 
 constexpr int kMaxLabels = 161;  // radius 80
 
-
 // kN > 0: label count known at compile time (loops unrolled and vectorised);
 // kN == 0: run-time count, for unusual radii.
 template <int kN>
