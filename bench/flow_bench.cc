@@ -25,7 +25,8 @@
 namespace {
 
 const std::string kAloe = "/usr/share/doc/opencv-doc/examples/data/";
-const std::string kSymphony = std::string(RIVAGE_SOURCE_DIR) + "/../shared/data/symphony-sample/140106/0005/";
+const std::string kSymphony =
+    std::string(RIVAGE_SOURCE_DIR) + "/../shared/data/symphony-sample/140106/0005/";
 
 struct Pair {
   cv::Mat a, b;
@@ -53,12 +54,13 @@ const Pair& GetPair(int which, int w, int h) {
 }
 
 void SetSize(benchmark::State& state, int which) {
-  state.SetLabel(std::string(which == 0 ? "aloe " : "symphony ") + std::to_string(state.range(1)) + "x" +
-                 std::to_string(state.range(2)));
+  state.SetLabel(std::string(which == 0 ? "aloe " : "symphony ") + std::to_string(state.range(1)) +
+                 "x" + std::to_string(state.range(2)));
 }
 
 void BM_SiftFlow(benchmark::State& state) {
-  const Pair& p = GetPair(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+  const Pair& p = GetPair(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                          static_cast<int>(state.range(2)));
   rivage::SiftFlowOptions o;
   o.consistency_threshold = state.range(3) ? 1.0f : 0.0f;
   double energy = 0;
@@ -68,7 +70,8 @@ void BM_SiftFlow(benchmark::State& state) {
 }
 
 void BM_SiftFlowOriginalSchedule(benchmark::State& state) {
-  const Pair& p = GetPair(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+  const Pair& p = GetPair(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                          static_cast<int>(state.range(2)));
   rivage::SiftFlowOptions o;
   o.consistency_threshold = 0;
   o.patience = 0;  // every iteration, as the release
@@ -79,13 +82,16 @@ void BM_SiftFlowOriginalSchedule(benchmark::State& state) {
 }
 
 void BM_DenseSift(benchmark::State& state) {
-  const Pair& p = GetPair(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
-  for (auto _ : state) benchmark::DoNotOptimize(rivage::ComputeDenseSift(p.a, rivage::DenseSiftOptions()).data.data());
+  const Pair& p = GetPair(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                          static_cast<int>(state.range(2)));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(rivage::ComputeDenseSift(p.a, rivage::DenseSiftOptions()).data.data());
   SetSize(state, static_cast<int>(state.range(0)));
 }
 
 void BM_Dis(benchmark::State& state) {
-  const Pair& p = GetPair(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+  const Pair& p = GetPair(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                          static_cast<int>(state.range(2)));
   cv::Mat ga, gb, flow;
   cv::cvtColor(p.a, ga, cv::COLOR_BGR2GRAY);
   cv::cvtColor(p.b, gb, cv::COLOR_BGR2GRAY);
@@ -95,7 +101,8 @@ void BM_Dis(benchmark::State& state) {
 }
 
 void BM_Farneback(benchmark::State& state) {
-  const Pair& p = GetPair(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+  const Pair& p = GetPair(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                          static_cast<int>(state.range(2)));
   cv::Mat ga, gb, flow;
   cv::cvtColor(p.a, ga, cv::COLOR_BGR2GRAY);
   cv::cvtColor(p.b, gb, cv::COLOR_BGR2GRAY);
@@ -104,7 +111,8 @@ void BM_Farneback(benchmark::State& state) {
 }
 
 void BM_DeepFlow(benchmark::State& state) {
-  const Pair& p = GetPair(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+  const Pair& p = GetPair(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                          static_cast<int>(state.range(2)));
   cv::Mat ga, gb, flow;
   cv::cvtColor(p.a, ga, cv::COLOR_BGR2GRAY);
   cv::cvtColor(p.b, gb, cv::COLOR_BGR2GRAY);
@@ -130,7 +138,8 @@ void BM_SceneMatchScore(benchmark::State& state) {
 void BM_LocalSearch(benchmark::State& state) {
   const int w = static_cast<int>(state.range(1)), h = static_cast<int>(state.range(2));
   std::vector<cv::Mat> frames;
-  for (int i = 783; i <= 789; ++i) frames.push_back(rivage::ResizeArea(Load(kSymphony + "0" + std::to_string(i) + ".jpg"), w, h));
+  for (int i = 783; i <= 789; ++i)
+    frames.push_back(rivage::ResizeArea(Load(kSymphony + "0" + std::to_string(i) + ".jpg"), w, h));
   rivage::LocalSearchOptions o;
   // Frames here are ~0.1 s apart: map the offsets onto neighbouring frames.
   auto source = [&](int which, double offset) {
@@ -147,7 +156,8 @@ void BM_LocalSearch(benchmark::State& state) {
       benchmark::DoNotOptimize(rivage::LocalSearch(source, top).best);
     }
   }
-  state.SetLabel("symphony " + std::to_string(w) + "x" + std::to_string(h) + (state.range(3) ? " +full" : " top only"));
+  state.SetLabel("symphony " + std::to_string(w) + "x" + std::to_string(h) +
+                 (state.range(3) ? " +full" : " top only"));
 }
 
 void Sizes(benchmark::internal::Benchmark* b) {
@@ -161,14 +171,26 @@ void Sizes(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK(BM_SiftFlow)->Apply(Sizes);
-BENCHMARK(BM_SiftFlow)->Args({0, 320, 240, 1})->Args({1, 704, 480, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_SiftFlowOriginalSchedule)->Args({0, 320, 240, 0})->Args({1, 704, 480, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SiftFlow)
+    ->Args({0, 320, 240, 1})
+    ->Args({1, 704, 480, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_SiftFlowOriginalSchedule)
+    ->Args({0, 320, 240, 0})
+    ->Args({1, 704, 480, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_DenseSift)->Apply(Sizes);
 BENCHMARK(BM_Dis)->Apply(Sizes);
 BENCHMARK(BM_Farneback)->Apply(Sizes);
 BENCHMARK(BM_DeepFlow)->Apply(Sizes);
 BENCHMARK(BM_SceneMatchScore)->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK(BM_LocalSearch)->Args({1, 320, 240, 0})->Args({1, 704, 480, 0})->Args({1, 320, 240, 1})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LocalSearch)
+    ->Args({1, 320, 240, 0})
+    ->Args({1, 704, 480, 0})
+    ->Args({1, 320, 240, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 BENCHMARK_MAIN();

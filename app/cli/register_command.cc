@@ -85,24 +85,31 @@ double MedianSeconds(int runs, F&& f) {
 }  // namespace
 
 int RunRegister(int argc, char** argv) {
-  ArgParser args("register A B --out DIR",
-                 "Registers image B onto image A with SIFT Flow (shore-biased with --mask) and writes\n"
-                 "flow.flo (A's pixels -> B, Middlebury format), warped.png (B warped onto A), cost.png,\n"
-                 "consistency.png, flicker.gif and report.json into DIR.");
+  ArgParser args(
+      "register A B --out DIR",
+      "Registers image B onto image A with SIFT Flow (shore-biased with --mask) and writes\n"
+      "flow.flo (A's pixels -> B, Middlebury format), warped.png (B warped onto A), cost.png,\n"
+      "consistency.png, flicker.gif and report.json into DIR.");
   args.AddPositional("A", "reference image");
   args.AddPositional("B", "image registered onto A");
   args.AddOption("out", "DIR", "output folder (created)");
-  args.AddOption("mask", "M.png", "shore mask in A's frame: 8-bit, nonzero = shore (data term x1.5)");
+  args.AddOption("mask", "M.png",
+                 "shore mask in A's frame: 8-bit, nonzero = shore (data term x1.5)");
   args.AddOption("size", "WxH", "resize both images to exactly WxH first (area interpolation)");
   args.AddOption("levels", "N", "pyramid levels", "4");
   args.AddOption("threads", "N", "threads, 0 = all cores", "0");
-  args.AddOption("tolerance", "T", "a level stops when its energy gains less than T (relative)", "1e-3");
-  args.AddOption("patience", "K", "for K iterations in a row; 0 = every iteration, as the original", "3");
+  args.AddOption("tolerance", "T", "a level stops when its energy gains less than T (relative)",
+                 "1e-3");
+  args.AddOption("patience", "K", "for K iterations in a row; 0 = every iteration, as the original",
+                 "3");
   args.AddFlag("no-consistency", "skip the backward flow and the forward-backward check");
-  args.AddFlag("bench", "also time OpenCV's DIS, Farneback and DeepFlow on the pair and print a table");
+  args.AddFlag("bench",
+               "also time OpenCV's DIS, Farneback and DeepFlow on the pair and print a table");
   args.AddOption("runs", "N", "with --bench: timed runs per method (median)", "3");
-  args.AddOption("truth-disparity", "GT.png", "with --bench: stereo ground truth (8-bit, 0 = unknown) for EPE");
-  args.AddOption("truth-flo", "T.flo", "with --bench: dense ground-truth flow (at the registered size) for EPE");
+  args.AddOption("truth-disparity", "GT.png",
+                 "with --bench: stereo ground truth (8-bit, 0 = unknown) for EPE");
+  args.AddOption("truth-flo", "T.flo",
+                 "with --bench: dense ground-truth flow (at the registered size) for EPE");
   args.AddFlag("quiet", "no progress bar");
   if (const int code = HandleParse(args, argc, argv); code >= 0) return code;
   if (!args.Has("out")) {
@@ -123,8 +130,8 @@ int RunRegister(int argc, char** argv) {
     a = ResizeArea(a, w, h);
     b = ResizeArea(b, w, h);
   } else if (a.size() != b.size()) {
-    throw Error(StringPrintf("%s is %dx%d but %s is %dx%d: give --size WxH to register them", path_a.c_str(), a.cols,
-                             a.rows, path_b.c_str(), b.cols, b.rows));
+    throw Error(StringPrintf("%s is %dx%d but %s is %dx%d: give --size WxH to register them",
+                             path_a.c_str(), a.cols, a.rows, path_b.c_str(), b.cols, b.rows));
   }
   cv::Mat mask;
   if (args.Has("mask")) {
@@ -132,8 +139,8 @@ int RunRegister(int argc, char** argv) {
     mask = ReadImage(path_m, cv::IMREAD_GRAYSCALE);
     if (mask.size() != a.size()) {
       if (!args.Has("size")) {
-        throw Error(StringPrintf("%s is %dx%d, not the size of %s (%dx%d)", path_m.c_str(), mask.cols, mask.rows,
-                                 path_a.c_str(), a.cols, a.rows));
+        throw Error(StringPrintf("%s is %dx%d, not the size of %s (%dx%d)", path_m.c_str(),
+                                 mask.cols, mask.rows, path_a.c_str(), a.cols, a.rows));
       }
       cv::resize(mask, mask, a.size(), 0, 0, cv::INTER_NEAREST);
     }
@@ -170,7 +177,8 @@ int RunRegister(int argc, char** argv) {
   if (args.Flag("bench")) {
     const int runs = std::max(1, args.GetInt("runs"));
     cv::Mat truth_disp, truth_flo;
-    if (args.Has("truth-disparity")) truth_disp = ReadImage(args.Get("truth-disparity"), cv::IMREAD_GRAYSCALE);
+    if (args.Has("truth-disparity"))
+      truth_disp = ReadImage(args.Get("truth-disparity"), cv::IMREAD_GRAYSCALE);
     if (args.Has("truth-flo")) truth_flo = ReadFlo(args.Get("truth-flo"));
     const SiftPyramid pa = BuildSiftPyramid(a, options), pb = BuildSiftPyramid(b, options);
     auto add_row = [&](const std::string& name, double seconds, const cv::Mat& flow) {
@@ -200,19 +208,24 @@ int RunRegister(int argc, char** argv) {
     cv::Ptr<cv::DISOpticalFlow> dis = cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM);
     t = MedianSeconds(runs, [&] { dis->calc(ga, gb, flow); });
     add_row("opencv-dis-medium", t, flow);
-    t = MedianSeconds(runs, [&] { cv::calcOpticalFlowFarneback(ga, gb, flow, 0.5, 5, 15, 5, 7, 1.5, 0); });
+    t = MedianSeconds(
+        runs, [&] { cv::calcOpticalFlowFarneback(ga, gb, flow, 0.5, 5, 15, 5, 7, 1.5, 0); });
     add_row("opencv-farneback", t, flow);
     cv::Ptr<cv::DenseOpticalFlow> deep = cv::optflow::createOptFlow_DeepFlow();
     t = MedianSeconds(runs, [&] { deep->calc(ga, gb, flow); });
     add_row("opencv-deepflow", t, flow);
-    std::printf("pair %s / %s at %dx%d, %d run(s) each (median)\n", path_a.c_str(), path_b.c_str(), a.cols, a.rows, runs);
-    std::printf("%-26s %10s %14s %10s %10s %10s\n", "method", "time_s", "siftflow_E", "med_EPE", "<=1px", "<=3px");
+    std::printf("pair %s / %s at %dx%d, %d run(s) each (median)\n", path_a.c_str(), path_b.c_str(),
+                a.cols, a.rows, runs);
+    std::printf("%-26s %10s %14s %10s %10s %10s\n", "method", "time_s", "siftflow_E", "med_EPE",
+                "<=1px", "<=3px");
     for (const BenchRow& row : rows) {
       if (row.has_error) {
-        std::printf("%-26s %10.4f %14.4g %10.3f %9.1f%% %9.1f%%\n", row.method.c_str(), row.seconds, row.energy,
-                    row.error.median_epe, 100 * row.error.within_1px, 100 * row.error.within_3px);
+        std::printf("%-26s %10.4f %14.4g %10.3f %9.1f%% %9.1f%%\n", row.method.c_str(), row.seconds,
+                    row.energy, row.error.median_epe, 100 * row.error.within_1px,
+                    100 * row.error.within_3px);
       } else {
-        std::printf("%-26s %10.4f %14.4g %10s %10s %10s\n", row.method.c_str(), row.seconds, row.energy, "-", "-", "-");
+        std::printf("%-26s %10.4f %14.4g %10s %10s %10s\n", row.method.c_str(), row.seconds,
+                    row.energy, "-", "-", "-");
       }
     }
   }
@@ -230,23 +243,40 @@ int RunRegister(int argc, char** argv) {
   json.Field("time_s", process_timer.ElapsedSeconds());
   json.Key("levels").BeginArray();
   for (const SiftFlowLevel& l : result.levels) {
-    json.BeginObject().Field("width", l.width).Field("height", l.height).Field("radius", l.radius)
-        .Field("iterations", l.iterations).Field("energy", l.energy).Field("seconds", l.seconds).EndObject();
+    json.BeginObject()
+        .Field("width", l.width)
+        .Field("height", l.height)
+        .Field("radius", l.radius)
+        .Field("iterations", l.iterations)
+        .Field("energy", l.energy)
+        .Field("seconds", l.seconds)
+        .EndObject();
   }
   json.EndArray();
-  json.Key("options").BeginObject().Field("alpha", static_cast<double>(options.alpha))
-      .Field("d", static_cast<double>(options.truncation)).Field("eta", static_cast<double>(options.eta))
-      .Field("pyramid_levels", options.pyramid_levels).Field("top_radius", options.top_radius)
-      .Field("lower_radius", options.lower_radius).Field("top_iterations", options.top_iterations)
-      .Field("lower_iterations", options.lower_iterations).Field("mask_weight", static_cast<double>(options.mask_weight))
+  json.Key("options")
+      .BeginObject()
+      .Field("alpha", static_cast<double>(options.alpha))
+      .Field("d", static_cast<double>(options.truncation))
+      .Field("eta", static_cast<double>(options.eta))
+      .Field("pyramid_levels", options.pyramid_levels)
+      .Field("top_radius", options.top_radius)
+      .Field("lower_radius", options.lower_radius)
+      .Field("top_iterations", options.top_iterations)
+      .Field("lower_iterations", options.lower_iterations)
+      .Field("mask_weight", static_cast<double>(options.mask_weight))
       .EndObject();
   if (!rows.empty()) {
     json.Key("bench").BeginArray();
     for (const BenchRow& row : rows) {
-      json.BeginObject().Field("method", row.method).Field("seconds", row.seconds).Field("siftflow_energy", row.energy);
+      json.BeginObject()
+          .Field("method", row.method)
+          .Field("seconds", row.seconds)
+          .Field("siftflow_energy", row.energy);
       if (row.has_error) {
-        json.Field("median_epe", row.error.median_epe).Field("within_1px", row.error.within_1px)
-            .Field("within_3px", row.error.within_3px).Field("pixels", static_cast<int64_t>(row.error.pixels));
+        json.Field("median_epe", row.error.median_epe)
+            .Field("within_1px", row.error.within_1px)
+            .Field("within_3px", row.error.within_3px)
+            .Field("pixels", static_cast<int64_t>(row.error.pixels));
       }
       json.EndObject();
     }
@@ -255,9 +285,11 @@ int RunRegister(int argc, char** argv) {
   json.EndObject();
   WriteTextFile(JoinPath(out, "report.json"), json.str() + "\n");
   if (!args.Flag("bench")) {
-    std::printf("registered %s onto %s (%dx%d): energy %.6g, consistency %s, %.3f s\n", path_b.c_str(), path_a.c_str(),
-                a.cols, a.rows, result.energy,
-                result.consistent_fraction >= 0 ? StringPrintf("%.3f", result.consistent_fraction).c_str() : "n/a",
+    std::printf("registered %s onto %s (%dx%d): energy %.6g, consistency %s, %.3f s\n",
+                path_b.c_str(), path_a.c_str(), a.cols, a.rows, result.energy,
+                result.consistent_fraction >= 0
+                    ? StringPrintf("%.3f", result.consistent_fraction).c_str()
+                    : "n/a",
                 process_timer.ElapsedSeconds());
   }
   return kExitOk;

@@ -8,7 +8,6 @@
 #include "core/flow/parallel.h"
 #include "core/util/error.h"
 
-
 namespace rivage {
 namespace {
 
@@ -20,7 +19,8 @@ constexpr int kCells = 4;
 void DenseSiftOptions::Check() const {
   RIVAGE_CHECK(cell_size >= 1 && cell_size <= 16, "dense SIFT: cell_size must be in [1, 16]");
   RIVAGE_CHECK(blur_sigma >= 0, "dense SIFT: blur_sigma must be >= 0");
-  RIVAGE_CHECK(blur_sigma == 0 || (blur_size >= 1 && blur_size % 2 == 1), "dense SIFT: blur_size must be odd");
+  RIVAGE_CHECK(blur_sigma == 0 || (blur_size >= 1 && blur_size % 2 == 1),
+               "dense SIFT: blur_size must be odd");
   RIVAGE_CHECK(norm_floor > 0, "dense SIFT: norm_floor must be > 0");
 }
 
@@ -75,8 +75,10 @@ SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options
   // gradient is shared between the two nearest cells as in SIFT.
   const int cs = options.cell_size;
   cv::Mat kernel(2 * cs - 1, 1, CV_32F);
-  for (int i = 0; i < 2 * cs - 1; ++i) kernel.at<float>(i) = static_cast<float>(cs - std::abs(i - (cs - 1))) / (cs * cs);
-  for (auto& p : planes) cv::sepFilter2D(p, p, CV_32F, kernel, kernel, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+  for (int i = 0; i < 2 * cs - 1; ++i)
+    kernel.at<float>(i) = static_cast<float>(cs - std::abs(i - (cs - 1))) / (cs * cs);
+  for (auto& p : planes)
+    cv::sepFilter2D(p, p, CV_32F, kernel, kernel, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
   // Interleave: 8 bins contiguous per pixel, so one cell is one 32-byte read.
   std::vector<float, HugePageAllocator<float>> cells(static_cast<size_t>(w) * h * kBins);
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
@@ -123,7 +125,8 @@ SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options
       }
       // Renormalise to the pre-clip norm: 1 for a normal patch, below 1 for a flat one, so
       // flat patches keep their low contrast.
-      const float out_scale = c2 > 0 ? 255.0f * std::min(1.0f, norm / floor_norm) / std::sqrt(c2) : 0.0f;
+      const float out_scale =
+          c2 > 0 ? 255.0f * std::min(1.0f, norm / floor_norm) / std::sqrt(c2) : 0.0f;
       uint8_t* out = sift.at(x, y);
       for (int k = 0; k < SiftImage::kDims; ++k) {
         out[k] = static_cast<uint8_t>(std::min(255.0f, desc[k] * out_scale + 0.5f));
@@ -162,7 +165,8 @@ SiftImage DownsampleSift(const SiftImage& in, int num_threads) {
       for (int x = 0; x < out.width; ++x) {
         float acc[kD] = {};
         for (int t = -2; t <= 2; ++t) {
-          const float* c = col.data() + static_cast<size_t>(std::clamp(2 * x + t, 0, in.width - 1)) * kD;
+          const float* c =
+              col.data() + static_cast<size_t>(std::clamp(2 * x + t, 0, in.width - 1)) * kD;
           const float wt = k[t + 2];
           for (int d = 0; d < kD; ++d) acc[d] += wt * c[d];
         }

@@ -37,12 +37,15 @@ struct SiftImage {
   std::vector<uint8_t, HugePageAllocator<uint8_t>> data;
 
   bool empty() const { return data.empty(); }
-  const uint8_t* at(int x, int y) const { return data.data() + (static_cast<size_t>(y) * width + x) * kDims; }
+  const uint8_t* at(int x, int y) const {
+    return data.data() + (static_cast<size_t>(y) * width + x) * kDims;
+  }
   uint8_t* at(int x, int y) { return data.data() + (static_cast<size_t>(y) * width + x) * kDims; }
 };
 
 // image: 8-bit gray or BGR (converted to gray). num_threads 0 = all cores.
-SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options, int num_threads = 0);
+SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options,
+                           int num_threads = 0);
 
 // One pyramid step on descriptors (as the original builds its pyramid on SIFT images):
 // a 5×5 Gaussian (σ = 0.67) then ×0.5 decimation; size becomes ceil(w/2) × ceil(h/2).

@@ -21,7 +21,11 @@ template <int kN>
 class DualLayerSolver {
  public:
   DualLayerSolver(const BpProblem& pb, BpWorkspace* ws)
-      : pb_(pb), n_(kN > 0 ? kN : pb.num_labels()), w_(pb.width), h_(pb.height), p_(w_ * h_),
+      : pb_(pb),
+        n_(kN > 0 ? kN : pb.num_labels()),
+        w_(pb.width),
+        h_(pb.height),
+        p_(w_ * h_),
         ws_(ws != nullptr ? ws : &own_),
         msg_{{&ws_->buffers[0], &ws_->buffers[1], &ws_->buffers[2], &ws_->buffers[3]},
              {&ws_->buffers[4], &ws_->buffers[5], &ws_->buffers[6], &ws_->buffers[7]}},
@@ -43,7 +47,8 @@ class DualLayerSolver {
       float* self = self_[layer]->data();
       for (int p = 0; p < p_; ++p) {
         for (int l = 0; l < n_; ++l) {
-          self[static_cast<size_t>(p) * n_ + l] = pb.eta * static_cast<float>(std::abs(centre_[layer][p] + l - pb.radius));
+          self[static_cast<size_t>(p) * n_ + l] =
+              pb.eta * static_cast<float>(std::abs(centre_[layer][p] + l - pb.radius));
         }
       }
     }
@@ -151,7 +156,8 @@ class DualLayerSolver {
         const int y0 = blk * kRows, rows = std::min(kRows, h_ - y0);
         for (int r = 0; r < rows; ++r) {
           for (int x = 0; x < w_; ++x) {
-            Base(layer, (y0 + r) * w_ + x, kFromUp, kFromDown, base.data() + (static_cast<size_t>(r) * w_ + x) * n);
+            Base(layer, (y0 + r) * w_ + x, kFromUp, kFromDown,
+                 base.data() + (static_cast<size_t>(r) * w_ + x) * n);
           }
         }
         for (int x = 0; x + 1 < w_; ++x) {
@@ -297,15 +303,16 @@ class DualLayerSolver {
 };
 
 template <int kN>
-BpSolution Run(const BpProblem& pb, const FeedbackStage* stage, double begin, double end, BpWorkspace* ws) {
+BpSolution Run(const BpProblem& pb, const FeedbackStage* stage, double begin, double end,
+               BpWorkspace* ws) {
   DualLayerSolver<kN> solver(pb, ws);
   return solver.Solve(stage, begin, end);
 }
 
 }  // namespace
 
-BpSolution SolveDualLayerBp(const BpProblem& pb, const FeedbackStage* stage, double begin, double end,
-                            BpWorkspace* ws) {
+BpSolution SolveDualLayerBp(const BpProblem& pb, const FeedbackStage* stage, double begin,
+                            double end, BpWorkspace* ws) {
   RIVAGE_CHECK(pb.width > 0 && pb.height > 0, "dual-layer BP: empty problem");
   RIVAGE_CHECK(pb.radius >= 0 && pb.num_labels() <= kMaxLabels,
                "dual-layer BP: search radius must be in [0, 80]");
@@ -313,14 +320,22 @@ BpSolution SolveDualLayerBp(const BpProblem& pb, const FeedbackStage* stage, dou
   RIVAGE_CHECK(pb.alpha >= 0 && pb.truncation >= 0 && pb.eta >= 0,
                "dual-layer BP: alpha, d and eta must be >= 0");
   switch (pb.num_labels()) {
-    case 3: return Run<3>(pb, stage, begin, end, ws);
-    case 5: return Run<5>(pb, stage, begin, end, ws);
-    case 7: return Run<7>(pb, stage, begin, end, ws);
-    case 9: return Run<9>(pb, stage, begin, end, ws);
-    case 11: return Run<11>(pb, stage, begin, end, ws);
-    case 13: return Run<13>(pb, stage, begin, end, ws);
-    case 21: return Run<21>(pb, stage, begin, end, ws);
-    default: return Run<0>(pb, stage, begin, end, ws);
+    case 3:
+      return Run<3>(pb, stage, begin, end, ws);
+    case 5:
+      return Run<5>(pb, stage, begin, end, ws);
+    case 7:
+      return Run<7>(pb, stage, begin, end, ws);
+    case 9:
+      return Run<9>(pb, stage, begin, end, ws);
+    case 11:
+      return Run<11>(pb, stage, begin, end, ws);
+    case 13:
+      return Run<13>(pb, stage, begin, end, ws);
+    case 21:
+      return Run<21>(pb, stage, begin, end, ws);
+    default:
+      return Run<0>(pb, stage, begin, end, ws);
   }
 }
 

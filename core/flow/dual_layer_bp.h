@@ -23,9 +23,9 @@ struct BpProblem {
   // Per-pixel window centres (displacements); null means all zero.
   const int* centre_u = nullptr;
   const int* centre_v = nullptr;
-  float alpha = 2.0f * 255.0f;      // smoothness slope
+  float alpha = 2.0f * 255.0f;        // smoothness slope
   float truncation = 40.0f * 255.0f;  // smoothness cap d
-  float eta = 0.005f * 255.0f;      // small-displacement weight
+  float eta = 0.005f * 255.0f;        // small-displacement weight
   int iterations = 30;
   // Early stop: after `patience` iterations without lowering the best energy by more than
   // tolerance * |best|. patience <= 0 runs every iteration (the original's behaviour).

@@ -91,8 +91,8 @@ void WriteFlickerGif(const std::string& path, const std::vector<cv::Mat>& frames
     for (int k = 0; k < 3; ++k) out.put(static_cast<char>(i));
   }
   // NETSCAPE2.0 application extension: loop forever.
-  const char loop[] = {'\x21', '\xFF', '\x0B', 'N', 'E', 'T', 'S', 'C', 'A', 'P', 'E', '2', '.', '0',
-                       '\x03', '\x01', '\x00', '\x00', '\x00'};
+  const char loop[] = {'\x21', '\xFF', '\x0B', 'N', 'E',    'T',    'S',    'C',    'A',   'P',
+                       'E',    '2',    '.',    '0', '\x03', '\x01', '\x00', '\x00', '\x00'};
   out.write(loop, sizeof(loop));
   for (const cv::Mat& frame : frames) {
     RIVAGE_CHECK(frame.cols == w && frame.rows == h && frame.depth() == CV_8U,
@@ -116,7 +116,8 @@ void WriteFlickerGif(const std::string& path, const std::vector<cv::Mat>& frames
     Put16(out, h);
     out.put(0);
     out.put(8);
-    const std::vector<uint8_t> data = GifLzwEncode(gray.ptr<uint8_t>(0), static_cast<size_t>(w) * h);
+    const std::vector<uint8_t> data =
+        GifLzwEncode(gray.ptr<uint8_t>(0), static_cast<size_t>(w) * h);
     for (size_t i = 0; i < data.size(); i += 255) {
       const size_t n = std::min<size_t>(255, data.size() - i);
       out.put(static_cast<char>(n));

@@ -17,14 +17,16 @@ constexpr int64_t kMaxFloPixels = int64_t{1} << 28;
 }  // namespace
 
 void WriteFlo(const std::string& path, const cv::Mat& flow) {
-  RIVAGE_CHECK(flow.type() == CV_32FC2 && !flow.empty(), path + ": flow must be a non-empty CV_32FC2 image");
+  RIVAGE_CHECK(flow.type() == CV_32FC2 && !flow.empty(),
+               path + ": flow must be a non-empty CV_32FC2 image");
   std::ofstream out(path, std::ios::binary);
   RIVAGE_CHECK(out.good(), path + ": cannot open for writing");
   const int32_t w = flow.cols, h = flow.rows;
   out.write(reinterpret_cast<const char*>(&kFloMagic), 4);
   out.write(reinterpret_cast<const char*>(&w), 4);
   out.write(reinterpret_cast<const char*>(&h), 4);
-  for (int y = 0; y < h; ++y) out.write(reinterpret_cast<const char*>(flow.ptr<float>(y)), 8 * static_cast<size_t>(w));
+  for (int y = 0; y < h; ++y)
+    out.write(reinterpret_cast<const char*>(flow.ptr<float>(y)), 8 * static_cast<size_t>(w));
   RIVAGE_CHECK(out.good(), path + ": write failed");
 }
 
@@ -41,7 +43,8 @@ cv::Mat ReadFlo(const std::string& path) {
   RIVAGE_CHECK(w > 0 && h > 0 && int64_t{w} * h <= kMaxFloPixels,
                path + ": invalid .flo size " + std::to_string(w) + "x" + std::to_string(h));
   cv::Mat flow(h, w, CV_32FC2);
-  for (int y = 0; y < h; ++y) in.read(reinterpret_cast<char*>(flow.ptr<float>(y)), 8 * static_cast<size_t>(w));
+  for (int y = 0; y < h; ++y)
+    in.read(reinterpret_cast<char*>(flow.ptr<float>(y)), 8 * static_cast<size_t>(w));
   RIVAGE_CHECK(in.good(), path + ": truncated .flo data (expected " + std::to_string(w) + "x" +
                               std::to_string(h) + " vectors)");
   return flow;

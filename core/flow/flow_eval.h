@@ -19,6 +19,7 @@ struct FlowErrorStats {
 FlowErrorStats EvaluateAgainstDisparity(const cv::Mat& flow, const cv::Mat& disparity);
 // Dense truth (CV_32FC2, same size); non-finite or |value| > 1e9 = unknown. valid (optional,
 // CV_8U) restricts the scored pixels, e.g. to the shore.
-FlowErrorStats EvaluateAgainstFlow(const cv::Mat& flow, const cv::Mat& truth, const cv::Mat& valid = cv::Mat());
+FlowErrorStats EvaluateAgainstFlow(const cv::Mat& flow, const cv::Mat& truth,
+                                   const cv::Mat& valid = cv::Mat());
 
 }  // namespace rivage

@@ -18,12 +18,14 @@ cv::Mat WarpByFlow(const cv::Mat& image2, const cv::Mat& flow) {
     for (int x = 0; x < flow.cols; ++x) m[x] = cv::Vec2f(x + f[x][0], y + f[x][1]);
   }
   cv::Mat out;
-  cv::remap(image2, out, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  cv::remap(image2, out, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+            cv::Scalar::all(0));
   return out;
 }
 
 cv::Mat ConsistencyMap(const cv::Mat& fwd, const cv::Mat& bwd, float threshold, double* fraction) {
-  RIVAGE_CHECK(fwd.type() == CV_32FC2 && bwd.type() == CV_32FC2, "consistency: flows must be CV_32FC2");
+  RIVAGE_CHECK(fwd.type() == CV_32FC2 && bwd.type() == CV_32FC2,
+               "consistency: flows must be CV_32FC2");
   cv::Mat out = cv::Mat::zeros(fwd.size(), CV_8U);
   int64_t inside = 0, good = 0;
   for (int y = 0; y < fwd.rows; ++y) {
@@ -52,7 +54,8 @@ cv::Mat CostToImage(const cv::Mat& cost, float full_scale) {
     const float* c = cost.ptr<float>(y);
     uint8_t* o = out.ptr<uint8_t>(y);
     for (int x = 0; x < cost.cols; ++x) {
-      o[x] = c[x] < 0 ? 255 : static_cast<uint8_t>(std::min(255.0f, c[x] * 255.0f / full_scale + 0.5f));
+      o[x] = c[x] < 0 ? 255
+                      : static_cast<uint8_t>(std::min(255.0f, c[x] * 255.0f / full_scale + 0.5f));
     }
   }
   return out;

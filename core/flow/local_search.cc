@@ -15,7 +15,8 @@ void LocalSearchOptions::Check() const {
   flow.Check();
 }
 
-LocalSearchResult LocalSearch(const LocalSearchFrames& frames, const LocalSearchOptions& options, Feedback* feedback) {
+LocalSearchResult LocalSearch(const LocalSearchFrames& frames, const LocalSearchOptions& options,
+                              Feedback* feedback) {
   options.Check();
   RIVAGE_CHECK(static_cast<bool>(frames), "local search: no frame source");
   const int n = static_cast<int>(options.offsets_s.size());
@@ -80,10 +81,11 @@ LocalSearchResult LocalSearch(const LocalSearchFrames& frames, const LocalSearch
     if (feedback != nullptr) feedback->SetProgress(1.0, "local search done");
     return result;
   }
-  if (feedback != nullptr) feedback->SetProgress(0.5, "local search: full pyramid on the best pair");
+  if (feedback != nullptr)
+    feedback->SetProgress(0.5, "local search: full pyramid on the best pair");
   const FeedbackStage full_stage(feedback, 0.5, 1.0);
-  result.flow = SiftFlowOnPyramids(pyramids[best_k / n], pyramids[n + best_k % n], cv::Mat(), options.flow, 0,
-                                   &full_stage);
+  result.flow = SiftFlowOnPyramids(pyramids[best_k / n], pyramids[n + best_k % n], cv::Mat(),
+                                   options.flow, 0, &full_stage);
   if (feedback != nullptr) feedback->SetProgress(1.0, "local search done");
   return result;
 }

@@ -29,7 +29,8 @@ SiftFlowOptions FlowOptions(const SceneMatchOptions& o) {
 
 void SceneMatchOptions::Check() const {
   RIVAGE_CHECK(width >= 8 && height >= 8, "scene matching: size must be at least 8x8");
-  RIVAGE_CHECK(pyramid_levels >= 1 && pyramid_levels <= 3, "scene matching: pyramid_levels must be in [1, 3]");
+  RIVAGE_CHECK(pyramid_levels >= 1 && pyramid_levels <= 3,
+               "scene matching: pyramid_levels must be in [1, 3]");
   FlowOptions(*this).Check();
 }
 
@@ -43,18 +44,21 @@ SceneDescriptor ComputeSceneDescriptor(const cv::Mat& image, const SceneMatchOpt
   return d;
 }
 
-double SceneMatchingEnergy(const SceneDescriptor& a, const SceneDescriptor& b, const SceneMatchOptions& options,
-                           BpWorkspace* workspace) {
+double SceneMatchingEnergy(const SceneDescriptor& a, const SceneDescriptor& b,
+                           const SceneMatchOptions& options, BpWorkspace* workspace) {
   RIVAGE_CHECK(a.sift.width == b.sift.width && a.sift.height == b.sift.height && !a.sift.empty(),
                "scene matching: descriptors differ in size");
   RIVAGE_CHECK(static_cast<int>(a.pyramid.levels.size()) == options.pyramid_levels &&
                    b.pyramid.levels.size() == a.pyramid.levels.size(),
                "scene matching: descriptors were computed with other options");
-  return SiftFlowOnPyramids(a.pyramid, b.pyramid, cv::Mat(), FlowOptions(options), 0, nullptr, workspace).energy;
+  return SiftFlowOnPyramids(a.pyramid, b.pyramid, cv::Mat(), FlowOptions(options), 0, nullptr,
+                            workspace)
+      .energy;
 }
 
 double SceneMatchingEnergy(const cv::Mat& a, const cv::Mat& b, const SceneMatchOptions& options) {
-  return SceneMatchingEnergy(ComputeSceneDescriptor(a, options), ComputeSceneDescriptor(b, options), options);
+  return SceneMatchingEnergy(ComputeSceneDescriptor(a, options), ComputeSceneDescriptor(b, options),
+                             options);
 }
 
 }  // namespace rivage

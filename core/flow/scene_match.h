@@ -39,8 +39,8 @@ struct SceneDescriptor {
 SceneDescriptor ComputeSceneDescriptor(const cv::Mat& image, const SceneMatchOptions& options);
 // Energy of aligning b onto a (single thread: cost matrices parallelise over pairs; give
 // each thread a workspace to reuse its memory across pairs).
-double SceneMatchingEnergy(const SceneDescriptor& a, const SceneDescriptor& b, const SceneMatchOptions& options,
-                           BpWorkspace* workspace = nullptr);
+double SceneMatchingEnergy(const SceneDescriptor& a, const SceneDescriptor& b,
+                           const SceneMatchOptions& options, BpWorkspace* workspace = nullptr);
 double SceneMatchingEnergy(const cv::Mat& a, const cv::Mat& b, const SceneMatchOptions& options);
 
 }  // namespace rivage

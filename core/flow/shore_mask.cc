@@ -14,8 +14,9 @@ void ShoreMaskOptions::Check() const {
 }
 
 cv::Mat ShoreMaskFromLandmarks(const std::vector<Eigen::Vector3d>& points_in_world,
-                               const std::vector<LandmarkClass>& classes, const Rigid3d& world_from_camera,
-                               const CameraModel& camera, const ShoreMaskOptions& options) {
+                               const std::vector<LandmarkClass>& classes,
+                               const Rigid3d& world_from_camera, const CameraModel& camera,
+                               const ShoreMaskOptions& options) {
   options.Check();
   RIVAGE_CHECK(classes.empty() || classes.size() == points_in_world.size(),
                "shore mask: " + std::to_string(classes.size()) + " classes for " +
@@ -25,7 +26,9 @@ cv::Mat ShoreMaskFromLandmarks(const std::vector<Eigen::Vector3d>& points_in_wor
   const Rigid3d camera_from_world = world_from_camera.Inverse();
   const int radius = static_cast<int>(std::lround(options.disc_radius_px));
   for (size_t i = 0; i < points_in_world.size(); ++i) {
-    if (!classes.empty() && (classes[i] == LandmarkClass::kWater || classes[i] == LandmarkClass::kSky)) continue;
+    if (!classes.empty() &&
+        (classes[i] == LandmarkClass::kWater || classes[i] == LandmarkClass::kSky))
+      continue;
     const Eigen::Vector3d& point_in_world = points_in_world[i];
     if (point_in_world.z() < options.water_z) continue;
     const Eigen::Vector3d point_in_camera = camera_from_world * point_in_world;
@@ -33,7 +36,9 @@ cv::Mat ShoreMaskFromLandmarks(const std::vector<Eigen::Vector3d>& points_in_wor
     Eigen::Vector2d pixel;
     if (!camera.Project(point_in_camera, &pixel)) continue;
     if (!camera.InImage(pixel, -options.disc_radius_px)) continue;  // a disc may still overlap
-    cv::circle(mask, cv::Point(static_cast<int>(std::lround(pixel.x())), static_cast<int>(std::lround(pixel.y()))),
+    cv::circle(mask,
+               cv::Point(static_cast<int>(std::lround(pixel.x())),
+                         static_cast<int>(std::lround(pixel.y()))),
                radius, cv::Scalar(255), cv::FILLED, cv::LINE_8);
   }
   return mask;

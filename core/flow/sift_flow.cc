@@ -25,7 +25,8 @@ cv::Mat MaskWeights(const cv::Mat& mask, int width, int height, float mask_weigh
     float* o = w.ptr<float>(y);
     for (int x = 0; x < mask.cols; ++x) o[x] = m[x] ? mask_weight : 1.0f;
   }
-  if (w.cols != width || w.rows != height) cv::resize(w, w, cv::Size(width, height), 0, 0, cv::INTER_AREA);
+  if (w.cols != width || w.rows != height)
+    cv::resize(w, w, cv::Size(width, height), 0, 0, cv::INTER_AREA);
   return w;
 }
 
@@ -52,7 +53,9 @@ void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int
         }
         for (int lu = 0; lu < n; ++lu) {
           const int bx = bx0 + lu;
-          o[lv * n + lu] = (bx < 0 || bx >= b.width) ? -1.0f : static_cast<float>(SiftDistance(da, b.at(bx, by)));
+          o[lv * n + lu] = (bx < 0 || bx >= b.width)
+                               ? -1.0f
+                               : static_cast<float>(SiftDistance(da, b.at(bx, by)));
         }
       }
     }
@@ -98,8 +101,8 @@ void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int
 }
 
 // Window centres at level k from the flow of level k+1: twice the bilinearly upsampled flow.
-void UpsampleCentres(const std::vector<int>& fu, const std::vector<int>& fv, int cw, int ch, int w, int h,
-                     std::vector<int>* cu, std::vector<int>* cv) {
+void UpsampleCentres(const std::vector<int>& fu, const std::vector<int>& fv, int cw, int ch, int w,
+                     int h, std::vector<int>* cu, std::vector<int>* cv) {
   cu->resize(static_cast<size_t>(w) * h);
   cv->resize(static_cast<size_t>(w) * h);
   for (int y = 0; y < h; ++y) {
@@ -154,10 +157,13 @@ void RunBoth(bool parallel, F1&& f1, F2&& f2) {
 
 void SiftFlowOptions::Check() const {
   sift.Check();
-  RIVAGE_CHECK(pyramid_levels >= 1 && pyramid_levels <= 8, "SIFT Flow: pyramid_levels must be in [1, 8]");
-  RIVAGE_CHECK(alpha >= 0 && truncation >= 0 && eta >= 0, "SIFT Flow: alpha, d and eta must be >= 0");
+  RIVAGE_CHECK(pyramid_levels >= 1 && pyramid_levels <= 8,
+               "SIFT Flow: pyramid_levels must be in [1, 8]");
+  RIVAGE_CHECK(alpha >= 0 && truncation >= 0 && eta >= 0,
+               "SIFT Flow: alpha, d and eta must be >= 0");
   RIVAGE_CHECK(data_truncation >= 0, "SIFT Flow: data_truncation must be >= 0");
-  RIVAGE_CHECK(top_radius >= 0 && top_radius <= 40 && lower_radius >= 0 && lower_radius + pyramid_levels <= 40,
+  RIVAGE_CHECK(top_radius >= 0 && top_radius <= 40 && lower_radius >= 0 &&
+                   lower_radius + pyramid_levels <= 40,
                "SIFT Flow: search radii must be in [0, 40]");
   RIVAGE_CHECK(top_iterations >= 0 && lower_iterations >= 0, "SIFT Flow: iterations must be >= 0");
   RIVAGE_CHECK(tolerance >= 0, "SIFT Flow: tolerance must be >= 0");
@@ -171,22 +177,25 @@ SiftPyramid BuildSiftPyramid(const cv::Mat& image, const SiftFlowOptions& option
   pyr.levels.push_back(ComputeDenseSift(image, options.sift, options.num_threads));
   for (int k = 1; k < options.pyramid_levels; ++k) {
     const SiftImage& prev = pyr.levels.back();
-    RIVAGE_CHECK(prev.width >= 4 && prev.height >= 4,
-                 "SIFT Flow: image too small for " + std::to_string(options.pyramid_levels) + " pyramid levels");
+    RIVAGE_CHECK(prev.width >= 4 && prev.height >= 4, "SIFT Flow: image too small for " +
+                                                          std::to_string(options.pyramid_levels) +
+                                                          " pyramid levels");
     pyr.levels.push_back(DownsampleSift(prev, options.num_threads));
   }
   return pyr;
 }
 
 SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, const cv::Mat& mask,
-                                  const SiftFlowOptions& options, int first_level, const FeedbackStage* stage,
-                                  BpWorkspace* caller_workspace) {
+                                  const SiftFlowOptions& options, int first_level,
+                                  const FeedbackStage* stage, BpWorkspace* caller_workspace) {
   options.Check();
   const int levels = static_cast<int>(a.levels.size());
-  RIVAGE_CHECK(levels >= 1 && b.levels.size() == a.levels.size(), "SIFT Flow: pyramids differ in depth");
+  RIVAGE_CHECK(levels >= 1 && b.levels.size() == a.levels.size(),
+               "SIFT Flow: pyramids differ in depth");
   RIVAGE_CHECK(a.levels[0].width == b.levels[0].width && a.levels[0].height == b.levels[0].height,
                "SIFT Flow: images must have the same size");
-  RIVAGE_CHECK(mask.empty() || (mask.type() == CV_8U && mask.cols == a.levels[0].width && mask.rows == a.levels[0].height),
+  RIVAGE_CHECK(mask.empty() || (mask.type() == CV_8U && mask.cols == a.levels[0].width &&
+                                mask.rows == a.levels[0].height),
                "SIFT Flow: the mask must be 8-bit, the size of image 1");
   first_level = std::clamp(first_level, 0, levels - 1);
   const int threads = flow_internal::ResolveThreads(options.num_threads);
@@ -243,8 +252,8 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
     pb.patience = options.patience;
     pb.num_threads = options.num_threads;
     const double level_work = std::pow(4.0, levels - 1 - k);
-    const BpSolution sol =
-        SolveDualLayerBp(pb, stage, work_done / work_total, (work_done + level_work) / work_total, &workspace);
+    const BpSolution sol = SolveDualLayerBp(pb, stage, work_done / work_total,
+                                            (work_done + level_work) / work_total, &workspace);
     fu.resize(static_cast<size_t>(w) * h);
     fv.resize(static_cast<size_t>(w) * h);
     for (int p = 0; p < w * h; ++p) {
@@ -265,7 +274,8 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
     if (k == first_level) {
       const int n = pb.num_labels();
       double data = 0;
-      for (int p = 0; p < w * h; ++p) data += cost[(static_cast<size_t>(p) * n + sol.label_v[p]) * n + sol.label_u[p]];
+      for (int p = 0; p < w * h; ++p)
+        data += cost[(static_cast<size_t>(p) * n + sol.label_v[p]) * n + sol.label_u[p]];
       result.data_energy = data;
     }
     work_done += level_work;
@@ -299,8 +309,9 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
   options.Check();
   RIVAGE_CHECK(!image1.empty() && !image2.empty(), "SIFT Flow: empty image");
   RIVAGE_CHECK(image1.size() == image2.size(),
-               "SIFT Flow: images differ in size (" + std::to_string(image1.cols) + "x" + std::to_string(image1.rows) +
-                   " vs " + std::to_string(image2.cols) + "x" + std::to_string(image2.rows) + ")");
+               "SIFT Flow: images differ in size (" + std::to_string(image1.cols) + "x" +
+                   std::to_string(image1.rows) + " vs " + std::to_string(image2.cols) + "x" +
+                   std::to_string(image2.rows) + ")");
   Timer timer;
   const bool backward = options.consistency_threshold > 0;
   // Two independent jobs per stage (both pyramids, then forward and backward flows): with two
@@ -310,7 +321,9 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
   SiftFlowOptions half = options;
   half.num_threads = split ? threads / 2 : threads;
   SiftPyramid pa, pb;
-  RunBoth(split, [&] { pa = BuildSiftPyramid(image1, half); }, [&] { pb = BuildSiftPyramid(image2, half); });
+  RunBoth(
+      split, [&] { pa = BuildSiftPyramid(image1, half); },
+      [&] { pb = BuildSiftPyramid(image2, half); });
   const double sift_seconds = timer.ElapsedSeconds();
   if (feedback != nullptr) feedback->SetProgress(0.1, "dense SIFT");
   SiftFlowResult result, back;
@@ -335,8 +348,8 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
   return result;
 }
 
-double SiftFlowEnergyOf(const SiftImage& a, const SiftImage& b, const cv::Mat& flow, const cv::Mat& mask,
-                        const SiftFlowOptions& options) {
+double SiftFlowEnergyOf(const SiftImage& a, const SiftImage& b, const cv::Mat& flow,
+                        const cv::Mat& mask, const SiftFlowOptions& options) {
   RIVAGE_CHECK(flow.type() == CV_32FC2 && flow.cols == a.width && flow.rows == a.height,
                "SIFT Flow energy: flow must be CV_32FC2 of the descriptor image's size");
   const int w = a.width, h = a.height;
@@ -354,7 +367,8 @@ double SiftFlowEnergyOf(const SiftImage& a, const SiftImage& b, const cv::Mat& f
   const int r = options.RadiusAt(0, options.pyramid_levels);
   std::vector<float, HugePageAllocator<float>> cost;
   const cv::Mat weights = MaskWeights(mask, w, h, options.mask_weight);
-  BuildDataCost(a, b, cu, cv, r, weights, options.data_truncation, flow_internal::ResolveThreads(options.num_threads), &cost);
+  BuildDataCost(a, b, cu, cv, r, weights, options.data_truncation,
+                flow_internal::ResolveThreads(options.num_threads), &cost);
   std::fill(zero.begin(), zero.end(), r);
   BpProblem pb;
   pb.width = w;

@@ -18,13 +18,13 @@ struct BpWorkspace;
 // cost and how accurate they are.
 struct SiftFlowOptions {
   DenseSiftOptions sift;
-  int pyramid_levels = 4;  // coarse-to-fine levels, built on the descriptor images
+  int pyramid_levels = 4;             // coarse-to-fine levels, built on the descriptor images
   float alpha = 2.0f * 255.0f;        // smoothness slope α, per pixel of flow difference
   float truncation = 40.0f * 255.0f;  // smoothness cap d
   float eta = 0.005f * 255.0f;        // small-displacement weight η (doubled per coarser level)
   // Data-term cap: min(‖s1 − s2‖₁, data_truncation); 0 = none (the release's default).
   float data_truncation = 0.0f;
-  int top_radius = 10;    // search window radius at the coarsest level (centred on 0)
+  int top_radius = 10;  // search window radius at the coarsest level (centred on 0)
   // At finer level k (0 = finest) the radius is lower_radius + k: 4, 3, 2 for 4 levels.
   int lower_radius = 2;
   int top_iterations = 60;
@@ -43,7 +43,9 @@ struct SiftFlowOptions {
 
   void Check() const;
   // Window radius at level k (0 = finest) of a `levels`-level pyramid.
-  int RadiusAt(int level, int levels) const { return level == levels - 1 ? top_radius : lower_radius + level; }
+  int RadiusAt(int level, int levels) const {
+    return level == levels - 1 ? top_radius : lower_radius + level;
+  }
 };
 
 // Per-level statistics (coarsest first).
@@ -57,9 +59,9 @@ struct SiftFlowLevel {
 };
 
 struct SiftFlowResult {
-  cv::Mat flow;         // CV_32FC2, integer-valued: image 1 pixel p matches image 2 at p + flow
-  cv::Mat cost;         // CV_32F, ‖s1(p) − s2(p + w)‖₁ (unweighted), -1 where p + w is outside
-  double energy = 0.0;  // the full energy at the finest level (mask weights included)
+  cv::Mat flow;  // CV_32FC2, integer-valued: image 1 pixel p matches image 2 at p + flow
+  cv::Mat cost;  // CV_32F, ‖s1(p) − s2(p + w)‖₁ (unweighted), -1 where p + w is outside
+  double energy = 0.0;             // the full energy at the finest level (mask weights included)
   double normalized_energy = 0.0;  // energy / pixels
   double data_energy = 0.0;        // Σ weighted data term alone
   cv::Mat consistency;  // CV_8U, 255 = forward–backward consistent, empty without the check
@@ -91,7 +93,7 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
 // The SIFT Flow energy of any integer flow (e.g. another method's, rounded) between two
 // descriptor images, with the options' parameters at level 0: lets baselines be compared on
 // the objective Rivage minimises.
-double SiftFlowEnergyOf(const SiftImage& a, const SiftImage& b, const cv::Mat& flow, const cv::Mat& mask,
-                        const SiftFlowOptions& options);
+double SiftFlowEnergyOf(const SiftImage& a, const SiftImage& b, const cv::Mat& flow,
+                        const cv::Mat& mask, const SiftFlowOptions& options);
 
 }  // namespace rivage

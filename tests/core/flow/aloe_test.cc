@@ -15,7 +15,8 @@ const char kData[] = "/usr/share/doc/opencv-doc/examples/data/";
 
 TEST(Aloe, MatchesTheOriginalReleaseAt320x240) {
   const std::string dir = kData;
-  ASSERT_TRUE(FileExists(dir + "aloeGT.png")) << dir << "aloeGT.png is missing: run scripts/install-deps.sh";
+  ASSERT_TRUE(FileExists(dir + "aloeGT.png"))
+      << dir << "aloeGT.png is missing: run scripts/install-deps.sh";
   const cv::Mat a = ResizeArea(cv::imread(dir + "aloeL.jpg"), 320, 240);
   const cv::Mat b = ResizeArea(cv::imread(dir + "aloeR.jpg"), 320, 240);
   const cv::Mat gt = cv::imread(dir + "aloeGT.png", cv::IMREAD_GRAYSCALE);

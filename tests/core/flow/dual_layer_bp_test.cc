@@ -89,7 +89,8 @@ std::vector<float> RandomCosts(int pixels, int n, bool separable, uint32_t seed,
     for (auto& c : cv) c = std::round(dist(rng));
     for (int lv = 0; lv < n; ++lv) {
       for (int lu = 0; lu < n; ++lu) {
-        cost[(static_cast<size_t>(p) * n + lv) * n + lu] = separable ? cu[lu] + cv[lv] : std::round(dist(rng));
+        cost[(static_cast<size_t>(p) * n + lv) * n + lu] =
+            separable ? cu[lu] + cv[lv] : std::round(dist(rng));
       }
     }
   }

@@ -27,7 +27,8 @@ std::vector<uint8_t> Decode(const std::vector<uint8_t>& data) {
   int size = 9, prev = -1;
   auto read = [&]() {
     int code = 0;
-    for (int i = 0; i < size; ++i, ++bitpos) code |= ((data.at(bitpos / 8) >> (bitpos % 8)) & 1) << i;
+    for (int i = 0; i < size; ++i, ++bitpos)
+      code |= ((data.at(bitpos / 8) >> (bitpos % 8)) & 1) << i;
     return code;
   };
   while (true) {
@@ -64,7 +65,8 @@ TEST(FlickerGif, LzwRoundTrip) {
   for (const size_t n : {size_t{0}, size_t{1}, size_t{700}, size_t{100000}}) {
     std::vector<uint8_t> in(n);
     // Runs and noise: exercises long strings, code-size growth and table resets.
-    for (size_t i = 0; i < n; ++i) in[i] = (i / 300) % 2 ? static_cast<uint8_t>(rng() % 256) : static_cast<uint8_t>(i / 1000);
+    for (size_t i = 0; i < n; ++i)
+      in[i] = (i / 300) % 2 ? static_cast<uint8_t>(rng() % 256) : static_cast<uint8_t>(i / 1000);
     EXPECT_EQ(Decode(GifLzwEncode(in.data(), in.size())), in) << n;
   }
 }
@@ -84,7 +86,8 @@ TEST(FlickerGif, WritesALoopingTwoFrameGif) {
   EXPECT_EQ(bytes.back(), '\x3B');
   // Two image descriptors follow two graphic-control extensions.
   size_t frames = 0;
-  for (size_t pos = 0; (pos = bytes.find("\x21\xF9\x04", pos)) != std::string::npos; ++pos) ++frames;
+  for (size_t pos = 0; (pos = bytes.find("\x21\xF9\x04", pos)) != std::string::npos; ++pos)
+    ++frames;
   EXPECT_EQ(frames, 2u);
   EXPECT_THROW(WriteFlickerGif(path, {a, cv::Mat(10, 10, CV_8U)}), Error);
 }

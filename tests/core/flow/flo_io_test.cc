@@ -2,8 +2,8 @@
 
 #include <cstdio>
 #include <cstring>
-#include <iterator>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>

@@ -42,8 +42,8 @@ TEST(LocalSearch, SkipsMissingFramesAndFailsWithoutAny) {
   LocalSearchOptions o;
   o.flow.pyramid_levels = 2;
   // Survey 2 has no frames before its candidate.
-  const LocalSearchResult r =
-      LocalSearch([&](int w, double t) { return w == 1 && t < 0 ? cv::Mat() : scene.Frame(w, t); }, o);
+  const LocalSearchResult r = LocalSearch(
+      [&](int w, double t) { return w == 1 && t < 0 ? cv::Mat() : scene.Frame(w, t); }, o);
   EXPECT_EQ(r.pairs.size(), 15u);
   EXPECT_THROW(LocalSearch([](int, double) { return cv::Mat(); }, o), Error);
 }

@@ -1,7 +1,7 @@
 // rivage-cli register end to end: outputs, the --size contract and clear errors.
+#include <sys/wait.h>
 #include <cstdio>
 #include <cstdlib>
-#include <sys/wait.h>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -23,7 +23,8 @@ struct CliRun {
 
 CliRun Cli(const std::string& args) {
   const std::string log = ::testing::TempDir() + "/register_cli.log";
-  const std::string cmd = std::string(RIVAGE_BINARY_DIR) + "/bin/rivage-cli register " + args + " >" + log + " 2>&1";
+  const std::string cmd =
+      std::string(RIVAGE_BINARY_DIR) + "/bin/rivage-cli register " + args + " >" + log + " 2>&1";
   const int status = std::system(cmd.c_str());
   std::ifstream in(log);
   return {WEXITSTATUS(status), std::string((std::istreambuf_iterator<char>(in)), {})};
@@ -41,7 +42,8 @@ TEST(RegisterCli, WritesEveryOutputAtTheRequestedSize) {
   cv::imwrite(dir + "_b.png", testing::Crop(big, 16, 10, 150, 110));
   const CliRun r = Cli(dir + "_a.png " + dir + "_b.png --size 75x55 --quiet --out " + dir);
   ASSERT_EQ(r.code, 0) << r.output;
-  for (const char* f : {"flow.flo", "warped.png", "cost.png", "consistency.png", "flicker.gif", "report.json"}) {
+  for (const char* f :
+       {"flow.flo", "warped.png", "cost.png", "consistency.png", "flicker.gif", "report.json"}) {
     EXPECT_TRUE(FileExists(dir + "/" + f)) << f;
   }
   const cv::Mat flow = ReadFlo(dir + "/flow.flo");
@@ -50,7 +52,8 @@ TEST(RegisterCli, WritesEveryOutputAtTheRequestedSize) {
   EXPECT_EQ(flow.at<cv::Vec2f>(27, 37), cv::Vec2f(-3, 0));
   EXPECT_EQ(cv::imread(dir + "/warped.png").size(), cv::Size(75, 55));
   const std::string report = Slurp(dir + "/report.json");
-  for (const char* key : {"\"energy\"", "\"time_s\"", "\"consistency\"", "\"width\": 75", "\"height\": 55"}) {
+  for (const char* key :
+       {"\"energy\"", "\"time_s\"", "\"consistency\"", "\"width\": 75", "\"height\": 55"}) {
     EXPECT_NE(report.find(key), std::string::npos) << key << " in " << report;
   }
 }

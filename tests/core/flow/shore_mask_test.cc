@@ -37,7 +37,8 @@ TEST(ShoreMask, DrawsDiscsOfShorePointsOnly) {
   const std::vector<LandmarkClass> classes = {LandmarkClass::kShore, LandmarkClass::kUnknown,
                                               LandmarkClass::kUnknown, LandmarkClass::kUnknown,
                                               LandmarkClass::kWater};
-  const cv::Mat mask = ShoreMaskFromLandmarks(points, classes, rig.world_from_camera, rig.camera, ShoreMaskOptions());
+  const cv::Mat mask = ShoreMaskFromLandmarks(points, classes, rig.world_from_camera, rig.camera,
+                                              ShoreMaskOptions());
   ASSERT_EQ(mask.size(), cv::Size(320, 240));
   EXPECT_EQ(mask.at<uint8_t>(120, 160), 255);
   EXPECT_EQ(mask.at<uint8_t>(120, 160 + 27), 255);  // inside the 28 px disc
@@ -59,7 +60,8 @@ TEST(ShoreMask, ChecksItsInput) {
   bad.disc_radius_px = 0;
   EXPECT_THROW(bad.Check(), Error);
   // Points behind the camera draw nothing.
-  const cv::Mat mask = ShoreMaskFromLandmarks({{-30, 0, 1}}, {}, rig.world_from_camera, rig.camera, ShoreMaskOptions());
+  const cv::Mat mask = ShoreMaskFromLandmarks({{-30, 0, 1}}, {}, rig.world_from_camera, rig.camera,
+                                              ShoreMaskOptions());
   EXPECT_EQ(cv::countNonZero(mask), 0);
 }
 

@@ -110,7 +110,8 @@ TEST(SiftFlow, EnergyNoWorseThanNaiveReference) {
   EXPECT_LT(r.energy, naive_energy);
   // SiftFlowEnergyOf scores the solver's own flow as the solver does, up to the out-of-image
   // cost (a median over differently centred windows).
-  EXPECT_NEAR(SiftFlowEnergyOf(pa.levels[0], pb.levels[0], r.flow, cv::Mat(), o), r.energy, 0.05 * r.energy);
+  EXPECT_NEAR(SiftFlowEnergyOf(pa.levels[0], pb.levels[0], r.flow, cv::Mat(), o), r.energy,
+              0.05 * r.energy);
   EXPECT_GT(ShareWithFlow(r.flow, -3, 2, 6), 0.9);  // a(p) = b(p + (−3, 2))
 }
 
