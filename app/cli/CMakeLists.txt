@@ -8,6 +8,8 @@ rivage_add_executable(rivage-cli
   SOURCES
     main.cc
     info_command.cc
+    register_command.cc
     simulate_command.cc
     truth_flow_command.cc
-  LINK rivage_cli_lib rivage_survey rivage_sim)
+  LINK rivage_cli_lib rivage_survey rivage_sim
+    rivage_flow opencv_imgcodecs opencv_video opencv_optflow)

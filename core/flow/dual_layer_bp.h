@@ -1,0 +1,72 @@
+#pragma once
+
+#include <vector>
+
+#include "core/flow/huge_page_allocator.h"
+
+namespace rivage {
+
+class FeedbackStage;
+
+// One level of the SIFT Flow energy, ready for the dual-layer loopy belief propagation of
+// Liu et al. (TPAMI 2011, §3.2). Each pixel p has a horizontal node u and a vertical node v,
+// each with `num_labels` = 2r+1 integer labels; label l stands for the displacement
+// centre(p) + l - r, so windows follow a per-pixel centre (the upsampled coarser flow).
+//   E = Σ_p D_p(l_u, l_v) + η Σ_p (|u_p| + |v_p|)
+//     + Σ_{p~q} min(α|u_p − u_q|, d) + min(α|v_p − v_q|, d)      (4-neighbours)
+struct BpProblem {
+  int width = 0;
+  int height = 0;
+  int radius = 0;  // num_labels = 2 * radius + 1 per layer
+  // D_p(l_u, l_v) at data_cost[(p * n + l_v) * n + l_u], n = num_labels; width*height*n*n.
+  const float* data_cost = nullptr;
+  // Per-pixel window centres (displacements); null means all zero.
+  const int* centre_u = nullptr;
+  const int* centre_v = nullptr;
+  float alpha = 2.0f * 255.0f;        // smoothness slope
+  float truncation = 40.0f * 255.0f;  // smoothness cap d
+  float eta = 0.005f * 255.0f;        // small-displacement weight
+  int iterations = 30;
+  // Early stop: after `patience` iterations without lowering the best energy by more than
+  // tolerance * |best|. patience <= 0 runs every iteration (the original's behaviour).
+  double tolerance = 0.0;
+  int patience = 0;
+  int num_threads = 0;  // 0 = all cores
+
+  int num_labels() const { return 2 * radius + 1; }
+};
+
+struct BpSolution {
+  // Chosen labels (0 .. num_labels-1) per pixel; displacement = centre + label - radius.
+  std::vector<int> label_u;
+  std::vector<int> label_v;
+  double energy = 0.0;
+  int iterations_run = 0;
+  std::vector<double> energy_per_iteration;
+};
+
+// Scratch memory of the solver, reusable across calls (e.g. the levels of one pyramid):
+// fresh pages are expensive to fault in, so reserve once for the largest level.
+struct BpWorkspace {
+  static constexpr int kBuffers = 13;  // 8 spatial + 2 cross + 2 self messages + 1 scratch
+  std::vector<float, HugePageAllocator<float>> buffers[kBuffers];
+  std::vector<float, HugePageAllocator<float>> data_cost;  // the caller's D_p(l_u, l_v)
+  // Reserves room for problems of up to `values` = pixels × labels per layer.
+  void Reserve(size_t values) {
+    for (auto& b : buffers) b.reserve(values);
+  }
+};
+
+// Min-sum BP with forward/backward sweeps per layer (the O(n) truncated-L1 distance transform
+// for spatial messages, an n² min for the u↔v message). Unlike the original release, returns
+// the lowest-energy labelling seen over the iterations, not the last one. Throws
+// rivage::Cancelled through `stage` when cancelled; reports iterations as progress from
+// progress_begin to progress_end of the stage.
+BpSolution SolveDualLayerBp(const BpProblem& problem, const FeedbackStage* stage = nullptr,
+                            double progress_begin = 0.0, double progress_end = 1.0,
+                            BpWorkspace* workspace = nullptr);
+
+// The energy above for given labels (the exact objective the solver minimises).
+double DualLayerEnergy(const BpProblem& problem, const int* label_u, const int* label_v);
+
+}  // namespace rivage
