@@ -62,8 +62,9 @@ Vec3 Shader::Albedo(const Hit& hit, double footprint) const {
       const double fine = Fbm3(seed_ + 2, p.x(), p.y(), p.z(), 0.12, 4, minw);
       // Grass: the season's colour, in patches, tufts and blades.
       const Vec3 flat(p.x(), p.y(), 0.0);
-      Vec3 grass = app_.grass * (0.55 + 0.9 * grain) * Layer(Blotch(seed_ + 4, flat, 0.3, minw, 0.52), 0.6, 1.25) *
-                   Layer(Blotch(seed_ + 5, flat, 0.07, minw, 0.5), 0.7, 1.2);
+      Vec3 grass = app_.grass * (0.6 + 0.8 * grain) * Layer(Blotch(seed_ + 4, flat, 0.3, minw, 0.52), 0.82, 1.12) *
+                   Layer(Blotch(seed_ + 5, flat, 0.07, minw, 0.5), 0.72, 1.18) *
+                   Layer(Blotch(seed_ + 6, flat, 0.025, minw, 0.5), 0.85, 1.1);
       const double dry = SmoothStep(0.55, 0.75, Fbm3(seed_ + 3, p.x(), p.y(), 0, 9.0, 3, minw));
       grass = Mix(grass, Vec3(0.33, 0.29, 0.15) * (0.7 + 0.6 * fine), 0.5 * dry);
       const Vec3 sand = Vec3(0.52, 0.46, 0.35) * (0.8 + 0.4 * grain) * (0.85 + 0.3 * fine);
