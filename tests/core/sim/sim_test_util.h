@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/geometry/symphony_pose.h"
 #include "core/sim/simulator.h"
@@ -31,10 +33,20 @@ inline Rigid3d ShorePose(const World& world, double s, double lateral = 0.0) {
   return SymphonyWorldFromCamera(p.x(), p.y(), std::atan2(t.y(), t.x()), kSymphonyPanStarboard, kSymphonyTilt);
 }
 
+// A fresh folder under /tmp, removed with everything in it when the test binary exits.
 inline std::string MakeTempDir() {
+  struct Cleanup {
+    std::vector<std::string> dirs;
+    ~Cleanup() {
+      for (const std::string& d : dirs) std::filesystem::remove_all(d);
+    }
+  };
+  static Cleanup cleanup;
   char pattern[] = "/tmp/rivage-sim-test.XXXXXX";
   const char* dir = ::mkdtemp(pattern);
-  return dir ? dir : "";
+  if (!dir) return "";
+  cleanup.dirs.push_back(dir);
+  return dir;
 }
 
 }  // namespace rivage::sim::testing
