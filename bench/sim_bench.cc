@@ -22,9 +22,11 @@ const World& TheWorld() {
   return world;
 }
 
-void RenderBench(benchmark::State& state, double scale, bool shadows, bool reflections, int threads) {
+void RenderBench(benchmark::State& state, double scale, bool shadows, bool reflections,
+                 int threads) {
   const World& world = TheWorld();
-  const auto app = rivage::sim::MakeAppearance(7, rivage::Date{2014, 6, 16}.DaysSinceEpoch(), 11.0, 0.1);
+  const auto app =
+      rivage::sim::MakeAppearance(7, rivage::Date{2014, 6, 16}.DaysSinceEpoch(), 11.0, 0.1);
   const rivage::sim::CameraRays rays(rivage::CameraModel::SymphonyAxis().Scaled(scale));
   rivage::sim::RenderOptions options;
   options.shadows = shadows;
@@ -36,12 +38,14 @@ void RenderBench(benchmark::State& state, double scale, bool shadows, bool refle
     // March along the tiny stretch so the scene content varies as in a survey.
     const double s = world.tiny_start() + 4.0 * (k++ % 25);
     const Eigen::Vector2d p = world.main_loop().At(s), t = world.main_loop().TangentAt(s);
-    const auto pose = rivage::SymphonyWorldFromCamera(p.x(), p.y(), std::atan2(t.y(), t.x()),
-                                                      rivage::kSymphonyPanStarboard, rivage::kSymphonyTilt);
+    const auto pose =
+        rivage::SymphonyWorldFromCamera(p.x(), p.y(), std::atan2(t.y(), t.x()),
+                                        rivage::kSymphonyPanStarboard, rivage::kSymphonyTilt);
     rivage::sim::RenderFrame(world, app, rays, pose, k * 1.0, options, &frame);
     benchmark::DoNotOptimize(frame.image.data);
   }
-  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_RenderFull(benchmark::State& s) { RenderBench(s, 1.0, true, true, 2); }
@@ -65,8 +69,14 @@ BENCHMARK(BM_RenderFull)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(
 BENCHMARK(BM_RenderHalf)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_RenderHalfOneThread)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_RenderFullOneThread)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK(BM_RenderHalfOneThreadNoShadows)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK(BM_RenderHalfOneThreadBaseline)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_RenderHalfOneThreadNoShadows)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
+BENCHMARK(BM_RenderHalfOneThreadBaseline)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
 BENCHMARK(BM_BuildWorld)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
 }  // namespace

@@ -20,11 +20,13 @@ std::vector<Date> ParseDates(const std::string& list) {
     bool ok = s.size() == 10 && s[4] == '-' && s[7] == '-';
     Date d;
     if (ok) {
-      const auto y = ParseInteger(s.substr(0, 4)), m = ParseInteger(s.substr(5, 2)), day = ParseInteger(s.substr(8, 2));
+      const auto y = ParseInteger(s.substr(0, 4)), m = ParseInteger(s.substr(5, 2)),
+                 day = ParseInteger(s.substr(8, 2));
       ok = y && m && day && *y >= 2000 && *y <= 2099;
       if (ok) {
         d = Date{static_cast<int>(*y), static_cast<int>(*m), static_cast<int>(*day)};
-        ok = DateFromSurveyId(StringPrintf("%02d%02d%02d", d.year % 100, d.month, d.day)).has_value();
+        ok = DateFromSurveyId(StringPrintf("%02d%02d%02d", d.year % 100, d.month, d.day))
+                 .has_value();
       }
     }
     if (!ok) throw Error("--dates: '" + s + "' is not a date YYYY-MM-DD between 2000 and 2099");
@@ -36,10 +38,15 @@ std::vector<Date> ParseDates(const std::string& list) {
 }  // namespace
 
 int RunSimulate(int argc, char** argv) {
-  ArgParser args("simulate --out DIR", "Simulates surveys of a lakeshore across the seasons, with ground truth, in the Symphony Lake layout.");
+  ArgParser args("simulate --out DIR",
+                 "Simulates surveys of a lakeshore across the seasons, with ground truth, in the "
+                 "Symphony Lake layout.");
   args.AddOption("out", "DIR", "folder to write the surveys to (one YYMMDD folder per date)");
-  args.AddOption("preset", "NAME", "tiny (2 surveys, 100 m of shore, for tests) or demo (6 surveys, whole lake)", "tiny");
-  args.AddOption("dates", "LIST", "survey dates YYYY-MM-DD, comma-separated (default: the preset's)");
+  args.AddOption("preset", "NAME",
+                 "tiny (2 surveys, 100 m of shore, for tests) or demo (6 surveys, whole lake)",
+                 "tiny");
+  args.AddOption("dates", "LIST",
+                 "survey dates YYYY-MM-DD, comma-separated (default: the preset's)");
   args.AddOption("seed", "N", "world seed: another seed, another lake", "1");
   args.AddOption("fps", "F", "frames per second, 10/F whole (default: tiny 1, demo 1/3)");
   args.AddOption("size", "full|half", "704x480 or 352x240 (default: half)");
@@ -58,9 +65,12 @@ int RunSimulate(int argc, char** argv) {
   if (args.Has("fps")) options.fps = args.GetDouble("fps");
   if (args.Has("size")) {
     const std::string size = args.Get("size");
-    if (size == "full") options.scale = 1.0;
-    else if (size == "half") options.scale = 0.5;
-    else throw Error("--size must be full or half, not '" + size + "'");
+    if (size == "full")
+      options.scale = 1.0;
+    else if (size == "half")
+      options.scale = 0.5;
+    else
+      throw Error("--size must be full or half, not '" + size + "'");
   }
   options.render.threads = args.GetInt("threads");
   options.ApplyPreset();
@@ -71,11 +81,12 @@ int RunSimulate(int argc, char** argv) {
   }
 
   ProgressBar bar("simulate");
-  Feedback feedback([&](double fraction, const std::string& message) { bar.Update(fraction, message); });
+  Feedback feedback(
+      [&](double fraction, const std::string& message) { bar.Update(fraction, message); });
   const sim::SimulateResult result = sim::Simulate(args.Get("out"), options, &feedback);
   bar.Finish();
-  std::printf("wrote %zu surveys, %d frames in %.1f s (%.1f frames/s)\n", result.survey_dirs.size(), result.frames,
-              result.seconds, result.frames / std::max(1e-9, result.seconds));
+  std::printf("wrote %zu surveys, %d frames in %.1f s (%.1f frames/s)\n", result.survey_dirs.size(),
+              result.frames, result.seconds, result.frames / std::max(1e-9, result.seconds));
   for (const std::string& dir : result.survey_dirs) std::printf("  %s\n", dir.c_str());
   return kExitOk;
 }

@@ -11,9 +11,10 @@
 namespace rivage::cli {
 
 int RunTruthFlow(int argc, char** argv) {
-  ArgParser args("truth-flow SURVEY_A SEQ_A SURVEY_B SEQ_B --out F.flo",
-                 "Writes the true dense correspondence from a frame of simulated survey A to a frame of B "
-                 "(Middlebury .flo, NaN where the point is not visible in B).");
+  ArgParser args(
+      "truth-flow SURVEY_A SEQ_A SURVEY_B SEQ_B --out F.flo",
+      "Writes the true dense correspondence from a frame of simulated survey A to a frame of B "
+      "(Middlebury .flo, NaN where the point is not visible in B).");
   args.AddPositional("SURVEY_A", "a simulated survey folder");
   args.AddPositional("SEQ_A", "image number (seq) of the frame in A");
   args.AddPositional("SURVEY_B", "a simulated survey folder of the same world");
@@ -22,7 +23,8 @@ int RunTruthFlow(int argc, char** argv) {
   args.AddOption("threads", "N", "threads", "2");
   if (const int code = HandleParse(args, argc, argv); code >= 0) return code;
   if (!args.Has("out")) {
-    std::fprintf(stderr, "rivage-cli truth-flow: --out F.flo is required\n\n%s", args.Usage().c_str());
+    std::fprintf(stderr, "rivage-cli truth-flow: --out F.flo is required\n\n%s",
+                 args.Usage().c_str());
     return kExitUsage;
   }
   const auto& pos = args.positional();
@@ -31,13 +33,14 @@ int RunTruthFlow(int argc, char** argv) {
     if (!v || *v < 0) throw Error(std::string(name) + ": '" + pos[i] + "' is not an image number");
     return static_cast<seq_t>(*v);
   };
-  const cv::Mat flow = sim::TrueFlowBetweenSurveys(pos[0], seq(1, "SEQ_A"), pos[2], seq(3, "SEQ_B"), args.GetInt("threads"));
+  const cv::Mat flow = sim::TrueFlowBetweenSurveys(pos[0], seq(1, "SEQ_A"), pos[2], seq(3, "SEQ_B"),
+                                                   args.GetInt("threads"));
   sim::WriteFlo(args.Get("out"), flow);
   size_t known = 0;
   for (int y = 0; y < flow.rows; ++y)
     for (int x = 0; x < flow.cols; ++x) known += !std::isnan(flow.at<cv::Vec2f>(y, x)[0]);
-  std::printf("wrote %s: %d x %d, %.1f %% of pixels with a true match\n", args.Get("out").c_str(), flow.cols, flow.rows,
-              100.0 * known / (static_cast<double>(flow.rows) * flow.cols));
+  std::printf("wrote %s: %d x %d, %.1f %% of pixels with a true match\n", args.Get("out").c_str(),
+              flow.cols, flow.rows, 100.0 * known / (static_cast<double>(flow.rows) * flow.cols));
   return kExitOk;
 }
 

@@ -18,7 +18,8 @@ void WriteFlo(const std::string& path, const cv::Mat& flow) {
   out.write(reinterpret_cast<const char*>(&magic), 4);
   out.write(reinterpret_cast<const char*>(&w), 4);
   out.write(reinterpret_cast<const char*>(&h), 4);
-  for (int y = 0; y < h; ++y) out.write(reinterpret_cast<const char*>(flow.ptr<float>(y)), 8 * static_cast<size_t>(w));
+  for (int y = 0; y < h; ++y)
+    out.write(reinterpret_cast<const char*>(flow.ptr<float>(y)), 8 * static_cast<size_t>(w));
   if (!out) throw Error(path + ": write failed");
 }
 
@@ -34,8 +35,10 @@ cv::Mat ReadFlo(const std::string& path) {
   if (w <= 0 || h <= 0 || w > 100000 || h > 100000)
     throw Error(StringPrintf("%s: implausible size %d x %d", path.c_str(), w, h));
   cv::Mat flow(h, w, CV_32FC2);
-  for (int y = 0; y < h; ++y) in.read(reinterpret_cast<char*>(flow.ptr<float>(y)), 8 * static_cast<size_t>(w));
-  if (!in) throw Error(StringPrintf("%s: truncated (expected %d x %d flow vectors)", path.c_str(), w, h));
+  for (int y = 0; y < h; ++y)
+    in.read(reinterpret_cast<char*>(flow.ptr<float>(y)), 8 * static_cast<size_t>(w));
+  if (!in)
+    throw Error(StringPrintf("%s: truncated (expected %d x %d flow vectors)", path.c_str(), w, h));
   return flow;
 }
 

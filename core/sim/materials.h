@@ -16,13 +16,14 @@ class Shader {
 
   // Lit colour of a surface hit seen along `dir`; `footprint` is the pixel's size there
   // (metres), which limits texture detail.
-  Eigen::Vector3d Surface(const Hit& hit, const Eigen::Vector3d& dir, double footprint, bool cast_shadows) const;
+  Eigen::Vector3d Surface(const Hit& hit, const Eigen::Vector3d& dir, double footprint,
+                          bool cast_shadows) const;
   // The water surface at `point` seen along `dir`: ripples, reflection, sun glare. With
   // `trace`, the reflected ray is traced (else `reuse`, if given, is the reflected colour,
   // else the sky); the reflected colour goes to `reflected` when not null.
-  Eigen::Vector3d Water(const World& world, const Eigen::Vector3d& point, const Eigen::Vector3d& dir, double time_s,
-                        double footprint, bool trace, const Eigen::Vector3d* reuse,
-                        Eigen::Vector3d* reflected) const;
+  Eigen::Vector3d Water(const World& world, const Eigen::Vector3d& point,
+                        const Eigen::Vector3d& dir, double time_s, double footprint, bool trace,
+                        const Eigen::Vector3d* reuse, Eigen::Vector3d* reflected) const;
   Eigen::Vector3d Sky(const Eigen::Vector3d& dir) const;
   // Aerial perspective: distant things fade towards the horizon's colour.
   Eigen::Vector3d Haze(const Eigen::Vector3d& colour, double distance) const;

@@ -8,7 +8,8 @@ namespace {
 // One multiply-xorshift round over a linear mix of the coordinates: the noise's hot path,
 // and well enough mixed for textures (each octave also has its own seed).
 inline double Lattice3(uint64_t seed, int64_t x, int64_t y, int64_t z) {
-  uint64_t h = seed + static_cast<uint64_t>(x) * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(y) * 0xC2B2AE3D27D4EB4Full +
+  uint64_t h = seed + static_cast<uint64_t>(x) * 0x9E3779B97F4A7C15ull +
+               static_cast<uint64_t>(y) * 0xC2B2AE3D27D4EB4Full +
                static_cast<uint64_t>(z) * 0x165667B19E3779F9ull;
   h ^= h >> 31;
   h *= 0xBF58476D1CE4E5B9ull;
@@ -22,7 +23,8 @@ inline double Smooth(double t) { return t * t * (3.0 - 2.0 * t); }
 
 double ValueNoise3(uint64_t seed, double x, double y, double z) {
   const double fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
-  const int64_t ix = static_cast<int64_t>(fx), iy = static_cast<int64_t>(fy), iz = static_cast<int64_t>(fz);
+  const int64_t ix = static_cast<int64_t>(fx), iy = static_cast<int64_t>(fy),
+                iz = static_cast<int64_t>(fz);
   const double tx = Smooth(x - fx), ty = Smooth(y - fy), tz = Smooth(z - fz);
   double c[2][2];
   for (int dz = 0; dz < 2; ++dz) {
@@ -70,7 +72,8 @@ double Fbm3(uint64_t seed, double x, double y, double z, double base_wavelength,
     } else {
       const double f = 1.0 / wavelength;
       // Each octave has its own lattice and offset so octaves do not align.
-      const double n = ValueNoise3(seed + 0x51ED27ull * (i + 1), x * f + 17.3 * i, y * f - 9.1 * i, z * f + 3.7 * i);
+      const double n = ValueNoise3(seed + 0x51ED27ull * (i + 1), x * f + 17.3 * i, y * f - 9.1 * i,
+                                   z * f + 3.7 * i);
       // Fades in over one octave instead of popping as the camera approaches.
       const double w = std::min(1.0, (wavelength * 2.0 - min_wavelength) / wavelength);
       sum += (0.5 + w * (n - 0.5)) * amplitude;

@@ -16,10 +16,14 @@ inline uint64_t SplitMix64(uint64_t x) {
   return x ^ (x >> 31);
 }
 
-inline uint64_t HashCombine(uint64_t a, uint64_t b) { return SplitMix64(a ^ (SplitMix64(b) + 0x632BE59BD9B4E019ull)); }
+inline uint64_t HashCombine(uint64_t a, uint64_t b) {
+  return SplitMix64(a ^ (SplitMix64(b) + 0x632BE59BD9B4E019ull));
+}
 
 // A uniform double in [0, 1) from a hash.
-inline double HashToUnit(uint64_t h) { return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0); }
+inline double HashToUnit(uint64_t h) {
+  return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);
+}
 
 // A small seeded generator (SplitMix64 stream) with its own uniform and normal draws.
 class Rng {
@@ -28,7 +32,9 @@ class Rng {
   uint64_t Next() { return SplitMix64(state_ += 0x9E3779B97F4A7C15ull); }
   double Uniform() { return HashToUnit(Next()); }
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
-  int UniformInt(int lo, int hi) { return lo + static_cast<int>(Uniform() * (hi - lo + 1)); }  // [lo, hi]
+  int UniformInt(int lo, int hi) {
+    return lo + static_cast<int>(Uniform() * (hi - lo + 1));
+  }  // [lo, hi]
   bool Chance(double p) { return Uniform() < p; }
   // Standard normal by Box-Muller (one value per call; simple beats fast here).
   double Normal() {

@@ -39,7 +39,8 @@ class ToneCurve {
     for (int i = 0; i < kSize; ++i) {
       const double v = kMax * i / (kSize - 1);
       const double mapped = v < 0.8 ? v : 0.8 + 0.2 * (1.0 - std::exp(-(v - 0.8) / 0.2));
-      table_[i] = static_cast<uint8_t>(std::clamp(std::lround(std::pow(mapped, 1.0 / 2.2) * 255.0), 0L, 255L));
+      table_[i] = static_cast<uint8_t>(
+          std::clamp(std::lround(std::pow(mapped, 1.0 / 2.2) * 255.0), 0L, 255L));
     }
   }
   uint8_t operator()(double v) const {
@@ -61,7 +62,8 @@ void RenderOptions::Check() const {
 CameraRays::CameraRays(const CameraModel& camera) : width_(camera.width), height_(camera.height) {
   rays_.resize(static_cast<size_t>(width_) * height_);
   for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) rays_[static_cast<size_t>(y) * width_ + x] = camera.Unproject({x, y});
+    for (int x = 0; x < width_; ++x)
+      rays_[static_cast<size_t>(y) * width_ + x] = camera.Unproject({x, y});
 }
 
 void RenderFrame(const World& world, const Appearance& app, const CameraRays& rays,
@@ -101,8 +103,9 @@ void RenderFrame(const World& world, const Appearance& app, const CameraRays& ra
         // Reflections are traced on even columns and shared with the odd one beside: the
         // ripples hide the difference and it halves the cost of the water.
         const bool trace = options.reflections && (x % 2 == 0 || !have_reflection);
-        colour = shader.Water(world, origin + dir * t_water, dir, time_s, t_water * pixel_angle,
-                              trace, have_reflection && !trace ? &reflection : nullptr, &reflection);
+        colour =
+            shader.Water(world, origin + dir * t_water, dir, time_s, t_water * pixel_angle, trace,
+                         have_reflection && !trace ? &reflection : nullptr, &reflection);
         have_reflection = trace;
         colour = shader.Haze(colour, t_water);
       } else {

@@ -28,7 +28,9 @@ struct RenderOptions {
 class CameraRays {
  public:
   explicit CameraRays(const CameraModel& camera);
-  const Eigen::Vector3d& At(int x, int y) const { return rays_[static_cast<size_t>(y) * width_ + x]; }
+  const Eigen::Vector3d& At(int x, int y) const {
+    return rays_[static_cast<size_t>(y) * width_ + x];
+  }
   int width() const { return width_; }
   int height() const { return height_; }
 

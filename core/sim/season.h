@@ -10,12 +10,12 @@ namespace rivage::sim {
 // weather (docs/simulator.md, "Seasons"). Geometry that persists (trunks, rocks, buildings,
 // the shoreline) does not depend on it; leaves, colours, water level, sun and sky do.
 struct Appearance {
-  long day = 0;          // days since 1970-01-01
-  int day_of_year = 0;   // 0 = 1 January
-  double hour = 12.0;    // local solar time, hours
-  double foliage = 1.0;  // deciduous leaf cover: 0 bare (winter) .. 1 full (summer)
-  double autumn = 0.0;   // 0 green .. 1 full autumn colour
-  double blossom = 0.0;  // 0 .. 1 spring blossom on flowering trees and shrubs
+  long day = 0;                 // days since 1970-01-01
+  int day_of_year = 0;          // 0 = 1 January
+  double hour = 12.0;           // local solar time, hours
+  double foliage = 1.0;         // deciduous leaf cover: 0 bare (winter) .. 1 full (summer)
+  double autumn = 0.0;          // 0 green .. 1 full autumn colour
+  double blossom = 0.0;         // 0 .. 1 spring blossom on flowering trees and shrubs
   double water_level_z = -0.9;  // water surface in the local frame (camera at z = 0)
   double overcast = 0.0;        // 0 clear sky .. 1 overcast (no direct sun, no glare)
   Eigen::Vector3d sun_direction{0, 0, 1};  // unit vector towards the sun, ENU
@@ -25,7 +25,7 @@ struct Appearance {
   Eigen::Vector3d sky_horizon{0.6, 0.7, 0.85};
   Eigen::Vector3d grass{0.2, 0.35, 0.1};
   Eigen::Vector3d leaves{0.15, 0.3, 0.08};
-  double cloud_cover = 0.3;  // fraction of the sky with clouds
+  double cloud_cover = 0.3;   // fraction of the sky with clouds
   uint64_t weather_seed = 0;  // cloud pattern
 };
 

@@ -32,7 +32,8 @@ CameraModel RoundedCamera(const CameraModel& c) {
   return out;
 }
 
-std::vector<RouteLeg> MakeRoute(const World& world, const SimulateOptions& options, uint64_t survey_seed) {
+std::vector<RouteLeg> MakeRoute(const World& world, const SimulateOptions& options,
+                                uint64_t survey_seed) {
   Rng rng(HashCombine(survey_seed, 0x4007E));
   std::vector<RouteLeg> legs;
   if (options.preset == "tiny") {
@@ -70,7 +71,8 @@ void SimulateOptions::ApplyPreset() {
     if (scale == 0) scale = 0.5;
   } else if (preset == "demo") {
     if (dates.empty())
-      dates = {{2014, 1, 6}, {2014, 3, 14}, {2014, 5, 2}, {2014, 7, 15}, {2014, 9, 23}, {2014, 11, 5}};
+      dates = {{2014, 1, 6},  {2014, 3, 14}, {2014, 5, 2},
+               {2014, 7, 15}, {2014, 9, 23}, {2014, 11, 5}};
     if (fps == 0) fps = 1.0 / 3.0;
     if (scale == 0) scale = 0.5;
     if (trajectory.manoeuvres == 0) trajectory.manoeuvres = 1;
@@ -84,11 +86,14 @@ void SimulateOptions::Check() const {
   RIVAGE_CHECK(!dates.empty(), "SimulateOptions.dates: no survey dates");
   RIVAGE_CHECK(fps > 0 && fps <= 10, "SimulateOptions.fps must be in (0, 10]");
   const double step = 10.0 / fps;
-  RIVAGE_CHECK(std::abs(step - std::round(step)) < 1e-6,
-               StringPrintf("SimulateOptions.fps: 10 / %g is not a whole number of 10 Hz images", fps));
+  RIVAGE_CHECK(
+      std::abs(step - std::round(step)) < 1e-6,
+      StringPrintf("SimulateOptions.fps: 10 / %g is not a whole number of 10 Hz images", fps));
   RIVAGE_CHECK(scale > 0.1 && scale <= 1.0, "SimulateOptions.scale must be in (0.1, 1]");
-  RIVAGE_CHECK(jpeg_quality >= 50 && jpeg_quality <= 100, "SimulateOptions.jpeg_quality must be in [50, 100]");
-  RIVAGE_CHECK(tiny_length >= 20 && tiny_length <= 400, "SimulateOptions.tiny_length must be in [20, 400] m");
+  RIVAGE_CHECK(jpeg_quality >= 50 && jpeg_quality <= 100,
+               "SimulateOptions.jpeg_quality must be in [50, 100]");
+  RIVAGE_CHECK(tiny_length >= 20 && tiny_length <= 400,
+               "SimulateOptions.tiny_length must be in [20, 400] m");
   RIVAGE_CHECK(truth_point_step >= 4, "SimulateOptions.truth_point_step must be >= 4");
   for (size_t i = 1; i < dates.size(); ++i)
     RIVAGE_CHECK(dates[i].DaysSinceEpoch() > dates[i - 1].DaysSinceEpoch(),
@@ -159,7 +164,8 @@ SimulateResult Simulate(const std::string& out_dir, SimulateOptions options, Fee
   const std::vector<int> jpeg_params = {cv::IMWRITE_JPEG_QUALITY, options.jpeg_quality,
                                         cv::IMWRITE_JPEG_OPTIMIZE, 0};
   for (const Plan& plan : plans) {
-    const std::string id = StringPrintf("%02d%02d%02d", plan.date.year % 100, plan.date.month, plan.date.day);
+    const std::string id =
+        StringPrintf("%02d%02d%02d", plan.date.year % 100, plan.date.month, plan.date.day);
     const std::string dir = JoinPath(out_dir, id);
     CreateDirectories(dir);
     const Appearance app = MakeAppearance(options.seed, plan.day, plan.hour, plan.overcast);
@@ -171,7 +177,8 @@ SimulateResult Simulate(const std::string& out_dir, SimulateOptions options, Fee
     Survey survey;
     survey.id = id;
     survey.camera = camera;
-    survey.origin = GeoOrigin{kSymphonyUtmZone, true, kSymphonyOriginEasting, kSymphonyOriginNorthing};
+    survey.origin =
+        GeoOrigin{kSymphonyUtmZone, true, kSymphonyOriginEasting, kSymphonyOriginNorthing};
     SurveyTruth truth;
     truth.seed = options.seed;
     truth.date = plan.date.ToIso();
@@ -180,9 +187,11 @@ SimulateResult Simulate(const std::string& out_dir, SimulateOptions options, Fee
     truth.water_level_z = app.water_level_z;
     truth.image_scale = options.scale;
     for (const WorldChange& c : world.changes())
-      truth.changes.push_back({c.id, c.kind, c.position, c.radius, c.day == LONG_MAX ? -1 : c.day, plan.day >= c.day});
+      truth.changes.push_back(
+          {c.id, c.kind, c.position, c.radius, c.day == LONG_MAX ? -1 : c.day, plan.day >= c.day});
     std::vector<TruthPoint> points;
-    const int point_step = std::max(4, static_cast<int>(std::lround(options.truth_point_step * options.scale)));
+    const int point_step =
+        std::max(4, static_cast<int>(std::lround(options.truth_point_step * options.scale)));
 
     RenderedFrame frame;
     for (size_t i = 0; i < plan.states.size(); i += image_step) {
@@ -210,13 +219,15 @@ SimulateResult Simulate(const std::string& out_dir, SimulateOptions options, Fee
       pose.boat_yaw = std::round(s.yaw * 1e9) / 1e9;
       pose.pan = f.pan;
       pose.tilt = f.tilt;
-      pose.world_from_camera = SymphonyWorldFromCamera(pose.boat_x, pose.boat_y, pose.boat_yaw, pose.pan, pose.tilt);
+      pose.world_from_camera =
+          SymphonyWorldFromCamera(pose.boat_x, pose.boat_y, pose.boat_yaw, pose.pan, pose.tilt);
       truth.poses.push_back(pose);
 
       RenderFrame(world, app, rays, pose.world_from_camera, s.t, options.render, &frame);
       const std::string path = JoinPath(dir, SymphonyImagePath(f.seq));
       CreateDirectories(path.substr(0, path.find_last_of('/')));
-      if (!cv::imwrite(path, frame.image, jpeg_params)) throw Error(path + ": cannot write the image");
+      if (!cv::imwrite(path, frame.image, jpeg_params))
+        throw Error(path + ": cannot write the image");
 
       for (int y = point_step / 2; y < camera.height; y += point_step)
         for (int x = point_step / 2; x < camera.width; x += point_step) {

@@ -17,7 +17,9 @@ constexpr double kDeg = M_PI / 180.0;
 class GaussMarkov {
  public:
   GaussMarkov(double sigma, double correlation_s, Rng* rng)
-      : a_(std::exp(-kStateStep / correlation_s)), b_(sigma * std::sqrt(1 - a_ * a_)), rng_(rng),
+      : a_(std::exp(-kStateStep / correlation_s)),
+        b_(sigma * std::sqrt(1 - a_ * a_)),
+        rng_(rng),
         value_(sigma * rng->Normal()) {}
   double Next() {
     value_ = a_ * value_ + b_ * rng_->Normal();
@@ -62,22 +64,27 @@ struct PathSample {
 void TrajectoryOptions::Check() const {
   RIVAGE_CHECK(speed > 0.05 && speed < 5, "TrajectoryOptions.speed must be in (0.05, 5) m/s");
   RIVAGE_CHECK(lateral_sigma >= 0 && yaw_sigma_deg >= 0, "TrajectoryOptions: sigmas must be >= 0");
-  RIVAGE_CHECK(lateral_correlation_s > 0 && yaw_correlation_s > 0, "TrajectoryOptions: correlation times must be > 0");
-  RIVAGE_CHECK(manoeuvres >= 0 && manoeuvre_duration_s > 0, "TrajectoryOptions: bad manoeuvre settings");
+  RIVAGE_CHECK(lateral_correlation_s > 0 && yaw_correlation_s > 0,
+               "TrajectoryOptions: correlation times must be > 0");
+  RIVAGE_CHECK(manoeuvres >= 0 && manoeuvre_duration_s > 0,
+               "TrajectoryOptions: bad manoeuvre settings");
   RIVAGE_CHECK(pan_transition_s > 0, "TrajectoryOptions.pan_transition_s must be > 0");
 }
 
 void SensorNoiseOptions::Check() const {
   RIVAGE_CHECK(gps_sigma >= 0 && compass_sigma_deg >= 0 && imu_noise_deg_s >= 0,
                "SensorNoiseOptions: sigmas must be >= 0");
-  RIVAGE_CHECK(gps_correlation_s > 0 && compass_correlation_s > 0, "SensorNoiseOptions: correlation times must be > 0");
-  RIVAGE_CHECK(gps_bias_min <= gps_bias_max && gps_bias_min_s <= gps_bias_max_s && gps_bias_min_s > 0,
-               "SensorNoiseOptions: bias ranges must be ordered");
-  RIVAGE_CHECK(gps_bias_per_minute >= 0 && compass_max_deg >= 0, "SensorNoiseOptions: rates must be >= 0");
+  RIVAGE_CHECK(gps_correlation_s > 0 && compass_correlation_s > 0,
+               "SensorNoiseOptions: correlation times must be > 0");
+  RIVAGE_CHECK(
+      gps_bias_min <= gps_bias_max && gps_bias_min_s <= gps_bias_max_s && gps_bias_min_s > 0,
+      "SensorNoiseOptions: bias ranges must be ordered");
+  RIVAGE_CHECK(gps_bias_per_minute >= 0 && compass_max_deg >= 0,
+               "SensorNoiseOptions: rates must be >= 0");
 }
 
-std::vector<BoatState> SimulateBoat(const std::vector<RouteLeg>& legs, const TrajectoryOptions& options,
-                                    uint64_t seed) {
+std::vector<BoatState> SimulateBoat(const std::vector<RouteLeg>& legs,
+                                    const TrajectoryOptions& options, uint64_t seed) {
   options.Check();
   RIVAGE_CHECK(!legs.empty(), "SimulateBoat: no route");
   // The nominal track as samples 0.5 m apart, each with the side the camera looks at.
@@ -88,7 +95,8 @@ std::vector<BoatState> SimulateBoat(const std::vector<RouteLeg>& legs, const Tra
     if (k > 0) {  // straight transit from the previous leg's end
       const Eigen::Vector2d a = track.back().p, b = leg.loop->At(leg.s_begin);
       const int n = static_cast<int>((b - a).norm() / 0.5);
-      for (int i = 1; i < n; ++i) track.push_back({a + (b - a) * (static_cast<double>(i) / n), 0.0});
+      for (int i = 1; i < n; ++i)
+        track.push_back({a + (b - a) * (static_cast<double>(i) / n), 0.0});
     }
     for (double s = leg.s_begin; s <= leg.s_end; s += 0.5) track.push_back({leg.loop->At(s), side});
   }
@@ -99,7 +107,9 @@ std::vector<BoatState> SimulateBoat(const std::vector<RouteLeg>& legs, const Tra
     const double w = s / 0.5 - i;
     return Eigen::Vector2d(track[i].p * (1 - w) + track[i + 1].p * w);
   };
-  auto side_at = [&](double s) { return track[std::min(track.size() - 1, static_cast<size_t>(std::max(0.0, s) / 0.5))].side; };
+  auto side_at = [&](double s) {
+    return track[std::min(track.size() - 1, static_cast<size_t>(std::max(0.0, s) / 0.5))].side;
+  };
 
   Rng rng(HashCombine(seed, 0xB0A7));
   const SmoothWander lateral(options.lateral_sigma, options.lateral_correlation_s, &rng);
@@ -153,19 +163,21 @@ std::vector<BoatState> SimulateBoat(const std::vector<RouteLeg>& legs, const Tra
   }
   for (int i = 0; i < n; ++i) {
     const int i0 = std::max(0, i - 1), i1 = std::min(n - 1, i + 1);
-    states[i].omega = i1 > i0 ? WrapAngle(states[i1].yaw - states[i0].yaw) / ((i1 - i0) * kStateStep) : 0.0;
+    states[i].omega =
+        i1 > i0 ? WrapAngle(states[i1].yaw - states[i0].yaw) / ((i1 - i0) * kStateStep) : 0.0;
   }
   return states;
 }
 
-std::vector<Measurement> SimulateSensors(const std::vector<BoatState>& states, const SensorNoiseOptions& options,
-                                         uint64_t seed) {
+std::vector<Measurement> SimulateSensors(const std::vector<BoatState>& states,
+                                         const SensorNoiseOptions& options, uint64_t seed) {
   options.Check();
   Rng rng(HashCombine(seed, 0x5E45));
   GaussMarkov gps_x(options.gps_sigma, options.gps_correlation_s, &rng);
   GaussMarkov gps_y(options.gps_sigma, options.gps_correlation_s, &rng);
   GaussMarkov compass(options.compass_sigma_deg * kDeg, options.compass_correlation_s, &rng);
-  const double bias = (rng.Chance(0.5) ? 1.0 : -1.0) * options.imu_bias_deg_s * kDeg * rng.Uniform(0.6, 1.0);
+  const double bias =
+      (rng.Chance(0.5) ? 1.0 : -1.0) * options.imu_bias_deg_s * kDeg * rng.Uniform(0.6, 1.0);
   // Biased GPS stretches: a Poisson process of windows with a fixed offset each.
   struct Stretch {
     double begin, end;
@@ -179,7 +191,8 @@ std::vector<Measurement> SimulateSensors(const std::vector<BoatState>& states, c
       const double len = rng.Uniform(options.gps_bias_min_s, options.gps_bias_max_s);
       const double angle = rng.Uniform(0, 2 * M_PI);
       const double magnitude = rng.Uniform(options.gps_bias_min, options.gps_bias_max);
-      stretches.push_back({t, t + len, magnitude * Eigen::Vector2d(std::cos(angle), std::sin(angle))});
+      stretches.push_back(
+          {t, t + len, magnitude * Eigen::Vector2d(std::cos(angle), std::sin(angle))});
       t += len - std::log(1.0 - rng.Uniform()) * 60.0 / options.gps_bias_per_minute;
     }
   }
@@ -192,11 +205,13 @@ std::vector<Measurement> SimulateSensors(const std::vector<BoatState>& states, c
     Eigen::Vector2d p(s.x + gps_x.Next(), s.y + gps_y.Next());
     for (const Stretch& st : stretches) {
       if (s.t < st.begin || s.t > st.end) continue;
-      const double ramp = std::min({1.0, (s.t - st.begin) / 2.0, (st.end - s.t) / 2.0});  // 2 s ramps
+      const double ramp =
+          std::min({1.0, (s.t - st.begin) / 2.0, (st.end - s.t) / 2.0});  // 2 s ramps
       p += st.offset * ramp;
     }
     omega_lowpass += lp * (s.omega - omega_lowpass);
-    const double turn_error = std::clamp(options.compass_turn_gain_s * omega_lowpass, -max_turn, max_turn);
+    const double turn_error =
+        std::clamp(options.compass_turn_gain_s * omega_lowpass, -max_turn, max_turn);
     Measurement& m = out[i];
     m.x = p.x();
     m.y = p.y();

@@ -27,41 +27,41 @@ struct RouteLeg {
 };
 
 struct TrajectoryOptions {
-  double speed = 0.4;                // m/s along the path (the paper's boat)
-  double lateral_sigma = 0.4;        // m, the planner's cross-track wander (smooth)...
+  double speed = 0.4;                   // m/s along the path (the paper's boat)
+  double lateral_sigma = 0.4;           // m, the planner's cross-track wander (smooth)...
   double lateral_correlation_s = 40.0;  // ...with periods around this
-  double yaw_sigma_deg = 1.5;        // heading wobble about the track (smooth)...
-  double yaw_correlation_s = 8.0;    // ...with periods around this
-  int manoeuvres = 0;                // operator detours off the track, spread over the survey
-  double manoeuvre_offset = 7.0;     // m towards open water at the detour's widest
+  double yaw_sigma_deg = 1.5;           // heading wobble about the track (smooth)...
+  double yaw_correlation_s = 8.0;       // ...with periods around this
+  int manoeuvres = 0;                   // operator detours off the track, spread over the survey
+  double manoeuvre_offset = 7.0;        // m towards open water at the detour's widest
   double manoeuvre_duration_s = 70.0;
-  double pan_transition_s = 6.0;     // the camera's pan from one side to the other
+  double pan_transition_s = 6.0;  // the camera's pan from one side to the other
   void Check() const;
 };
 
 // Sensor noise model (docs/simulator.md). Gauss-Markov processes are first-order
 // (exponentially correlated) with the given standard deviation and correlation time.
 struct SensorNoiseOptions {
-  double gps_sigma = 1.0;             // m per axis: fluctuations of about +-2.5 m peak
-  double gps_correlation_s = 3.0;     // correlated over seconds, not minutes
-  double gps_bias_per_minute = 0.5;   // biased stretches (under trees) per minute on average
+  double gps_sigma = 1.0;            // m per axis: fluctuations of about +-2.5 m peak
+  double gps_correlation_s = 3.0;    // correlated over seconds, not minutes
+  double gps_bias_per_minute = 0.5;  // biased stretches (under trees) per minute on average
   double gps_bias_min = 1.0, gps_bias_max = 1.5;        // m, offset of a stretch
   double gps_bias_min_s = 10.0, gps_bias_max_s = 30.0;  // s, its length
   double compass_sigma_deg = 1.5;
   double compass_correlation_s = 5.0;
-  double compass_turn_gain_s = 4.0;   // error per yaw rate (lagging compass in turns)...
-  double compass_max_deg = 10.0;      // ...up to this
-  double imu_bias_deg_s = 0.5;        // constant yaw-rate bias (random sign per survey)
-  double imu_noise_deg_s = 1.0;       // white noise per reading
+  double compass_turn_gain_s = 4.0;  // error per yaw rate (lagging compass in turns)...
+  double compass_max_deg = 10.0;     // ...up to this
+  double imu_bias_deg_s = 0.5;       // constant yaw-rate bias (random sign per survey)
+  double imu_noise_deg_s = 1.0;      // white noise per reading
   void Check() const;
 };
 
 // The boat along the legs (straight transits between them) at 10 Hz: kStep seconds apart.
 inline constexpr double kStateStep = 0.1;
-std::vector<BoatState> SimulateBoat(const std::vector<RouteLeg>& legs, const TrajectoryOptions& options,
-                                    uint64_t seed);
+std::vector<BoatState> SimulateBoat(const std::vector<RouteLeg>& legs,
+                                    const TrajectoryOptions& options, uint64_t seed);
 // Noisy sensor readings, one per state.
-std::vector<Measurement> SimulateSensors(const std::vector<BoatState>& states, const SensorNoiseOptions& options,
-                                         uint64_t seed);
+std::vector<Measurement> SimulateSensors(const std::vector<BoatState>& states,
+                                         const SensorNoiseOptions& options, uint64_t seed);
 
 }  // namespace rivage::sim

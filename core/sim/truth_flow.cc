@@ -14,8 +14,8 @@
 namespace rivage::sim {
 
 cv::Mat TrueCorrespondence(const World& world, const CameraModel& camera, const Appearance& app_a,
-                           const Rigid3d& world_from_a, const Appearance& app_b, const Rigid3d& world_from_b,
-                           int threads) {
+                           const Rigid3d& world_from_a, const Appearance& app_b,
+                           const Rigid3d& world_from_b, int threads) {
   const CameraRays rays(camera);
   const cv::Mat depth_a = RenderDepth(world, app_a, rays, world_from_a, threads);
   cv::Mat flow(camera.height, camera.width, CV_32FC2);
@@ -36,7 +36,8 @@ cv::Mat TrueCorrespondence(const World& world, const CameraModel& camera, const 
       const double distance = to_point.norm();
       const Eigen::Vector3d dir = to_point / distance;
       const double tolerance = 0.01 * distance + 0.05;
-      if (dir.z() < -1e-9 && (app_b.water_level_z - origin_b.z()) / dir.z() < distance - tolerance) continue;
+      if (dir.z() < -1e-9 && (app_b.water_level_z - origin_b.z()) / dir.z() < distance - tolerance)
+        continue;
       Hit hit;
       if (!world.Intersect(origin_b, dir, 1e-3, distance + tolerance, app_b, &hit)) continue;
       if (std::abs(hit.t - distance) > tolerance) continue;
@@ -68,42 +69,51 @@ SimulatedSurvey LoadSimulatedSurvey(const std::string& survey_dir) {
   Date d;
   const std::string& iso = s.truth.date;
   if (iso.size() == 10 && iso[4] == '-' && iso[7] == '-') {
-    const auto y = ParseInteger(iso.substr(0, 4)), m = ParseInteger(iso.substr(5, 2)), dd = ParseInteger(iso.substr(8, 2));
+    const auto y = ParseInteger(iso.substr(0, 4)), m = ParseInteger(iso.substr(5, 2)),
+               dd = ParseInteger(iso.substr(8, 2));
     if (y && m && dd) d = Date{static_cast<int>(*y), static_cast<int>(*m), static_cast<int>(*dd)};
   }
   if (d.year == 0) {
     if (!date) throw Error(survey_dir + "/truth/scene.txt: no valid date (YYYY-MM-DD)");
     d = *date;
   }
-  s.appearance = MakeAppearance(s.truth.seed, d.DaysSinceEpoch(), s.truth.start_hour, s.truth.overcast);
+  s.appearance =
+      MakeAppearance(s.truth.seed, d.DaysSinceEpoch(), s.truth.start_hour, s.truth.overcast);
   s.appearance.water_level_z = s.truth.water_level_z;
   s.world_options.seed = s.truth.seed;
   for (const TruthChange& c : s.truth.changes) {
     if (c.id < 1 || c.id > World::kNumChanges) continue;
-    if (static_cast<int>(s.world_options.change_days.size()) < c.id) s.world_options.change_days.resize(c.id, LONG_MAX);
+    if (static_cast<int>(s.world_options.change_days.size()) < c.id)
+      s.world_options.change_days.resize(c.id, LONG_MAX);
     s.world_options.change_days[c.id - 1] = c.day < 0 ? LONG_MAX : c.day;
   }
   return s;
 }
 
-cv::Mat TrueFlowBetweenSurveys(const std::string& survey_a, seq_t seq_a, const std::string& survey_b, seq_t seq_b,
-                               int threads) {
+cv::Mat TrueFlowBetweenSurveys(const std::string& survey_a, seq_t seq_a,
+                               const std::string& survey_b, seq_t seq_b, int threads) {
   const SimulatedSurvey a = LoadSimulatedSurvey(survey_a);
   const SimulatedSurvey b = LoadSimulatedSurvey(survey_b);
   if (a.truth.seed != b.truth.seed)
     throw Error(StringPrintf("%s and %s were simulated from different worlds (seeds %llu and %llu)",
-                             survey_a.c_str(), survey_b.c_str(), static_cast<unsigned long long>(a.truth.seed),
+                             survey_a.c_str(), survey_b.c_str(),
+                             static_cast<unsigned long long>(a.truth.seed),
                              static_cast<unsigned long long>(b.truth.seed)));
   if (a.camera.width != b.camera.width || a.camera.height != b.camera.height)
     throw Error(survey_a + " and " + survey_b + " have different image sizes");
   if (a.world_options.change_days != b.world_options.change_days)
-    throw Error(survey_a + " and " + survey_b + ": truth/changes.csv disagree (not simulated together)");
+    throw Error(survey_a + " and " + survey_b +
+                ": truth/changes.csv disagree (not simulated together)");
   const int ia = a.truth.FindSeq(seq_a), ib = b.truth.FindSeq(seq_b);
-  if (ia < 0) throw Error(StringPrintf("%s: no frame with seq %lld", survey_a.c_str(), static_cast<long long>(seq_a)));
-  if (ib < 0) throw Error(StringPrintf("%s: no frame with seq %lld", survey_b.c_str(), static_cast<long long>(seq_b)));
+  if (ia < 0)
+    throw Error(StringPrintf("%s: no frame with seq %lld", survey_a.c_str(),
+                             static_cast<long long>(seq_a)));
+  if (ib < 0)
+    throw Error(StringPrintf("%s: no frame with seq %lld", survey_b.c_str(),
+                             static_cast<long long>(seq_b)));
   const World world(a.world_options);
-  return TrueCorrespondence(world, a.camera, a.appearance, a.truth.poses[ia].world_from_camera, b.appearance,
-                            b.truth.poses[ib].world_from_camera, threads);
+  return TrueCorrespondence(world, a.camera, a.appearance, a.truth.poses[ia].world_from_camera,
+                            b.appearance, b.truth.poses[ib].world_from_camera, threads);
 }
 
 }  // namespace rivage::sim

@@ -21,9 +21,10 @@ namespace rivage::sim {
 // B's image, or where B does not see that point (hidden behind something, under water, or
 // gone: leaves that fell, a change). Visibility compares B's depth along the ray to the
 // point's distance (tolerance 1 % + 5 cm).
-cv::Mat TrueCorrespondence(const World& world, const CameraModel& camera, const Appearance& appearance_a,
-                           const Rigid3d& world_from_camera_a, const Appearance& appearance_b,
-                           const Rigid3d& world_from_camera_b, int threads = 2);
+cv::Mat TrueCorrespondence(const World& world, const CameraModel& camera,
+                           const Appearance& appearance_a, const Rigid3d& world_from_camera_a,
+                           const Appearance& appearance_b, const Rigid3d& world_from_camera_b,
+                           int threads = 2);
 
 // A simulated survey folder, ready to rebuild its frames' geometry.
 struct SimulatedSurvey {
@@ -38,7 +39,7 @@ SimulatedSurvey LoadSimulatedSurvey(const std::string& survey_dir);
 
 // TrueCorrespondence from frame seq_a of survey A to frame seq_b of survey B (two simulated
 // folders of the same world: same seed). Throws rivage::Error naming what does not match.
-cv::Mat TrueFlowBetweenSurveys(const std::string& survey_a, seq_t seq_a, const std::string& survey_b, seq_t seq_b,
-                               int threads = 2);
+cv::Mat TrueFlowBetweenSurveys(const std::string& survey_a, seq_t seq_a,
+                               const std::string& survey_b, seq_t seq_b, int threads = 2);
 
 }  // namespace rivage::sim

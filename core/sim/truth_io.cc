@@ -40,17 +40,17 @@ double Number(const std::string& path, int line, const std::vector<std::string_v
               size_t index, const char* name) {
   const auto v = ParseDouble(fields[index]);
   if (!v || !std::isfinite(*v))
-    throw Error(StringPrintf("%s:%d: column %zu (%s) is not a finite number: '%.*s'", path.c_str(), line,
-                             index + 1, name, static_cast<int>(std::min<size_t>(fields[index].size(), 40)),
-                             fields[index].data()));
+    throw Error(StringPrintf(
+        "%s:%d: column %zu (%s) is not a finite number: '%.*s'", path.c_str(), line, index + 1,
+        name, static_cast<int>(std::min<size_t>(fields[index].size(), 40)), fields[index].data()));
   return *v;
 }
 
 void NeedColumns(const std::string& path, int line, const std::vector<std::string_view>& fields,
                  size_t count) {
   if (fields.size() != count)
-    throw Error(StringPrintf("%s:%d: expected %zu comma-separated values, found %zu", path.c_str(), line,
-                             count, fields.size()));
+    throw Error(StringPrintf("%s:%d: expected %zu comma-separated values, found %zu", path.c_str(),
+                             line, count, fields.size()));
 }
 
 }  // namespace
@@ -70,18 +70,19 @@ SurveyTruth LoadSurveyTruth(const std::string& survey_dir) {
   const std::string dir = TruthDir(survey_dir);
   const std::string poses_path = JoinPath(dir, "poses.csv");
   if (!FileExists(poses_path)) throw Error(poses_path + ": no ground truth (file missing)");
-  static const char* kPoseNames[] = {"seq", "t", "x", "y", "z", "qw", "qx", "qy", "qz",
-                                     "boat_x", "boat_y", "boat_yaw", "pan", "tilt"};
+  static const char* kPoseNames[] = {"seq", "t",  "x",      "y",      "z",        "qw",  "qx",
+                                     "qy",  "qz", "boat_x", "boat_y", "boat_yaw", "pan", "tilt"};
   ForEachCsvRow(poses_path, [&](int line, const std::vector<std::string_view>& f) {
     NeedColumns(poses_path, line, f, 14);
     double v[14];
     for (size_t i = 0; i < 14; ++i) v[i] = Number(poses_path, line, f, i, kPoseNames[i]);
     if (v[0] < 0 || v[0] != std::floor(v[0]))
-      throw Error(StringPrintf("%s:%d: column 1 (seq) is not an image number: %g", poses_path.c_str(), line, v[0]));
+      throw Error(StringPrintf("%s:%d: column 1 (seq) is not an image number: %g",
+                               poses_path.c_str(), line, v[0]));
     const Eigen::Quaterniond q(v[5], v[6], v[7], v[8]);
     if (std::abs(q.norm() - 1.0) > 1e-3)
-      throw Error(StringPrintf("%s:%d: quaternion (qw,qx,qy,qz) is not unit (norm %.6f)", poses_path.c_str(),
-                               line, q.norm()));
+      throw Error(StringPrintf("%s:%d: quaternion (qw,qx,qy,qz) is not unit (norm %.6f)",
+                               poses_path.c_str(), line, q.norm()));
     TruthPose p;
     p.seq = static_cast<seq_t>(v[0]);
     p.t = v[1];
@@ -115,14 +116,16 @@ SurveyTruth LoadSurveyTruth(const std::string& survey_dir) {
       auto number = [&]() {
         const auto v = ParseDouble(value);
         if (!v || !std::isfinite(*v))
-          throw Error(StringPrintf("%s:%d: %s is not a number: '%.*s'", scene_path.c_str(), line_number,
-                                   key.c_str(), static_cast<int>(value.size()), value.data()));
+          throw Error(StringPrintf("%s:%d: %s is not a number: '%.*s'", scene_path.c_str(),
+                                   line_number, key.c_str(), static_cast<int>(value.size()),
+                                   value.data()));
         return *v;
       };
       if (key == "seed") {
         const auto v = ParseInteger(value);
         if (!v || *v < 0)
-          throw Error(StringPrintf("%s:%d: seed is not a non-negative integer", scene_path.c_str(), line_number));
+          throw Error(StringPrintf("%s:%d: seed is not a non-negative integer", scene_path.c_str(),
+                                   line_number));
         truth.seed = static_cast<uint64_t>(*v);
       } else if (key == "date") {
         truth.date = std::string(value);
@@ -135,7 +138,8 @@ SurveyTruth LoadSurveyTruth(const std::string& survey_dir) {
       } else if (key == "image_scale") {
         truth.image_scale = number();
         if (truth.image_scale <= 0 || truth.image_scale > 1)
-          throw Error(StringPrintf("%s:%d: image_scale must be in (0, 1]", scene_path.c_str(), line_number));
+          throw Error(StringPrintf("%s:%d: image_scale must be in (0, 1]", scene_path.c_str(),
+                                   line_number));
       }  // unknown keys are ignored: later versions may add some
     }
   }
@@ -148,8 +152,10 @@ SurveyTruth LoadSurveyTruth(const std::string& survey_dir) {
       TruthChange c;
       c.id = static_cast<int>(Number(changes_path, line, f, 0, kNames[0]));
       c.kind = std::string(f[1]);
-      if (c.kind.empty()) throw Error(StringPrintf("%s:%d: column 2 (kind) is empty", changes_path.c_str(), line));
-      c.position = {Number(changes_path, line, f, 2, kNames[2]), Number(changes_path, line, f, 3, kNames[3]),
+      if (c.kind.empty())
+        throw Error(StringPrintf("%s:%d: column 2 (kind) is empty", changes_path.c_str(), line));
+      c.position = {Number(changes_path, line, f, 2, kNames[2]),
+                    Number(changes_path, line, f, 3, kNames[3]),
                     Number(changes_path, line, f, 4, kNames[4])};
       c.radius = Number(changes_path, line, f, 5, kNames[5]);
       c.day = static_cast<long>(Number(changes_path, line, f, 6, kNames[6]));
@@ -188,8 +194,8 @@ void WriteSurveyTruth(const std::string& survey_dir, const SurveyTruth& truth) {
     const Eigen::Quaterniond& q = p.world_from_camera.rotation;
     const Eigen::Vector3d& t = p.world_from_camera.translation;
     out += StringPrintf("%lld,%.6f,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.9f,%.6f,%.6f,%.9f,%.9f,%.9f\n",
-                        static_cast<long long>(p.seq), p.t, t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z(),
-                        p.boat_x, p.boat_y, p.boat_yaw, p.pan, p.tilt);
+                        static_cast<long long>(p.seq), p.t, t.x(), t.y(), t.z(), q.w(), q.x(),
+                        q.y(), q.z(), p.boat_x, p.boat_y, p.boat_yaw, p.pan, p.tilt);
   }
   WriteTextFile(JoinPath(dir, "poses.csv"), out);
 
@@ -216,8 +222,9 @@ void WriteTruthPoints(const std::string& survey_dir, const std::vector<TruthPoin
   std::string out = std::string(kPointsHeader) + "\n";
   out.reserve(points.size() * 64);
   for (const TruthPoint& p : points) {
-    out += StringPrintf("%lld,%.1f,%.1f,%.4f,%.4f,%.4f,%.4f\n", static_cast<long long>(p.seq), p.pixel.x(),
-                        p.pixel.y(), p.point_in_world.x(), p.point_in_world.y(), p.point_in_world.z(), p.depth);
+    out += StringPrintf("%lld,%.1f,%.1f,%.4f,%.4f,%.4f,%.4f\n", static_cast<long long>(p.seq),
+                        p.pixel.x(), p.pixel.y(), p.point_in_world.x(), p.point_in_world.y(),
+                        p.point_in_world.z(), p.depth);
   }
   WriteTextFile(JoinPath(dir, "points.csv"), out);
 }

@@ -29,8 +29,8 @@ struct TruthChange {
   int id = 0;
   std::string kind;  // cut_branch, removed_treetop, new_object, removed_object, fallen_tree
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // local metres
-  double radius = 0.0;                                  // extent around position, metres
-  long day = 0;          // days since 1970-01-01 from which the change is in the world
+  double radius = 0.0;                                 // extent around position, metres
+  long day = 0;            // days since 1970-01-01 from which the change is in the world
   bool in_effect = false;  // whether this survey was recorded after the change
 };
 
@@ -45,13 +45,13 @@ struct TruthPoint {
 // What the simulator knows about one survey: enough to rebuild its world exactly
 // (seed, date, time, weather, image scale) plus the true poses and the changes.
 struct SurveyTruth {
-  std::vector<TruthPose> poses;  // one per row of image_auxilliary.csv, same order
-  double water_level_z = 0.0;    // water surface height in the local frame (camera at z = 0)
-  uint64_t seed = 0;             // world seed
-  std::string date;              // YYYY-MM-DD
-  double start_hour = 12.0;      // local solar time of the first frame, hours
-  double overcast = 0.0;         // 0 clear .. 1 overcast
-  double image_scale = 1.0;      // 1 full 704x480, 0.5 half size
+  std::vector<TruthPose> poses;      // one per row of image_auxilliary.csv, same order
+  double water_level_z = 0.0;        // water surface height in the local frame (camera at z = 0)
+  uint64_t seed = 0;                 // world seed
+  std::string date;                  // YYYY-MM-DD
+  double start_hour = 12.0;          // local solar time of the first frame, hours
+  double overcast = 0.0;             // 0 clear .. 1 overcast
+  double image_scale = 1.0;          // 1 full 704x480, 0.5 half size
   std::vector<TruthChange> changes;  // every change of the world, dated
 
   // Index of the pose with this seq, or -1.

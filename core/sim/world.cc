@@ -12,7 +12,7 @@
 namespace rivage::sim {
 namespace {
 
-constexpr double kMeanWater = -0.9;  // the camera rides about 0.9 m above the water
+constexpr double kMeanWater = -0.9;              // the camera rides about 0.9 m above the water
 constexpr double kBankFoot = kMeanWater - 0.45;  // terrain height at the shore line (d = 0)
 
 double SmoothStep(double a, double b, double x) {
@@ -48,8 +48,8 @@ void ComputeBounds(Primitive* p) {
 // Amanatides & Woo traversal of a 2D grid: calls visit(ix, iy, t_enter, t_exit) for each
 // cell the ray crosses between t0 and t1, in order, until visit returns true.
 template <typename Visit>
-bool WalkGrid(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t0, double t1, double gx, double gy,
-              double cell, int nx, int ny, Visit visit) {
+bool WalkGrid(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t0, double t1, double gx,
+              double gy, double cell, int nx, int ny, Visit visit) {
   const double px = o.x() + d.x() * t0 - gx, py = o.y() + d.y() * t0 - gy;
   int ix = std::clamp(static_cast<int>(std::floor(px / cell)), 0, nx - 1);
   int iy = std::clamp(static_cast<int>(std::floor(py / cell)), 0, ny - 1);
@@ -82,7 +82,8 @@ bool WalkGrid(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t0, dou
 void WorldOptions::Check() const {
   RIVAGE_CHECK(static_cast<int>(change_days.size()) <= World::kNumChanges,
                "WorldOptions.change_days: at most 6 changes");
-  RIVAGE_CHECK(path_offset >= 3 && path_offset <= 30, "WorldOptions.path_offset must be in [3, 30] m");
+  RIVAGE_CHECK(path_offset >= 3 && path_offset <= 30,
+               "WorldOptions.path_offset must be in [3, 30] m");
 }
 
 Eigen::Vector2d Loop::At(double s) const {
@@ -152,7 +153,8 @@ Loop World::MakeLoop(const ShoreCurve& curve, bool main) const {
     const double angle = 2 * M_PI * i / kSamples;
     const double h = 1e-3;
     auto shore = [&](double a) {
-      return Eigen::Vector2d(curve.centre + curve.Radius(a) * Eigen::Vector2d(std::cos(a), std::sin(a)));
+      return Eigen::Vector2d(curve.centre +
+                             curve.Radius(a) * Eigen::Vector2d(std::cos(a), std::sin(a)));
     };
     const Eigen::Vector2d p = shore(angle);
     const Eigen::Vector2d tangent = (shore(angle + h) - shore(angle - h)).normalized();
@@ -204,14 +206,16 @@ double World::TerrainAll(double x, double y, double* land, double* beach, bool* 
   const double angle = std::atan2(y - lake_centre_.y(), x - lake_centre_.x());
   const double bn = ValueNoise2(HashCombine(options_.seed, 21), angle * 7.0 + 10.0, 0.5);
   const double b = d_main > d_island ? SmoothStep(0.68, 0.78, bn) : 0.0;
-  const double path_centre = 9.0 + 3.0 * (ValueNoise2(HashCombine(options_.seed, 22), angle * 12.0, 0.5) - 0.5);
+  const double path_centre =
+      9.0 + 3.0 * (ValueNoise2(HashCombine(options_.seed, 22), angle * 12.0, 0.5) - 0.5);
   const bool on_path = std::abs(d_main - path_centre) < 0.9;
   if (land) *land = d;
   if (beach) *beach = b;
   if (path) *path = on_path;
   if (d < 0) return kBankFoot - std::min(2.0, -d * 0.2);
   const double bank = 2.3 * SmoothStep(0.0, 3.5 + 8.0 * b, d) + 1.2 * SmoothStep(6.0, 45.0, d);
-  const double rolling = 1.2 * (ValueNoise2(HashCombine(options_.seed, 23), x / 23.0, y / 23.0) - 0.5) *
+  const double rolling = 1.2 *
+                         (ValueNoise2(HashCombine(options_.seed, 23), x / 23.0, y / 23.0) - 0.5) *
                          SmoothStep(4.0, 16.0, d);
   return kBankFoot + bank + rolling + (on_path ? -0.05 : 0.0);
 }
@@ -228,12 +232,16 @@ bool World::OnPath(double x, double y) const {
   return path;
 }
 
-double World::TerrainHeight(double x, double y) const { return TerrainAll(x, y, nullptr, nullptr, nullptr); }
+double World::TerrainHeight(double x, double y) const {
+  return TerrainAll(x, y, nullptr, nullptr, nullptr);
+}
 
 void World::BuildTerrain() {
   const double margin = 75.0;
-  grid_min_ = lake_centre_ - Eigen::Vector2d(main_shore_.a + 15 + margin, main_shore_.b + 15 + margin);
-  const Eigen::Vector2d extent = 2.0 * Eigen::Vector2d(main_shore_.a + 15 + margin, main_shore_.b + 15 + margin);
+  grid_min_ =
+      lake_centre_ - Eigen::Vector2d(main_shore_.a + 15 + margin, main_shore_.b + 15 + margin);
+  const Eigen::Vector2d extent =
+      2.0 * Eigen::Vector2d(main_shore_.a + 15 + margin, main_shore_.b + 15 + margin);
   bx_ = static_cast<int>(std::ceil(extent.x() / (kCell * kBlock)));
   by_ = static_cast<int>(std::ceil(extent.y() / (kCell * kBlock)));
   nx_ = bx_ * kBlock;
@@ -275,8 +283,8 @@ int World::Add(const Primitive& p) {
   return static_cast<int>(primitives_.size()) - 1;
 }
 
-void World::AddTree(const Eigen::Vector3d& base, int kind, double height, uint64_t seed, long appear, long vanish,
-                    std::vector<int>* ids) {
+void World::AddTree(const Eigen::Vector3d& base, int kind, double height, uint64_t seed,
+                    long appear, long vanish, std::vector<int>* ids) {
   Rng rng(seed);
   const double tint = rng.Uniform();
   auto add = [&](Primitive p) {
@@ -316,7 +324,8 @@ void World::AddTree(const Eigen::Vector3d& base, int kind, double height, uint64
       const double rad = (0.26 - 0.22 * f) * height * rng.Uniform(0.85, 1.15);
       for (int m = 0; m < 2; ++m) {
         const Eigen::Vector3d off(rng.Uniform(-0.2, 0.2) * rad, rng.Uniform(-0.2, 0.2) * rad, 0);
-        blob(base + f * height * up + off, Eigen::Vector3d(rad, rad, 0.09 * height + 0.3), Material::kNeedles, false);
+        blob(base + f * height * up + off, Eigen::Vector3d(rad, rad, 0.09 * height + 0.3),
+             Material::kNeedles, false);
       }
     }
     return;
@@ -326,13 +335,15 @@ void World::AddTree(const Eigen::Vector3d& base, int kind, double height, uint64
     const bool flowering = rng.Chance(0.35);
     for (int k = 0; k < n; ++k) {
       const double r = rng.Uniform(0.6, 1.3) * height / 2.0;
-      const Eigen::Vector3d off(rng.Uniform(-1, 1) * height * 0.6, rng.Uniform(-1, 1) * height * 0.6, 0);
-      blob(base + off + Eigen::Vector3d(0, 0, r * 0.7), Eigen::Vector3d(r * 1.1, r * 1.1, r * 0.9), Material::kShrub,
-           flowering);
+      const Eigen::Vector3d off(rng.Uniform(-1, 1) * height * 0.6,
+                                rng.Uniform(-1, 1) * height * 0.6, 0);
+      blob(base + off + Eigen::Vector3d(0, 0, r * 0.7), Eigen::Vector3d(r * 1.1, r * 1.1, r * 0.9),
+           Material::kShrub, flowering);
     }
     // Stems show in winter.
     for (int k = 0; k < 4; ++k) {
-      const Eigen::Vector3d tip = base + Eigen::Vector3d(rng.Uniform(-1, 1), rng.Uniform(-1, 1), 1.2) * height * 0.45;
+      const Eigen::Vector3d tip =
+          base + Eigen::Vector3d(rng.Uniform(-1, 1), rng.Uniform(-1, 1), 1.2) * height * 0.45;
       cylinder(base, tip, 0.025, Material::kBark);
     }
     return;
@@ -352,13 +363,15 @@ void World::AddTree(const Eigen::Vector3d& base, int kind, double height, uint64
     const double az = 2 * M_PI * (k + rng.Uniform(-0.3, 0.3)) / branches;
     const double h0 = crown_z - crown_r * rng.Uniform(0.2, 0.7);
     const Eigen::Vector3d start = base + lean * h0;
-    const Eigen::Vector3d dir(std::cos(az), std::sin(az), rng.Uniform(0.5, 1.2) * (willow ? 0.6 : 1.0));
+    const Eigen::Vector3d dir(std::cos(az), std::sin(az),
+                              rng.Uniform(0.5, 1.2) * (willow ? 0.6 : 1.0));
     const Eigen::Vector3d tip = start + dir.normalized() * crown_r * rng.Uniform(0.8, 1.1);
     cylinder(start, tip, r0 * 0.4, bark);
     for (int m = 0; m < 2; ++m) {
       const Eigen::Vector3d mid = start + (tip - start) * rng.Uniform(0.4, 0.8);
-      const Eigen::Vector3d twig = mid + Eigen::Vector3d(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(0, 1)) *
-                                             crown_r * 0.45;
+      const Eigen::Vector3d twig =
+          mid + Eigen::Vector3d(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(0, 1)) *
+                    crown_r * 0.45;
       cylinder(mid, twig, std::max(0.03, r0 * 0.15), bark);
     }
   }
@@ -411,8 +424,9 @@ void World::PlaceStructures() {
   building(tiny_start_ + 12.0, 42.0, 11.0, 8.0, 9.0);
   const int count = 5;
   for (int k = 0; k < count; ++k) {
-    const double s = std::fmod(tiny_start_ + 150.0 + k * (main_loop_.length - 250.0) / count + rng.Uniform(0, 60),
-                               main_loop_.length);
+    const double s = std::fmod(
+        tiny_start_ + 150.0 + k * (main_loop_.length - 250.0) / count + rng.Uniform(0, 60),
+        main_loop_.length);
     building(s, rng.Uniform(20, 45), rng.Uniform(8, 18), rng.Uniform(6, 10), rng.Uniform(4, 9));
   }
   // Benches on the path, facing the lake.
@@ -438,7 +452,8 @@ void World::PlaceStructures() {
     for (int side = -1; side <= 1; side += 2) {
       Primitive leg = seat;
       const Eigen::Vector2d along(std::cos(yaw), std::sin(yaw));
-      leg.a = Eigen::Vector3d(p.x() + along.x() * 0.7 * side, p.y() + along.y() * 0.7 * side, z0 + 0.22);
+      leg.a = Eigen::Vector3d(p.x() + along.x() * 0.7 * side, p.y() + along.y() * 0.7 * side,
+                              z0 + 0.22);
       leg.b = Eigen::Vector3d(0.04, 0.2, 0.22);
       Add(leg);
     }
@@ -449,7 +464,8 @@ void World::PlaceChanges() {
   // Six changes, four of them on the tiny preset's stretch so short surveys see them.
   Rng rng(HashCombine(options_.seed, 5));
   auto day = [&](int id) {
-    return id - 1 < static_cast<int>(options_.change_days.size()) ? options_.change_days[id - 1] : LONG_MAX;
+    return id - 1 < static_cast<int>(options_.change_days.size()) ? options_.change_days[id - 1]
+                                                                  : LONG_MAX;
   };
   auto shore_point = [&](double s, double inland) {
     const Eigen::Vector2d q = main_loop_.At(s);
@@ -486,7 +502,8 @@ void World::PlaceChanges() {
       Primitive leaves;
       leaves.shape = Shape::kEllipsoid;
       leaves.material = Material::kLeaves;
-      leaves.a = tip + Eigen::Vector3d(rng.Uniform(-0.6, 0.6), rng.Uniform(-0.6, 0.6), rng.Uniform(-0.2, 0.5));
+      leaves.a = tip + Eigen::Vector3d(rng.Uniform(-0.6, 0.6), rng.Uniform(-0.6, 0.6),
+                                       rng.Uniform(-0.2, 0.5));
       leaves.b = Eigen::Vector3d(1.0, 1.0, 0.8);
       leaves.u = rng.Uniform(0, 0.5);
       leaves.vanish_day = day(1);
@@ -576,7 +593,8 @@ void World::PlaceChanges() {
     AddTree(base, 0, 12.0, HashCombine(options_.seed, 105), LONG_MIN, day(5));
     const Eigen::Vector2d t = main_loop_.TangentAt(s);
     const Eigen::Vector3d toward_water(-t.y(), t.x(), 0.0);
-    const Eigen::Vector3d dir = (toward_water * 0.9 + Eigen::Vector3d(t.x(), t.y(), 0) * 0.4).normalized();
+    const Eigen::Vector3d dir =
+        (toward_water * 0.9 + Eigen::Vector3d(t.x(), t.y(), 0) * 0.4).normalized();
     Primitive trunk;
     trunk.shape = Shape::kCylinder;
     trunk.material = Material::kBark;
@@ -587,7 +605,8 @@ void World::PlaceChanges() {
     Add(trunk);
     for (int k = 0; k < 6; ++k) {
       const Eigen::Vector3d from = trunk.a + (trunk.b - trunk.a) * rng.Uniform(0.4, 0.95);
-      const Eigen::Vector3d to = from + Eigen::Vector3d(rng.Uniform(-2, 2), rng.Uniform(-2, 2), rng.Uniform(0.3, 2.0));
+      const Eigen::Vector3d to =
+          from + Eigen::Vector3d(rng.Uniform(-2, 2), rng.Uniform(-2, 2), rng.Uniform(0.3, 2.0));
       Primitive branch = trunk;
       branch.a = from;
       branch.b = to;
@@ -619,37 +638,45 @@ void World::PlaceVegetation() {
   // Footprints of what is already placed (buildings, benches, change objects): keep trees off.
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> keep_out;
   for (const Primitive& p : primitives_)
-    keep_out.emplace_back(p.box_min - Eigen::Vector3d(1.2, 1.2, 0), p.box_max + Eigen::Vector3d(1.2, 1.2, 0));
+    keep_out.emplace_back(p.box_min - Eigen::Vector3d(1.2, 1.2, 0),
+                          p.box_max + Eigen::Vector3d(1.2, 1.2, 0));
   auto free_at = [&](const Eigen::Vector2d& p, double r) {
     for (const auto& [lo, hi] : keep_out)
-      if (p.x() > lo.x() - r && p.x() < hi.x() + r && p.y() > lo.y() - r && p.y() < hi.y() + r) return false;
+      if (p.x() > lo.x() - r && p.x() < hi.x() + r && p.y() > lo.y() - r && p.y() < hi.y() + r)
+        return false;
     return true;
   };
   auto plant_along = [&](const Loop& loop, bool main) {
-    const double side = main ? 1.0 : -1.0;  // main: land on the right of travel; island: on the left
+    const double side =
+        main ? 1.0 : -1.0;  // main: land on the right of travel; island: on the left
     auto at = [&](double s, double inland) {
       const Eigen::Vector2d t = loop.TangentAt(s);
-      return Eigen::Vector2d(loop.At(s) + side * Eigen::Vector2d(t.y(), -t.x()) * (options_.path_offset + inland));
+      return Eigen::Vector2d(loop.At(s) + side * Eigen::Vector2d(t.y(), -t.x()) *
+                                              (options_.path_offset + inland));
     };
     // Trees in several rows, densest near the water.
     for (double s = 0; s < loop.length; s += rng.Uniform(main ? 1.8 : 1.6, main ? 4.0 : 3.5)) {
-      const double inland = main ? 1.0 + 40.0 * std::pow(rng.Uniform(), 2.2) : 1.0 + 22.0 * rng.Uniform();
+      const double inland =
+          main ? 1.0 + 40.0 * std::pow(rng.Uniform(), 2.2) : 1.0 + 22.0 * rng.Uniform();
       const Eigen::Vector2d p = at(s, inland);
-      if (LandDistance(p.x(), p.y()) < 0.8 || !free_at(p, 1.0) || (main && OnPath(p.x(), p.y()))) continue;
+      if (LandDistance(p.x(), p.y()) < 0.8 || !free_at(p, 1.0) || (main && OnPath(p.x(), p.y())))
+        continue;
       const double roll = rng.Uniform();
       int kind = roll < 0.45 ? 0 : roll < 0.65 ? 1 : roll < 0.8 ? 2 : roll < 0.9 ? 3 : 4;
       if (kind == 3 && inland > 6) kind = 0;  // willows by the water
       const double height = kind == 4 ? rng.Uniform(1.5, 3.0) : rng.Uniform(7.0, 19.0);
-      AddTree(Eigen::Vector3d(p.x(), p.y(), TerrainHeight(p.x(), p.y())), kind, height, rng.Next(), LONG_MIN,
-              LONG_MAX);
+      AddTree(Eigen::Vector3d(p.x(), p.y(), TerrainHeight(p.x(), p.y())), kind, height, rng.Next(),
+              LONG_MIN, LONG_MAX);
     }
     // Shrubs along the water's edge.
     for (double s = 0; s < loop.length; s += rng.Uniform(0.9, 2.4)) {
       // Mostly along the water's edge, some further up the bank.
-      const Eigen::Vector2d p = at(s, rng.Chance(0.7) ? rng.Uniform(0.8, 5.0) : rng.Uniform(5.0, 14.0));
-      if (!free_at(p, 0.5) || BeachAmount(p.x(), p.y()) > 0.5 || (main && OnPath(p.x(), p.y()))) continue;
-      AddTree(Eigen::Vector3d(p.x(), p.y(), TerrainHeight(p.x(), p.y())), 4, rng.Uniform(2.0, 4.5), rng.Next(),
-              LONG_MIN, LONG_MAX);
+      const Eigen::Vector2d p =
+          at(s, rng.Chance(0.7) ? rng.Uniform(0.8, 5.0) : rng.Uniform(5.0, 14.0));
+      if (!free_at(p, 0.5) || BeachAmount(p.x(), p.y()) > 0.5 || (main && OnPath(p.x(), p.y())))
+        continue;
+      AddTree(Eigen::Vector3d(p.x(), p.y(), TerrainHeight(p.x(), p.y())), 4, rng.Uniform(2.0, 4.5),
+              rng.Next(), LONG_MIN, LONG_MAX);
     }
     // Boulders: clusters at the waterline and a few in the grass.
     for (double s = rng.Uniform(0, 20); s < loop.length; s += rng.Uniform(8.0, 25.0)) {
@@ -662,8 +689,10 @@ void World::PlaceVegetation() {
         Primitive stone;
         stone.shape = Shape::kEllipsoid;
         stone.material = Material::kStone;
-        stone.a = Eigen::Vector3d(p.x(), p.y(), std::max(TerrainHeight(p.x(), p.y()), kMeanWater - 0.3) + 0.1 * r);
-        stone.b = Eigen::Vector3d(r * rng.Uniform(0.9, 1.4), r * rng.Uniform(0.9, 1.4), r * rng.Uniform(0.55, 0.8));
+        stone.a = Eigen::Vector3d(
+            p.x(), p.y(), std::max(TerrainHeight(p.x(), p.y()), kMeanWater - 0.3) + 0.1 * r);
+        stone.b = Eigen::Vector3d(r * rng.Uniform(0.9, 1.4), r * rng.Uniform(0.9, 1.4),
+                                  r * rng.Uniform(0.55, 0.8));
         stone.u = rng.Uniform();
         stone.tint = rng.Uniform();
         Add(stone);
@@ -693,17 +722,22 @@ void World::PlaceVegetation() {
 void World::BuildGrid() {
   std::vector<uint32_t> counts(static_cast<size_t>(nx_) * ny_ + 1, 0);
   auto cell_range = [&](const Primitive& p, int* i0, int* i1, int* j0, int* j1) {
-    *i0 = std::clamp(static_cast<int>(std::floor((p.box_min.x() - grid_min_.x()) / kCell)), 0, nx_ - 1);
-    *i1 = std::clamp(static_cast<int>(std::floor((p.box_max.x() - grid_min_.x()) / kCell)), 0, nx_ - 1);
-    *j0 = std::clamp(static_cast<int>(std::floor((p.box_min.y() - grid_min_.y()) / kCell)), 0, ny_ - 1);
-    *j1 = std::clamp(static_cast<int>(std::floor((p.box_max.y() - grid_min_.y()) / kCell)), 0, ny_ - 1);
+    *i0 = std::clamp(static_cast<int>(std::floor((p.box_min.x() - grid_min_.x()) / kCell)), 0,
+                     nx_ - 1);
+    *i1 = std::clamp(static_cast<int>(std::floor((p.box_max.x() - grid_min_.x()) / kCell)), 0,
+                     nx_ - 1);
+    *j0 = std::clamp(static_cast<int>(std::floor((p.box_min.y() - grid_min_.y()) / kCell)), 0,
+                     ny_ - 1);
+    *j1 = std::clamp(static_cast<int>(std::floor((p.box_max.y() - grid_min_.y()) / kCell)), 0,
+                     ny_ - 1);
   };
   cell_max_z_.assign(static_cast<size_t>(nx_) * ny_, -1e9f);
   for (int j = 0; j < ny_; ++j)
     for (int i = 0; i < nx_; ++i) {
       const size_t w = nx_ + 1;
       cell_max_z_[static_cast<size_t>(j) * nx_ + i] =
-          std::max({heights_[j * w + i], heights_[j * w + i + 1], heights_[(j + 1) * w + i], heights_[(j + 1) * w + i + 1]});
+          std::max({heights_[j * w + i], heights_[j * w + i + 1], heights_[(j + 1) * w + i],
+                    heights_[(j + 1) * w + i + 1]});
     }
   terrain_max_z_ = cell_max_z_;
   for (const Primitive& p : primitives_) {
@@ -747,7 +781,8 @@ bool World::Present(const Primitive& p, const Appearance& app) const {
   return true;
 }
 
-bool World::LeafGap(const Primitive& p, const Eigen::Vector3d& q, const Appearance& app, double edge) const {
+bool World::LeafGap(const Primitive& p, const Eigen::Vector3d& q, const Appearance& app,
+                    double edge) const {
   const uint64_t seed = options_.seed * 31 + 7;
   switch (p.material) {
     case Material::kLeaves:
@@ -764,15 +799,16 @@ bool World::LeafGap(const Primitive& p, const Eigen::Vector3d& q, const Appearan
     case Material::kReeds: {
       const double n = ValueNoise3(seed + 3, q.x() * 14.0, q.y() * 14.0, q.z() * 0.7);
       return n > 0.5 + 0.2 * (1.0 - edge) - 0.25 * edge ||
-             q.z() > p.a.z() + p.b.z() * (0.4 + 0.6 * ValueNoise3(seed + 4, q.x() * 9, q.y() * 9, 0));
+             q.z() >
+                 p.a.z() + p.b.z() * (0.4 + 0.6 * ValueNoise3(seed + 4, q.x() * 9, q.y() * 9, 0));
     }
     default:
       return false;
   }
 }
 
-bool World::IntersectPrimitive(int index, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_min,
-                               double t_max, const Appearance& app, Hit* hit) const {
+bool World::IntersectPrimitive(int index, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                               double t_min, double t_max, const Appearance& app, Hit* hit) const {
   const Primitive& p = primitives_[index];
   if (!Present(p, app)) return false;
   switch (p.shape) {
@@ -841,8 +877,9 @@ bool World::IntersectPrimitive(int index, const Eigen::Vector3d& o, const Eigen:
       hit->normal = normal.normalized();
       hit->primitive = index;
       hit->material = p.material;
-      hit->local = Eigen::Vector3d(std::atan2(op.y() + best * dp.y(), op.x() + best * dp.x()) * p.radius,
-                                   ow + best * dw, 0.0);
+      hit->local =
+          Eigen::Vector3d(std::atan2(op.y() + best * dp.y(), op.x() + best * dp.x()) * p.radius,
+                          ow + best * dw, 0.0);
       return true;
     }
     case Shape::kBox: {
@@ -887,8 +924,8 @@ bool World::IntersectPrimitive(int index, const Eigen::Vector3d& o, const Eigen:
   return false;
 }
 
-bool World::IntersectTerrainCell(int i, int j, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_min,
-                                 double t_max, Hit* hit) const {
+bool World::IntersectTerrainCell(int i, int j, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                 double t_min, double t_max, Hit* hit) const {
   const size_t w = nx_ + 1;
   const double x0 = grid_min_.x() + i * kCell, y0 = grid_min_.y() + j * kCell;
   const double h00 = heights_[j * w + i], h10 = heights_[j * w + i + 1];
@@ -897,7 +934,8 @@ bool World::IntersectTerrainCell(int i, int j, const Eigen::Vector3d& o, const E
       p11(x0 + kCell, y0 + kCell, h11);
   bool found = false;
   double best = t_max;
-  auto triangle = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  auto triangle = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                      const Eigen::Vector3d& c) {
     const Eigen::Vector3d e1 = b - a, e2 = c - a;
     const Eigen::Vector3d pv = d.cross(e2);
     const double det = e1.dot(pv);
@@ -961,40 +999,45 @@ bool World::Trace(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_m
   std::fill(std::begin(mailbox), std::end(mailbox), UINT32_MAX);
   const double block = kCell * kBlock;
   auto min_z = [&](double ta, double tb) { return o.z() + d.z() * (d.z() < 0 ? tb : ta); };
-  WalkGrid(o, d, t0, t1, grid_min_.x(), grid_min_.y(), block, bx_, by_, [&](int bi, int bj, double ba, double bb) {
-    if (min_z(ba, bb) > block_max_z_[static_cast<size_t>(bj) * bx_ + bi]) return false;
-    return WalkGrid(o, d, ba, bb, grid_min_.x(), grid_min_.y(), kCell, nx_, ny_, [&](int i, int j, double ca, double cb) {
-      const size_t cell = static_cast<size_t>(j) * nx_ + i;
-      if (min_z(ca, cb) > cell_max_z_[cell]) return false;
-      Hit h;
-      if (min_z(ca, cb) <= terrain_max_z_[cell] && IntersectTerrainCell(i, j, o, d, t_min, best.t, &h)) {
-        best = h;
-        found = true;
-        if (kAnyHit) return true;
-      }
-      const double za = o.z() + d.z() * ca, zb = o.z() + d.z() * std::min(cb, best.t);
-      const float ray_lo = static_cast<float>(std::min(za, zb)) - 1e-3f, ray_hi = static_cast<float>(std::max(za, zb)) + 1e-3f;
-      for (uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-        const CellItem& item = cell_items_[k];
-        if (item.z_min > ray_hi || item.z_max < ray_lo) continue;
-        const uint32_t id = item.id;
-        if (mailbox[id & 63] == id) continue;
-        mailbox[id & 63] = id;
-        if (IntersectPrimitive(static_cast<int>(id), o, d, t_min, best.t, app, &h)) {
-          best = h;
-          found = true;
-          if (kAnyHit) return true;
-        }
-      }
-      return found && best.t <= cb;
-    });
-  });
+  WalkGrid(o, d, t0, t1, grid_min_.x(), grid_min_.y(), block, bx_, by_,
+           [&](int bi, int bj, double ba, double bb) {
+             if (min_z(ba, bb) > block_max_z_[static_cast<size_t>(bj) * bx_ + bi]) return false;
+             return WalkGrid(
+                 o, d, ba, bb, grid_min_.x(), grid_min_.y(), kCell, nx_, ny_,
+                 [&](int i, int j, double ca, double cb) {
+                   const size_t cell = static_cast<size_t>(j) * nx_ + i;
+                   if (min_z(ca, cb) > cell_max_z_[cell]) return false;
+                   Hit h;
+                   if (min_z(ca, cb) <= terrain_max_z_[cell] &&
+                       IntersectTerrainCell(i, j, o, d, t_min, best.t, &h)) {
+                     best = h;
+                     found = true;
+                     if (kAnyHit) return true;
+                   }
+                   const double za = o.z() + d.z() * ca, zb = o.z() + d.z() * std::min(cb, best.t);
+                   const float ray_lo = static_cast<float>(std::min(za, zb)) - 1e-3f,
+                               ray_hi = static_cast<float>(std::max(za, zb)) + 1e-3f;
+                   for (uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+                     const CellItem& item = cell_items_[k];
+                     if (item.z_min > ray_hi || item.z_max < ray_lo) continue;
+                     const uint32_t id = item.id;
+                     if (mailbox[id & 63] == id) continue;
+                     mailbox[id & 63] = id;
+                     if (IntersectPrimitive(static_cast<int>(id), o, d, t_min, best.t, app, &h)) {
+                       best = h;
+                       found = true;
+                       if (kAnyHit) return true;
+                     }
+                   }
+                   return found && best.t <= cb;
+                 });
+           });
   if (found && hit) *hit = best;
   return found;
 }
 
-bool World::Intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_min, double t_max,
-                      const Appearance& appearance, Hit* hit) const {
+bool World::Intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_min,
+                      double t_max, const Appearance& appearance, Hit* hit) const {
   return Trace<false>(origin, direction, t_min, t_max, appearance, hit);
 }
 

@@ -21,15 +21,15 @@ enum class Material : uint8_t {
   kTerrain,
   kBark,
   kBirchBark,
-  kLeaves,    // deciduous: absent in winter, coloured by the season
-  kNeedles,   // evergreen
-  kShrub,     // deciduous shrub foliage
+  kLeaves,   // deciduous: absent in winter, coloured by the season
+  kNeedles,  // evergreen
+  kShrub,    // deciduous shrub foliage
   kReeds,
   kStone,
-  kBrick,     // walls with windows
+  kBrick,  // walls with windows
   kRoof,
-  kWood,      // benches, jetty
-  kHull,      // boats
+  kWood,  // benches, jetty
+  kHull,  // boats
 };
 
 // One piece of geometry. Ellipsoid: centre a, radii b. Cylinder: axis from a to b, `radius`,
@@ -42,11 +42,12 @@ struct Primitive {
   Eigen::Vector3d b = Eigen::Vector3d::Ones();
   double radius = 0.0;
   double yaw = 0.0;
-  double u = 0.0;     // per-primitive random in [0, 1): leaf-out order, colour variation
-  double tint = 0.0;  // per-object random in [0, 1): colour variation
+  double u = 0.0;              // per-primitive random in [0, 1): leaf-out order, colour variation
+  double tint = 0.0;           // per-object random in [0, 1): colour variation
   long appear_day = LONG_MIN;  // in the world on days [appear_day, vanish_day)
   long vanish_day = LONG_MAX;
-  Eigen::Vector3d box_min = Eigen::Vector3d::Zero(), box_max = Eigen::Vector3d::Zero();  // for the grid
+  Eigen::Vector3d box_min = Eigen::Vector3d::Zero(),
+                  box_max = Eigen::Vector3d::Zero();  // for the grid
   // Derived when added to the world: boxes' cos/sin(yaw), ellipsoids' 1 / radii.
   double cos_yaw = 1.0, sin_yaw = 0.0;
   Eigen::Vector3d inv_radii = Eigen::Vector3d::Ones();
@@ -97,8 +98,8 @@ class World {
   explicit World(const WorldOptions& options);
 
   // Nearest surface along origin + t * direction for t in (t_min, t_max); direction unit.
-  bool Intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_min, double t_max,
-                 const Appearance& appearance, Hit* hit) const;
+  bool Intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_min,
+                 double t_max, const Appearance& appearance, Hit* hit) const;
   // Whether anything lies along the segment (for shadows).
   bool Occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
                 const Appearance& appearance) const;
@@ -128,7 +129,8 @@ class World {
   bool Present(const Primitive& p, const Appearance& appearance) const;
   // Whether a foliage surface point is a gap between leaves (see-through).
   // `edge` in [0, 1] grows towards the blob's silhouette, where foliage thins out.
-  bool LeafGap(const Primitive& p, const Eigen::Vector3d& point, const Appearance& appearance, double edge = 0.0) const;
+  bool LeafGap(const Primitive& p, const Eigen::Vector3d& point, const Appearance& appearance,
+               double edge = 0.0) const;
 
  private:
   struct ShoreCurve {
@@ -149,13 +151,13 @@ class World {
   void PlaceChanges();
   void BuildGrid();
   int Add(const Primitive& p);
-  void AddTree(const Eigen::Vector3d& base, int kind, double height, uint64_t seed, long appear, long vanish,
-               std::vector<int>* ids = nullptr);
+  void AddTree(const Eigen::Vector3d& base, int kind, double height, uint64_t seed, long appear,
+               long vanish, std::vector<int>* ids = nullptr);
   Loop MakeLoop(const ShoreCurve& curve, bool main) const;
-  bool IntersectPrimitive(int index, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_min,
-                          double t_max, const Appearance& app, Hit* hit) const;
-  bool IntersectTerrainCell(int cx, int cy, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_min,
-                            double t_max, Hit* hit) const;
+  bool IntersectPrimitive(int index, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                          double t_min, double t_max, const Appearance& app, Hit* hit) const;
+  bool IntersectTerrainCell(int cx, int cy, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                            double t_min, double t_max, Hit* hit) const;
   template <bool kAnyHit>
   bool Trace(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_min, double t_max,
              const Appearance& app, Hit* hit) const;
@@ -174,10 +176,10 @@ class World {
   static constexpr int kBlock = 8;
   Eigen::Vector2d grid_min_;
   int nx_ = 0, ny_ = 0, bx_ = 0, by_ = 0;
-  std::vector<float> heights_;    // (nx_ + 1) * (ny_ + 1) corners
+  std::vector<float> heights_;                       // (nx_ + 1) * (ny_ + 1) corners
   std::vector<float> land_distance_, beach_, path_;  // per corner, for shading
-  std::vector<float> cell_max_z_; // nx_ * ny_: terrain and primitives
-  std::vector<float> terrain_max_z_;  // nx_ * ny_: terrain only
+  std::vector<float> cell_max_z_;                    // nx_ * ny_: terrain and primitives
+  std::vector<float> terrain_max_z_;                 // nx_ * ny_: terrain only
   std::vector<float> block_max_z_;
   std::vector<uint32_t> cell_start_;  // CSR: nx_ * ny_ + 1
   struct CellItem {

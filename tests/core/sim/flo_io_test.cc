@@ -32,7 +32,8 @@ TEST(FloIo, RejectsBadFiles) {
     ReadFlo(bad);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.flo: not a Middlebury"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.flo: not a Middlebury"), std::string::npos)
+        << e.what();
   }
   const std::string cut = JoinPath(dir, "cut.flo");
   WriteFlo(cut, cv::Mat(4, 4, CV_32FC2, cv::Scalar(0, 0)));

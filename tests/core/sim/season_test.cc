@@ -93,7 +93,8 @@ struct Matches {
   size_t keypoints_a = 0;
 };
 
-Matches MatchOrb(const cv::Mat& a, const cv::Mat& depth_a, const cv::Mat& b, const cv::Mat& depth_b) {
+Matches MatchOrb(const cv::Mat& a, const cv::Mat& depth_a, const cv::Mat& b,
+                 const cv::Mat& depth_b) {
   cv::Ptr<cv::ORB> orb = cv::ORB::create(1500);
   std::vector<cv::KeyPoint> ka, kb;
   cv::Mat da, db, ga, gb;
@@ -130,8 +131,11 @@ double EpipolarRate(const Matches& m) {
 double TrueRate(const Matches& m, const cv::Mat& flow) {
   int n = 0;
   for (size_t i = 0; i < m.a.size(); ++i) {
-    const cv::Vec2f f = flow.at<cv::Vec2f>(static_cast<int>(std::lround(m.a[i].y)), static_cast<int>(std::lround(m.a[i].x)));
-    if (!std::isnan(f[0]) && std::hypot(m.a[i].x + f[0] - m.b[i].x, m.a[i].y + f[1] - m.b[i].y) < 3.0) ++n;
+    const cv::Vec2f f = flow.at<cv::Vec2f>(static_cast<int>(std::lround(m.a[i].y)),
+                                           static_cast<int>(std::lround(m.a[i].x)));
+    if (!std::isnan(f[0]) &&
+        std::hypot(m.a[i].x + f[0] - m.b[i].x, m.a[i].y + f[1] - m.b[i].y) < 3.0)
+      ++n;
   }
   return static_cast<double>(n) / std::max<size_t>(1, m.keypoints_a);
 }
@@ -147,16 +151,20 @@ TEST(SimSeason, SamePlaceMatchesAcrossDatesDifferentPlacesDoNot) {
   };
   const double s = world.tiny_start() + 20.0;
   const Appearance june_app = MakeAppearance(7, Day(2014, 6, 16), 11.0, 0.1);
-  const Appearance september_app = MakeAppearance(7, Day(2014, 9, 10), 15.0, 0.7);  // other light, other sky
+  const Appearance september_app =
+      MakeAppearance(7, Day(2014, 9, 10), 15.0, 0.7);  // other light, other sky
   const RenderedFrame june = image(s, 0.0, june_app);
   // Another date, the boat half a metre off and a metre further on.
   const RenderedFrame september = image(s + 1.0, 0.5, september_app);
   const RenderedFrame elsewhere = image(s + 350.0, 0.5, september_app);
-  const cv::Mat truth = TrueCorrespondence(world, CameraModel::SymphonyAxis(), june_app, ShorePose(world, s),
-                                           september_app, ShorePose(world, s + 1.0, 0.5));
+  const cv::Mat truth =
+      TrueCorrespondence(world, CameraModel::SymphonyAxis(), june_app, ShorePose(world, s),
+                         september_app, ShorePose(world, s + 1.0, 0.5));
   // Correct matches at the same place, against (at most) the chance ones elsewhere.
-  const double same = TrueRate(MatchOrb(june.image, june.depth, september.image, september.depth), truth);
-  const double different = EpipolarRate(MatchOrb(june.image, june.depth, elsewhere.image, elsewhere.depth));
+  const double same =
+      TrueRate(MatchOrb(june.image, june.depth, september.image, september.depth), truth);
+  const double different =
+      EpipolarRate(MatchOrb(june.image, june.depth, elsewhere.image, elsewhere.depth));
   EXPECT_GT(same, 0.025) << "other place " << different;
   EXPECT_GT(same, 3.0 * different) << "same place " << same << ", other place " << different;
 }

@@ -30,7 +30,8 @@ inline long Day(int y, int m, int d) { return Date{y, m, d}.DaysSinceEpoch(); }
 inline Rigid3d ShorePose(const World& world, double s, double lateral = 0.0) {
   const Eigen::Vector2d t = world.main_loop().TangentAt(s);
   const Eigen::Vector2d p = world.main_loop().At(s) + Eigen::Vector2d(-t.y(), t.x()) * lateral;
-  return SymphonyWorldFromCamera(p.x(), p.y(), std::atan2(t.y(), t.x()), kSymphonyPanStarboard, kSymphonyTilt);
+  return SymphonyWorldFromCamera(p.x(), p.y(), std::atan2(t.y(), t.x()), kSymphonyPanStarboard,
+                                 kSymphonyTilt);
 }
 
 // A fresh folder under /tmp, removed with everything in it when the test binary exits.

@@ -1,8 +1,8 @@
 // The simulator end to end: surveys the importer reads whose true poses are the importer's
 // pose of the true values, a sensor model as documented, and byte-identical output for a
 // seed.
-#include <cmath>
 #include <dirent.h>
+#include <cmath>
 #include <map>
 
 #include <gtest/gtest.h>
@@ -34,15 +34,18 @@ SimulateOptions Small(uint64_t seed) {
 }
 
 // Every file under dir (relative path -> bytes).
-void ReadTree(const std::string& root, const std::string& rel, std::map<std::string, std::string>* out) {
+void ReadTree(const std::string& root, const std::string& rel,
+              std::map<std::string, std::string>* out) {
   DIR* d = ::opendir(JoinPath(root, rel).c_str());
   ASSERT_NE(d, nullptr);
   while (const dirent* e = ::readdir(d)) {
     const std::string name = e->d_name;
     if (name == "." || name == "..") continue;
     const std::string path = rel.empty() ? name : rel + "/" + name;
-    if (IsDirectory(JoinPath(root, path))) ReadTree(root, path, out);
-    else (*out)[path] = ReadTextFile(JoinPath(root, path));
+    if (IsDirectory(JoinPath(root, path)))
+      ReadTree(root, path, out);
+    else
+      (*out)[path] = ReadTextFile(JoinPath(root, path));
   }
   ::closedir(d);
 }
@@ -84,14 +87,16 @@ TEST(Simulator, WritesSurveysTheImporterReadsWithTruePoses) {
 
   // Truth flow from the folders: same answer as from the world.
   const SurveyTruth a = LoadSurveyTruth(result.survey_dirs[0]);
-  const cv::Mat flow = TrueFlowBetweenSurveys(result.survey_dirs[0], a.poses[20].seq, result.survey_dirs[0],
-                                              a.poses[21].seq);
+  const cv::Mat flow = TrueFlowBetweenSurveys(result.survey_dirs[0], a.poses[20].seq,
+                                              result.survey_dirs[0], a.poses[21].seq);
   ASSERT_EQ(flow.cols, 176);
   int known = 0;
   for (int y = 0; y < flow.rows; ++y)
     for (int x = 0; x < flow.cols; ++x) known += !std::isnan(flow.at<cv::Vec2f>(y, x)[0]);
   EXPECT_GT(known, flow.rows * flow.cols / 5);
-  EXPECT_THROW(TrueFlowBetweenSurveys(result.survey_dirs[0], 999999, result.survey_dirs[1], a.poses[0].seq), Error);
+  EXPECT_THROW(
+      TrueFlowBetweenSurveys(result.survey_dirs[0], 999999, result.survey_dirs[1], a.poses[0].seq),
+      Error);
 }
 
 TEST(Simulator, SameSeedSameBytesOtherSeedOtherWorld) {
@@ -111,7 +116,8 @@ TEST(Simulator, SameSeedSameBytesOtherSeedOtherWorld) {
   EXPECT_GT(ta.size(), 40u);
   EXPECT_TRUE(ta == tb);
   int same_images = 0;
-  for (const auto& [path, bytes] : ta) same_images += EndsWith(path, ".jpg") && tc.count(path) && tc[path] == bytes;
+  for (const auto& [path, bytes] : ta)
+    same_images += EndsWith(path, ".jpg") && tc.count(path) && tc[path] == bytes;
   EXPECT_EQ(same_images, 0);
 }
 
@@ -136,9 +142,10 @@ TEST(Simulator, SensorNoiseAsDocumented) {
   }
   const double n = static_cast<double>(states.size());
   bias /= n;
-  for (size_t i = 0; i < states.size(); ++i) white += std::pow(readings[i].omega - states[i].omega - bias, 2);
+  for (size_t i = 0; i < states.size(); ++i)
+    white += std::pow(readings[i].omega - states[i].omega - bias, 2);
   const double sigma = std::sqrt((exx + eyy) / (2 * n));
-  EXPECT_GT(sigma, 0.7);   // ~1 m per axis plus the biased stretches
+  EXPECT_GT(sigma, 0.7);  // ~1 m per axis plus the biased stretches
   EXPECT_LT(sigma, 1.8);
   EXPECT_GT(max_gps, 2.0);  // peaks of a few metres
   EXPECT_LT(max_gps, 6.0);

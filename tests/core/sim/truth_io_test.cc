@@ -56,8 +56,13 @@ TEST(TruthIo, RoundTrip) {
     EXPECT_NEAR(out.poses[i].t, in.poses[i].t, 1e-6);
     EXPECT_NEAR(out.poses[i].boat_yaw, in.poses[i].boat_yaw, 1e-9);
     EXPECT_NEAR(out.poses[i].pan, in.poses[i].pan, 1e-9);
-    EXPECT_LT((out.poses[i].world_from_camera.translation - in.poses[i].world_from_camera.translation).norm(), 1e-6);
-    EXPECT_LT(out.poses[i].world_from_camera.rotation.angularDistance(in.poses[i].world_from_camera.rotation), 1e-8);
+    EXPECT_LT(
+        (out.poses[i].world_from_camera.translation - in.poses[i].world_from_camera.translation)
+            .norm(),
+        1e-6);
+    EXPECT_LT(out.poses[i].world_from_camera.rotation.angularDistance(
+                  in.poses[i].world_from_camera.rotation),
+              1e-8);
   }
   EXPECT_EQ(out.seed, 42u);
   EXPECT_EQ(out.date, "2014-06-16");
@@ -92,7 +97,9 @@ TEST(TruthIo, MalformedFilesNameFileAndLine) {
   const std::string good = ReadTextFile(poses);
   const std::string header = good.substr(0, good.find('\n') + 1);
 
-  WriteTextFile(poses, header + "100,1.0,0,0,0,1,0,0,0,0,0,0,1.57,0.2\n100,abc,0,0,0,1,0,0,0,0,0,0,1.57,0.2\n");
+  WriteTextFile(
+      poses,
+      header + "100,1.0,0,0,0,1,0,0,0,0,0,0,1.57,0.2\n100,abc,0,0,0,1,0,0,0,0,0,0,1.57,0.2\n");
   std::string e = ErrorOf(dir);
   EXPECT_NE(e.find("poses.csv:3"), std::string::npos) << e;
   EXPECT_NE(e.find("column 2 (t)"), std::string::npos) << e;
