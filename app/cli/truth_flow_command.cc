@@ -3,7 +3,7 @@
 
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
-#include "core/sim/flo_io.h"
+#include "core/flow/flo_io.h"
 #include "core/sim/truth_flow.h"
 #include "core/util/error.h"
 #include "core/util/text.h"
@@ -35,7 +35,7 @@ int RunTruthFlow(int argc, char** argv) {
   };
   const cv::Mat flow = sim::TrueFlowBetweenSurveys(pos[0], seq(1, "SEQ_A"), pos[2], seq(3, "SEQ_B"),
                                                    args.GetInt("threads"));
-  sim::WriteFlo(args.Get("out"), flow);
+  WriteFlo(args.Get("out"), flow);
   size_t known = 0;
   for (int y = 0; y < flow.rows; ++y)
     for (int x = 0; x < flow.cols; ++x) known += !std::isnan(flow.at<cv::Vec2f>(y, x)[0]);

@@ -1,6 +1,5 @@
 rivage_add_library(rivage_sim
   SOURCES
-    flo_io.cc
     materials.cc
     random.cc
     renderer.cc

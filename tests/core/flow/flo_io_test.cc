@@ -1,5 +1,6 @@
 #include "core/flow/flo_io.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -38,6 +39,19 @@ TEST(FloIo, RoundTripIsBitExact) {
   EXPECT_EQ(h, 7);
   in.seekg(0, std::ios::end);
   EXPECT_EQ(static_cast<long>(in.tellg()), 12 + 7 * 11 * 8);
+}
+
+// The simulator's truth flows mark invisible points with NaN; they must survive the file.
+TEST(FloIo, RoundTripKeepsNaN) {
+  cv::Mat flow(3, 5, CV_32FC2, cv::Scalar(1.5f, -2.25f));
+  flow.at<cv::Vec2f>(1, 2) = cv::Vec2f(NAN, NAN);
+  const std::string path = TempPath("nan.flo");
+  WriteFlo(path, flow);
+  const cv::Mat back = ReadFlo(path);
+  ASSERT_EQ(back.size(), flow.size());
+  EXPECT_TRUE(std::isnan(back.at<cv::Vec2f>(1, 2)[0]));
+  EXPECT_TRUE(std::isnan(back.at<cv::Vec2f>(1, 2)[1]));
+  EXPECT_FLOAT_EQ(back.at<cv::Vec2f>(2, 4)[1], -2.25f);
 }
 
 TEST(FloIo, ErrorsNameTheFile) {

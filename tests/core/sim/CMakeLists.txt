@@ -1,6 +1,5 @@
 rivage_add_test(sim_test
   SOURCES
-    flo_io_test.cc
     geometry_test.cc
     season_test.cc
     simulator_test.cc
