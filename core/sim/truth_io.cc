@@ -21,19 +21,11 @@ template <typename RowFn>
 void ForEachCsvRow(const std::string& path, RowFn row) {
   const std::string text = ReadTextFile(path);
   std::vector<std::string_view> fields;
-  size_t pos = 0;
-  int line_number = 0;
-  while (pos < text.size()) {
-    size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    std::string_view line(text.data() + pos, end - pos);
-    pos = end + 1;
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (Trim(line).empty() || line.front() == '%') continue;
+  ForEachLine(text, [&](std::string_view line, int line_number) {
+    if (Trim(line).empty() || line.front() == '%') return;
     SplitFields(line, ',', &fields);
     row(line_number, fields);
-  }
+  });
 }
 
 double Number(const std::string& path, int line, const std::vector<std::string_view>& fields,
@@ -99,15 +91,9 @@ SurveyTruth LoadSurveyTruth(const std::string& survey_dir) {
   const std::string scene_path = JoinPath(dir, "scene.txt");
   if (FileExists(scene_path)) {
     const std::string text = ReadTextFile(scene_path);
-    size_t pos = 0;
-    int line_number = 0;
-    while (pos < text.size()) {
-      size_t end = text.find('\n', pos);
-      if (end == std::string::npos) end = text.size();
-      const std::string_view line = Trim(std::string_view(text.data() + pos, end - pos));
-      pos = end + 1;
-      ++line_number;
-      if (line.empty() || line.front() == '#') continue;
+    ForEachLine(text, [&](std::string_view raw, int line_number) {
+      const std::string_view line = Trim(raw);
+      if (line.empty() || line.front() == '#') return;
       const size_t space = line.find(' ');
       if (space == std::string_view::npos)
         throw Error(StringPrintf("%s:%d: expected 'key value'", scene_path.c_str(), line_number));
@@ -141,7 +127,7 @@ SurveyTruth LoadSurveyTruth(const std::string& survey_dir) {
           throw Error(StringPrintf("%s:%d: image_scale must be in (0, 1]", scene_path.c_str(),
                                    line_number));
       }  // unknown keys are ignored: later versions may add some
-    }
+    });
   }
 
   const std::string changes_path = JoinPath(dir, "changes.csv");

@@ -18,15 +18,9 @@ void ReadCamera(const std::string& path, CameraModel* camera, ImportReport* repo
       {"width", nullptr},  {"height", nullptr}, {"fx", &camera->fx}, {"fy", &camera->fy},
       {"cx", &camera->cx}, {"cy", &camera->cy}, {"k1", &camera->k1}, {"k2", &camera->k2},
       {"p1", &camera->p1}, {"p2", &camera->p2}, {"k3", &camera->k3}};
-  int line_number = 0;
-  size_t pos = 0;
-  while (pos <= text.size()) {
-    size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    std::string_view line = Trim(std::string_view(text).substr(pos, end - pos));
-    pos = end + 1;
-    ++line_number;
-    if (line.empty() || line.front() == '#') continue;
+  ForEachLine(text, [&](std::string_view raw, int line_number) {
+    const std::string_view line = Trim(raw);
+    if (line.empty() || line.front() == '#') return;
     const size_t eq = line.find('=');
     const std::string key = ToLower(Trim(line.substr(0, eq)));
     std::optional<double> value;
@@ -43,7 +37,7 @@ void ReadCamera(const std::string& path, CameraModel* camera, ImportReport* repo
     } else {
       *it->second = *value;
     }
-  }
+  });
 }
 
 }  // namespace
@@ -68,8 +62,6 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
   report->source = csv;
   std::vector<std::string_view> fields;
   std::map<std::string, int> column;
-  int line_number = 0;
-  size_t pos = 0;
   bool have_header = false, latlon = false;
   bool yaw_degrees = false, pan_degrees = false, tilt_degrees = false;
   bool origin_set = options.has_origin;
@@ -79,14 +71,8 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
     auto it = column.find(name);
     return it == column.end() ? -1 : it->second;
   };
-  while (pos < text.size()) {
-    size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    std::string_view line(text.data() + pos, end - pos);
-    pos = end + 1;
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (Trim(line).empty() || line.front() == '#') continue;
+  ForEachLine(text, [&](std::string_view line, int line_number) {
+    if (Trim(line).empty() || line.front() == '#') return;
     SplitFields(line, ',', &fields);
     if (!have_header) {
       for (size_t i = 0; i < fields.size(); ++i) column[ToLower(fields[i])] = static_cast<int>(i);
@@ -102,7 +88,7 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
       if (!missing.empty())
         throw Error(csv + ":" + std::to_string(line_number) + ": header lacks the column(s)" +
                     missing);
-      continue;
+      return;
     }
     ++report->rows;
     auto number = [&](const char* name, double fallback, bool* ok) -> double {
@@ -162,7 +148,7 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
     if (!ok) {
       ++report->rejected;
       ++report->rejected_counts["bad_value"];
-      continue;
+      return;
     }
     if (previous != nullptr) {
       if (f.x == previous->x && f.y == previous->y) f.flags |= kFlagGpsRepeat;
@@ -174,7 +160,7 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
     if (options.check_images && !FileExists(survey.ImagePath(f))) f.flags |= kFlagImageMissing;
     survey.frames.push_back(std::move(f));
     previous = &survey.frames.back();
-  }
+  });
   if (!have_header) throw Error(csv + ": empty file (no header line)");
   for (const Frame& f : survey.frames) {
     if (f.has_image())

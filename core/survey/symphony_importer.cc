@@ -70,21 +70,13 @@ void ParseSymphonyCsv(const std::string& text, const std::string& file_name,
   fields.reserve(kMaxColumns + 2);
   bool have_camera = false;
   const Frame* previous = nullptr;
-  int line_number = 0;
-  size_t pos = 0;
   auto reject = [&](int line, const std::string& reason, const std::string& message) {
     ++report->rejected;
     ++report->rejected_counts[reason];
     report->diagnostics.Fail(file_name, line, message);
   };
-  while (pos < text.size()) {
-    size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    std::string_view line(text.data() + pos, end - pos);
-    pos = end + 1;
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (Trim(line).empty() || line.front() == '%') continue;
+  ForEachLine(text, [&](std::string_view line, int line_number) {
+    if (Trim(line).empty() || line.front() == '%') return;
     ++report->rows;
 
     SplitFields(line, ',', &fields);
@@ -92,7 +84,7 @@ void ParseSymphonyCsv(const std::string& text, const std::string& file_name,
       reject(line_number, "wrong_column_count",
              StringPrintf("expected %d to %d comma-separated values, found %zu", kMinColumns,
                           kMaxColumns, fields.size()));
-      continue;
+      return;
     }
     double values[kMaxColumns] = {};
     bool ok = true;
@@ -113,12 +105,12 @@ void ParseSymphonyCsv(const std::string& text, const std::string& file_name,
         values[i] = *v;
       }
     }
-    if (!ok) continue;
+    if (!ok) return;
     const double seq_value = values[1];
     if (seq_value < 0 || seq_value != std::floor(seq_value) || seq_value > 1e9) {
       reject(line_number, "bad_seq",
              StringPrintf("column 2 (seq) is not an image number: %g", seq_value));
-      continue;
+      return;
     }
 
     Frame f;
@@ -164,7 +156,7 @@ void ParseSymphonyCsv(const std::string& text, const std::string& file_name,
     }
     survey->frames.push_back(std::move(f));
     previous = &survey->frames.back();
-  }
+  });
   if (report->rows == 0) report->diagnostics.Fail(file_name, 0, "no data rows");
 }
 

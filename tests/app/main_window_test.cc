@@ -10,6 +10,7 @@
 #include <QStatusBar>
 
 #include "app/gui/translations.h"
+#include "tests/support/qt_app.h"
 #include "tests/support/temp_dir.h"
 #include "widgets/common/survey_model.h"
 #include "widgets/common/time_cursor.h"
@@ -20,19 +21,8 @@
 namespace rivage {
 namespace {
 
-QApplication* App() {
-  static std::unique_ptr<QApplication> app = [] {
-    VtkOpenGLWidget::SetDefaultSurfaceFormat();
-    static int argc = 1;
-    static char name[] = "main_window_test";
-    static char* argv[] = {name, nullptr};
-    return std::make_unique<QApplication>(argc, argv);
-  }();
-  return app.get();
-}
-
 TEST(MainWindow, OpensTheSampleInTheBackgroundAndReportsIt) {
-  ASSERT_TRUE(InstallTranslations(*App(), QStringLiteral("en")));  // English plural forms
+  ASSERT_TRUE(InstallTranslations(*testing::App(), QStringLiteral("en")));  // English plural forms
   MainWindow window;
   bool opened = false;
   QObject::connect(&window, &MainWindow::surveysOpened, [&](bool ok) { opened = ok; });
@@ -51,7 +41,7 @@ TEST(MainWindow, OpensTheSampleInTheBackgroundAndReportsIt) {
 }
 
 TEST(MainWindow, ShowsWhyAFolderCannotBeOpened) {
-  App();
+  testing::App();
   testing::TempDir dir;
   MainWindow window;
   bool opened = true;
@@ -65,7 +55,7 @@ TEST(MainWindow, ShowsWhyAFolderCannotBeOpened) {
 }
 
 TEST(MainWindow, SpeaksFrench) {
-  QApplication* app = App();
+  QApplication* app = testing::App();
   ASSERT_TRUE(InstallTranslations(*app, QStringLiteral("fr")));
   MainWindow window;
   const auto menus = window.menuBar()->actions();

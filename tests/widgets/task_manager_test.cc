@@ -7,7 +7,7 @@
 
 #include "core/util/error.h"
 #include "core/util/feedback.h"
-#include "tests/widgets/test_app.h"
+#include "tests/support/qt_app.h"
 
 namespace rivage {
 namespace {

@@ -6,7 +6,7 @@
 #include <QComboBox>
 #include <QSlider>
 
-#include "tests/widgets/test_app.h"
+#include "tests/support/qt_app.h"
 #include "widgets/common/survey_model.h"
 #include "widgets/plots/survey_plot.h"
 #include "widgets/timeline/survey_timeline.h"

@@ -5,7 +5,7 @@
 #include <QElapsedTimer>
 #include <QImage>
 
-#include "tests/widgets/test_app.h"
+#include "tests/support/qt_app.h"
 #include "widgets/common/survey_model.h"
 #include "widgets/common/survey_palette.h"
 #include "widgets/common/time_cursor.h"

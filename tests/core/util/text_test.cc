@@ -37,3 +37,22 @@ TEST(StringPrintf, Formats) { EXPECT_EQ(StringPrintf("%04d/%s", 5, "x"), "0005/x
 
 }  // namespace
 }  // namespace rivage
+
+namespace rivage {
+namespace {
+
+TEST(ForEachLine, NumbersLinesAndStripsLineEnds) {
+  std::vector<std::pair<int, std::string>> seen;
+  ForEachLine("a\r\n\nb\nlast", [&](std::string_view line, int n) { seen.emplace_back(n, std::string(line)); });
+  ASSERT_EQ(seen.size(), 4u);
+  EXPECT_EQ(seen[0], std::make_pair(1, std::string("a")));
+  EXPECT_EQ(seen[1], std::make_pair(2, std::string("")));
+  EXPECT_EQ(seen[2], std::make_pair(3, std::string("b")));
+  EXPECT_EQ(seen[3], std::make_pair(4, std::string("last")));
+  int calls = 0;
+  ForEachLine("", [&](std::string_view, int) { ++calls; });
+  EXPECT_EQ(calls, 0);
+}
+
+}  // namespace
+}  // namespace rivage

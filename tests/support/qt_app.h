@@ -12,7 +12,7 @@ inline QApplication* App() {
   static std::unique_ptr<QApplication> app = [] {
     VtkOpenGLWidget::SetDefaultSurfaceFormat();
     static int argc = 1;
-    static char name[] = "widgets_test";
+    static char name[] = "rivage_test";
     static char* argv[] = {name, nullptr};
     return std::make_unique<QApplication>(argc, argv);
   }();
