@@ -2,3 +2,4 @@
 add_subdirectory(util)
 add_subdirectory(geometry)
 add_subdirectory(survey)
+add_subdirectory(slam)

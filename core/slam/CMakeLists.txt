@@ -1,0 +1,14 @@
+rivage_add_library(rivage_slam
+  SOURCES
+    feature_tracker.cc
+    frame_selection.cc
+    shore_map.cc
+    slam_io.cc
+    slam_options.cc
+    slam_solver.cc
+    slam_types.cc
+    survey_slam.cc
+    triangulation.cc
+    truth_metrics.cc
+  PUBLIC_LINK rivage_survey rivage_geometry rivage_util
+  PRIVATE_LINK Ceres::ceres opencv_core opencv_imgproc opencv_imgcodecs opencv_video)

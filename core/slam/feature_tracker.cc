@@ -1,0 +1,170 @@
+#include "core/slam/feature_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+
+#include "core/util/error.h"
+
+namespace rivage {
+
+struct FeatureTracker::Impl {
+  TrackerOptions options;
+  cv::Mat previous;
+  std::vector<FeatureTrack> finished;
+  std::vector<FeatureTrack> live;
+  track_t next_id = 0;
+
+  void EndLiveTracks() {
+    for (FeatureTrack& track : live) finished.push_back(std::move(track));
+    live.clear();
+  }
+
+  void Track(int frame, const cv::Mat& gray);
+  void Detect(int frame, const cv::Mat& gray);
+};
+
+void FeatureTracker::Impl::Track(int frame, const cv::Mat& gray) {
+  if (live.empty()) return;
+  std::vector<cv::Point2f> from, to, back;
+  from.reserve(live.size());
+  for (const FeatureTrack& track : live) {
+    const Eigen::Vector2d& p = track.observations.back().pixel;
+    from.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+  }
+  const cv::Size window(options.klt_window, options.klt_window);
+  const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01);
+  std::vector<uchar> status_forward, status_backward;
+  std::vector<float> errors;
+  cv::calcOpticalFlowPyrLK(previous, gray, from, to, status_forward, errors, window, options.klt_levels, criteria);
+  back = from;  // the starting guess for tracking back
+  cv::calcOpticalFlowPyrLK(gray, previous, to, back, status_backward, errors, window, options.klt_levels, criteria,
+                           cv::OPTFLOW_USE_INITIAL_FLOW);
+  const float border = static_cast<float>(options.border_px);
+  std::vector<FeatureTrack> kept;
+  kept.reserve(live.size());
+  for (size_t i = 0; i < live.size(); ++i) {
+    const cv::Point2f& p = to[i];
+    const bool inside = p.x >= border && p.y >= border && p.x < gray.cols - 1 - border && p.y < gray.rows - 1 - border;
+    const double fb = std::hypot(back[i].x - from[i].x, back[i].y - from[i].y);
+    if (status_forward[i] && status_backward[i] && inside && fb <= options.max_forward_backward_px) {
+      live[i].observations.push_back({frame, Eigen::Vector2d(p.x, p.y)});
+      kept.push_back(std::move(live[i]));
+    } else {
+      finished.push_back(std::move(live[i]));
+    }
+  }
+  live = std::move(kept);
+}
+
+void FeatureTracker::Impl::Detect(int frame, const cv::Mat& gray) {
+  if (static_cast<int>(live.size()) >= options.max_features) return;
+  const int rows = options.grid_rows, cols = options.grid_cols;
+  const double cell_w = static_cast<double>(gray.cols) / cols;
+  const double cell_h = static_cast<double>(gray.rows) / rows;
+  auto cell_of = [&](double x, double y) {
+    const int c = std::clamp(static_cast<int>(x / cell_w), 0, cols - 1);
+    const int r = std::clamp(static_cast<int>(y / cell_h), 0, rows - 1);
+    return r * cols + c;
+  };
+  std::vector<int> occupancy(rows * cols, 0);
+  for (const FeatureTrack& track : live) {
+    const Eigen::Vector2d& p = track.observations.back().pixel;
+    ++occupancy[cell_of(p.x(), p.y())];
+  }
+
+  // Harris response over the whole image, so the threshold is the same for every cell: a
+  // cell of flat sky or water gets no corner at all.
+  cv::Mat response;
+  cv::cornerHarris(gray, response, options.harris_block_size, 3, options.harris_k);
+  double max_response = 0.0;
+  cv::minMaxLoc(response, nullptr, &max_response);
+  if (max_response <= 0.0) return;
+  const float threshold = static_cast<float>(options.harris_quality * max_response);
+  cv::Mat dilated;
+  cv::dilate(response, dilated, cv::Mat());
+
+  struct Candidate {
+    float score;
+    int x, y, cell;
+  };
+  std::vector<Candidate> candidates;
+  const int b = std::max(options.border_px, options.harris_block_size);
+  for (int y = b; y < gray.rows - b; ++y) {
+    const float* r = response.ptr<float>(y);
+    const float* d = dilated.ptr<float>(y);
+    for (int x = b; x < gray.cols - b; ++x) {
+      if (r[x] > threshold && r[x] >= d[x]) {
+        const int cell = cell_of(x, y);
+        if (occupancy[cell] == 0) candidates.push_back({r[x], x, y, cell});
+      }
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& c) { return a.score > c.score; });
+
+  // Fill empty cells with their strongest corners, a few per cell so the features stay
+  // spread, keeping min_distance from each other and from live tracks.
+  const int per_cell = std::max(1, static_cast<int>(std::ceil(static_cast<double>(options.max_features) / (rows * cols))));
+  std::vector<int> added(rows * cols, 0);
+  std::vector<cv::Point2f> taken;
+  for (const FeatureTrack& track : live) {
+    const Eigen::Vector2d& p = track.observations.back().pixel;
+    taken.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+  }
+  const double min_d2 = options.min_distance_px * options.min_distance_px;
+  int total = static_cast<int>(live.size());
+  for (const Candidate& c : candidates) {
+    if (total >= options.max_features) break;
+    if (added[c.cell] >= per_cell) continue;
+    bool far_enough = true;
+    for (const cv::Point2f& p : taken) {
+      const double dx = p.x - c.x, dy = p.y - c.y;
+      if (dx * dx + dy * dy < min_d2) {
+        far_enough = false;
+        break;
+      }
+    }
+    if (!far_enough) continue;
+    taken.emplace_back(static_cast<float>(c.x), static_cast<float>(c.y));
+    ++added[c.cell];
+    ++total;
+    FeatureTrack track;
+    track.id = next_id++;
+    track.observations.push_back({frame, Eigen::Vector2d(c.x, c.y)});
+    live.push_back(std::move(track));
+  }
+}
+
+FeatureTracker::FeatureTracker(const TrackerOptions& options) : impl_(std::make_unique<Impl>()) {
+  options.Check();
+  impl_->options = options;
+}
+
+FeatureTracker::~FeatureTracker() = default;
+
+void FeatureTracker::AddImage(int frame, const cv::Mat& gray, bool new_segment) {
+  RIVAGE_CHECK(!gray.empty() && gray.type() == CV_8UC1, "feature tracker: expects an 8-bit grayscale image");
+  if (new_segment || impl_->previous.empty() || impl_->previous.size() != gray.size()) {
+    impl_->EndLiveTracks();
+  } else {
+    impl_->Track(frame, gray);
+  }
+  impl_->Detect(frame, gray);
+  impl_->previous = gray.clone();
+}
+
+int FeatureTracker::LiveTracks() const { return static_cast<int>(impl_->live.size()); }
+
+std::vector<FeatureTrack> FeatureTracker::Finish() {
+  impl_->EndLiveTracks();
+  std::vector<FeatureTrack> out = std::move(impl_->finished);
+  impl_->finished.clear();
+  impl_->previous.release();
+  std::sort(out.begin(), out.end(), [](const FeatureTrack& a, const FeatureTrack& b) { return a.id < b.id; });
+  return out;
+}
+
+}  // namespace rivage

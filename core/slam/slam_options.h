@@ -1,0 +1,98 @@
+#pragma once
+
+namespace rivage {
+
+// The visual front end of paper §5.1: Harris corners from a roughly uniform grid, tracked
+// with pyramidal KLT for as long as they last.
+struct TrackerOptions {
+  // Up to this many corners per image (the paper's 300).
+  int max_features = 300;
+  // The detection grid: rows x columns of cells over the image (the paper's 12 x 20).
+  int grid_rows = 12;
+  int grid_cols = 20;
+  // goodFeaturesToTrack with the Harris measure: relative quality and minimum spacing (px).
+  double harris_quality = 0.01;
+  double min_distance_px = 8.0;
+  int harris_block_size = 5;
+  double harris_k = 0.04;
+  // Pyramidal Lucas-Kanade: window (px) and pyramid levels above the image.
+  int klt_window = 21;
+  int klt_levels = 3;
+  // A track survives a frame only when tracking back lands within this of where it started.
+  double max_forward_backward_px = 1.0;
+  // Corners closer than this to the border (px) are not used: KLT is unreliable there.
+  int border_px = 8;
+
+  void Check() const;
+};
+
+// Sensor precisions and solver settings of the factor graph (Fig. 6 of the paper). The
+// defaults are the boat's sensors as the paper describes them (GPS fluctuations up to
+// ~2.5 m, compass deviations up to ~10 degrees, IMU within 1 deg/s after bias removal).
+struct SlamOptions {
+  TrackerOptions tracker;
+
+  // Use every frame_step-th row of the survey; 0 chooses a step that gives at least
+  // auto_step_interval_s between used frames (the paper down-samples its 10 fps by 5-10).
+  int frame_step = 0;
+  double auto_step_interval_s = 0.5;
+  // Consecutive used frames further apart than this (s) are not linked by the motion
+  // model, and tracks break across the gap.
+  double max_gap_s = 10.0;
+
+  // p_t: GPS position (per axis, m) and compass heading (rad) standard deviations; the boat
+  // floats, so height, roll and pitch get a prior too ("on the water").
+  double gps_sigma_m = 1.0;
+  double compass_sigma_rad = 0.035;  // 2 degrees
+  double height_sigma_m = 0.05;
+  double level_sigma_rad = 0.02;
+  // Huber scale of the GPS and compass priors in standard deviations: the compass deviates
+  // by up to 10 degrees during manoeuvres.
+  double prior_huber = 2.0;
+  // q_t: IMU yaw rate (rad/s) and roll/pitch rates of a floating boat (rad/s).
+  double imu_rate_sigma = 0.0175;  // 1 deg/s
+  double level_rate_sigma = 0.02;
+  // r_t: near-constant speed: change of the linear (m/s) and angular (rad/s) velocity per
+  // square root of a second, and the vertical speed of a floating boat (m/s).
+  double accel_sigma = 0.05;
+  double angular_accel_sigma = 0.02;
+  double vertical_speed_sigma = 0.02;
+  // u_t: the motion model's error per square root of a second, position (m) and angle (rad).
+  double motion_position_sigma = 0.05;
+  double motion_angle_sigma = 0.005;
+
+  // m_t^j: feature position standard deviation (px) and the robust (Cauchy) loss scale (px).
+  double pixel_sigma = 1.0;
+  double reprojection_loss_px = 2.0;
+
+  // Degenerate landmarks: fewer observations, less parallax (deg), closer than min_depth_m
+  // or behind a camera, mean reprojection error above max_landmark_error_px (after
+  // optimisation) or above max_initial_error_px (triangulated from the sensor poses).
+  int min_track_length = 3;
+  double min_parallax_deg = 1.0;
+  double min_depth_m = 0.5;
+  double max_depth_m = 500.0;
+  double max_initial_error_px = 60.0;
+  double max_landmark_error_px = 6.0;
+  // Observations farther than this from their landmark after optimisation are dropped
+  // (occlusions between branches make KLT jump) and the graph is solved again.
+  double max_observation_error_px = 8.0;
+
+  // Long surveys: windows of this many frames, overlapping by window_overlap, are solved in
+  // turn, then the whole survey once more starting from their result.
+  int window_frames = 300;
+  int window_overlap = 60;
+  int window_iterations = 30;
+  int global_iterations = 30;
+  int num_threads = 2;
+
+  // Shore map (paper §6.2): below the water plane by more than this (m) is a reflection,
+  // farther than sky_distance_m from the camera or higher than sky_height_m is sky.
+  double water_margin_m = 0.3;
+  double sky_distance_m = 150.0;
+  double sky_height_m = 30.0;
+
+  void Check() const;
+};
+
+}  // namespace rivage
