@@ -8,4 +8,5 @@ rivage_add_executable(rivage-cli
   SOURCES
     main.cc
     info_command.cc
-  LINK rivage_cli_lib rivage_survey)
+    slam_command.cc
+  LINK rivage_cli_lib rivage_survey rivage_slam rivage_sim)

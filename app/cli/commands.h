@@ -5,5 +5,6 @@
 namespace rivage::cli {
 
 int RunInfo(int argc, char** argv);
+int RunSlam(int argc, char** argv);
 
 }  // namespace rivage::cli

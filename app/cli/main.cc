@@ -18,6 +18,7 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"info", "import a survey and summarise it (frames, images, flags, problems)", rivage::cli::RunInfo},
+    {"slam", "visual SLAM over a survey: optimised poses, landmarks, shore map, report", rivage::cli::RunSlam},
 };
 
 void PrintHelp() {

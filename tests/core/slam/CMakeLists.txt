@@ -1,0 +1,8 @@
+rivage_add_library(rivage_slam_test_support
+  SOURCES synthetic_survey.cc
+  PUBLIC_LINK rivage_slam)
+
+rivage_add_test(rivage_slam_test
+  SOURCES
+    survey_slam_test.cc
+  LINK rivage_slam_test_support rivage_slam Ceres::ceres)
