@@ -4,5 +4,7 @@ rivage_add_library(rivage_slam_test_support
 
 rivage_add_test(rivage_slam_test
   SOURCES
+    cost_functions_test.cc
     survey_slam_test.cc
+    triangulation_test.cc
   LINK rivage_slam_test_support rivage_slam Ceres::ceres)
