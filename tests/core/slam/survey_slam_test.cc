@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "core/slam/shore_map.h"
 #include "core/slam/truth_metrics.h"
+#include "core/util/error.h"
 #include "tests/core/slam/synthetic_survey.h"
 
 namespace rivage {
@@ -26,6 +28,67 @@ TEST(OptimiseSlam, SyntheticSurveyBeatsTheSensors) {
   EXPECT_LT(truth.position_rmse_m, 0.6 * truth.gps_rmse_m);
   EXPECT_LT(truth.heading_rmse_deg, 1.0);
   EXPECT_GT(result.landmarks_valid, 500);
+}
+
+}  // namespace
+}  // namespace rivage
+
+namespace rivage {
+namespace {
+
+TEST(OptimiseSlam, WindowedSolveMatchesTheSensorBeatingResult) {
+  test::SyntheticSurveyOptions synthetic;
+  synthetic.frames = 120;
+  synthetic.points = 1000;
+  synthetic.seed = 11;
+  const test::SyntheticSurvey survey = test::MakeSyntheticSurvey(synthetic);
+  SlamOptions options;
+  options.window_frames = 40;
+  options.window_overlap = 10;
+  const SlamResult result = OptimiseSlam(survey.camera, survey.frames, survey.tracks, options, nullptr);
+  const TruthMetrics truth = EvaluateAgainstTruth(result, survey.truth);
+  EXPECT_EQ(result.windows, 4);
+  EXPECT_LT(result.reproj_after_px, 1.0);
+  EXPECT_LT(truth.position_rmse_m, 0.6 * truth.gps_rmse_m);
+  EXPECT_LT(truth.heading_rmse_deg, 1.0);
+  // Per-frame errors for Fig. 7: defined wherever a frame has observations.
+  for (size_t i = 0; i < result.frame_observations.size(); ++i) {
+    if (result.frame_observations[i] > 0) {
+      EXPECT_LT(result.frame_error_after[i], result.frame_error_before[i] + 1.0);
+    }
+  }
+}
+
+TEST(OptimiseSlam, CancelsThroughFeedback) {
+  test::SyntheticSurveyOptions synthetic;
+  synthetic.frames = 30;
+  synthetic.points = 200;
+  const test::SyntheticSurvey survey = test::MakeSyntheticSurvey(synthetic);
+  Feedback feedback;
+  feedback.Cancel();
+  EXPECT_THROW(OptimiseSlam(survey.camera, survey.frames, survey.tracks, SlamOptions(), &feedback), Cancelled);
+}
+
+TEST(ShoreMap, ClassifiesWaterSkyAndShore) {
+  SlamGraph graph;
+  graph.frames.resize(1);
+  graph.states.resize(1);
+  const Eigen::Vector3d points[] = {{0, -10, 1.5}, {0, -10, -1.2}, {0, -400, 20}, {0, -20, 45}};
+  for (int j = 0; j < 4; ++j) {
+    FeatureTrack track;
+    track.id = j;
+    track.observations = {{0, {0, 0}}};
+    graph.tracks.push_back(track);
+    Landmark l;
+    l.id = j;
+    l.point = points[j];
+    graph.landmarks.push_back(l);
+  }
+  EXPECT_EQ(ClassifyLandmarks(SlamOptions(), &graph), 1);
+  EXPECT_EQ(graph.landmarks[0].cls, LandmarkClass::kShore);
+  EXPECT_EQ(graph.landmarks[1].cls, LandmarkClass::kWater);
+  EXPECT_EQ(graph.landmarks[2].cls, LandmarkClass::kSky);
+  EXPECT_EQ(graph.landmarks[3].cls, LandmarkClass::kSky);
 }
 
 }  // namespace
