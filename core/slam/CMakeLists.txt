@@ -8,6 +8,7 @@ rivage_add_library(rivage_slam
     slam_solver.cc
     slam_types.cc
     survey_slam.cc
+    synthetic_survey.cc
     triangulation.cc
     truth_metrics.cc
   PUBLIC_LINK rivage_survey rivage_geometry rivage_util

@@ -1,7 +1,3 @@
-rivage_add_library(rivage_slam_test_support
-  SOURCES synthetic_survey.cc
-  PUBLIC_LINK rivage_slam)
-
 rivage_add_test(rivage_slam_test
   SOURCES
     cost_functions_test.cc
@@ -10,4 +6,4 @@ rivage_add_test(rivage_slam_test
     slam_io_test.cc
     survey_slam_test.cc
     triangulation_test.cc
-  LINK rivage_slam_test_support rivage_slam Ceres::ceres opencv_core opencv_imgproc)
+  LINK rivage_slam Ceres::ceres opencv_core opencv_imgproc)

@@ -5,13 +5,13 @@
 #include "core/slam/shore_map.h"
 #include "core/slam/truth_metrics.h"
 #include "core/util/error.h"
-#include "tests/core/slam/synthetic_survey.h"
+#include "core/slam/synthetic_survey.h"
 
 namespace rivage {
 namespace {
 
 TEST(OptimiseSlam, SyntheticSurveyBeatsTheSensors) {
-  const test::SyntheticSurvey survey = test::MakeSyntheticSurvey({});
+  const synthetic::SyntheticSurvey survey = synthetic::MakeSyntheticSurvey({});
   SlamOptions options;
   const SlamResult result = OptimiseSlam(survey.camera, survey.frames, survey.tracks, options, nullptr);
   const TruthMetrics truth = EvaluateAgainstTruth(result, survey.truth);
@@ -37,11 +37,11 @@ namespace rivage {
 namespace {
 
 TEST(OptimiseSlam, WindowedSolveMatchesTheSensorBeatingResult) {
-  test::SyntheticSurveyOptions synthetic;
-  synthetic.frames = 120;
-  synthetic.points = 1000;
-  synthetic.seed = 11;
-  const test::SyntheticSurvey survey = test::MakeSyntheticSurvey(synthetic);
+  synthetic::SyntheticSurveyOptions scene;
+  scene.frames = 120;
+  scene.points = 1000;
+  scene.seed = 11;
+  const synthetic::SyntheticSurvey survey = synthetic::MakeSyntheticSurvey(scene);
   SlamOptions options;
   options.window_frames = 40;
   options.window_overlap = 10;
@@ -60,10 +60,10 @@ TEST(OptimiseSlam, WindowedSolveMatchesTheSensorBeatingResult) {
 }
 
 TEST(OptimiseSlam, CancelsThroughFeedback) {
-  test::SyntheticSurveyOptions synthetic;
-  synthetic.frames = 30;
-  synthetic.points = 200;
-  const test::SyntheticSurvey survey = test::MakeSyntheticSurvey(synthetic);
+  synthetic::SyntheticSurveyOptions scene;
+  scene.frames = 30;
+  scene.points = 200;
+  const synthetic::SyntheticSurvey survey = synthetic::MakeSyntheticSurvey(scene);
   Feedback feedback;
   feedback.Cancel();
   EXPECT_THROW(OptimiseSlam(survey.camera, survey.frames, survey.tracks, SlamOptions(), &feedback), Cancelled);

@@ -1,11 +1,11 @@
-#include "tests/core/slam/synthetic_survey.h"
+#include "core/slam/synthetic_survey.h"
 
 #include <cmath>
 #include <random>
 
 #include "core/geometry/symphony_pose.h"
 
-namespace rivage::test {
+namespace rivage::synthetic {
 
 SyntheticSurvey MakeSyntheticSurvey(const SyntheticSurveyOptions& o) {
   SyntheticSurvey s;
@@ -107,4 +107,4 @@ SyntheticSurvey MakeSyntheticSurvey(const SyntheticSurveyOptions& o) {
   return s;
 }
 
-}  // namespace rivage::test
+}  // namespace rivage::synthetic

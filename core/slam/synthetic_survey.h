@@ -6,9 +6,9 @@
 #include "core/slam/slam_types.h"
 #include "core/slam/truth_metrics.h"
 
-namespace rivage::test {
+namespace rivage::synthetic {
 
-// A small synthetic survey with known truth, without images: the boat runs 10 m off a shore
+// A synthetic survey with known truth, without images, for tests and benchmarks: the boat runs 10 m off a shore
 // of random 3D points (trunks, bushes, a few buildings farther back) looking starboard, and
 // the tracks are the points' projections with pixel noise, cut into pieces as KLT would.
 // The sensors get the paper's noise: GPS correlated over seconds (sigma 1 m) with one biased
@@ -38,4 +38,4 @@ struct SyntheticSurvey {
 
 SyntheticSurvey MakeSyntheticSurvey(const SyntheticSurveyOptions& options);
 
-}  // namespace rivage::test
+}  // namespace rivage::synthetic

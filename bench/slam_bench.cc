@@ -1,0 +1,41 @@
+// SLAM back-end cost against survey length: the factor graph of a synthetic survey (known
+// truth, the paper's sensor noise, tracks without images) solved in windows then globally.
+// Time and memory should grow linearly with the number of frames.
+#include <benchmark/benchmark.h>
+
+#include "core/slam/survey_slam.h"
+#include "core/slam/synthetic_survey.h"
+#include "core/slam/truth_metrics.h"
+
+namespace rivage {
+namespace {
+
+void BM_OptimiseSlam(benchmark::State& state) {
+  synthetic::SyntheticSurveyOptions scene;
+  scene.frames = static_cast<int>(state.range(0));
+  scene.points = scene.frames * 10;  // ~25 points per metre of shore at 0.4 m/s
+  const synthetic::SyntheticSurvey survey = synthetic::MakeSyntheticSurvey(scene);
+  SlamOptions options;
+  options.num_threads = 2;
+  SlamResult result;
+  for (auto _ : state) {
+    result = OptimiseSlam(survey.camera, survey.frames, survey.tracks, options, nullptr);
+    benchmark::DoNotOptimize(result.reproj_after_px);
+  }
+  const TruthMetrics truth = EvaluateAgainstTruth(result, survey.truth);
+  state.counters["frames"] = scene.frames;
+  state.counters["observations"] = result.observations;
+  state.counters["windows"] = result.windows;
+  state.counters["reproj_after_px"] = result.reproj_after_px;
+  state.counters["position_rmse_m"] = truth.position_rmse_m;
+  state.counters["gps_rmse_m"] = truth.gps_rmse_m;
+  state.counters["heading_rmse_deg"] = truth.heading_rmse_deg;
+  state.counters["ms_per_frame"] =
+      benchmark::Counter(scene.frames, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_OptimiseSlam)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+}  // namespace
+}  // namespace rivage
+
+BENCHMARK_MAIN();
