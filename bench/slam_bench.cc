@@ -1,6 +1,8 @@
 // SLAM back-end cost against survey length: the factor graph of a synthetic survey (known
 // truth, the paper's sensor noise, tracks without images) solved in windows then globally.
 // Time and memory should grow linearly with the number of frames.
+#include <cstdio>
+
 #include <benchmark/benchmark.h>
 
 #include "core/slam/survey_slam.h"
@@ -20,9 +22,16 @@ void BM_OptimiseSlam(benchmark::State& state) {
   SlamResult result;
   for (auto _ : state) {
     result = OptimiseSlam(survey.camera, survey.frames, survey.tracks, options, nullptr);
-    benchmark::DoNotOptimize(result.reproj_after_px);
   }
   const TruthMetrics truth = EvaluateAgainstTruth(result, survey.truth);
+  for (const SlamResult::Solve& solve : result.solves) {
+    std::fprintf(stderr, "  solve frames [%d, %d): %d iterations, %d landmarks, %d observations, %.2f s\n",
+                 solve.first_frame, solve.last_frame, solve.iterations, solve.landmarks, solve.observations,
+                 solve.seconds);
+  }
+  std::fprintf(stderr, "  reprojection %.2f -> %.3f px, position RMSE %.3f m (GPS %.3f m), heading RMSE %.3f deg\n",
+               result.reproj_before_px, result.reproj_after_px, truth.position_rmse_m, truth.gps_rmse_m,
+               truth.heading_rmse_deg);
   state.counters["frames"] = scene.frames;
   state.counters["observations"] = result.observations;
   state.counters["windows"] = result.windows;
@@ -33,7 +42,7 @@ void BM_OptimiseSlam(benchmark::State& state) {
   state.counters["ms_per_frame"] =
       benchmark::Counter(scene.frames, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_OptimiseSlam)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_OptimiseSlam)->Arg(150)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 }  // namespace rivage

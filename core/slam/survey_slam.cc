@@ -93,25 +93,31 @@ SlamResult OptimiseSlam(const CameraModel& camera, std::vector<SlamFrame> frames
   }
   progress.ThrowIfCancelled();
 
-  // Overlapping windows, then the whole survey, then two rounds of outlier removal.
+  // Overlapping windows, then the whole survey, then once more without the outliers.
   const int stride = options.window_frames - options.window_overlap;
   const int window_count = n > options.window_frames ? 1 + (n - options.window_frames + stride - 1) / stride : 0;
-  const int total_steps = window_count + 3;
+  const int total_steps = window_count + 2;
   int step = 0;
   for (int w = 0; w < window_count; ++w) {
     const int first = w * stride;
     const int last = std::min(n, first + options.window_frames);
     progress.SetProgress(static_cast<double>(step++) / total_steps,
                          StringPrintf("optimising window %d/%d", w + 1, window_count));
-    result.solver_iterations += SolveSlamGraph(options, first, last, options.window_iterations, &graph).iterations;
+    const Timer solve_timer;
+    const SolveStats stats = SolveSlamGraph(options, first, last, options.window_iterations, &graph);
+    result.solves.push_back({first, last, stats.iterations, stats.landmarks, stats.observations, solve_timer.ElapsedSeconds()});
+    result.solver_iterations += stats.iterations;
     progress.ThrowIfCancelled();
   }
   result.windows = window_count;
-  for (int round = 0; round < 3; ++round) {
+  for (int round = 0; round < 2; ++round) {
     progress.SetProgress(static_cast<double>(step++) / total_steps,
                          round == 0 ? "optimising the whole survey" : "dropping outliers and re-optimising");
     if (round > 0) CheckLandmarks(options, &graph);
-    result.solver_iterations += SolveSlamGraph(options, 0, n, options.global_iterations, &graph).iterations;
+    const Timer solve_timer;
+    const SolveStats stats = SolveSlamGraph(options, 0, n, options.global_iterations, &graph);
+    result.solves.push_back({0, n, stats.iterations, stats.landmarks, stats.observations, solve_timer.ElapsedSeconds()});
+    result.solver_iterations += stats.iterations;
     progress.ThrowIfCancelled();
   }
   CheckLandmarks(options, &graph);

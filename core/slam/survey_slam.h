@@ -30,6 +30,11 @@ struct SlamResult {
   std::map<std::string, int> landmark_classes;   // class -> valid landmarks
   int windows = 0;
   int solver_iterations = 0;
+  struct Solve {
+    int first_frame, last_frame, iterations, landmarks, observations;
+    double seconds;
+  };
+  std::vector<Solve> solves;  // in order: windows, then global rounds
   double optimisation_s = 0.0;
 };
 
