@@ -1,2 +1,2 @@
 
-rivage_add_benchmark(slam_bench SOURCES slam_bench.cc LINK rivage_slam)
+rivage_add_benchmark(slam_bench SOURCES slam_bench.cc LINK rivage_slam opencv_core opencv_imgproc)

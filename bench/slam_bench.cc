@@ -5,6 +5,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/slam/feature_tracker.h"
 #include "core/slam/survey_slam.h"
 #include "core/slam/synthetic_survey.h"
 #include "core/slam/truth_metrics.h"
@@ -43,6 +47,29 @@ void BM_OptimiseSlam(benchmark::State& state) {
       benchmark::Counter(scene.frames, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_OptimiseSlam)->Arg(150)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// The front end per image: Harris detection in empty cells plus forward-backward KLT, on
+// full-size 704x480 views sliding over a blurred random texture (3 px per frame).
+void BM_TrackFeatures(benchmark::State& state) {
+  const int frames = 50;
+  cv::Mat noise(480 + 60, 704 + 3 * frames, CV_8UC1);
+  cv::RNG rng(5);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 255);
+  cv::Mat texture;
+  cv::GaussianBlur(noise, texture, cv::Size(0, 0), 2.0);
+  std::vector<cv::Mat> views;
+  for (int i = 0; i < frames; ++i) views.push_back(texture(cv::Rect(3 * (frames - i), 30, 704, 480)).clone());
+  size_t tracks = 0;
+  for (auto _ : state) {
+    FeatureTracker tracker{TrackerOptions()};
+    for (int i = 0; i < frames; ++i) tracker.AddImage(i, views[i], false);
+    tracks = tracker.Finish().size();
+  }
+  state.counters["tracks"] = static_cast<double>(tracks);
+  state.counters["ms_per_image"] = benchmark::Counter(frames / 1000.0, benchmark::Counter::kIsIterationInvariantRate |
+                                                                           benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_TrackFeatures)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace rivage

@@ -14,6 +14,12 @@ namespace rivage {
 struct FeatureTracker::Impl {
   TrackerOptions options;
   cv::Mat previous;
+  // Image pyramids (with derivatives) of the previous and current image, built once each.
+  std::vector<cv::Mat> previous_pyramid;
+  std::vector<cv::Mat> current_pyramid;
+  // Work buffers kept between images (allocating them per image costs page faults).
+  cv::Mat response;
+  cv::Mat dilated;
   std::vector<FeatureTrack> finished;
   std::vector<FeatureTrack> live;
   track_t next_id = 0;
@@ -39,10 +45,11 @@ void FeatureTracker::Impl::Track(int frame, const cv::Mat& gray) {
   const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01);
   std::vector<uchar> status_forward, status_backward;
   std::vector<float> errors;
-  cv::calcOpticalFlowPyrLK(previous, gray, from, to, status_forward, errors, window, options.klt_levels, criteria);
+  cv::calcOpticalFlowPyrLK(previous_pyramid, current_pyramid, from, to, status_forward, errors, window,
+                           options.klt_levels, criteria);
   back = from;  // the starting guess for tracking back
-  cv::calcOpticalFlowPyrLK(gray, previous, to, back, status_backward, errors, window, options.klt_levels, criteria,
-                           cv::OPTFLOW_USE_INITIAL_FLOW);
+  cv::calcOpticalFlowPyrLK(current_pyramid, previous_pyramid, to, back, status_backward, errors, window,
+                           options.klt_levels, criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
   const float border = static_cast<float>(options.border_px);
   std::vector<FeatureTrack> kept;
   kept.reserve(live.size());
@@ -78,13 +85,11 @@ void FeatureTracker::Impl::Detect(int frame, const cv::Mat& gray) {
 
   // Harris response over the whole image, so the threshold is the same for every cell: a
   // cell of flat sky or water gets no corner at all.
-  cv::Mat response;
   cv::cornerHarris(gray, response, options.harris_block_size, 3, options.harris_k);
   double max_response = 0.0;
   cv::minMaxLoc(response, nullptr, &max_response);
   if (max_response <= 0.0) return;
   const float threshold = static_cast<float>(options.harris_quality * max_response);
-  cv::Mat dilated;
   cv::dilate(response, dilated, cv::Mat());
 
   struct Candidate {
@@ -147,13 +152,16 @@ FeatureTracker::~FeatureTracker() = default;
 
 void FeatureTracker::AddImage(int frame, const cv::Mat& gray, bool new_segment) {
   RIVAGE_CHECK(!gray.empty() && gray.type() == CV_8UC1, "feature tracker: expects an 8-bit grayscale image");
+  const cv::Size window(impl_->options.klt_window, impl_->options.klt_window);
+  cv::buildOpticalFlowPyramid(gray, impl_->current_pyramid, window, impl_->options.klt_levels);
   if (new_segment || impl_->previous.empty() || impl_->previous.size() != gray.size()) {
     impl_->EndLiveTracks();
   } else {
     impl_->Track(frame, gray);
   }
   impl_->Detect(frame, gray);
-  impl_->previous = gray.clone();
+  gray.copyTo(impl_->previous);
+  std::swap(impl_->previous_pyramid, impl_->current_pyramid);
 }
 
 int FeatureTracker::LiveTracks() const { return static_cast<int>(impl_->live.size()); }
@@ -163,6 +171,8 @@ std::vector<FeatureTrack> FeatureTracker::Finish() {
   std::vector<FeatureTrack> out = std::move(impl_->finished);
   impl_->finished.clear();
   impl_->previous.release();
+  impl_->previous_pyramid.clear();
+  impl_->current_pyramid.clear();
   std::sort(out.begin(), out.end(), [](const FeatureTrack& a, const FeatureTrack& b) { return a.id < b.id; });
   return out;
 }
