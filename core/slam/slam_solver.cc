@@ -147,11 +147,12 @@ SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int m
   }
   solver.max_num_iterations = max_iterations;
   solver.num_threads = options.num_threads;
-  solver.function_tolerance = 1e-6;
+  solver.function_tolerance = 1e-5;
   solver.minimizer_progress_to_stdout = false;
   solver.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
+  if (getenv("RIVAGE_SLAM_DEBUG")) fprintf(stderr, "%s\n", summary.FullReport().c_str());
   stats.iterations = static_cast<int>(summary.iterations.size());
   stats.initial_cost = summary.initial_cost;
   stats.final_cost = summary.final_cost;

@@ -1,6 +1,7 @@
 #include "core/slam/survey_slam.h"
 
 #include <cmath>
+#include <future>
 #include <limits>
 
 #include <opencv2/imgcodecs.hpp>
@@ -188,6 +189,14 @@ std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey, const std::v
   TrackingStats local;
   bool break_next = true;
   cv::Size image_size;
+  // Decode the next image on a second thread while this one is tracked.
+  auto load = [&](size_t i) {
+    return std::async(std::launch::async, [&survey, &frames, i]() {
+      return cv::imread(survey.ImagePath(survey.frames[frames[i].frame_index]), cv::IMREAD_GRAYSCALE);
+    });
+  };
+  std::future<cv::Mat> next;
+  if (!frames.empty()) next = load(0);
   for (size_t i = 0; i < frames.size(); ++i) {
     feedback.ThrowIfCancelled();
     if (i % 5 == 0) {
@@ -195,7 +204,8 @@ std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey, const std::v
                            StringPrintf("tracking %zu/%zu", i + 1, frames.size()));
     }
     const Frame& frame = survey.frames[frames[i].frame_index];
-    cv::Mat gray = cv::imread(survey.ImagePath(frame), cv::IMREAD_GRAYSCALE);
+    cv::Mat gray = next.get();
+    if (i + 1 < frames.size()) next = load(i + 1);
     if (gray.empty()) {
       ++local.images_unreadable;
       break_next = true;
