@@ -8,5 +8,7 @@ rivage_add_executable(rivage-cli
   SOURCES
     main.cc
     info_command.cc
+    simulate_command.cc
     slam_command.cc
-  LINK rivage_cli_lib rivage_survey rivage_slam rivage_sim)
+    truth_flow_command.cc
+  LINK rivage_cli_lib rivage_survey rivage_sim rivage_slam)

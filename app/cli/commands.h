@@ -5,6 +5,8 @@
 namespace rivage::cli {
 
 int RunInfo(int argc, char** argv);
+int RunSimulate(int argc, char** argv);
+int RunTruthFlow(int argc, char** argv);
 int RunSlam(int argc, char** argv);
 
 }  // namespace rivage::cli
