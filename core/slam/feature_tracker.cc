@@ -111,7 +111,9 @@ void FeatureTracker::Impl::Detect(int frame, const cv::Mat& gray) {
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& c) { return a.score > c.score; });
 
   // Fill empty cells with their strongest corners, a few per cell so the features stay
-  // spread, keeping min_distance from each other and from live tracks.
+  // spread, keeping min_distance from each other and from live tracks; when that leaves the
+  // budget unspent (flat sky and water give no corners), textured cells take more, up to
+  // max_per_cell.
   const int per_cell = std::max(1, static_cast<int>(std::ceil(static_cast<double>(options.max_features) / (rows * cols))));
   std::vector<int> added(rows * cols, 0);
   std::vector<cv::Point2f> taken;
@@ -121,25 +123,30 @@ void FeatureTracker::Impl::Detect(int frame, const cv::Mat& gray) {
   }
   const double min_d2 = options.min_distance_px * options.min_distance_px;
   int total = static_cast<int>(live.size());
-  for (const Candidate& c : candidates) {
-    if (total >= options.max_features) break;
-    if (added[c.cell] >= per_cell) continue;
-    bool far_enough = true;
-    for (const cv::Point2f& p : taken) {
-      const double dx = p.x - c.x, dy = p.y - c.y;
-      if (dx * dx + dy * dy < min_d2) {
-        far_enough = false;
-        break;
+  std::vector<bool> used(candidates.size(), false);
+  for (const int cap : {per_cell, std::max(per_cell, options.max_per_cell)}) {
+    for (size_t k = 0; k < candidates.size(); ++k) {
+      const Candidate& c = candidates[k];
+      if (total >= options.max_features) break;
+      if (used[k] || added[c.cell] >= cap) continue;
+      bool far_enough = true;
+      for (const cv::Point2f& p : taken) {
+        const double dx = p.x - c.x, dy = p.y - c.y;
+        if (dx * dx + dy * dy < min_d2) {
+          far_enough = false;
+          break;
+        }
       }
+      if (!far_enough) continue;
+      used[k] = true;
+      taken.emplace_back(static_cast<float>(c.x), static_cast<float>(c.y));
+      ++added[c.cell];
+      ++total;
+      FeatureTrack track;
+      track.id = next_id++;
+      track.observations.push_back({frame, Eigen::Vector2d(c.x, c.y)});
+      live.push_back(std::move(track));
     }
-    if (!far_enough) continue;
-    taken.emplace_back(static_cast<float>(c.x), static_cast<float>(c.y));
-    ++added[c.cell];
-    ++total;
-    FeatureTrack track;
-    track.id = next_id++;
-    track.observations.push_back({frame, Eigen::Vector2d(c.x, c.y)});
-    live.push_back(std::move(track));
   }
 }
 

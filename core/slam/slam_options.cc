@@ -7,6 +7,7 @@ namespace rivage {
 void TrackerOptions::Check() const {
   RIVAGE_CHECK(max_features > 0, "tracker: max_features must be positive");
   RIVAGE_CHECK(grid_rows > 0 && grid_cols > 0, "tracker: grid_rows and grid_cols must be positive");
+  RIVAGE_CHECK(max_per_cell > 0, "tracker: max_per_cell must be positive");
   RIVAGE_CHECK(harris_quality > 0 && harris_quality < 1, "tracker: harris_quality must be in (0, 1)");
   RIVAGE_CHECK(min_distance_px >= 0, "tracker: min_distance_px must be >= 0");
   RIVAGE_CHECK(harris_block_size >= 3, "tracker: harris_block_size must be >= 3");
@@ -22,7 +23,7 @@ void SlamOptions::Check() const {
   RIVAGE_CHECK(auto_step_interval_s > 0, "slam: auto_step_interval_s must be positive");
   RIVAGE_CHECK(max_gap_s > 0, "slam: max_gap_s must be positive");
   for (double sigma : {gps_sigma_m, compass_sigma_rad, height_sigma_m, level_sigma_rad, imu_rate_sigma,
-                       level_rate_sigma, accel_sigma, angular_accel_sigma, vertical_speed_sigma,
+                       level_rate_sigma, accel_sigma, angular_accel_sigma, vertical_speed_sigma, sideslip_sigma,
                        motion_position_sigma, motion_angle_sigma, pixel_sigma}) {
     RIVAGE_CHECK(sigma > 0, "slam: every sensor standard deviation must be positive");
   }

@@ -10,6 +10,9 @@ struct TrackerOptions {
   // The detection grid: rows x columns of cells over the image (the paper's 12 x 20).
   int grid_rows = 12;
   int grid_cols = 20;
+  // An empty cell first gets ceil(max_features / cells) corners; while the budget is not
+  // spent (sky and water have none), textured empty cells take up to this many.
+  int max_per_cell = 6;
   // goodFeaturesToTrack with the Harris measure: relative quality and minimum spacing (px).
   double harris_quality = 0.01;
   double min_distance_px = 8.0;
@@ -53,10 +56,12 @@ struct SlamOptions {
   double imu_rate_sigma = 0.0175;  // 1 deg/s
   double level_rate_sigma = 0.02;
   // r_t: near-constant speed: change of the linear (m/s) and angular (rad/s) velocity per
-  // square root of a second, and the vertical speed of a floating boat (m/s).
+  // square root of a second, the vertical speed of a floating boat and its sideways slip
+  // (m/s; the jets push along the hull).
   double accel_sigma = 0.05;
   double angular_accel_sigma = 0.02;
   double vertical_speed_sigma = 0.02;
+  double sideslip_sigma = 0.05;
   // u_t: the motion model's error per square root of a second, position (m) and angle (rad).
   double motion_position_sigma = 0.05;
   double motion_angle_sigma = 0.005;

@@ -101,7 +101,7 @@ SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int m
     BoatState& prev = graph->states[i - 1];
     // r_t
     problem.AddResidualBlock(slam_cost::ConstantSpeedCost::Create(dt, options.accel_sigma, options.angular_accel_sigma,
-                                                                  options.vertical_speed_sigma),
+                                                                  options.vertical_speed_sigma, options.sideslip_sigma),
                              nullptr, prev.velocity, s.velocity);
     // u_t
     problem.AddResidualBlock(

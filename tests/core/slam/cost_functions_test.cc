@@ -87,13 +87,14 @@ TEST(ImuRate, MeasuresYawRatePlusBias) {
 
 TEST(ConstantSpeed, ScalesVelocityChangeWithTheInterval) {
   double v0[6] = {0.4, 0, 0, 0, 0, 0.01};
-  double v1[6] = {0.5, 0, 0.02, 0, 0, 0.03};
+  double v1[6] = {0.5, 0.01, 0.02, 0, 0, 0.03};
   // dt = 4 s: sqrt(dt) = 2, so a 0.1 m/s change at sigma 0.05 is one sigma.
-  const auto r = Evaluate(slam_cost::ConstantSpeedCost::Create(4.0, 0.05, 0.01, 0.02), {v0, v1});
+  const auto r = Evaluate(slam_cost::ConstantSpeedCost::Create(4.0, 0.05, 0.01, 0.02, 0.05), {v0, v1});
   EXPECT_NEAR(r[0], 1.0, 1e-12);
   EXPECT_NEAR(r[2], 0.2, 1e-12);
   EXPECT_NEAR(r[5], 1.0, 1e-12);
   EXPECT_NEAR(r[6], 1.0, 1e-12);
+  EXPECT_NEAR(r[7], 0.2, 1e-12);  // sideslip
 }
 
 TEST(MotionModel, ExactForConstantBodyVelocity) {
