@@ -1,4 +1,5 @@
 add_subdirectory(util)
 add_subdirectory(geometry)
 add_subdirectory(survey)
+add_subdirectory(sim)
 add_subdirectory(slam)
