@@ -17,6 +17,7 @@ struct SlamGraph {
   std::vector<FeatureTrack> tracks;
   std::vector<Landmark> landmarks;  // parallel to tracks
   double imu_bias = 0.0;            // rad/s, gyro reading minus true yaw rate
+  double compass_turn_gain = 0.0;   // s, compass deviation per rad/s of yaw rate
 };
 
 struct SolveStats {

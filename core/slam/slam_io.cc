@@ -73,16 +73,16 @@ std::string FormatPosesCsv(const SlamResult& result) {
   const SlamGraph& g = result.graph;
   std::string out =
       "seq,t,x,y,z,roll,pitch,yaw,pan,tilt,qw,qx,qy,qz,gps_x,gps_y,compass_yaw,observations,"
-      "reproj_before_px,reproj_after_px\n";
+      "reproj_before_px,reproj_after_px,vx,vy,wz,imu_yaw_rate\n";
   for (size_t i = 0; i < g.frames.size(); ++i) {
     const SlamFrame& f = g.frames[i];
     const BoatState& s = g.states[i];
     const Eigen::Quaterniond q = WorldFromCamera(s, f.pan, f.tilt).rotation;
-    out += StringPrintf("%lld,%.6f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.9f,%.4f,%.4f,%.6f,%d,%.3f,%.3f\n",
+    out += StringPrintf("%lld,%.6f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.9f,%.4f,%.4f,%.6f,%d,%.3f,%.3f,%.4f,%.4f,%.5f,%.5f\n",
                         static_cast<long long>(f.seq), f.t, s.pose[0], s.pose[1], s.pose[2], s.pose[3], s.pose[4],
                         WrapAngle(s.pose[5]), f.pan, f.tilt, q.w(), q.x(), q.y(), q.z(), f.gps_x, f.gps_y,
                         f.compass_yaw, result.frame_observations[i], result.frame_error_before[i],
-                        result.frame_error_after[i]);
+                        result.frame_error_after[i], s.velocity[0], s.velocity[1], s.velocity[5], f.imu_yaw_rate);
   }
   return out;
 }
@@ -134,6 +134,7 @@ std::string FormatSlamReport(const SlamResult& result, const SlamReportContext& 
   json.Field("reproj_before_px", result.reproj_before_px);
   json.Field("reproj_after_px", result.reproj_after_px);
   json.Field("imu_bias_rad_s", result.graph.imu_bias);
+  json.Field("compass_turn_gain_s", result.graph.compass_turn_gain);
   json.Field("windows", result.windows);
   json.Field("solver_iterations", result.solver_iterations);
   json.Field("tracking_s", c.tracking_s);

@@ -46,19 +46,25 @@ struct SlamOptions {
   // p_t: GPS position (per axis, m) and compass heading (rad) standard deviations; the boat
   // floats, so height, roll and pitch get a prior too ("on the water").
   double gps_sigma_m = 1.0;
-  double compass_sigma_rad = 0.035;  // 2 degrees
+  double compass_sigma_rad = 0.026;  // 1.5 degrees
   double height_sigma_m = 0.05;
   double level_sigma_rad = 0.02;
-  // Huber scale of the GPS and compass priors in standard deviations: the compass deviates
-  // by up to 10 degrees during manoeuvres.
-  double prior_huber = 2.0;
+  // The compass deviates in turns by a gain (s) times the boat's yaw rate low-passed over
+  // compass_lag_s (up to 8 frames back); the gain is estimated per survey (prior:
+  // 0 +- compass_turn_gain_sigma_s).
+  bool estimate_compass_turn_gain = true;
+  double compass_lag_s = 3.0;
+  double compass_turn_gain_sigma_s = 10.0;
+  // Huber scale of the GPS and compass priors in standard deviations: only gross failures
+  // (the turn deviation is modelled, biased GPS stretches of 1-1.5 m are within the scale).
+  double prior_huber = 5.0;
   // q_t: IMU yaw rate (rad/s) and roll/pitch rates of a floating boat (rad/s).
   double imu_rate_sigma = 0.0175;  // 1 deg/s
   double level_rate_sigma = 0.02;
   // r_t: near-constant speed: change of the linear (m/s) and angular (rad/s) velocity per
   // square root of a second, the vertical speed of a floating boat and its sideways slip
   // (m/s; the jets push along the hull).
-  double accel_sigma = 0.05;
+  double accel_sigma = 0.002;
   double angular_accel_sigma = 0.02;
   double vertical_speed_sigma = 0.02;
   double sideslip_sigma = 0.05;

@@ -87,8 +87,23 @@ SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int m
       problem.AddResidualBlock(slam_cost::GpsPriorCost::Create(f.gps_x, f.gps_y, options.gps_sigma_m),
                                new ceres::HuberLoss(huber), s.pose);
     }
-    problem.AddResidualBlock(slam_cost::CompassPriorCost::Create(f.compass_yaw, options.compass_sigma_rad),
-                             new ceres::HuberLoss(huber), s.pose);
+    {
+      // Low-pass weights over this and earlier frames in the window (exponential, lag tau).
+      std::vector<double> weights;
+      std::vector<double*> blocks = {s.pose, &graph->compass_turn_gain};
+      double total = 0.0;
+      for (int k = i; k >= first && k > i - 8; --k) {
+        const double age = f.t - graph->frames[k].t;
+        if (k < i && !(age > 0 && age <= 4 * options.compass_lag_s)) break;
+        const double span = k > first ? graph->frames[k].t - graph->frames[k - 1].t : 1.0;
+        weights.push_back(std::exp(-age / options.compass_lag_s) * std::max(span, 1e-3));
+        blocks.push_back(graph->states[k].velocity);
+        total += weights.back();
+      }
+      for (double& w : weights) w /= total;
+      problem.AddResidualBlock(slam_cost::CompassPriorCost::Create(f.compass_yaw, options.compass_sigma_rad, weights),
+                               new ceres::HuberLoss(huber), blocks);
+    }
     problem.AddResidualBlock(slam_cost::FloatingPriorCost::Create(options.height_sigma_m, options.level_sigma_rad),
                              nullptr, s.pose);
     // q_t
@@ -109,6 +124,10 @@ SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int m
         prev.pose, prev.velocity, s.pose);
   }
   ordering->AddElementToGroup(&graph->imu_bias, 1);
+  ordering->AddElementToGroup(&graph->compass_turn_gain, 1);
+  problem.AddResidualBlock(slam_cost::ScalarPriorCost::Create(options.compass_turn_gain_sigma_s), nullptr,
+                           &graph->compass_turn_gain);
+  if (!options.estimate_compass_turn_gain) problem.SetParameterBlockConstant(&graph->compass_turn_gain);
 
   // m_t^j, landmarks first in the elimination order.
   std::vector<Eigen::Matrix3d> camera_from_boat(last - first);
@@ -152,7 +171,6 @@ SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int m
   solver.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
-  if (getenv("RIVAGE_SLAM_DEBUG")) fprintf(stderr, "%s\n", summary.FullReport().c_str());
   stats.iterations = static_cast<int>(summary.iterations.size());
   stats.initial_cost = summary.initial_cost;
   stats.final_cost = summary.final_cost;

@@ -3,7 +3,10 @@
 // p_t: the sensor priors on the boat pose x_t = (x, y, z, roll, pitch, yaw). Include only from
 // .cc files (Ceres).
 
+#include <vector>
+
 #include <ceres/ceres.h>
+#include <ceres/dynamic_autodiff_cost_function.h>
 
 #include "core/slam/cost_functions/rotation.h"
 
@@ -24,18 +27,47 @@ struct GpsPriorCost {
   double x_, y_, inv_sigma_;
 };
 
-// Compass heading: r = wrap(yaw - yaw_compass) / sigma_compass
+// Compass heading. The compass deviates in turns (the paper: up to 10 degrees at peak motor
+// currents, which come with turning): a deviation proportional to the boat's recent yaw rate,
+// the yaw rates w_z of v_t, v_{t-1}, ... low-passed with weights a_k (sum 1), with a
+// per-survey gain kappa (s) estimated with everything else:
+//   r = wrap(yaw_t + kappa sum_k a_k w_z,t-k - yaw_compass) / sigma_compass
+// Parameter blocks: x_t, kappa, then v_t, v_{t-1}, ... (one per weight).
 struct CompassPriorCost {
-  CompassPriorCost(double yaw, double sigma) : yaw_(yaw), inv_sigma_(1.0 / sigma) {}
+  CompassPriorCost(double yaw, double sigma, std::vector<double> weights)
+      : yaw_(yaw), inv_sigma_(1.0 / sigma), weights_(std::move(weights)) {}
   template <typename T>
-  bool operator()(const T* pose, T* residual) const {
-    residual[0] = WrappedDifference(pose[5], yaw_) * inv_sigma_;
+  bool operator()(T const* const* blocks, T* residual) const {
+    T rate(0.0);
+    for (size_t k = 0; k < weights_.size(); ++k) rate += weights_[k] * blocks[2 + k][5];
+    residual[0] = WrappedDifference(blocks[0][5] + blocks[1][0] * rate, yaw_) * inv_sigma_;
     return true;
   }
-  static ceres::CostFunction* Create(double yaw, double sigma) {
-    return new ceres::AutoDiffCostFunction<CompassPriorCost, 1, 6>(new CompassPriorCost(yaw, sigma));
+  static ceres::CostFunction* Create(double yaw, double sigma, const std::vector<double>& weights) {
+    auto* cost = new ceres::DynamicAutoDiffCostFunction<CompassPriorCost, 8>(new CompassPriorCost(yaw, sigma, weights));
+    cost->AddParameterBlock(6);
+    cost->AddParameterBlock(1);
+    for (size_t k = 0; k < weights.size(); ++k) cost->AddParameterBlock(6);
+    cost->SetNumResiduals(1);
+    return cost;
   }
   double yaw_, inv_sigma_;
+  std::vector<double> weights_;
+};
+
+// A weak prior keeping the compass turn gain near zero unless the data ask for it:
+//   r = kappa / sigma_kappa
+struct ScalarPriorCost {
+  explicit ScalarPriorCost(double sigma) : inv_sigma_(1.0 / sigma) {}
+  template <typename T>
+  bool operator()(const T* value, T* residual) const {
+    residual[0] = value[0] * inv_sigma_;
+    return true;
+  }
+  static ceres::CostFunction* Create(double sigma) {
+    return new ceres::AutoDiffCostFunction<ScalarPriorCost, 1, 1>(new ScalarPriorCost(sigma));
+  }
+  double inv_sigma_;
 };
 
 // The boat floats: the camera stays at the water's height and level up to waves,

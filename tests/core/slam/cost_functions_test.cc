@@ -60,9 +60,24 @@ TEST(GpsPrior, WeightsThePositionErrorBySigma) {
 
 TEST(CompassPrior, WrapsTheHeadingDifference) {
   double pose[6] = {0, 0, 0, 0, 0, M_PI - 1 * kDeg};
+  double kappa = 0.0;
+  double velocity[6] = {0.4, 0, 0, 0, 0, 0.0};
   // The compass reads -179 deg: the boat is 2 deg off, not 358.
-  const auto r = Evaluate(slam_cost::CompassPriorCost::Create(-M_PI + 1 * kDeg, 2 * kDeg), {pose});
+  const auto r = Evaluate(slam_cost::CompassPriorCost::Create(-M_PI + 1 * kDeg, 2 * kDeg, {1.0}),
+                          {pose, &kappa, velocity});
   EXPECT_NEAR(r[0], -1.0, 1e-9);
+}
+
+TEST(CompassPrior, ModelsTheTurnDeviation) {
+  // Turning at 2 deg/s then 4 deg/s with a gain of 3 s: the compass leads by
+  // 3 * (0.25 * 2 + 0.75 * 4) = 10.5 deg with these low-pass weights.
+  double pose[6] = {0, 0, 0, 0, 0, 0.5};
+  double kappa = 3.0;
+  double v_now[6] = {0.4, 0, 0, 0, 0, 4 * kDeg};
+  double v_before[6] = {0.4, 0, 0, 0, 0, 2 * kDeg};
+  const auto r = Evaluate(slam_cost::CompassPriorCost::Create(0.5 + 10.5 * kDeg, 1.5 * kDeg, {0.75, 0.25}),
+                          {pose, &kappa, v_now, v_before});
+  EXPECT_NEAR(r[0], 0.0, 1e-9);
 }
 
 TEST(FloatingPrior, PenalisesHeightRollAndPitch) {
