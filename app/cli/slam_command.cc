@@ -34,6 +34,7 @@ int RunSlam(int argc, char** argv) {
   args.AddOption("step", "N", "use every N-th row (0: automatic, >= 0.5 s between used frames)", "0");
   args.AddOption("threads", "N", "solver threads", "2");
   args.AddOption("window", "N", "frames per optimisation window on long surveys", "300");
+  args.AddFlag("no-turn-gain", "do not model the compass's deviation in turns (for comparison)");
   args.AddFlag("reuse-tracks", "read DIR/tracks.csv from an earlier run instead of tracking again");
   if (const int code = HandleParse(args, argc, argv); code >= 0) return code;
   if (!args.Has("out") || args.Get("out").empty()) {
@@ -48,6 +49,7 @@ int RunSlam(int argc, char** argv) {
   options.frame_step = args.GetInt("step");
   options.num_threads = args.GetInt("threads");
   options.window_frames = args.GetInt("window");
+  options.estimate_compass_turn_gain = !args.Flag("no-turn-gain");
   options.window_overlap = std::min(options.window_overlap, options.window_frames / 4);
   options.Check();
 

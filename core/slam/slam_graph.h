@@ -31,7 +31,7 @@ struct SolveStats {
 
 // Sets every state from the sensors, as the paper does: pose from GPS (interpolated over
 // stale readings) and compass (unwrapped along the survey), the boat level at the water's
-// height; velocity from the GPS track over +-velocity_window_s and the IMU's yaw rate.
+// height; velocity and yaw rate from the GPS track and the compass over +-velocity_window_s.
 void InitialiseStatesFromSensors(SlamGraph* graph, double velocity_window_s = 5.0);
 
 // Builds the Ceres problem over frames [first, last) and the valid landmarks with at least

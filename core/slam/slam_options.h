@@ -55,6 +55,7 @@ struct SlamOptions {
   bool estimate_compass_turn_gain = true;
   double compass_lag_s = 3.0;
   double compass_turn_gain_sigma_s = 10.0;
+  double compass_max_deviation_rad = 0.175;  // 10 degrees
   // Huber scale of the GPS and compass priors in standard deviations: only gross failures
   // (the turn deviation is modelled, biased GPS stretches of 1-1.5 m are within the scale).
   double prior_huber = 5.0;
@@ -71,6 +72,11 @@ struct SlamOptions {
   // u_t: the motion model's error per square root of a second, position (m) and angle (rad).
   double motion_position_sigma = 0.05;
   double motion_angle_sigma = 0.005;
+
+  // Robust scale (standard deviations) of q_t (Cauchy) and u_t (Huber): a sharp turn (a
+  // corner of the route) breaks the constant-rate model for one interval and the gyro then
+  // reads far off it.
+  double motion_huber = 3.0;
 
   // m_t^j: feature position standard deviation (px) and the robust (Cauchy) loss scale (px).
   double pixel_sigma = 1.0;

@@ -59,7 +59,11 @@ void InitialiseStatesFromSensors(SlamGraph* graph, double velocity_window_s) {
       s.velocity[0] = c * v.x() + sn * v.y();
       s.velocity[1] = -sn * v.x() + c * v.y();
     }
-    s.velocity[5] = frames[i].imu_yaw_rate - graph->imu_bias;
+    // Yaw rate from the compass over the same window: a gyro spike (a sharp turn between two
+    // frames) would otherwise start the motion model off by whole turns.
+    if (b > a && frames[b].t > frames[a].t) {
+      s.velocity[5] = (graph->states[b].pose[5] - graph->states[a].pose[5]) / (frames[b].t - frames[a].t);
+    }
   }
 }
 
@@ -101,15 +105,16 @@ SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int m
         total += weights.back();
       }
       for (double& w : weights) w /= total;
-      problem.AddResidualBlock(slam_cost::CompassPriorCost::Create(f.compass_yaw, options.compass_sigma_rad, weights),
+      problem.AddResidualBlock(slam_cost::CompassPriorCost::Create(f.compass_yaw, options.compass_sigma_rad,
+                                                                   options.compass_max_deviation_rad, weights),
                                new ceres::HuberLoss(huber), blocks);
     }
     problem.AddResidualBlock(slam_cost::FloatingPriorCost::Create(options.height_sigma_m, options.level_sigma_rad),
                              nullptr, s.pose);
     // q_t
     problem.AddResidualBlock(
-        slam_cost::ImuRateCost::Create(f.imu_yaw_rate, options.imu_rate_sigma, options.level_rate_sigma), nullptr,
-        s.velocity, &graph->imu_bias);
+        slam_cost::ImuRateCost::Create(f.imu_yaw_rate, options.imu_rate_sigma, options.level_rate_sigma),
+        new ceres::CauchyLoss(options.motion_huber), s.velocity, &graph->imu_bias);
     if (i == first) continue;
     const double dt = f.t - graph->frames[i - 1].t;
     if (!(dt > 0.0 && dt <= options.max_gap_s)) continue;
@@ -120,8 +125,8 @@ SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int m
                              nullptr, prev.velocity, s.velocity);
     // u_t
     problem.AddResidualBlock(
-        slam_cost::MotionModelCost::Create(dt, options.motion_position_sigma, options.motion_angle_sigma), nullptr,
-        prev.pose, prev.velocity, s.pose);
+        slam_cost::MotionModelCost::Create(dt, options.motion_position_sigma, options.motion_angle_sigma),
+        new ceres::HuberLoss(options.motion_huber), prev.pose, prev.velocity, s.pose);
   }
   ordering->AddElementToGroup(&graph->imu_bias, 1);
   ordering->AddElementToGroup(&graph->compass_turn_gain, 1);

@@ -30,28 +30,34 @@ struct GpsPriorCost {
 // Compass heading. The compass deviates in turns (the paper: up to 10 degrees at peak motor
 // currents, which come with turning): a deviation proportional to the boat's recent yaw rate,
 // the yaw rates w_z of v_t, v_{t-1}, ... low-passed with weights a_k (sum 1), with a
-// per-survey gain kappa (s) estimated with everything else:
-//   r = wrap(yaw_t + kappa sum_k a_k w_z,t-k - yaw_compass) / sigma_compass
+// per-survey gain kappa (s) estimated with everything else, saturating smoothly at D (the
+// paper's "up to 10 degrees"):
+//   dev = D tanh(kappa sum_k a_k w_z,t-k / D)
+//   r = wrap(yaw_t + dev - yaw_compass) / sigma_compass
 // Parameter blocks: x_t, kappa, then v_t, v_{t-1}, ... (one per weight).
 struct CompassPriorCost {
-  CompassPriorCost(double yaw, double sigma, std::vector<double> weights)
-      : yaw_(yaw), inv_sigma_(1.0 / sigma), weights_(std::move(weights)) {}
+  CompassPriorCost(double yaw, double sigma, double max_deviation, std::vector<double> weights)
+      : yaw_(yaw), inv_sigma_(1.0 / sigma), max_deviation_(max_deviation), weights_(std::move(weights)) {}
   template <typename T>
   bool operator()(T const* const* blocks, T* residual) const {
     T rate(0.0);
     for (size_t k = 0; k < weights_.size(); ++k) rate += weights_[k] * blocks[2 + k][5];
-    residual[0] = WrappedDifference(blocks[0][5] + blocks[1][0] * rate, yaw_) * inv_sigma_;
+    using std::tanh;
+    const T deviation = max_deviation_ * tanh(blocks[1][0] * rate / max_deviation_);
+    residual[0] = WrappedDifference(blocks[0][5] + deviation, yaw_) * inv_sigma_;
     return true;
   }
-  static ceres::CostFunction* Create(double yaw, double sigma, const std::vector<double>& weights) {
-    auto* cost = new ceres::DynamicAutoDiffCostFunction<CompassPriorCost, 8>(new CompassPriorCost(yaw, sigma, weights));
+  static ceres::CostFunction* Create(double yaw, double sigma, double max_deviation,
+                                     const std::vector<double>& weights) {
+    auto* cost = new ceres::DynamicAutoDiffCostFunction<CompassPriorCost, 8>(
+        new CompassPriorCost(yaw, sigma, max_deviation, weights));
     cost->AddParameterBlock(6);
     cost->AddParameterBlock(1);
     for (size_t k = 0; k < weights.size(); ++k) cost->AddParameterBlock(6);
     cost->SetNumResiduals(1);
     return cost;
   }
-  double yaw_, inv_sigma_;
+  double yaw_, inv_sigma_, max_deviation_;
   std::vector<double> weights_;
 };
 

@@ -63,7 +63,7 @@ TEST(CompassPrior, WrapsTheHeadingDifference) {
   double kappa = 0.0;
   double velocity[6] = {0.4, 0, 0, 0, 0, 0.0};
   // The compass reads -179 deg: the boat is 2 deg off, not 358.
-  const auto r = Evaluate(slam_cost::CompassPriorCost::Create(-M_PI + 1 * kDeg, 2 * kDeg, {1.0}),
+  const auto r = Evaluate(slam_cost::CompassPriorCost::Create(-M_PI + 1 * kDeg, 2 * kDeg, 10 * kDeg, {1.0}),
                           {pose, &kappa, velocity});
   EXPECT_NEAR(r[0], -1.0, 1e-9);
 }
@@ -75,9 +75,15 @@ TEST(CompassPrior, ModelsTheTurnDeviation) {
   double kappa = 3.0;
   double v_now[6] = {0.4, 0, 0, 0, 0, 4 * kDeg};
   double v_before[6] = {0.4, 0, 0, 0, 0, 2 * kDeg};
-  const auto r = Evaluate(slam_cost::CompassPriorCost::Create(0.5 + 10.5 * kDeg, 1.5 * kDeg, {0.75, 0.25}),
-                          {pose, &kappa, v_now, v_before});
+  // Saturating at D = 1 rad: the deviation is tanh(10.5 deg).
+  auto r = Evaluate(slam_cost::CompassPriorCost::Create(0.5 + std::tanh(10.5 * kDeg), 1.5 * kDeg, 1.0, {0.75, 0.25}),
+                    {pose, &kappa, v_now, v_before});
   EXPECT_NEAR(r[0], 0.0, 1e-9);
+  // A sharp turn (2 rad/s) saturates at D = 10 deg instead of predicting 6 rad.
+  v_now[5] = v_before[5] = 2.0;
+  r = Evaluate(slam_cost::CompassPriorCost::Create(0.5 + 10 * kDeg, 1.5 * kDeg, 10 * kDeg, {0.75, 0.25}),
+               {pose, &kappa, v_now, v_before});
+  EXPECT_NEAR(r[0], 0.0, 1e-6);
 }
 
 TEST(FloatingPrior, PenalisesHeightRollAndPitch) {
