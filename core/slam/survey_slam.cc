@@ -128,6 +128,10 @@ SlamResult OptimiseSlam(const CameraModel& camera, std::vector<SlamFrame> frames
   std::vector<double> sum_before(n, 0.0), sum_after(n, 0.0);
   const std::vector<Rigid3d> final_cameras = CamerasOf(graph, graph.states);
   double total_before = 0.0, total_after = 0.0;
+  // "Before" re-triangulates each kept landmark from its inlier observations alone.
+  SlamOptions lenient = options;
+  lenient.min_track_length = 2;
+  lenient.min_parallax_deg = 0.0;
   for (size_t j = 0; j < graph.tracks.size(); ++j) {
     Landmark& l = graph.landmarks[j];
     if (l.status != LandmarkStatus::kValid) {
@@ -137,9 +141,6 @@ SlamResult OptimiseSlam(const CameraModel& camera, std::vector<SlamFrame> frames
     ++result.landmarks_valid;
     InlierViews(graph, initial_cameras, j, &views, &pixels);
     Eigen::Vector3d before = l.point;
-    SlamOptions lenient = options;
-    lenient.min_track_length = 2;
-    lenient.min_parallax_deg = 0.0;
     TriangulateLandmark(camera, views, pixels, lenient, std::numeric_limits<double>::infinity(), &before);
     const FeatureTrack& track = graph.tracks[j];
     for (size_t k = 0; k < track.observations.size(); ++k) {
