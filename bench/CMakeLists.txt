@@ -3,6 +3,7 @@ rivage_add_benchmark(import_bench
   SOURCES import_bench.cc
   LINK rivage_survey)
 rivage_add_benchmark(sim_bench SOURCES sim_bench.cc LINK rivage_sim)
+rivage_add_benchmark(slam_bench SOURCES slam_bench.cc LINK rivage_slam opencv_core opencv_imgproc)
 
 rivage_add_benchmark(flow_bench
   SOURCES flow_bench.cc

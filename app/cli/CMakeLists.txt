@@ -10,6 +10,7 @@ rivage_add_executable(rivage-cli
     info_command.cc
     register_command.cc
     simulate_command.cc
+    slam_command.cc
     truth_flow_command.cc
-  LINK rivage_cli_lib rivage_survey rivage_sim
+  LINK rivage_cli_lib rivage_survey rivage_sim rivage_slam
     rivage_flow opencv_imgcodecs opencv_video opencv_optflow)

@@ -8,5 +8,6 @@ int RunInfo(int argc, char** argv);
 int RunRegister(int argc, char** argv);
 int RunSimulate(int argc, char** argv);
 int RunTruthFlow(int argc, char** argv);
+int RunSlam(int argc, char** argv);
 
 }  // namespace rivage::cli

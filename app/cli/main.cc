@@ -21,6 +21,7 @@ constexpr Command kCommands[] = {
     {"register", "register image B onto image A with SIFT Flow (flow, warp, cost, report)", rivage::cli::RunRegister},
     {"simulate", "simulate lakeshore surveys across the seasons, with ground truth", rivage::cli::RunSimulate},
     {"truth-flow", "write the true dense correspondence between two simulated frames (.flo)", rivage::cli::RunTruthFlow},
+    {"slam", "visual SLAM over a survey: optimised poses, landmarks, shore map, report", rivage::cli::RunSlam},
 };
 
 void PrintHelp() {

@@ -1,0 +1,95 @@
+#include "core/slam/survey_slam.h"
+
+#include <gtest/gtest.h>
+
+#include "core/slam/shore_map.h"
+#include "core/slam/truth_metrics.h"
+#include "core/util/error.h"
+#include "core/slam/synthetic_survey.h"
+
+namespace rivage {
+namespace {
+
+TEST(OptimiseSlam, SyntheticSurveyBeatsTheSensors) {
+  const synthetic::SyntheticSurvey survey = synthetic::MakeSyntheticSurvey({});
+  SlamOptions options;
+  const SlamResult result = OptimiseSlam(survey.camera, survey.frames, survey.tracks, options, nullptr);
+  const TruthMetrics truth = EvaluateAgainstTruth(result, survey.truth);
+  std::printf("before %.2f px after %.2f px, position %.3f m (gps %.3f m), heading %.3f deg (compass %.3f), "
+              "landmarks %d, obs %d, outliers %d, bias %.4f, %.2f s\n",
+              result.reproj_before_px, result.reproj_after_px, truth.position_rmse_m, truth.gps_rmse_m,
+              truth.heading_rmse_deg, truth.compass_rmse_deg, result.landmarks_valid, result.observations,
+              result.outlier_observations, result.graph.imu_bias, result.optimisation_s);
+  for (const auto& [k, v] : result.landmarks_dropped) std::printf("  dropped %s: %d\n", k.c_str(), v);
+  EXPECT_EQ(truth.frames, 150);
+  EXPECT_GT(result.reproj_before_px, 4.0);
+  EXPECT_LT(result.reproj_after_px, 1.0);
+  EXPECT_LT(truth.position_rmse_m, 0.5);
+  EXPECT_LT(truth.position_rmse_m, 0.6 * truth.gps_rmse_m);
+  EXPECT_LT(truth.heading_rmse_deg, 1.0);
+  EXPECT_GT(result.landmarks_valid, 500);
+}
+
+}  // namespace
+}  // namespace rivage
+
+namespace rivage {
+namespace {
+
+TEST(OptimiseSlam, WindowedSolveMatchesTheSensorBeatingResult) {
+  synthetic::SyntheticSurveyOptions scene;
+  scene.frames = 120;
+  scene.points = 1000;
+  scene.seed = 11;
+  const synthetic::SyntheticSurvey survey = synthetic::MakeSyntheticSurvey(scene);
+  SlamOptions options;
+  options.window_frames = 40;
+  options.window_overlap = 10;
+  const SlamResult result = OptimiseSlam(survey.camera, survey.frames, survey.tracks, options, nullptr);
+  const TruthMetrics truth = EvaluateAgainstTruth(result, survey.truth);
+  EXPECT_EQ(result.windows, 4);
+  EXPECT_LT(result.reproj_after_px, 1.0);
+  EXPECT_LT(truth.position_rmse_m, 0.6 * truth.gps_rmse_m);
+  EXPECT_LT(truth.heading_rmse_deg, 1.0);
+  // Per-frame errors for Fig. 7: defined wherever a frame has observations.
+  for (size_t i = 0; i < result.frame_observations.size(); ++i) {
+    if (result.frame_observations[i] > 0) {
+      EXPECT_LT(result.frame_error_after[i], result.frame_error_before[i] + 1.0);
+    }
+  }
+}
+
+TEST(OptimiseSlam, CancelsThroughFeedback) {
+  synthetic::SyntheticSurveyOptions scene;
+  scene.frames = 30;
+  scene.points = 200;
+  const synthetic::SyntheticSurvey survey = synthetic::MakeSyntheticSurvey(scene);
+  Feedback feedback;
+  feedback.Cancel();
+  EXPECT_THROW(OptimiseSlam(survey.camera, survey.frames, survey.tracks, SlamOptions(), &feedback), Cancelled);
+}
+
+TEST(ShoreMap, ClassifiesWaterSkyAndShore) {
+  SlamGraph graph;
+  graph.frames.resize(1);
+  graph.states.resize(1);
+  const Eigen::Vector3d points[] = {{0, -10, 1.5}, {0, -10, -1.2}, {0, -400, 20}, {0, -20, 45}};
+  for (int j = 0; j < 4; ++j) {
+    FeatureTrack track;
+    track.id = j;
+    track.observations = {{0, {0, 0}}};
+    graph.tracks.push_back(track);
+    Landmark l;
+    l.id = j;
+    l.point = points[j];
+    graph.landmarks.push_back(l);
+  }
+  EXPECT_EQ(ClassifyLandmarks(SlamOptions(), &graph), 1);
+  EXPECT_EQ(graph.landmarks[0].cls, LandmarkClass::kShore);
+  EXPECT_EQ(graph.landmarks[1].cls, LandmarkClass::kWater);
+  EXPECT_EQ(graph.landmarks[2].cls, LandmarkClass::kSky);
+  EXPECT_EQ(graph.landmarks[3].cls, LandmarkClass::kSky);
+}
+
+}  // namespace
+}  // namespace rivage
