@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # README's first command: install, build, make the demo project if it is missing (simulated
-# surveys of a lake across a year, with ground truth), and open the workstation on it.
+# surveys of a lake across a year, with ground truth, each with its SLAM map), and open the
+# workstation on it.
 # Without a display it says so and writes a screenshot instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,6 +12,10 @@ if [ ! -f "$demo/.complete" ]; then
   echo "demo: simulating the demo project into $demo (a few minutes, once)"
   rm -rf "$demo"
   "$cli" simulate --preset demo --out "$demo"
+  for survey in "$demo"/[0-9][0-9][0-9][0-9][0-9][0-9]; do
+    echo "demo: SLAM on survey ${survey##*/}"
+    "$cli" slam "$survey" --out "$survey/slam"
+  done
   touch "$demo/.complete"
 fi
 if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then

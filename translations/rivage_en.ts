@@ -4,32 +4,47 @@
 <context>
     <name>rivage::MainWindow</name>
     <message numerus="yes">
-        <location filename="../app/gui/main_window.cc" line="+139"/>
+        <location filename="../app/gui/main_window.cc" line="+175"/>
         <source>%1: %n survey(s)</source>
-        <translation><numerusform>%1: %n survey</numerusform><numerusform>%1: %n surveys</numerusform></translation>
+        <translation>
+            <numerusform>%1: %n survey</numerusform>
+            <numerusform>%1: %n surveys</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
         <source>%n frame(s)</source>
-        <translation><numerusform>%n frame</numerusform><numerusform>%n frames</numerusform></translation>
+        <translation>
+            <numerusform>%n frame</numerusform>
+            <numerusform>%n frames</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
         <source>%n error(s)</source>
-        <translation><numerusform>%n error</numerusform><numerusform>%n errors</numerusform></translation>
+        <translation>
+            <numerusform>%n error</numerusform>
+            <numerusform>%n errors</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
         <source>%n warning(s)</source>
-        <translation><numerusform>%n warning</numerusform><numerusform>%n warnings</numerusform></translation>
+        <translation>
+            <numerusform>%n warning</numerusform>
+            <numerusform>%n warnings</numerusform>
+        </translation>
     </message>
 </context>
 <context>
     <name>rivage::TrajectoryMapView</name>
     <message numerus="yes">
-        <location filename="../widgets/map/trajectory_map_view.cc" line="+92"/>
+        <location filename="../widgets/map/trajectory_map_view.cc" line="+136"/>
         <source>%1 — %n frame(s)</source>
-        <translation><numerusform>%1 — %n frame</numerusform><numerusform>%1 — %n frames</numerusform></translation>
+        <translation>
+            <numerusform>%1 — %n frame</numerusform>
+            <numerusform>%1 — %n frames</numerusform>
+        </translation>
     </message>
 </context>
 </TS>

@@ -4,7 +4,7 @@
 <context>
     <name>rivage::FrameView</name>
     <message>
-        <location filename="../widgets/viewers/frame_view.cc" line="+23"/>
+        <location filename="../widgets/viewers/frame_view.cc" line="+24"/>
         <source>No frame selected</source>
         <translation>Aucune image sélectionnée</translation>
     </message>
@@ -14,7 +14,7 @@
         <translation>Image manquante : %1</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
         <source>Cannot read %1: %2</source>
         <translation>Impossible de lire %1 : %2</translation>
     </message>
@@ -27,12 +27,22 @@
 <context>
     <name>rivage::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cc" line="+32"/>
+        <location filename="../app/gui/main_window.cc" line="+36"/>
         <source>Rivage — lakeshore survey inspection</source>
         <translation>Rivage — inspection des relevés de rive</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+8"/>
+        <source>Heading</source>
+        <translation>Cap</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>SLAM</source>
+        <translation>SLAM</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>Import problems</source>
         <translation>Problèmes d’import</translation>
     </message>
@@ -92,51 +102,82 @@
         <translation>Ouvrir un dossier de relevé</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+37"/>
         <source>Opening %1…</source>
         <translation>Ouverture de %1…</translation>
     </message>
     <message numerus="yes">
-        <location line="+24"/>
+        <location line="+32"/>
         <source>%1: %n survey(s)</source>
-        <translation>
-            <numerusform>%1 : %n relevé</numerusform>
-            <numerusform>%1 : %n relevés</numerusform>
-        </translation>
+        <translation><numerusform>%1 : %n relevé</numerusform><numerusform>%1 : %n relevés</numerusform></translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
         <source>%n frame(s)</source>
-        <translation>
-            <numerusform>%n image</numerusform>
-            <numerusform>%n images</numerusform>
-        </translation>
+        <translation><numerusform>%n image</numerusform><numerusform>%n images</numerusform></translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
         <source>%n error(s)</source>
-        <translation>
-            <numerusform>%n erreur</numerusform>
-            <numerusform>%n erreurs</numerusform>
-        </translation>
+        <translation><numerusform>%n erreur</numerusform><numerusform>%n erreurs</numerusform></translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
         <source>%n warning(s)</source>
-        <translation>
-            <numerusform>%n avertissement</numerusform>
-            <numerusform>%n avertissements</numerusform>
-        </translation>
+        <translation><numerusform>%n avertissement</numerusform><numerusform>%n avertissements</numerusform></translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Cannot open %1</source>
         <translation>Impossible d’ouvrir %1</translation>
+    </message>
+</context>
+<context>
+    <name>rivage::SlamPlot</name>
+    <message>
+        <location filename="../widgets/plots/slam_plot.cc" line="+25"/>
+        <source>Before optimisation</source>
+        <translation>Avant optimisation</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>After optimisation</source>
+        <translation>Après optimisation</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Mean reprojection error (px)</source>
+        <translation>Erreur de reprojection moyenne (px)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>SLAM accuracy per survey</source>
+        <translation>Précision du SLAM par relevé</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Before</source>
+        <translation>Avant</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>After</source>
+        <translation>Après</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Time since survey start (s)</source>
+        <translation>Temps depuis le début du relevé (s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reprojection error (px)</source>
+        <translation>Erreur de reprojection (px)</translation>
     </message>
 </context>
 <context>
@@ -162,7 +203,7 @@
         <translation>Angle (°)</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+42"/>
         <source>Boat heading (°), survey %1</source>
         <translation>Cap du bateau (°), relevé %1</translation>
     </message>
@@ -170,7 +211,7 @@
 <context>
     <name>rivage::SurveyTimeline</name>
     <message>
-        <location filename="../widgets/timeline/survey_timeline.cc" line="+18"/>
+        <location filename="../widgets/timeline/survey_timeline.cc" line="+22"/>
         <source>Survey:</source>
         <translation>Relevé :</translation>
     </message>
@@ -203,7 +244,7 @@
 <context>
     <name>rivage::TaskManager</name>
     <message>
-        <location filename="../widgets/tasks/task_manager.cc" line="+84"/>
+        <location filename="../widgets/tasks/task_manager.cc" line="+92"/>
         <source>cancelled</source>
         <translation>annulé</translation>
     </message>
@@ -211,7 +252,7 @@
 <context>
     <name>rivage::TaskProgressWidget</name>
     <message>
-        <location filename="../widgets/tasks/task_progress_widget.cc" line="+21"/>
+        <location filename="../widgets/tasks/task_progress_widget.cc" line="+24"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
@@ -224,12 +265,9 @@
 <context>
     <name>rivage::TrajectoryMapView</name>
     <message numerus="yes">
-        <location filename="../widgets/map/trajectory_map_view.cc" line="+92"/>
+        <location filename="../widgets/map/trajectory_map_view.cc" line="+136"/>
         <source>%1 — %n frame(s)</source>
-        <translation>
-            <numerusform>%1 — %n image</numerusform>
-            <numerusform>%1 — %n images</numerusform>
-        </translation>
+        <translation><numerusform>%1 — %n image</numerusform><numerusform>%1 — %n images</numerusform></translation>
     </message>
 </context>
 </TS>

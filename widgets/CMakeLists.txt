@@ -10,6 +10,8 @@ rivage_add_library(rivage_widgets
     common/time_cursor.h
     map/trajectory_map_view.cc
     map/trajectory_map_view.h
+    plots/slam_plot.cc
+    plots/slam_plot.h
     plots/survey_plot.cc
     plots/survey_plot.h
     tasks/task_manager.cc
@@ -22,6 +24,6 @@ rivage_add_library(rivage_widgets
     viewers/frame_view.h
     vtk/vtk_opengl_widget.cc
     vtk/vtk_opengl_widget.h
-  PUBLIC_LINK rivage_survey Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent
+  PUBLIC_LINK rivage_survey rivage_slam_map Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent
   PRIVATE_LINK QCustomPlotQt6::QCustomPlotQt6 ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS rivage_widgets MODULES ${VTK_LIBRARIES})

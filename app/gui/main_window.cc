@@ -9,6 +9,7 @@
 #include <QMessageBox>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
 #include <functional>
@@ -18,6 +19,7 @@
 #include "widgets/common/survey_model.h"
 #include "widgets/common/time_cursor.h"
 #include "widgets/map/trajectory_map_view.h"
+#include "widgets/plots/slam_plot.h"
 #include "widgets/plots/survey_plot.h"
 #include "widgets/tasks/task_manager.h"
 #include "widgets/tasks/task_progress_widget.h"
@@ -37,9 +39,13 @@ MainWindow::MainWindow(QWidget* parent)
   plot_ = new SurveyPlot(model_, cursor_);
   timeline_ = new SurveyTimeline(model_, cursor_);
 
+  slam_plot_ = new SlamPlot(model_, cursor_);
+  plots_ = new QTabWidget;
+  plots_->addTab(plot_, tr("Heading"));
+  plots_->addTab(slam_plot_, tr("SLAM"));
   auto* right = new QSplitter(Qt::Vertical);
   right->addWidget(frame_view_);
-  right->addWidget(plot_);
+  right->addWidget(plots_);
   right->setSizes({330, 270});
   plot_->setMinimumHeight(220);
   auto* split = new QSplitter(Qt::Horizontal);
@@ -94,20 +100,41 @@ namespace {
 // Imports the surveys on a worker thread; the GUI thread then hands them to the model.
 class OpenSurveysTask : public Task {
  public:
-  using Done = std::function<void(bool ok, const QString& error, SurveySet set)>;
+  using Done =
+      std::function<void(bool ok, const QString& error, SurveySet set,
+                         std::vector<std::unique_ptr<SlamMap>> slam, QStringList problems)>;
   OpenSurveysTask(QString path, Done done) : path_(std::move(path)), done_(std::move(done)) {}
   QString description() const override { return MainWindow::tr("Opening %1").arg(path_); }
   void run(Feedback& feedback) override {
     feedback.SetProgress(0.0);
     set_ = LoadSurveySet(path_.toStdString());
+    // SLAM results saved beside each survey (<survey>/slam/), shown on the map and plots.
+    for (size_t i = 0; i < set_.surveys.size(); ++i) {
+      feedback.ThrowIfCancelled();
+      feedback.SetProgress(0.5 + 0.5 * i / set_.surveys.size());
+      const std::string dir = SlamDirOf(set_.surveys[i].root);
+      std::unique_ptr<SlamMap> slam;
+      if (HasSlamMap(dir)) {
+        try {
+          slam = std::make_unique<SlamMap>(ReadSlamMap(dir));
+        } catch (const Error& e) {
+          problems_ << QString::fromUtf8(e.what());
+        }
+      }
+      slam_.push_back(std::move(slam));
+    }
     feedback.SetProgress(1.0);
   }
-  void finished(bool ok, bool, const QString& error) override { done_(ok, error, std::move(set_)); }
+  void finished(bool ok, bool, const QString& error) override {
+    done_(ok, error, std::move(set_), std::move(slam_), problems_);
+  }
 
  private:
   QString path_;
   Done done_;
   SurveySet set_;
+  std::vector<std::unique_ptr<SlamMap>> slam_;
+  QStringList problems_;
 };
 
 }  // namespace
@@ -116,15 +143,18 @@ void MainWindow::openPath(const QString& path) {
   problems_->clear();
   statusBar()->showMessage(tr("Opening %1…").arg(path));
   tasks_->addTask(std::make_unique<OpenSurveysTask>(
-      path, [this, path](bool ok, const QString& error, SurveySet set) {
+      path, [this, path](bool ok, const QString& error, SurveySet set,
+                         std::vector<std::unique_ptr<SlamMap>> slam, QStringList problems) {
         if (ok)
-          showOpened(path, std::move(set));
+          showOpened(path, std::move(set), std::move(slam), problems);
         else
           showOpenFailure(path, error);
       }));
 }
 
-void MainWindow::showOpened(const QString& path, SurveySet set) {
+void MainWindow::showOpened(const QString& path, SurveySet set,
+                            std::vector<std::unique_ptr<SlamMap>> slam,
+                            const QStringList& slam_problems) {
   int frames = 0, errors = 0, warnings = 0;
   for (size_t i = 0; i < set.surveys.size(); ++i) {
     frames += static_cast<int>(set.surveys[i].frames.size());
@@ -139,8 +169,9 @@ void MainWindow::showOpened(const QString& path, SurveySet set) {
   }
   for (const std::string& failure : set.failures)
     problems_->addItem(QString::fromStdString(failure));
+  for (const QString& problem : slam_problems) problems_->addItem(problem);
   const int count = static_cast<int>(set.surveys.size());
-  model_->setSurveys(std::move(set), path);
+  model_->setSurveys(std::move(set), path, std::move(slam));
   cursor_->setCurrent(0, 0);
   statusBar()->showMessage(tr("%1: %n survey(s)", nullptr, count).arg(path) + QStringLiteral(", ") +
                            tr("%n frame(s)", nullptr, frames) + QStringLiteral(", ") +

@@ -1,8 +1,12 @@
 #pragma once
 
 #include <QMainWindow>
+#include <QStringList>
+#include <memory>
+#include <vector>
 
 class QListWidget;
+class QTabWidget;
 
 namespace rivage {
 
@@ -13,6 +17,8 @@ class SurveyTimeline;
 class TaskManager;
 class TimeCursor;
 struct SurveySet;
+struct SlamMap;
+class SlamPlot;
 class TrajectoryMapView;
 
 // The workstation's window: map, frame viewer, plot and timeline around one TimeCursor.
@@ -29,6 +35,7 @@ class MainWindow : public QMainWindow {
 
   TrajectoryMapView* mapView() const { return map_; }
   SurveyPlot* plot() const { return plot_; }
+  SlamPlot* slamPlot() const { return slam_plot_; }
   SurveyTimeline* timeline() const { return timeline_; }
   FrameView* frameView() const { return frame_view_; }
   TimeCursor* cursor() const { return cursor_; }
@@ -44,7 +51,8 @@ class MainWindow : public QMainWindow {
  private:
   void buildMenus();
   void openDialog();
-  void showOpened(const QString& path, SurveySet set);
+  void showOpened(const QString& path, SurveySet set, std::vector<std::unique_ptr<SlamMap>> slam,
+                  const QStringList& slam_problems);
   void showOpenFailure(const QString& path, const QString& error);
 
   SurveyModel* model_;
@@ -53,6 +61,8 @@ class MainWindow : public QMainWindow {
   TrajectoryMapView* map_;
   FrameView* frame_view_;
   SurveyPlot* plot_;
+  SlamPlot* slam_plot_;
+  QTabWidget* plots_;
   SurveyTimeline* timeline_;
   QListWidget* problems_;
 };

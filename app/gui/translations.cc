@@ -8,7 +8,9 @@
 namespace rivage {
 
 bool InstallTranslations(QCoreApplication& app, const QString& language) {
-  const QLocale locale(language);
+  // The C/POSIX locale (headless machines, CI) reads as English.
+  const QLocale parsed(language);
+  const QLocale locale = parsed.language() == QLocale::C ? QLocale(QLocale::English) : parsed;
   QLocale::setDefault(locale);
   auto* qt = new QTranslator(&app);
   if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),

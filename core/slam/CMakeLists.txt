@@ -13,3 +13,9 @@ rivage_add_library(rivage_slam
     truth_metrics.cc
   PUBLIC_LINK rivage_survey rivage_geometry rivage_util
   PRIVATE_LINK Ceres::ceres opencv_core opencv_imgproc opencv_imgcodecs opencv_video)
+
+# Reading SLAM results back (for the workstation and later steps) without Ceres or OpenCV.
+rivage_add_library(rivage_slam_map
+  SOURCES
+    slam_result_reader.cc
+  PUBLIC_LINK rivage_survey rivage_util)

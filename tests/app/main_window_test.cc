@@ -9,11 +9,14 @@
 #include <QSlider>
 #include <QStatusBar>
 
+#include <filesystem>
+
 #include "app/gui/translations.h"
 #include "tests/support/qt_app.h"
 #include "tests/support/temp_dir.h"
 #include "widgets/common/survey_model.h"
 #include "widgets/common/time_cursor.h"
+#include "widgets/plots/slam_plot.h"
 #include "widgets/tasks/task_manager.h"
 #include "widgets/timeline/survey_timeline.h"
 #include "widgets/vtk/vtk_opengl_widget.h"
@@ -52,6 +55,39 @@ TEST(MainWindow, ShowsWhyAFolderCannotBeOpened) {
   ASSERT_EQ(window.problems()->count(), 1);
   EXPECT_TRUE(window.problems()->item(0)->text().contains("no survey here"));
   EXPECT_EQ(window.model()->count(), 0);
+}
+
+TEST(MainWindow, ShowsSlamResultsSavedBesideTheSurvey) {
+  testing::App();
+  testing::TempDir dir;
+  std::filesystem::copy(testing::SymphonySample(), dir / "140106",
+                        std::filesystem::copy_options::recursive);
+  dir.Write("140106/slam/poses.csv",
+            "seq,t,x,y,z,yaw,gps_x,gps_y,observations,reproj_before_px,reproj_after_px\n"
+            "5783,1389015182.7,2.6,-1.2,0,-1.9,2.7,-1.1,40,13.5,2.9\n"
+            "5784,1389015182.8,2.6,-1.3,0,-1.9,2.7,-1.2,40,12.5,3.1\n");
+  dir.Write("140106/slam/landmarks.csv", "id,x,y,z,class\n1,-8,2,1.0,shore\n2,-8,3,-1.4,water\n");
+  MainWindow window;
+  window.openPath(QString::fromStdString(dir / "140106"));
+  ASSERT_TRUE(window.tasks()->waitForIdle(20000));
+  ASSERT_EQ(window.model()->count(), 1);
+  const SlamMap* slam = window.model()->slam(0);
+  ASSERT_NE(slam, nullptr);
+  EXPECT_EQ(slam->landmarks.size(), 2u);
+  EXPECT_DOUBLE_EQ(slam->MeanReprojectionAfter(), 3.0);
+  EXPECT_EQ(window.slamPlot()->surveyCount(), 1);
+
+  // A broken results file is reported, and the survey still opens.
+  dir.Write("140106/slam/landmarks.csv", "id,x,y,z,class\n1,-8,2,oops,shore\n");
+  window.openPath(QString::fromStdString(dir / "140106"));
+  ASSERT_TRUE(window.tasks()->waitForIdle(20000));
+  EXPECT_EQ(window.model()->count(), 1);
+  EXPECT_EQ(window.model()->slam(0), nullptr);
+  bool reported = false;
+  for (int i = 0; i < window.problems()->count(); ++i)
+    reported |=
+        window.problems()->item(i)->text().contains("landmarks.csv:2: 'z' is not a finite number");
+  EXPECT_TRUE(reported);
 }
 
 TEST(MainWindow, SpeaksFrench) {

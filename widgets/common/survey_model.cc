@@ -5,9 +5,11 @@ namespace rivage {
 SurveyModel::SurveyModel(QObject* parent) : QObject(parent), set_(std::make_unique<SurveySet>()) {}
 SurveyModel::~SurveyModel() = default;
 
-void SurveyModel::setSurveys(SurveySet set, const QString& source) {
+void SurveyModel::setSurveys(SurveySet set, const QString& source,
+                             std::vector<std::unique_ptr<SlamMap>> slam) {
   *set_ = std::move(set);
   source_ = source;
+  slam_ = std::move(slam);
   emit surveysChanged();
 }
 

@@ -5,6 +5,7 @@
 #include <vtkCellArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -14,6 +15,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <vector>
@@ -24,6 +26,38 @@
 
 namespace rivage {
 namespace {
+
+const unsigned char kShoreColour[3] = {110, 210, 90};
+const unsigned char kWaterColour[3] = {70, 130, 230};
+const unsigned char kSkyColour[3] = {170, 170, 170};
+
+// Landmarks as points, coloured by class (shore green, water blue, sky grey).
+vtkSmartPointer<vtkActor> LandmarkActor(const SlamMap& slam) {
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> verts;
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  colours->SetName("class");
+  for (const SlamLandmarkRow& l : slam.landmarks) {
+    const vtkIdType id = pts->InsertNextPoint(l.point.x(), l.point.y(), 0.05);
+    verts->InsertNextCell(1, &id);
+    const unsigned char* c = l.cls == "shore"   ? kShoreColour
+                             : l.cls == "water" ? kWaterColour
+                                                : kSkyColour;
+    colours->InsertNextTypedTuple(c);
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(pts);
+  poly->SetVerts(verts);
+  poly->GetPointData()->SetScalars(colours);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(poly);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetPointSize(2.0f);
+  actor->GetProperty()->LightingOff();
+  return actor;
+}
 
 vtkSmartPointer<vtkActor> PolylineActor(const std::vector<Eigen::Vector3d>& points,
                                         const QColor& color, float width) {
@@ -86,9 +120,23 @@ void TrajectoryMapView::rebuild() {
     std::vector<Eigen::Vector3d> points;
     points.reserve(survey.frames.size());
     for (const Frame& f : survey.frames) points.emplace_back(f.x, f.y, 0.0);
-    auto actor = PolylineActor(points, SurveyColor(s), 3.0f);
+    const SlamMap* slam = model_->slam(s);
+    // With SLAM results the raw GPS track is dimmed under the optimised trajectory.
+    auto actor = PolylineActor(points, slam ? SurveyColor(s).darker(220) : SurveyColor(s),
+                               slam ? 1.0f : 3.0f);
     renderer()->AddActor(actor);
     scene_->trajectories.push_back(actor);
+    if (slam != nullptr) {
+      std::vector<Eigen::Vector3d> optimised;
+      for (const SlamPoseRow& pose : slam->poses)
+        optimised.emplace_back(pose.position.x(), pose.position.y(), 0.02);
+      auto line = PolylineActor(optimised, SurveyColor(s), 3.0f);
+      renderer()->AddActor(line);
+      scene_->trajectories.push_back(line);
+      auto landmarks = LandmarkActor(*slam);
+      renderer()->AddActor(landmarks);
+      scene_->trajectories.push_back(landmarks);
+    }
     legend += tr("%1 — %n frame(s)", nullptr, static_cast<int>(survey.frames.size()))
                   .arg(QString::fromStdString(survey.id));
     legend += QLatin1Char('\n');

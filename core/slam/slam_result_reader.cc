@@ -1,0 +1,112 @@
+#include "core/slam/slam_result_reader.h"
+
+#include <cmath>
+#include <map>
+
+#include "core/util/error.h"
+#include "core/util/file.h"
+#include "core/util/text.h"
+
+namespace rivage {
+namespace {
+
+// Calls `row(fields, line)` for each data line of a CSV whose first line names the columns.
+template <typename RowFn>
+std::map<std::string, int> ReadCsv(const std::string& path, RowFn row) {
+  const std::string text = ReadTextFile(path);
+  std::map<std::string, int> columns;
+  std::vector<std::string_view> fields;
+  ForEachLine(text, [&](std::string_view line, int line_number) {
+    if (Trim(line).empty()) return;
+    if (line.front() == '%' || line.front() == '#') line.remove_prefix(1);
+    SplitFields(line, ',', &fields);
+    if (columns.empty()) {
+      for (size_t i = 0; i < fields.size(); ++i)
+        columns[std::string(fields[i])] = static_cast<int>(i);
+      return;
+    }
+    row(columns, fields, line_number);
+  });
+  if (columns.empty()) throw Error(path + ": empty file (no header)");
+  return columns;
+}
+
+double Number(const std::map<std::string, int>& columns,
+              const std::vector<std::string_view>& fields, const char* name,
+              const std::string& path, int line) {
+  const auto it = columns.find(name);
+  if (it == columns.end()) throw Error(path + ": no column '" + name + "' in the header");
+  if (it->second >= static_cast<int>(fields.size()))
+    throw Error(path + ":" + std::to_string(line) + ": missing value for '" + name + "'");
+  const auto v = ParseDouble(fields[it->second]);
+  if (!v || !std::isfinite(*v))
+    throw Error(path + ":" + std::to_string(line) + ": '" + name + "' is not a finite number: '" +
+                std::string(fields[it->second]) + "'");
+  return *v;
+}
+
+}  // namespace
+
+double SlamMap::MeanReprojectionBefore() const {
+  double sum = 0.0;
+  long n = 0;
+  for (const SlamPoseRow& p : poses) {
+    sum += p.reproj_before_px * p.observations;
+    n += p.observations;
+  }
+  return n > 0 ? sum / n : 0.0;
+}
+
+double SlamMap::MeanReprojectionAfter() const {
+  double sum = 0.0;
+  long n = 0;
+  for (const SlamPoseRow& p : poses) {
+    sum += p.reproj_after_px * p.observations;
+    n += p.observations;
+  }
+  return n > 0 ? sum / n : 0.0;
+}
+
+std::string SlamDirOf(const std::string& survey_dir) { return JoinPath(survey_dir, "slam"); }
+
+bool HasSlamMap(const std::string& slam_dir) {
+  return FileExists(JoinPath(slam_dir, "poses.csv")) &&
+         FileExists(JoinPath(slam_dir, "landmarks.csv"));
+}
+
+SlamMap ReadSlamMap(const std::string& slam_dir) {
+  SlamMap map;
+  map.dir = slam_dir;
+  const std::string poses = JoinPath(slam_dir, "poses.csv");
+  ReadCsv(poses, [&](const auto& c, const auto& f, int line) {
+    SlamPoseRow p;
+    p.seq = static_cast<seq_t>(Number(c, f, "seq", poses, line));
+    p.t = Number(c, f, "t", poses, line);
+    p.position = {Number(c, f, "x", poses, line), Number(c, f, "y", poses, line),
+                  Number(c, f, "z", poses, line)};
+    p.yaw = Number(c, f, "yaw", poses, line);
+    p.gps_x = Number(c, f, "gps_x", poses, line);
+    p.gps_y = Number(c, f, "gps_y", poses, line);
+    p.observations = static_cast<int>(Number(c, f, "observations", poses, line));
+    p.reproj_before_px = Number(c, f, "reproj_before_px", poses, line);
+    p.reproj_after_px = Number(c, f, "reproj_after_px", poses, line);
+    map.poses.push_back(p);
+  });
+  const std::string landmarks = JoinPath(slam_dir, "landmarks.csv");
+  ReadCsv(landmarks, [&](const auto& c, const auto& f, int line) {
+    SlamLandmarkRow l;
+    l.id = static_cast<int64_t>(Number(c, f, "id", landmarks, line));
+    l.point = {Number(c, f, "x", landmarks, line), Number(c, f, "y", landmarks, line),
+               Number(c, f, "z", landmarks, line)};
+    const auto it = c.find("class");
+    if (it == c.end() || it->second >= static_cast<int>(f.size()))
+      throw Error(landmarks + ":" + std::to_string(line) + ": missing 'class'");
+    l.cls = std::string(f[it->second]);
+    if (l.cls != "shore" && l.cls != "water" && l.cls != "sky")
+      throw Error(landmarks + ":" + std::to_string(line) + ": unknown class '" + l.cls + "'");
+    map.landmarks.push_back(std::move(l));
+  });
+  return map;
+}
+
+}  // namespace rivage

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/survey/frame.h"
+
+namespace rivage {
+
+// SLAM outputs read back for display and later steps (coarse alignment, shore mask): the
+// optimised trajectory with per-frame reprojection errors, and the classified landmarks.
+// Columns are found by their header names (docs/data-formats.md, "SLAM outputs").
+struct SlamPoseRow {
+  seq_t seq = 0;
+  double t = 0.0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // local ENU metres
+  double yaw = 0.0;
+  double gps_x = 0.0;
+  double gps_y = 0.0;
+  int observations = 0;
+  double reproj_before_px = 0.0;
+  double reproj_after_px = 0.0;
+};
+
+struct SlamLandmarkRow {
+  int64_t id = 0;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  std::string cls;  // "shore", "water" or "sky"
+};
+
+struct SlamMap {
+  std::string dir;
+  std::vector<SlamPoseRow> poses;
+  std::vector<SlamLandmarkRow> landmarks;
+  // Means over all observations (frames weighted by their observation count).
+  double MeanReprojectionBefore() const;
+  double MeanReprojectionAfter() const;
+};
+
+// The folder where the workstation looks for a survey's SLAM results.
+std::string SlamDirOf(const std::string& survey_dir);
+bool HasSlamMap(const std::string& slam_dir);
+// Throws rivage::Error naming the file and line of anything malformed.
+SlamMap ReadSlamMap(const std::string& slam_dir);
+
+}  // namespace rivage
