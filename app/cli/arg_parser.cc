@@ -72,7 +72,8 @@ bool ArgParser::Parse(int argc, char** argv) {
 }
 
 std::string ArgParser::Usage() const {
-  std::string out = "usage: rivage-cli " + command_;
+  // The positionals are listed from their declarations, so only the command's name is kept.
+  std::string out = "usage: rivage-cli " + command_.substr(0, command_.find(' '));
   for (const auto& p : positionals_) out += p.required ? " " + p.name : " [" + p.name + "]";
   if (!options_.empty()) out += " [options]";
   out += "\n\n" + summary_ + "\n";
