@@ -26,6 +26,8 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d cali
              optflow ximgproc)
 find_package(Ceres 2 REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(JPEG REQUIRED)
+find_package(PNG REQUIRED)
 if(RIVAGE_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent
                Sql PrintSupport LinguistTools)

@@ -12,4 +12,4 @@ rivage_add_executable(rivage-cli
     simulate_command.cc
     truth_flow_command.cc
   LINK rivage_cli_lib rivage_survey rivage_sim
-    rivage_flow opencv_imgcodecs opencv_video opencv_optflow)
+    rivage_flow rivage_image_io opencv_video ${CMAKE_DL_LIBS})

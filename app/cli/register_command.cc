@@ -6,9 +6,10 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
+#include <dlfcn.h>
+
+#include <opencv2/core/version.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/optflow.hpp>
 #include <opencv2/video/tracking.hpp>
 
 #include "app/cli/arg_parser.h"
@@ -22,6 +23,7 @@
 #include "core/util/error.h"
 #include "core/util/feedback.h"
 #include "core/util/file.h"
+#include "core/util/image_io.h"
 #include "core/util/json_writer.h"
 #include "core/util/text.h"
 #include "core/util/timer.h"
@@ -29,16 +31,9 @@
 namespace rivage::cli {
 namespace {
 
-cv::Mat ReadImage(const std::string& path, int flags) {
+cv::Mat ReadInput(const std::string& path, ImageMode mode) {
   if (!FileExists(path)) throw Error(path + ": no such file");
-  cv::Mat image;
-  try {
-    image = cv::imread(path, flags);
-  } catch (const cv::Exception&) {
-    image.release();
-  }
-  if (image.empty()) throw Error(path + ": cannot read image (unknown format or corrupt file)");
-  return image;
+  return ReadImage(path, mode);
 }
 
 void ParseSize(const std::string& text, int* w, int* h) {
@@ -52,14 +47,19 @@ void ParseSize(const std::string& text, int* w, int* h) {
   *h = static_cast<int>(*ph);
 }
 
-void WriteImage(const std::string& path, const cv::Mat& image) {
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, image);
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  if (!ok) throw Error(path + ": cannot write image");
+// OpenCV's DeepFlow (contrib optflow), loaded only when --bench asks for it: linking
+// opencv_optflow would pull imgcodecs and GDAL into every rivage-cli start-up. Null when the
+// library is not installed.
+cv::Ptr<cv::DenseOpticalFlow> LoadDeepFlow() {
+  const std::string lib =
+      "libopencv_optflow.so." + std::to_string(CV_VERSION_MAJOR * 100 + CV_VERSION_MINOR);
+  void* handle = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) return nullptr;
+  using Create = cv::Ptr<cv::DenseOpticalFlow> (*)();
+  // cv::optflow::createOptFlow_DeepFlow(); the handle stays open for the process's lifetime.
+  void* symbol = dlsym(handle, "_ZN2cv7optflow22createOptFlow_DeepFlowEv");
+  if (symbol == nullptr) return nullptr;
+  return reinterpret_cast<Create>(symbol)();
 }
 
 struct BenchRow {
@@ -122,8 +122,8 @@ int RunRegister(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   const std::string path_a = args.positional()[0], path_b = args.positional()[1];
-  cv::Mat a = ReadImage(path_a, cv::IMREAD_COLOR);
-  cv::Mat b = ReadImage(path_b, cv::IMREAD_COLOR);
+  cv::Mat a = ReadInput(path_a, ImageMode::kColor);
+  cv::Mat b = ReadInput(path_b, ImageMode::kColor);
   if (args.Has("size")) {
     int w = 0, h = 0;
     ParseSize(args.Get("size"), &w, &h);
@@ -136,7 +136,7 @@ int RunRegister(int argc, char** argv) {
   cv::Mat mask;
   if (args.Has("mask")) {
     const std::string path_m = args.Get("mask");
-    mask = ReadImage(path_m, cv::IMREAD_GRAYSCALE);
+    mask = ReadInput(path_m, ImageMode::kGray);
     if (mask.size() != a.size()) {
       if (!args.Has("size")) {
         throw Error(StringPrintf("%s is %dx%d, not the size of %s (%dx%d)", path_m.c_str(),
@@ -178,7 +178,7 @@ int RunRegister(int argc, char** argv) {
     const int runs = std::max(1, args.GetInt("runs"));
     cv::Mat truth_disp, truth_flo;
     if (args.Has("truth-disparity"))
-      truth_disp = ReadImage(args.Get("truth-disparity"), cv::IMREAD_GRAYSCALE);
+      truth_disp = ReadInput(args.Get("truth-disparity"), ImageMode::kGray);
     if (args.Has("truth-flo")) truth_flo = ReadFlo(args.Get("truth-flo"));
     const SiftPyramid pa = BuildSiftPyramid(a, options), pb = BuildSiftPyramid(b, options);
     auto add_row = [&](const std::string& name, double seconds, const cv::Mat& flow) {
@@ -211,9 +211,13 @@ int RunRegister(int argc, char** argv) {
     t = MedianSeconds(
         runs, [&] { cv::calcOpticalFlowFarneback(ga, gb, flow, 0.5, 5, 15, 5, 7, 1.5, 0); });
     add_row("opencv-farneback", t, flow);
-    cv::Ptr<cv::DenseOpticalFlow> deep = cv::optflow::createOptFlow_DeepFlow();
-    t = MedianSeconds(runs, [&] { deep->calc(ga, gb, flow); });
-    add_row("opencv-deepflow", t, flow);
+    cv::Ptr<cv::DenseOpticalFlow> deep = LoadDeepFlow();
+    if (deep) {
+      t = MedianSeconds(runs, [&] { deep->calc(ga, gb, flow); });
+      add_row("opencv-deepflow", t, flow);
+    } else {
+      std::fprintf(stderr, "note: OpenCV's optflow (DeepFlow) not found; row left out\n");
+    }
     std::printf("pair %s / %s at %dx%d, %d run(s) each (median)\n", path_a.c_str(), path_b.c_str(),
                 a.cols, a.rows, runs);
     std::printf("%-26s %10s %14s %10s %10s %10s\n", "method", "time_s", "siftflow_E", "med_EPE",

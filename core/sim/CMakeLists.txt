@@ -10,4 +10,4 @@ rivage_add_library(rivage_sim
     truth_flow.cc
     truth_io.cc
     world.cc
-  PUBLIC_LINK rivage_survey rivage_geometry rivage_util opencv_core opencv_imgproc opencv_imgcodecs)
+  PUBLIC_LINK rivage_survey rivage_geometry rivage_util opencv_core opencv_imgproc rivage_image_io)

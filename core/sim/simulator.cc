@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "core/geometry/symphony_pose.h"
 #include "core/sim/random.h"
 #include "core/sim/season.h"
@@ -13,6 +11,7 @@
 #include "core/survey/symphony_importer.h"
 #include "core/util/error.h"
 #include "core/util/file.h"
+#include "core/util/image_io.h"
 #include "core/util/text.h"
 #include "core/util/timer.h"
 
@@ -156,8 +155,6 @@ SimulateResult Simulate(const std::string& out_dir, SimulateOptions options, Fee
   SimulateResult result;
   size_t done = 0;
   FeedbackStage render(feedback, 0.02, 1.0);
-  const std::vector<int> jpeg_params = {cv::IMWRITE_JPEG_QUALITY, options.jpeg_quality,
-                                        cv::IMWRITE_JPEG_OPTIMIZE, 0};
   for (const Plan& plan : plans) {
     const std::string id = StringPrintf("%02d%02d%02d", plan.date.year % 100, plan.date.month, plan.date.day);
     const std::string dir = JoinPath(out_dir, id);
@@ -216,7 +213,7 @@ SimulateResult Simulate(const std::string& out_dir, SimulateOptions options, Fee
       RenderFrame(world, app, rays, pose.world_from_camera, s.t, options.render, &frame);
       const std::string path = JoinPath(dir, SymphonyImagePath(f.seq));
       CreateDirectories(path.substr(0, path.find_last_of('/')));
-      if (!cv::imwrite(path, frame.image, jpeg_params)) throw Error(path + ": cannot write the image");
+      WriteImage(path, frame.image, options.jpeg_quality);  // not optimised: deterministic
 
       for (int y = point_step / 2; y < camera.height; y += point_step)
         for (int x = point_step / 2; x < camera.width; x += point_step) {

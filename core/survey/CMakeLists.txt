@@ -8,4 +8,4 @@ rivage_add_library(rivage_survey
     symphony_importer.cc
     utm.cc
   PUBLIC_LINK rivage_geometry rivage_util
-  PRIVATE_LINK opencv_core opencv_imgcodecs)
+  PRIVATE_LINK opencv_core rivage_image_io)

@@ -2,9 +2,8 @@
 
 #include <cstdio>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "core/util/error.h"
+#include "core/util/image_io.h"
 
 namespace rivage {
 namespace {
@@ -31,9 +30,7 @@ std::string JpegProblem(const std::string& path) {
 cv::Mat LoadFrameImage(const Survey& survey, const Frame& frame) {
   const std::string path = survey.ImagePath(frame);
   if (!frame.has_image()) throw Error(path + ": image missing");
-  cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
-  if (image.empty()) throw Error(path + ": cannot decode image");
-  return image;
+  return ReadImage(path, ImageMode::kColor);  // throws "<path>: cannot read image (...)"
 }
 
 int VerifyFrameImages(Survey* survey, ImportReport* report, Feedback* feedback) {

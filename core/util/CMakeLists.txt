@@ -6,3 +6,9 @@ rivage_add_library(rivage_util
     json_writer.cc
     text.cc
   PUBLIC_LINK Threads::Threads)
+
+# JPEG/PNG input and output without OpenCV's imgcodecs (see image_io.h).
+rivage_add_library(rivage_image_io
+  SOURCES image_io.cc
+  PUBLIC_LINK opencv_core
+  PRIVATE_LINK opencv_imgproc JPEG::JPEG PNG::PNG)

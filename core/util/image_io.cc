@@ -1,0 +1,199 @@
+#include "core/util/image_io.h"
+
+#include <cctype>
+#include <csetjmp>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+// clang-format off
+#include <jpeglib.h>  // needs <cstdio> first
+// clang-format on
+#include <png.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/util/error.h"
+
+namespace rivage {
+namespace {
+
+struct FileCloser {
+  void operator()(FILE* f) const {
+    if (f != nullptr) std::fclose(f);
+  }
+};
+using File = std::unique_ptr<FILE, FileCloser>;
+
+struct JpegError {
+  jpeg_error_mgr mgr;
+  std::jmp_buf jump;
+  char message[JMSG_LENGTH_MAX];
+};
+
+void JpegErrorExit(j_common_ptr cinfo) {
+  auto* err = reinterpret_cast<JpegError*>(cinfo->err);
+  (*cinfo->err->format_message)(cinfo, err->message);
+  std::longjmp(err->jump, 1);
+}
+
+void JpegSilent(j_common_ptr, int) {}
+
+// No C++ object with a destructor may live across the setjmp below.
+bool DecodeJpeg(FILE* file, ImageMode mode, cv::Mat* out, std::string* why) {
+  jpeg_decompress_struct cinfo;
+  JpegError err;
+  cinfo.err = jpeg_std_error(&err.mgr);
+  err.mgr.error_exit = JpegErrorExit;
+  err.mgr.emit_message = JpegSilent;
+  if (setjmp(err.jump)) {
+    *why = err.message;
+    jpeg_destroy_decompress(&cinfo);
+    return false;
+  }
+  jpeg_create_decompress(&cinfo);
+  jpeg_stdio_src(&cinfo, file);
+  jpeg_read_header(&cinfo, TRUE);
+  const bool gray = mode == ImageMode::kGray;
+  cinfo.out_color_space = gray ? JCS_GRAYSCALE : JCS_EXT_BGR;
+  jpeg_start_decompress(&cinfo);
+  out->create(static_cast<int>(cinfo.output_height), static_cast<int>(cinfo.output_width),
+              gray ? CV_8UC1 : CV_8UC3);
+  while (cinfo.output_scanline < cinfo.output_height) {
+    JSAMPROW row = out->ptr<uint8_t>(static_cast<int>(cinfo.output_scanline));
+    jpeg_read_scanlines(&cinfo, &row, 1);
+  }
+  jpeg_finish_decompress(&cinfo);
+  jpeg_destroy_decompress(&cinfo);
+  return true;
+}
+
+bool EncodeJpeg(FILE* file, const cv::Mat& image, int quality, std::string* why) {
+  jpeg_compress_struct cinfo;
+  JpegError err;
+  cinfo.err = jpeg_std_error(&err.mgr);
+  err.mgr.error_exit = JpegErrorExit;
+  err.mgr.emit_message = JpegSilent;
+  if (setjmp(err.jump)) {
+    *why = err.message;
+    jpeg_destroy_compress(&cinfo);
+    return false;
+  }
+  jpeg_create_compress(&cinfo);
+  jpeg_stdio_dest(&cinfo, file);
+  cinfo.image_width = static_cast<JDIMENSION>(image.cols);
+  cinfo.image_height = static_cast<JDIMENSION>(image.rows);
+  cinfo.input_components = image.channels();
+  cinfo.in_color_space =
+      image.channels() == 1 ? JCS_GRAYSCALE : (image.channels() == 3 ? JCS_EXT_BGR : JCS_EXT_BGRX);
+  jpeg_set_defaults(&cinfo);
+  jpeg_set_quality(&cinfo, quality, TRUE);
+  cinfo.optimize_coding = FALSE;
+  jpeg_start_compress(&cinfo, TRUE);
+  while (cinfo.next_scanline < cinfo.image_height) {
+    JSAMPROW row = const_cast<uint8_t*>(image.ptr<uint8_t>(static_cast<int>(cinfo.next_scanline)));
+    jpeg_write_scanlines(&cinfo, &row, 1);
+  }
+  jpeg_finish_compress(&cinfo);
+  jpeg_destroy_compress(&cinfo);
+  return true;
+}
+
+bool DecodePng(const std::string& path, ImageMode mode, cv::Mat* out, std::string* why) {
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&img, path.c_str())) {
+    *why = img.message;
+    return false;
+  }
+  const bool colour_file = (img.format & PNG_FORMAT_FLAG_COLOR) != 0;
+  // Read in the file's own colour model, then convert like OpenCV would.
+  img.format = colour_file ? PNG_FORMAT_BGR : PNG_FORMAT_GRAY;
+  cv::Mat native(static_cast<int>(img.height), static_cast<int>(img.width),
+                 colour_file ? CV_8UC3 : CV_8UC1);
+  if (!png_image_finish_read(&img, nullptr, native.data, static_cast<png_int_32>(native.step[0]),
+                             nullptr)) {
+    *why = img.message;
+    png_image_free(&img);
+    return false;
+  }
+  const bool want_gray = mode == ImageMode::kGray;
+  if (colour_file && want_gray) {
+    cv::cvtColor(native, *out, cv::COLOR_BGR2GRAY);
+  } else if (!colour_file && !want_gray) {
+    cv::cvtColor(native, *out, cv::COLOR_GRAY2BGR);
+  } else {
+    *out = native;
+  }
+  return true;
+}
+
+bool EncodePng(const std::string& path, const cv::Mat& image, std::string* why) {
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  img.width = static_cast<png_uint_32>(image.cols);
+  img.height = static_cast<png_uint_32>(image.rows);
+  img.format = image.channels() == 1   ? PNG_FORMAT_GRAY
+               : image.channels() == 3 ? PNG_FORMAT_BGR
+                                       : PNG_FORMAT_BGRA;
+  if (!png_image_write_to_file(&img, path.c_str(), 0, image.data,
+                               static_cast<png_int_32>(image.step[0]), nullptr)) {
+    *why = img.message;
+    return false;
+  }
+  return true;
+}
+
+std::string Lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+}  // namespace
+
+cv::Mat ReadImage(const std::string& path, ImageMode mode) {
+  File file(std::fopen(path.c_str(), "rb"));
+  if (!file) throw Error(path + ": cannot open the image");
+  unsigned char sig[8] = {};
+  const size_t got = std::fread(sig, 1, sizeof(sig), file.get());
+  std::rewind(file.get());
+  cv::Mat image;
+  std::string why;
+  bool ok = false;
+  if (got >= 3 && sig[0] == 0xFF && sig[1] == 0xD8 && sig[2] == 0xFF) {
+    ok = DecodeJpeg(file.get(), mode, &image, &why);
+  } else if (got == 8 && png_sig_cmp(sig, 0, 8) == 0) {
+    file.reset();
+    ok = DecodePng(path, mode, &image, &why);
+  } else {
+    why = "unknown format (JPEG and PNG are supported)";
+  }
+  if (!ok || image.empty()) {
+    throw Error(path + ": cannot read image (" + (why.empty() ? "corrupt file" : why) + ")");
+  }
+  return image;
+}
+
+void WriteImage(const std::string& path, const cv::Mat& image, int jpeg_quality) {
+  RIVAGE_CHECK(!image.empty() && image.depth() == CV_8U &&
+                   (image.channels() == 1 || image.channels() == 3 || image.channels() == 4),
+               path + ": only 8-bit images with 1, 3 or 4 channels can be written");
+  const cv::Mat contiguous = image.isContinuous() ? image : image.clone();
+  const std::string ext = Lower(path.substr(
+      path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.')));
+  std::string why;
+  bool ok = false;
+  if (ext == ".jpg" || ext == ".jpeg") {
+    File file(std::fopen(path.c_str(), "wb"));
+    if (!file) throw Error(path + ": cannot write the image (cannot create the file)");
+    ok = EncodeJpeg(file.get(), contiguous, jpeg_quality, &why);
+    ok = (std::fflush(file.get()) == 0) && ok;
+  } else if (ext == ".png") {
+    ok = EncodePng(path, contiguous, &why);
+  } else {
+    why = "unknown extension (use .jpg, .jpeg or .png)";
+  }
+  if (!ok) throw Error(path + ": cannot write the image (" + why + ")");
+}
+
+}  // namespace rivage

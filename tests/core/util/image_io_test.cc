@@ -1,0 +1,95 @@
+#include "core/util/image_io.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/util/error.h"
+
+namespace rivage {
+namespace {
+
+std::string TempPath(const std::string& name) {
+  return ::testing::TempDir() + "image_io_" + std::to_string(getpid()) + "_" + name;
+}
+
+cv::Mat Pattern(int type) {
+  cv::Mat m(37, 53, type);
+  cv::RNG rng(7);
+  rng.fill(m, cv::RNG::UNIFORM, 0, 256);
+  return m;
+}
+
+TEST(ImageIo, PngRoundTripsExactly) {
+  for (int type : {CV_8UC1, CV_8UC3}) {
+    const cv::Mat m = Pattern(type);
+    const std::string path = TempPath("a.png");
+    WriteImage(path, m);
+    const cv::Mat back = ReadImage(path, type == CV_8UC1 ? ImageMode::kGray : ImageMode::kColor);
+    ASSERT_EQ(back.type(), type);
+    EXPECT_EQ(cv::norm(m, back, cv::NORM_INF), 0.0);
+    std::remove(path.c_str());
+  }
+}
+
+TEST(ImageIo, DecodesLikeOpenCv) {
+  // Files written by OpenCV (the tests' and users' inputs) decode to the same pixels.
+  const cv::Mat m = Pattern(CV_8UC3);
+  for (const std::string ext : {".png", ".jpg"}) {
+    const std::string path = TempPath("cv" + ext);
+    ASSERT_TRUE(cv::imwrite(path, m));
+    EXPECT_EQ(cv::norm(ReadImage(path, ImageMode::kColor), cv::imread(path, cv::IMREAD_COLOR),
+                       cv::NORM_INF),
+              0.0)
+        << ext;
+    // Colour PNG to gray: cvtColor here, libpng's rgb_to_gray in OpenCV (±1 grey level).
+    EXPECT_LE(cv::norm(ReadImage(path, ImageMode::kGray), cv::imread(path, cv::IMREAD_GRAYSCALE),
+                       cv::NORM_INF),
+              ext == ".png" ? 1.0 : 0.0)
+        << ext;
+    std::remove(path.c_str());
+  }
+}
+
+TEST(ImageIo, JpegIsCloseAndDeterministic) {
+  cv::Mat m(64, 80, CV_8UC3, cv::Scalar(40, 120, 200));
+  const std::string p1 = TempPath("1.jpg"), p2 = TempPath("2.jpg");
+  WriteImage(p1, m, 90);
+  WriteImage(p2, m, 90);
+  const cv::Mat back = ReadImage(p1);
+  EXPECT_LE(cv::norm(m, back, cv::NORM_INF), 4.0);
+  FILE* f1 = std::fopen(p1.c_str(), "rb");
+  FILE* f2 = std::fopen(p2.c_str(), "rb");
+  std::string b1(1 << 16, '\0'), b2(1 << 16, '\0');
+  b1.resize(std::fread(b1.data(), 1, b1.size(), f1));
+  b2.resize(std::fread(b2.data(), 1, b2.size(), f2));
+  std::fclose(f1);
+  std::fclose(f2);
+  EXPECT_EQ(b1, b2);
+  std::remove(p1.c_str());
+  std::remove(p2.c_str());
+}
+
+TEST(ImageIo, BadFilesThrowNamingThePath) {
+  const std::string path = TempPath("bad.jpg");
+  FILE* f = std::fopen(path.c_str(), "wb");
+  std::fputs("\xFF\xD8\xFF garbage", f);
+  std::fclose(f);
+  try {
+    ReadImage(path);
+    FAIL() << "no exception";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
+  }
+  EXPECT_THROW(ReadImage(TempPath("missing.png")), Error);
+  EXPECT_THROW(WriteImage(TempPath("x.tif"), Pattern(CV_8UC1)), Error);
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace rivage
