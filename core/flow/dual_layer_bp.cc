@@ -1,5 +1,7 @@
 #include "core/flow/dual_layer_bp.h"
 
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -126,6 +128,51 @@ class DualLayerSolver {
     }
   }
 
+  // Send() for four independent senders at once, one per SSE lane (four rows of a horizontal
+  // sweep, four columns of a vertical one), with h = b + m: the distance transform's min
+  // chains run once for the four. Each lane performs exactly Send()'s float operations, in
+  // the same order, so the messages are bit-identical to the scalar path.
+  inline void Send4(const float* const b[4], const float* const m[4], const int delta[4],
+                    float* const out[4]) const {
+    const int n = n_;
+    const float alpha = pb_.alpha;
+    const __m128 va = _mm_set1_ps(alpha);
+    alignas(16) float g[kN > 0 ? kN : kMaxLabels][4];
+    __m128 prev =
+        _mm_setr_ps(b[0][0] + m[0][0], b[1][0] + m[1][0], b[2][0] + m[2][0], b[3][0] + m[3][0]);
+    __m128 mn = prev;
+    _mm_store_ps(g[0], prev);
+    for (int l = 1; l < n; ++l) {
+      const __m128 h =
+          _mm_setr_ps(b[0][l] + m[0][l], b[1][l] + m[1][l], b[2][l] + m[2][l], b[3][l] + m[3][l]);
+      mn = _mm_min_ps(mn, h);
+      prev = _mm_min_ps(h, _mm_add_ps(prev, va));
+      _mm_store_ps(g[l], prev);
+    }
+    for (int l = n - 2; l >= 0; --l) {
+      prev = _mm_min_ps(_mm_load_ps(g[l]), _mm_add_ps(prev, va));
+      _mm_store_ps(g[l], prev);
+    }
+    alignas(16) float mins[4], caps[4];
+    _mm_store_ps(mins, mn);
+    _mm_store_ps(caps, _mm_add_ps(mn, _mm_set1_ps(pb_.truncation)));
+    for (int i = 0; i < 4; ++i) {
+      float* o = out[i];
+      const float lo = mins[i], cap = caps[i];
+      const int d = delta[i];
+      if (d == 0) {
+        for (int l = 0; l < n; ++l) o[l] = std::min(g[l][i], cap) - lo;
+        continue;
+      }
+      for (int l = 0; l < n; ++l) {
+        const int x = l - d;
+        const int xc = std::min(std::max(x, 0), n - 1);
+        const float v = g[xc][i] + alpha * static_cast<float>(std::abs(x - xc));
+        o[l] = std::min(v, cap) - lo;
+      }
+    }
+  }
+
   // base = self + cross + the two messages along the other axis, which stay fixed while
   // the sweeps along one axis run; each sweep then adds one message.
   inline void Base(int layer, int p, int da, int db, float* base) const {
@@ -160,7 +207,22 @@ class DualLayerSolver {
                  base.data() + (static_cast<size_t>(r) * w_ + x) * n);
           }
         }
+        const float* bs[kRows];
+        const float* ms[kRows];
+        float* os[kRows];
+        int ds[kRows];
         for (int x = 0; x + 1 < w_; ++x) {
+          if (rows == kRows) {
+            for (int r = 0; r < kRows; ++r) {
+              const int p = (y0 + r) * w_ + x;
+              bs[r] = base.data() + (static_cast<size_t>(r) * w_ + x) * n;
+              ms[r] = from_left + static_cast<size_t>(p) * n;
+              ds[r] = c[p] - c[p + 1];
+              os[r] = from_left + static_cast<size_t>(p + 1) * n;
+            }
+            Send4(bs, ms, ds, os);
+            continue;
+          }
           for (int r = 0; r < rows; ++r) {
             const int p = (y0 + r) * w_ + x;
             const float* b = base.data() + (static_cast<size_t>(r) * w_ + x) * n;
@@ -170,6 +232,17 @@ class DualLayerSolver {
           }
         }
         for (int x = w_ - 1; x > 0; --x) {
+          if (rows == kRows) {
+            for (int r = 0; r < kRows; ++r) {
+              const int p = (y0 + r) * w_ + x;
+              bs[r] = base.data() + (static_cast<size_t>(r) * w_ + x) * n;
+              ms[r] = from_right + static_cast<size_t>(p) * n;
+              ds[r] = c[p] - c[p - 1];
+              os[r] = from_right + static_cast<size_t>(p - 1) * n;
+            }
+            Send4(bs, ms, ds, os);
+            continue;
+          }
           for (int r = 0; r < rows; ++r) {
             const int p = (y0 + r) * w_ + x;
             const float* b = base.data() + (static_cast<size_t>(r) * w_ + x) * n;
@@ -194,19 +267,49 @@ class DualLayerSolver {
     for (int k = 0; k < chunks; ++k) {
       float hbuf[kN > 0 ? kN : kMaxLabels];
       const int x0 = w_ * k / chunks, x1 = w_ * (k + 1) / chunks;
+      // Four neighbouring columns at a time (Send4), the rest one by one.
+      const float* bs[4];
+      const float* ms[4];
+      float* os[4];
+      int ds[4];
       for (int y = 0; y < h_; ++y) {
         for (int x = x0; x < x1; ++x) {
           const int p = y * w_ + x;
-          float* b = base + static_cast<size_t>(p) * n;
-          Base(layer, p, kFromLeft, kFromRight, b);
-          if (y + 1 == h_) continue;
+          Base(layer, p, kFromLeft, kFromRight, base + static_cast<size_t>(p) * n);
+        }
+        if (y + 1 == h_) continue;
+        int x = x0;
+        for (; x + 4 <= x1; x += 4) {
+          for (int i = 0; i < 4; ++i) {
+            const int p = y * w_ + x + i;
+            bs[i] = base + static_cast<size_t>(p) * n;
+            ms[i] = from_up + static_cast<size_t>(p) * n;
+            ds[i] = c[p] - c[p + w_];
+            os[i] = from_up + static_cast<size_t>(p + w_) * n;
+          }
+          Send4(bs, ms, ds, os);
+        }
+        for (; x < x1; ++x) {
+          const int p = y * w_ + x;
+          const float* b = base + static_cast<size_t>(p) * n;
           const float* m = from_up + static_cast<size_t>(p) * n;
           for (int l = 0; l < n; ++l) hbuf[l] = b[l] + m[l];
           Send(hbuf, c[p] - c[p + w_], from_up + static_cast<size_t>(p + w_) * n);
         }
       }
       for (int y = h_ - 1; y > 0; --y) {
-        for (int x = x0; x < x1; ++x) {
+        int x = x0;
+        for (; x + 4 <= x1; x += 4) {
+          for (int i = 0; i < 4; ++i) {
+            const int p = y * w_ + x + i;
+            bs[i] = base + static_cast<size_t>(p) * n;
+            ms[i] = from_down + static_cast<size_t>(p) * n;
+            ds[i] = c[p] - c[p - w_];
+            os[i] = from_down + static_cast<size_t>(p - w_) * n;
+          }
+          Send4(bs, ms, ds, os);
+        }
+        for (; x < x1; ++x) {
           const int p = y * w_ + x;
           const float* b = base + static_cast<size_t>(p) * n;
           const float* m = from_down + static_cast<size_t>(p) * n;
