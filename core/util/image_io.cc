@@ -133,6 +133,7 @@ bool EncodePng(const std::string& path, const cv::Mat& image, std::string* why) 
   img.version = PNG_IMAGE_VERSION;
   img.width = static_cast<png_uint_32>(image.cols);
   img.height = static_cast<png_uint_32>(image.rows);
+  img.flags = PNG_IMAGE_FLAG_FAST;  // fast zlib settings, like imwrite's default level
   img.format = image.channels() == 1   ? PNG_FORMAT_GRAY
                : image.channels() == 3 ? PNG_FORMAT_BGR
                                        : PNG_FORMAT_BGRA;
