@@ -32,8 +32,7 @@ class DualLayerSolver {
         msg_{{&ws_->buffers[0], &ws_->buffers[1], &ws_->buffers[2], &ws_->buffers[3]},
              {&ws_->buffers[4], &ws_->buffers[5], &ws_->buffers[6], &ws_->buffers[7]}},
         cross_{&ws_->buffers[8], &ws_->buffers[9]},
-        self_{&ws_->buffers[10], &ws_->buffers[11]},
-        base_(&ws_->buffers[12]) {
+        base_(&ws_->buffers[10]) {
     threads_ = flow_internal::ResolveThreads(pb.num_threads);
     // Thread start-up costs more than a small image's sweep.
     if (static_cast<long>(p_) * n_ < 20000) threads_ = 1;
@@ -42,17 +41,9 @@ class DualLayerSolver {
     for (int layer = 0; layer < 2; ++layer) {
       for (auto* m : msg_[layer]) m->assign(size, 0.0f);
       cross_[layer]->assign(size, 0.0f);
-      self_[layer]->resize(size);
       centre_[layer].assign(p_, 0);
       const int* c = layer == 0 ? pb.centre_u : pb.centre_v;
       if (c != nullptr) std::copy(c, c + p_, centre_[layer].begin());
-      float* self = self_[layer]->data();
-      for (int p = 0; p < p_; ++p) {
-        for (int l = 0; l < n_; ++l) {
-          self[static_cast<size_t>(p) * n_ + l] =
-              pb.eta * static_cast<float>(std::abs(centre_[layer][p] + l - pb.radius));
-        }
-      }
     }
   }
 
@@ -173,15 +164,18 @@ class DualLayerSolver {
     }
   }
 
-  // base = self + cross + the two messages along the other axis, which stay fixed while
-  // the sweeps along one axis run; each sweep then adds one message.
+  // base = self (η |displacement|, computed on the fly) + cross + the two messages along the other
+  // axis, which stay fixed while the sweeps along one axis run; each sweep then adds one message.
   inline void Base(int layer, int p, int da, int db, float* base) const {
     const size_t o = static_cast<size_t>(p) * n_;
-    const float* s = self_[layer]->data() + o;
+    const int d0 = centre_[layer][p] - pb_.radius;
+    const float eta = pb_.eta;
     const float* c = cross_[layer]->data() + o;
     const float* ma = msg_[layer][da]->data() + o;
     const float* mb = msg_[layer][db]->data() + o;
-    for (int l = 0; l < n_; ++l) base[l] = s[l] + c[l] + ma[l] + mb[l];
+    for (int l = 0; l < n_; ++l) {
+      base[l] = eta * static_cast<float>(std::abs(d0 + l)) + c[l] + ma[l] + mb[l];
+    }
   }
 
   // Forward (send right) then backward (send left) along each row. Along a row every message
@@ -323,12 +317,15 @@ class DualLayerSolver {
   // self + all four spatial messages: a layer's belief without the cross message.
   inline void Spatial(int layer, int p, float* h) const {
     const size_t o = static_cast<size_t>(p) * n_;
-    const float* s = self_[layer]->data() + o;
+    const int d0 = centre_[layer][p] - pb_.radius;
+    const float eta = pb_.eta;
     const float* m0 = msg_[layer][0]->data() + o;
     const float* m1 = msg_[layer][1]->data() + o;
     const float* m2 = msg_[layer][2]->data() + o;
     const float* m3 = msg_[layer][3]->data() + o;
-    for (int l = 0; l < n_; ++l) h[l] = s[l] + m0[l] + m1[l] + m2[l] + m3[l];
+    for (int l = 0; l < n_; ++l) {
+      h[l] = eta * static_cast<float>(std::abs(d0 + l)) + m0[l] + m1[l] + m2[l] + m3[l];
+    }
   }
 
   // Message from the other layer into `to_layer` through the data term: n² mins per pixel.
@@ -400,7 +397,6 @@ class DualLayerSolver {
   BpWorkspace* ws_;
   Buffer* msg_[2][4];  // [layer][direction the message came from]
   Buffer* cross_[2];   // message received by a layer from the other one
-  Buffer* self_[2];    // η |displacement|
   Buffer* base_;       // scratch of SweepVertical
   std::vector<int> centre_[2];
 };

@@ -48,7 +48,7 @@ struct BpSolution {
 // Scratch memory of the solver, reusable across calls (e.g. the levels of one pyramid):
 // fresh pages are expensive to fault in, so reserve once for the largest level.
 struct BpWorkspace {
-  static constexpr int kBuffers = 13;  // 8 spatial + 2 cross + 2 self messages + 1 scratch
+  static constexpr int kBuffers = 11;  // 8 spatial + 2 cross messages + 1 scratch
   std::vector<float, HugePageAllocator<float>> buffers[kBuffers];
   std::vector<float, HugePageAllocator<float>> data_cost;  // the caller's D_p(l_u, l_v)
   // Reserves room for problems of up to `values` = pixels × labels per layer.
