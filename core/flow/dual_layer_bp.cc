@@ -1,5 +1,7 @@
 #include "core/flow/dual_layer_bp.h"
 
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -30,8 +32,7 @@ class DualLayerSolver {
         msg_{{&ws_->buffers[0], &ws_->buffers[1], &ws_->buffers[2], &ws_->buffers[3]},
              {&ws_->buffers[4], &ws_->buffers[5], &ws_->buffers[6], &ws_->buffers[7]}},
         cross_{&ws_->buffers[8], &ws_->buffers[9]},
-        self_{&ws_->buffers[10], &ws_->buffers[11]},
-        base_(&ws_->buffers[12]) {
+        base_(&ws_->buffers[10]) {
     threads_ = flow_internal::ResolveThreads(pb.num_threads);
     // Thread start-up costs more than a small image's sweep.
     if (static_cast<long>(p_) * n_ < 20000) threads_ = 1;
@@ -40,17 +41,9 @@ class DualLayerSolver {
     for (int layer = 0; layer < 2; ++layer) {
       for (auto* m : msg_[layer]) m->assign(size, 0.0f);
       cross_[layer]->assign(size, 0.0f);
-      self_[layer]->resize(size);
       centre_[layer].assign(p_, 0);
       const int* c = layer == 0 ? pb.centre_u : pb.centre_v;
       if (c != nullptr) std::copy(c, c + p_, centre_[layer].begin());
-      float* self = self_[layer]->data();
-      for (int p = 0; p < p_; ++p) {
-        for (int l = 0; l < n_; ++l) {
-          self[static_cast<size_t>(p) * n_ + l] =
-              pb.eta * static_cast<float>(std::abs(centre_[layer][p] + l - pb.radius));
-        }
-      }
     }
   }
 
@@ -126,15 +119,63 @@ class DualLayerSolver {
     }
   }
 
-  // base = self + cross + the two messages along the other axis, which stay fixed while
-  // the sweeps along one axis run; each sweep then adds one message.
+  // Send() for four independent senders at once, one per SSE lane (four rows of a horizontal
+  // sweep, four columns of a vertical one), with h = b + m: the distance transform's min
+  // chains run once for the four. Each lane performs exactly Send()'s float operations, in
+  // the same order, so the messages are bit-identical to the scalar path.
+  inline void Send4(const float* const b[4], const float* const m[4], const int delta[4],
+                    float* const out[4]) const {
+    const int n = n_;
+    const float alpha = pb_.alpha;
+    const __m128 va = _mm_set1_ps(alpha);
+    alignas(16) float g[kN > 0 ? kN : kMaxLabels][4];
+    __m128 prev =
+        _mm_setr_ps(b[0][0] + m[0][0], b[1][0] + m[1][0], b[2][0] + m[2][0], b[3][0] + m[3][0]);
+    __m128 mn = prev;
+    _mm_store_ps(g[0], prev);
+    for (int l = 1; l < n; ++l) {
+      const __m128 h =
+          _mm_setr_ps(b[0][l] + m[0][l], b[1][l] + m[1][l], b[2][l] + m[2][l], b[3][l] + m[3][l]);
+      mn = _mm_min_ps(mn, h);
+      prev = _mm_min_ps(h, _mm_add_ps(prev, va));
+      _mm_store_ps(g[l], prev);
+    }
+    for (int l = n - 2; l >= 0; --l) {
+      prev = _mm_min_ps(_mm_load_ps(g[l]), _mm_add_ps(prev, va));
+      _mm_store_ps(g[l], prev);
+    }
+    alignas(16) float mins[4], caps[4];
+    _mm_store_ps(mins, mn);
+    _mm_store_ps(caps, _mm_add_ps(mn, _mm_set1_ps(pb_.truncation)));
+    for (int i = 0; i < 4; ++i) {
+      float* o = out[i];
+      const float lo = mins[i], cap = caps[i];
+      const int d = delta[i];
+      if (d == 0) {
+        for (int l = 0; l < n; ++l) o[l] = std::min(g[l][i], cap) - lo;
+        continue;
+      }
+      for (int l = 0; l < n; ++l) {
+        const int x = l - d;
+        const int xc = std::min(std::max(x, 0), n - 1);
+        const float v = g[xc][i] + alpha * static_cast<float>(std::abs(x - xc));
+        o[l] = std::min(v, cap) - lo;
+      }
+    }
+  }
+
+  // base = self (η |displacement|, computed on the fly) + cross + the two messages along the other
+  // axis, which stay fixed while the sweeps along one axis run; each sweep then adds one message.
   inline void Base(int layer, int p, int da, int db, float* base) const {
     const size_t o = static_cast<size_t>(p) * n_;
-    const float* s = self_[layer]->data() + o;
+    const int d0 = centre_[layer][p] - pb_.radius;
+    const float eta = pb_.eta;
     const float* c = cross_[layer]->data() + o;
     const float* ma = msg_[layer][da]->data() + o;
     const float* mb = msg_[layer][db]->data() + o;
-    for (int l = 0; l < n_; ++l) base[l] = s[l] + c[l] + ma[l] + mb[l];
+    for (int l = 0; l < n_; ++l) {
+      base[l] = eta * static_cast<float>(std::abs(d0 + l)) + c[l] + ma[l] + mb[l];
+    }
   }
 
   // Forward (send right) then backward (send left) along each row. Along a row every message
@@ -160,7 +201,22 @@ class DualLayerSolver {
                  base.data() + (static_cast<size_t>(r) * w_ + x) * n);
           }
         }
+        const float* bs[kRows];
+        const float* ms[kRows];
+        float* os[kRows];
+        int ds[kRows];
         for (int x = 0; x + 1 < w_; ++x) {
+          if (rows == kRows) {
+            for (int r = 0; r < kRows; ++r) {
+              const int p = (y0 + r) * w_ + x;
+              bs[r] = base.data() + (static_cast<size_t>(r) * w_ + x) * n;
+              ms[r] = from_left + static_cast<size_t>(p) * n;
+              ds[r] = c[p] - c[p + 1];
+              os[r] = from_left + static_cast<size_t>(p + 1) * n;
+            }
+            Send4(bs, ms, ds, os);
+            continue;
+          }
           for (int r = 0; r < rows; ++r) {
             const int p = (y0 + r) * w_ + x;
             const float* b = base.data() + (static_cast<size_t>(r) * w_ + x) * n;
@@ -170,6 +226,17 @@ class DualLayerSolver {
           }
         }
         for (int x = w_ - 1; x > 0; --x) {
+          if (rows == kRows) {
+            for (int r = 0; r < kRows; ++r) {
+              const int p = (y0 + r) * w_ + x;
+              bs[r] = base.data() + (static_cast<size_t>(r) * w_ + x) * n;
+              ms[r] = from_right + static_cast<size_t>(p) * n;
+              ds[r] = c[p] - c[p - 1];
+              os[r] = from_right + static_cast<size_t>(p - 1) * n;
+            }
+            Send4(bs, ms, ds, os);
+            continue;
+          }
           for (int r = 0; r < rows; ++r) {
             const int p = (y0 + r) * w_ + x;
             const float* b = base.data() + (static_cast<size_t>(r) * w_ + x) * n;
@@ -194,19 +261,49 @@ class DualLayerSolver {
     for (int k = 0; k < chunks; ++k) {
       float hbuf[kN > 0 ? kN : kMaxLabels];
       const int x0 = w_ * k / chunks, x1 = w_ * (k + 1) / chunks;
+      // Four neighbouring columns at a time (Send4), the rest one by one.
+      const float* bs[4];
+      const float* ms[4];
+      float* os[4];
+      int ds[4];
       for (int y = 0; y < h_; ++y) {
         for (int x = x0; x < x1; ++x) {
           const int p = y * w_ + x;
-          float* b = base + static_cast<size_t>(p) * n;
-          Base(layer, p, kFromLeft, kFromRight, b);
-          if (y + 1 == h_) continue;
+          Base(layer, p, kFromLeft, kFromRight, base + static_cast<size_t>(p) * n);
+        }
+        if (y + 1 == h_) continue;
+        int x = x0;
+        for (; x + 4 <= x1; x += 4) {
+          for (int i = 0; i < 4; ++i) {
+            const int p = y * w_ + x + i;
+            bs[i] = base + static_cast<size_t>(p) * n;
+            ms[i] = from_up + static_cast<size_t>(p) * n;
+            ds[i] = c[p] - c[p + w_];
+            os[i] = from_up + static_cast<size_t>(p + w_) * n;
+          }
+          Send4(bs, ms, ds, os);
+        }
+        for (; x < x1; ++x) {
+          const int p = y * w_ + x;
+          const float* b = base + static_cast<size_t>(p) * n;
           const float* m = from_up + static_cast<size_t>(p) * n;
           for (int l = 0; l < n; ++l) hbuf[l] = b[l] + m[l];
           Send(hbuf, c[p] - c[p + w_], from_up + static_cast<size_t>(p + w_) * n);
         }
       }
       for (int y = h_ - 1; y > 0; --y) {
-        for (int x = x0; x < x1; ++x) {
+        int x = x0;
+        for (; x + 4 <= x1; x += 4) {
+          for (int i = 0; i < 4; ++i) {
+            const int p = y * w_ + x + i;
+            bs[i] = base + static_cast<size_t>(p) * n;
+            ms[i] = from_down + static_cast<size_t>(p) * n;
+            ds[i] = c[p] - c[p - w_];
+            os[i] = from_down + static_cast<size_t>(p - w_) * n;
+          }
+          Send4(bs, ms, ds, os);
+        }
+        for (; x < x1; ++x) {
           const int p = y * w_ + x;
           const float* b = base + static_cast<size_t>(p) * n;
           const float* m = from_down + static_cast<size_t>(p) * n;
@@ -220,12 +317,15 @@ class DualLayerSolver {
   // self + all four spatial messages: a layer's belief without the cross message.
   inline void Spatial(int layer, int p, float* h) const {
     const size_t o = static_cast<size_t>(p) * n_;
-    const float* s = self_[layer]->data() + o;
+    const int d0 = centre_[layer][p] - pb_.radius;
+    const float eta = pb_.eta;
     const float* m0 = msg_[layer][0]->data() + o;
     const float* m1 = msg_[layer][1]->data() + o;
     const float* m2 = msg_[layer][2]->data() + o;
     const float* m3 = msg_[layer][3]->data() + o;
-    for (int l = 0; l < n_; ++l) h[l] = s[l] + m0[l] + m1[l] + m2[l] + m3[l];
+    for (int l = 0; l < n_; ++l) {
+      h[l] = eta * static_cast<float>(std::abs(d0 + l)) + m0[l] + m1[l] + m2[l] + m3[l];
+    }
   }
 
   // Message from the other layer into `to_layer` through the data term: n² mins per pixel.
@@ -297,7 +397,6 @@ class DualLayerSolver {
   BpWorkspace* ws_;
   Buffer* msg_[2][4];  // [layer][direction the message came from]
   Buffer* cross_[2];   // message received by a layer from the other one
-  Buffer* self_[2];    // η |displacement|
   Buffer* base_;       // scratch of SweepVertical
   std::vector<int> centre_[2];
 };
