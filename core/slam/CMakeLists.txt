@@ -12,7 +12,7 @@ rivage_add_library(rivage_slam
     triangulation.cc
     truth_metrics.cc
   PUBLIC_LINK rivage_survey rivage_geometry rivage_util
-  PRIVATE_LINK Ceres::ceres opencv_core opencv_imgproc opencv_imgcodecs opencv_video)
+  PRIVATE_LINK Ceres::ceres opencv_core opencv_imgproc opencv_video rivage_image_io)
 
 # Reading SLAM results back (for the workstation and later steps) without Ceres or OpenCV.
 rivage_add_library(rivage_slam_map

@@ -4,13 +4,13 @@
 #include <future>
 #include <limits>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/slam/feature_tracker.h"
 #include "core/slam/shore_map.h"
 #include "core/slam/triangulation.h"
 #include "core/util/error.h"
+#include "core/util/image_io.h"
 #include "core/util/text.h"
 #include "core/util/timer.h"
 
@@ -193,7 +193,12 @@ std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey, const std::v
   // Decode the next image on a second thread while this one is tracked.
   auto load = [&](size_t i) {
     return std::async(std::launch::async, [&survey, &frames, i]() {
-      return cv::imread(survey.ImagePath(survey.frames[frames[i].frame_index]), cv::IMREAD_GRAYSCALE);
+      // An unreadable image comes back empty and is counted as such by the tracker loop.
+      try {
+        return ReadImage(survey.ImagePath(survey.frames[frames[i].frame_index]), ImageMode::kGray);
+      } catch (const Error&) {
+        return cv::Mat();
+      }
     });
   };
   std::future<cv::Mat> next;
