@@ -45,26 +45,25 @@ double Number(const std::map<std::string, int>& columns,
   return *v;
 }
 
-}  // namespace
-
-double SlamMap::MeanReprojectionBefore() const {
+// Mean of a per-frame error over all observations (frames weighted by their count).
+double ObservationWeightedMean(const std::vector<SlamPoseRow>& poses, double SlamPoseRow::*error) {
   double sum = 0.0;
   long n = 0;
   for (const SlamPoseRow& p : poses) {
-    sum += p.reproj_before_px * p.observations;
+    sum += p.*error * p.observations;
     n += p.observations;
   }
   return n > 0 ? sum / n : 0.0;
 }
 
+}  // namespace
+
+double SlamMap::MeanReprojectionBefore() const {
+  return ObservationWeightedMean(poses, &SlamPoseRow::reproj_before_px);
+}
+
 double SlamMap::MeanReprojectionAfter() const {
-  double sum = 0.0;
-  long n = 0;
-  for (const SlamPoseRow& p : poses) {
-    sum += p.reproj_after_px * p.observations;
-    n += p.observations;
-  }
-  return n > 0 ? sum / n : 0.0;
+  return ObservationWeightedMean(poses, &SlamPoseRow::reproj_after_px);
 }
 
 std::string SlamDirOf(const std::string& survey_dir) { return JoinPath(survey_dir, "slam"); }
