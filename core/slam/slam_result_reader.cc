@@ -31,15 +31,17 @@ std::map<std::string, int> ReadCsv(const std::string& path, RowFn row) {
   return columns;
 }
 
+// `allow_nan`: the field may be "nan" (rivage-cli slam writes it for the reprojection error of
+// a frame without observations).
 double Number(const std::map<std::string, int>& columns,
               const std::vector<std::string_view>& fields, const char* name,
-              const std::string& path, int line) {
+              const std::string& path, int line, bool allow_nan = false) {
   const auto it = columns.find(name);
   if (it == columns.end()) throw Error(path + ": no column '" + name + "' in the header");
   if (it->second >= static_cast<int>(fields.size()))
     throw Error(path + ":" + std::to_string(line) + ": missing value for '" + name + "'");
   const auto v = ParseDouble(fields[it->second]);
-  if (!v || !std::isfinite(*v))
+  if (!v || (!std::isfinite(*v) && !(allow_nan && std::isnan(*v))))
     throw Error(path + ":" + std::to_string(line) + ": '" + name + "' is not a finite number: '" +
                 std::string(fields[it->second]) + "'");
   return *v;
@@ -50,6 +52,7 @@ double ObservationWeightedMean(const std::vector<SlamPoseRow>& poses, double Sla
   double sum = 0.0;
   long n = 0;
   for (const SlamPoseRow& p : poses) {
+    if (p.observations <= 0 || !std::isfinite(p.*error)) continue;  // frames seeing no landmark
     sum += p.*error * p.observations;
     n += p.observations;
   }
@@ -87,8 +90,8 @@ SlamMap ReadSlamMap(const std::string& slam_dir) {
     p.gps_x = Number(c, f, "gps_x", poses, line);
     p.gps_y = Number(c, f, "gps_y", poses, line);
     p.observations = static_cast<int>(Number(c, f, "observations", poses, line));
-    p.reproj_before_px = Number(c, f, "reproj_before_px", poses, line);
-    p.reproj_after_px = Number(c, f, "reproj_after_px", poses, line);
+    p.reproj_before_px = Number(c, f, "reproj_before_px", poses, line, true);
+    p.reproj_after_px = Number(c, f, "reproj_after_px", poses, line, true);
     map.poses.push_back(p);
   });
   const std::string landmarks = JoinPath(slam_dir, "landmarks.csv");

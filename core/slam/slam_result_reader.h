@@ -20,7 +20,7 @@ struct SlamPoseRow {
   double gps_x = 0.0;
   double gps_y = 0.0;
   int observations = 0;
-  double reproj_before_px = 0.0;
+  double reproj_before_px = 0.0;  // NaN when the frame has no observation
   double reproj_after_px = 0.0;
 };
 

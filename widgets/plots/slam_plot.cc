@@ -3,6 +3,7 @@
 #include <qcustomplot.h>
 #include <QSharedPointer>
 #include <QVBoxLayout>
+#include <cmath>
 
 #include "widgets/common/survey_model.h"
 #include "widgets/common/time_cursor.h"
@@ -90,7 +91,9 @@ void SlamPlot::rebuildFrames() {
   if (slam != nullptr && !slam->poses.empty()) {
     const double t0 = slam->poses.front().t;
     for (const SlamPoseRow& p : slam->poses) {
-      if (p.observations == 0) continue;
+      if (p.observations == 0 || !std::isfinite(p.reproj_before_px) ||
+          !std::isfinite(p.reproj_after_px))
+        continue;
       t.push_back(p.t - t0);
       before.push_back(p.reproj_before_px);
       after.push_back(p.reproj_after_px);

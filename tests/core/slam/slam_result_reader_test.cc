@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/util/error.h"
 #include "tests/support/temp_dir.h"
 
@@ -27,7 +29,9 @@ std::string PoseRow(int seq, double x, int observations, double before, double a
 TEST(SlamResultReader, ReadsPosesAndLandmarks) {
   TempDir dir;
   dir.Write("slam/poses.csv", std::string(kPosesHeader) + PoseRow(10, 1.0, 30, 20.0, 1.0) +
-                                  PoseRow(20, 2.0, 10, 12.0, 3.0) + PoseRow(30, 3.0, 0, 0.0, 0.0));
+                                  PoseRow(20, 2.0, 10, 12.0, 3.0) +
+                                  "30,30.5,3.0,2.0,0.01,0,0,1.5,1.569978,0.199948,1,0,0,0,3.5,2.3,"
+                                  "1.4,0,nan,nan,0.4,0,0,0\n");
   dir.Write("slam/landmarks.csv",
             "id,x,y,z,class\n0,5,6,0.8,shore\n7,5,9,-1.5,water\n9,50,60,30,sky\n");
   ASSERT_TRUE(HasSlamMap(dir / "slam"));
@@ -40,6 +44,7 @@ TEST(SlamResultReader, ReadsPosesAndLandmarks) {
   ASSERT_EQ(map.landmarks.size(), 3u);
   EXPECT_EQ(map.landmarks[1].id, 7);
   EXPECT_EQ(map.landmarks[1].cls, "water");
+  EXPECT_TRUE(std::isnan(map.poses[2].reproj_after_px));  // a frame seeing no landmark
   // Means over observations: (30*20 + 10*12) / 40 and (30*1 + 10*3) / 40.
   EXPECT_DOUBLE_EQ(map.MeanReprojectionBefore(), 18.0);
   EXPECT_DOUBLE_EQ(map.MeanReprojectionAfter(), 1.5);
