@@ -187,15 +187,13 @@ void MainWindow::showOpenFailure(const QString& path, const QString& error) {
 }
 
 void MainWindow::keyPressEvent(QKeyEvent* event) {
-  const int f = cursor_->frame();
+  const int s = cursor_->survey(), f = cursor_->frame();
+  const int frames =
+      s >= 0 && s < model_->count() ? static_cast<int>(model_->survey(s).frames.size()) : 0;
   if (event->key() == Qt::Key_Right || event->key() == Qt::Key_Period) {
-    cursor_->setFrame(f + 1 < static_cast<int>(model_->count() > 0
-                                                   ? model_->survey(cursor_->survey()).frames.size()
-                                                   : 0)
-                          ? f + 1
-                          : f);
+    if (f + 1 < frames) cursor_->setFrame(f + 1);
   } else if (event->key() == Qt::Key_Left || event->key() == Qt::Key_Comma) {
-    cursor_->setFrame(f > 0 ? f - 1 : f);
+    if (f > 0 && frames > 0) cursor_->setFrame(f - 1);
   } else {
     QMainWindow::keyPressEvent(event);
   }

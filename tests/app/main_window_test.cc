@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QKeyEvent>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QSlider>
@@ -41,6 +42,18 @@ TEST(MainWindow, OpensTheSampleInTheBackgroundAndReportsIt) {
   EXPECT_TRUE(status.contains("421 frames")) << status.toStdString();
   ASSERT_EQ(window.problems()->count(), 1);
   EXPECT_TRUE(window.problems()->item(0)->text().contains("414 of 421 images are missing"));
+
+  // Arrow keys step through the frames and stop at the ends.
+  QKeyEvent right(QEvent::KeyPress, Qt::Key_Right, Qt::NoModifier);
+  QKeyEvent left(QEvent::KeyPress, Qt::Key_Left, Qt::NoModifier);
+  QApplication::sendEvent(&window, &right);
+  QApplication::sendEvent(&window, &right);
+  EXPECT_EQ(window.cursor()->frame(), 2);
+  for (int i = 0; i < 5; ++i) QApplication::sendEvent(&window, &left);
+  EXPECT_EQ(window.cursor()->frame(), 0);
+  window.cursor()->setCurrent(0, 420);
+  QApplication::sendEvent(&window, &right);
+  EXPECT_EQ(window.cursor()->frame(), 420);
 }
 
 TEST(MainWindow, ShowsWhyAFolderCannotBeOpened) {
