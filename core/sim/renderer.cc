@@ -66,6 +66,17 @@ CameraRays::CameraRays(const CameraModel& camera) : width_(camera.width), height
       rays_[static_cast<size_t>(y) * width_ + x] = camera.Unproject({x, y});
 }
 
+namespace {
+
+// Distance along the unit ray `dir` to the water plane z = water_z; infinite when the ray
+// does not go down. The same for colour and depth, so depth matches what is drawn.
+double WaterDistance(const Vec3& origin, const Vec3& dir, double water_z) {
+  return dir.z() < -1e-9 ? (water_z - origin.z()) / dir.z()
+                         : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
 void RenderFrame(const World& world, const Appearance& app, const CameraRays& rays,
                  const Rigid3d& world_from_camera, double time_s, const RenderOptions& options,
                  RenderedFrame* out) {
@@ -90,8 +101,7 @@ void RenderFrame(const World& world, const Appearance& app, const CameraRays& ra
       const Vec3& ray = rays.At(x, y);
       const double ray_norm = ray.norm();
       const Vec3 dir = rotation * (ray / ray_norm);
-      double t_water = std::numeric_limits<double>::infinity();
-      if (dir.z() < -1e-9) t_water = (app.water_level_z - origin.z()) / dir.z();
+      const double t_water = WaterDistance(origin, dir, app.water_level_z);
       Hit hit;
       Vec3 colour;
       float z = 0.0f;
@@ -136,8 +146,7 @@ cv::Mat RenderDepth(const World& world, const Appearance& app, const CameraRays&
       const Vec3& ray = rays.At(x, y);
       const double ray_norm = ray.norm();
       const Vec3 dir = rotation * (ray / ray_norm);
-      double t_water = std::numeric_limits<double>::infinity();
-      if (dir.z() < -1e-9) t_water = (app.water_level_z - origin.z()) / dir.z();
+      const double t_water = WaterDistance(origin, dir, app.water_level_z);
       Hit hit;
       row[x] = world.Intersect(origin, dir, 1e-3, std::min(t_water, 2000.0), app, &hit)
                    ? static_cast<float>(hit.t / ray_norm)
