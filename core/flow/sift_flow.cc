@@ -153,6 +153,24 @@ void RunBoth(bool parallel, F1&& f1, F2&& f2) {
   }
 }
 
+// One level's energy as the solver and SiftFlowEnergyOf both see it: the options'
+// smoothness over a window of `radius` around the per-pixel centres; `eta` is the level's
+// small-displacement weight (doubled per coarser level by the solver).
+BpProblem LevelProblem(const SiftFlowOptions& options, int w, int h, int radius, const float* cost,
+                       const int* centre_u, const int* centre_v, float eta) {
+  BpProblem pb;
+  pb.width = w;
+  pb.height = h;
+  pb.radius = radius;
+  pb.data_cost = cost;
+  pb.centre_u = centre_u;
+  pb.centre_v = centre_v;
+  pb.alpha = options.alpha;
+  pb.truncation = options.truncation;
+  pb.eta = eta;
+  return pb;
+}
+
 }  // namespace
 
 void SiftFlowOptions::Check() const {
@@ -237,16 +255,8 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
     BuildDataCost(sa, sb, cu, cv, radius, weights, options.data_truncation, threads, &cost);
     if (stage != nullptr) stage->ThrowIfCancelled();
 
-    pb = BpProblem();
-    pb.width = w;
-    pb.height = h;
-    pb.radius = radius;
-    pb.data_cost = cost.data();
-    pb.centre_u = cu.data();
-    pb.centre_v = cv.data();
-    pb.alpha = options.alpha;
-    pb.truncation = options.truncation;
-    pb.eta = options.eta * static_cast<float>(1 << k);
+    pb = LevelProblem(options, w, h, radius, cost.data(), cu.data(), cv.data(),
+                      options.eta * static_cast<float>(1 << k));
     pb.iterations = k == levels - 1 ? options.top_iterations : options.lower_iterations;
     pb.tolerance = options.tolerance;
     pb.patience = options.patience;
@@ -370,16 +380,8 @@ double SiftFlowEnergyOf(const SiftImage& a, const SiftImage& b, const cv::Mat& f
   BuildDataCost(a, b, cu, cv, r, weights, options.data_truncation,
                 flow_internal::ResolveThreads(options.num_threads), &cost);
   std::fill(zero.begin(), zero.end(), r);
-  BpProblem pb;
-  pb.width = w;
-  pb.height = h;
-  pb.radius = r;
-  pb.data_cost = cost.data();
-  pb.centre_u = cu.data();
-  pb.centre_v = cv.data();
-  pb.alpha = options.alpha;
-  pb.truncation = options.truncation;
-  pb.eta = options.eta;
+  const BpProblem pb =
+      LevelProblem(options, w, h, r, cost.data(), cu.data(), cv.data(), options.eta);
   return DualLayerEnergy(pb, zero.data(), zero.data());
 }
 
