@@ -50,12 +50,9 @@ int VerifyFrameImages(Survey* survey, ImportReport* report, Feedback* feedback) 
     report->diagnostics.Warn(
         path, 0,
         problem + " (frame of " + report->source + " line " + std::to_string(f.source_line) + ")");
-    if (f.valid()) ++report->flagged;
     f.flags |= kFlagImageMissing;
-    --report->images_found;
-    ++report->images_missing;
-    ++report->flag_counts[FrameFlagName(kFlagImageMissing)];
   }
+  if (bad > 0) CountFrames(survey->frames, report);
   if (feedback != nullptr) feedback->SetProgress(1.0, "verifying images");
   return bad;
 }

@@ -162,15 +162,7 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
     previous = &survey.frames.back();
   });
   if (!have_header) throw Error(csv + ": empty file (no header line)");
-  for (const Frame& f : survey.frames) {
-    if (f.has_image())
-      ++report->images_found;
-    else
-      ++report->images_missing;
-    if (!f.valid()) ++report->flagged;
-    for (FrameFlag flag : kAllFrameFlags)
-      if (f.flags & flag) ++report->flag_counts[FrameFlagName(flag)];
-  }
+  CountFrames(survey.frames, report);
   return survey;
 }
 

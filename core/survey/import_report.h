@@ -2,7 +2,9 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
+#include "core/survey/frame.h"
 #include "core/util/diagnostics.h"
 
 namespace rivage {
@@ -19,5 +21,9 @@ struct ImportReport {
   std::map<std::string, int> rejected_counts;  // reason -> rows
   Diagnostics diagnostics;
 };
+
+// Sets images_found, images_missing, flagged and flag_counts from the frames' flags (the
+// counts are derived, never kept by hand).
+void CountFrames(const std::vector<Frame>& frames, ImportReport* report);
 
 }  // namespace rivage

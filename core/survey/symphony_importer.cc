@@ -185,15 +185,7 @@ Survey ImportSymphonySurvey(const std::string& survey_dir, const SymphonyImportO
       if (!images.count(f.seq)) f.flags |= kFlagImageMissing;
     }
   }
-  for (const Frame& f : survey.frames) {
-    if (f.has_image())
-      ++report->images_found;
-    else
-      ++report->images_missing;
-    if (!f.valid()) ++report->flagged;
-    for (FrameFlag flag : kAllFrameFlags)
-      if (f.flags & flag) ++report->flag_counts[FrameFlagName(flag)];
-  }
+  CountFrames(survey.frames, report);
   if (report->images_missing > 0 && options.check_images)
     report->diagnostics.Warn(
         root, 0,
