@@ -7,6 +7,9 @@
 namespace rivage {
 
 class FeedbackStage;
+namespace bp_kernels {
+struct Kernels;
+}
 
 // One level of the SIFT Flow energy, ready for the dual-layer loopy belief propagation of
 // Liu et al. (TPAMI 2011, §3.2). Each pixel p has a horizontal node u and a vertical node v,
@@ -18,7 +21,8 @@ struct BpProblem {
   int width = 0;
   int height = 0;
   int radius = 0;  // num_labels = 2 * radius + 1 per layer
-  // D_p(l_u, l_v) at data_cost[(p * n + l_v) * n + l_u], n = num_labels; width*height*n*n.
+  // D_p(l_u, l_v) at data_cost[(l_v * n + l_u) * width * height + p], n = num_labels: one
+  // plane of pixels per label pair, so that SIMD lanes run over neighbouring pixels.
   const float* data_cost = nullptr;
   // Per-pixel window centres (displacements); null means all zero.
   const int* centre_u = nullptr;
@@ -32,6 +36,9 @@ struct BpProblem {
   double tolerance = 0.0;
   int patience = 0;
   int num_threads = 0;  // 0 = all cores
+  // Inner loops (bp_kernels.h): null picks AVX2 where the CPU has it, else SSE2. Both give
+  // the same bits; tests set it to compare them.
+  const bp_kernels::Kernels* kernels = nullptr;
 
   int num_labels() const { return 2 * radius + 1; }
 };
@@ -48,7 +55,9 @@ struct BpSolution {
 // Scratch memory of the solver, reusable across calls (e.g. the levels of one pyramid):
 // fresh pages are expensive to fault in, so reserve once for the largest level.
 struct BpWorkspace {
-  static constexpr int kBuffers = 11;  // 8 spatial + 2 cross messages + 1 scratch
+  // 8 spatial + 2 cross messages, then scratch: a belief, its transpose, and the transposed
+  // horizontal messages.
+  static constexpr int kBuffers = 14;
   std::vector<float, HugePageAllocator<float>> buffers[kBuffers];
   std::vector<float, HugePageAllocator<float>> data_cost;  // the caller's D_p(l_u, l_v)
   // Reserves room for problems of up to `values` = pixels × labels per layer.

@@ -30,42 +30,46 @@ cv::Mat MaskWeights(const cv::Mat& mask, int width, int height, float mask_weigh
   return w;
 }
 
-// D_p(l_u, l_v) = weight_p · min(‖a(p) − b(p + c_p + l − r)‖₁, cap). A match outside b costs
-// the median in-image cost (the release's rule), so borders neither attract nor repel.
+// D_p(l_u, l_v) = weight_p · min(‖a(p) − b(p + c_p + l − r)‖₁, cap), one plane of pixels per
+// label pair (dual_layer_bp.h). A match outside b costs the median in-image cost (the
+// release's rule), so borders neither attract nor repel.
 void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int>& cu,
                    const std::vector<int>& cv, int radius, const cv::Mat& weights, float cap,
                    int threads, std::vector<float, HugePageAllocator<float>>* cost) {
   const int w = a.width, h = a.height, n = 2 * radius + 1, nn = n * n;
-  cost->resize(static_cast<size_t>(w) * h * nn);
+  const size_t plane = static_cast<size_t>(w) * h;
+  cost->resize(plane * nn);
   float* out = cost->data();
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads) if (threads > 1)
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      const int p = y * w + x;
+      const size_t p = static_cast<size_t>(y) * w + x;
       const uint8_t* da = a.at(x, y);
-      float* o = out + static_cast<size_t>(p) * nn;
       const int bx0 = x + cu[p] - radius, by0 = y + cv[p] - radius;
       for (int lv = 0; lv < n; ++lv) {
         const int by = by0 + lv;
+        float* o = out + static_cast<size_t>(lv) * n * plane + p;
         if (by < 0 || by >= b.height) {
-          std::fill(o + lv * n, o + lv * n + n, -1.0f);
+          for (int lu = 0; lu < n; ++lu) o[lu * plane] = -1.0f;
           continue;
         }
         for (int lu = 0; lu < n; ++lu) {
           const int bx = bx0 + lu;
-          o[lv * n + lu] = (bx < 0 || bx >= b.width)
-                               ? -1.0f
-                               : static_cast<float>(SiftDistance(da, b.at(bx, by)));
+          o[lu * plane] = (bx < 0 || bx >= b.width)
+                              ? -1.0f
+                              : static_cast<float>(SiftDistance(da, b.at(bx, by)));
         }
       }
     }
   }
-  // Median of in-image costs from a regular sample (8k values estimate it well).
+  // Median of in-image costs from a regular sample (8k values estimate it well), taken in
+  // pixel-major order (pixel, then label pair).
   std::vector<float> sample;
   const size_t total = cost->size(), step = std::max<size_t>(1, total / 8192);
   sample.reserve(total / step + 1);
   for (size_t i = 0; i < total; i += step) {
-    if (out[i] >= 0) sample.push_back(out[i]);
+    const float c = out[(i % nn) * plane + i / nn];
+    if (c >= 0) sample.push_back(c);
   }
   float median = 0;
   if (!sample.empty()) {
@@ -77,25 +81,27 @@ void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) {
-        const int p = y * w + x;
+        const size_t p = static_cast<size_t>(y) * w + x;
         if (x + cu[p] - radius >= 0 && x + cu[p] + radius < b.width && y + cv[p] - radius >= 0 &&
             y + cv[p] + radius < b.height) {
           continue;  // the whole window lies inside b
         }
-        float* o = out + static_cast<size_t>(p) * nn;
-        for (int i = 0; i < nn; ++i) o[i] = o[i] < 0 ? median : o[i];
+        for (int i = 0; i < nn; ++i) {
+          float& o = out[i * plane + p];
+          o = o < 0 ? median : o;
+        }
       }
     }
     return;
   }
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-  for (int p = 0; p < w * h; ++p) {
-    const float wt = weighted ? weights.ptr<float>(p / w)[p % w] : 1.0f;
-    float* o = out + static_cast<size_t>(p) * nn;
-    for (int i = 0; i < nn; ++i) {
-      float c = o[i] < 0 ? median : o[i];
+  for (int i = 0; i < nn; ++i) {
+    float* o = out + i * plane;
+    for (size_t p = 0; p < plane; ++p) {
+      const float wt = weighted ? weights.ptr<float>(p / w)[p % w] : 1.0f;
+      float c = o[p] < 0 ? median : o[p];
       if (cap > 0) c = std::min(c, cap);
-      o[i] = wt * c;
+      o[p] = wt * c;
     }
   }
 }
@@ -285,7 +291,7 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
       const int n = pb.num_labels();
       double data = 0;
       for (int p = 0; p < w * h; ++p)
-        data += cost[(static_cast<size_t>(p) * n + sol.label_v[p]) * n + sol.label_u[p]];
+        data += cost[static_cast<size_t>(sol.label_v[p] * n + sol.label_u[p]) * w * h + p];
       result.data_energy = data;
     }
     work_done += level_work;

@@ -1,5 +1,7 @@
 #include "core/flow/dual_layer_bp.h"
 
+#include "core/flow/bp_kernels.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -37,8 +39,10 @@ double WinnerTakeAll(const BpProblem& pb) {
   const int p = pb.width * pb.height, n = pb.num_labels();
   std::vector<int> lu(p), lv(p);
   for (int i = 0; i < p; ++i) {
-    const float* d = pb.data_cost + static_cast<size_t>(i) * n * n;
-    const int best = static_cast<int>(std::min_element(d, d + n * n) - d);
+    int best = 0;
+    for (int k = 1; k < n * n; ++k) {
+      if (pb.data_cost[k * p + i] < pb.data_cost[best * p + i]) best = k;
+    }
     lu[i] = best % n;
     lv[i] = best / n;
   }
@@ -51,8 +55,10 @@ double IcmMinimum(const BpProblem& pb) {
   const int p = pb.width * pb.height, n = pb.num_labels();
   std::vector<int> lu(p), lv(p);
   for (int i = 0; i < p; ++i) {
-    const float* d = pb.data_cost + static_cast<size_t>(i) * n * n;
-    const int best = static_cast<int>(std::min_element(d, d + n * n) - d);
+    int best = 0;
+    for (int k = 1; k < n * n; ++k) {
+      if (pb.data_cost[k * p + i] < pb.data_cost[best * p + i]) best = k;
+    }
     lu[i] = best % n;
     lv[i] = best / n;
   }
@@ -89,7 +95,7 @@ std::vector<float> RandomCosts(int pixels, int n, bool separable, uint32_t seed,
     for (auto& c : cv) c = std::round(dist(rng));
     for (int lv = 0; lv < n; ++lv) {
       for (int lu = 0; lu < n; ++lu) {
-        cost[(static_cast<size_t>(p) * n + lv) * n + lu] =
+        cost[static_cast<size_t>(lv * n + lu) * pixels + p] =
             separable ? cu[lu] + cv[lv] : std::round(dist(rng));
       }
     }
@@ -176,7 +182,7 @@ TEST(DualLayerBp, SmoothnessFillsInAmbiguousPixels) {
       for (int lu = 0; lu < n; ++lu) {
         float c = (lu == 3 ? 0.0f : 4.0f) + (lv == 2 ? 0.0f : 4.0f);
         if (p == 6) c = (lu == 0 ? 0.0f : 5.0f) + (lv == 2 ? 0.0f : 4.0f);
-        cost[(static_cast<size_t>(p) * n + lv) * n + lu] = c;
+        cost[static_cast<size_t>(lv * n + lu) * w + p] = c;
       }
     }
   }
@@ -201,6 +207,46 @@ TEST(DualLayerBp, WorkspaceReuseGivesTheSameResult) {
   EXPECT_EQ(a1.label_v, a2.label_v);
   EXPECT_EQ(b1.label_u, b2.label_u);
   EXPECT_DOUBLE_EQ(b1.energy, b2.energy);
+}
+
+// The SSE2 and AVX2 kernels, on one thread or two, must give the same bits: windows that move
+// per pixel (shifted distance transforms), rows that are not a multiple of the lanes, label
+// counts with a compiled kernel (7) and without one (15).
+TEST(DualLayerBp, InstructionSetsAndThreadsAgreeBitForBit) {
+  struct Case {
+    int w, h, radius;
+  };
+  for (const Case c : {Case{61, 47, 3}, Case{19, 13, 7}}) {
+    const int pixels = c.w * c.h, n = 2 * c.radius + 1;
+    const std::vector<float> cost = RandomCosts(pixels, n, false, 77, 40.0f);
+    std::mt19937 rng(78);
+    std::vector<int> cu(pixels), cv(pixels);
+    for (int p = 0; p < pixels; ++p) {  // smooth-ish centres with steps, as an upsampled flow
+      cu[p] = static_cast<int>((p % c.w) / 9 + rng() % 2) - 2;
+      cv[p] = static_cast<int>((p / c.w) / 7 + rng() % 2) - 2;
+    }
+    BpProblem pb = Problem(c.w, c.h, c.radius, cost);
+    pb.centre_u = cu.data();
+    pb.centre_v = cv.data();
+    pb.iterations = 12;
+    pb.kernels = &bp_kernels::Sse2Kernels();
+    const BpSolution reference = SolveDualLayerBp(pb);
+    EXPECT_LT(reference.energy, WinnerTakeAll(pb));
+    std::vector<std::pair<const bp_kernels::Kernels*, int>> runs = {
+        {&bp_kernels::Sse2Kernels(), 2}};
+    if (__builtin_cpu_supports("avx2")) {
+      runs.push_back({&bp_kernels::Avx2Kernels(), 1});
+      runs.push_back({&bp_kernels::Avx2Kernels(), 2});
+    }
+    for (const auto& [kernels, threads] : runs) {
+      pb.kernels = kernels;
+      pb.num_threads = threads;
+      const BpSolution sol = SolveDualLayerBp(pb);
+      EXPECT_EQ(sol.label_u, reference.label_u) << kernels->name << " x" << threads;
+      EXPECT_EQ(sol.label_v, reference.label_v) << kernels->name << " x" << threads;
+      EXPECT_EQ(sol.energy_per_iteration, reference.energy_per_iteration) << kernels->name;
+    }
+  }
 }
 
 TEST(DualLayerBp, CancelThrows) {

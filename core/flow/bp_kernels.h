@@ -1,0 +1,82 @@
+#pragma once
+
+#include <cstddef>
+
+// The inner loops of the dual-layer BP solver (dual_layer_bp.cc), on label planes: every
+// buffer holds n planes of `plane` floats, label l of pixel p at [l * plane + p], so SIMD
+// lanes run over neighbouring pixels. Each kernel exists twice, compiled for SSE2 (every
+// x86-64) and for AVX2 (chosen at run time); both perform the same float operations in the
+// same order per pixel, so they give bit-identical messages and labels.
+namespace rivage::bp_kernels {
+
+// Messages along one axis of a domain `width` × `height` (row-major, rows `width` apart):
+// lanes run along a row, the chain of messages runs down the columns. The horizontal sweep of
+// the image is this sweep on the transposed image.
+struct SweepArgs {
+  int n = 0;  // labels
+  float alpha = 0, truncation = 0;
+  int width = 0, height = 0;
+  size_t plane = 0;
+  const float* base = nullptr;  // n planes: the node's belief without the chain's messages
+  const int* centre = nullptr;  // window centre per pixel
+  float* forward = nullptr;     // n planes: message received from the row above...
+  float* backward = nullptr;    // ...and from the row below
+};
+
+// A layer's node belief from its own term and messages, per pixel:
+// out = η|centre − radius + l| + in[0] + in[1] + ... (summed in this order).
+struct BeliefArgs {
+  int n = 0;
+  size_t plane = 0;
+  float eta = 0;
+  int radius = 0;
+  const int* centre = nullptr;
+  const float* in[4] = {nullptr, nullptr, nullptr, nullptr};
+  int num_in = 0;
+  float* out = nullptr;
+};
+
+// The u↔v message through the data term D (n·n planes, D(l_u, l_v) at plane l_v·n + l_u):
+// the sender's belief (η term + its four spatial messages), minimised over its labels.
+struct CrossArgs {
+  int n = 0;
+  size_t plane = 0;
+  float eta = 0;
+  int radius = 0;
+  const float* data = nullptr;
+  const int* centre = nullptr;   // the sender's centres
+  const float* spatial[4] = {};  // the sender's messages
+  bool to_v = false;             // true: u sends to v
+  float* out = nullptr;          // n planes, normalised to a minimum of 0
+};
+
+// argmin over (l_u, l_v) of D + both layers' spatial beliefs.
+struct DecodeArgs {
+  int n = 0;
+  size_t plane = 0;
+  float eta = 0;
+  int radius = 0;
+  const float* data = nullptr;
+  const int* centre[2] = {};
+  const float* spatial[2][4] = {};
+  int* label_u = nullptr;
+  int* label_v = nullptr;
+};
+
+struct Kernels {
+  const char* name;
+  int lanes;
+  // Columns [x0, x1) of the domain; x0 a multiple of `lanes` keeps the loads whole.
+  void (*sweep)(const SweepArgs&, int x0, int x1);
+  // Pixels [p0, p1).
+  void (*belief)(const BeliefArgs&, size_t p0, size_t p1);
+  void (*cross)(const CrossArgs&, size_t p0, size_t p1);
+  void (*decode)(const DecodeArgs&, size_t p0, size_t p1);
+};
+
+const Kernels& Sse2Kernels();
+const Kernels& Avx2Kernels();
+// AVX2 where the CPU has it, else SSE2.
+const Kernels& BestKernels();
+
+}  // namespace rivage::bp_kernels

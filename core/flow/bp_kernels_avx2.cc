@@ -1,0 +1,18 @@
+// AVX2 build of the BP kernels (compiled with -mavx2, without FMA so that no multiply-add
+// is fused and the bits match the SSE2 build): eight lanes. Only called when the CPU has AVX2.
+#include "core/flow/bp_kernels.h"
+
+namespace rivage::bp_kernels {
+namespace avx2 {
+#define RIVAGE_BP_LANES 8
+#include "core/flow/bp_kernels_impl.h"
+#undef RIVAGE_BP_LANES
+}  // namespace avx2
+
+const Kernels& Avx2Kernels() {
+  static const Kernels kernels{
+      "avx2", 8, avx2::SweepEntry, avx2::BeliefEntry, avx2::CrossEntry, avx2::DecodeEntry};
+  return kernels;
+}
+
+}  // namespace rivage::bp_kernels

@@ -1,0 +1,270 @@
+// The BP kernels of bp_kernels.h, written once on GCC vector types and compiled per
+// instruction set: included by bp_kernels_<isa>.cc inside its own namespace, with
+// RIVAGE_BP_LANES (4 or 8) defined. No inline function or template of the standard library
+// is used here: the linker keeps one copy of each such function for the whole program, and
+// the AVX2 copy must never run on a CPU without AVX2.
+//
+// Every lane performs the float operations of the scalar definitions (dual_layer_bp.h) in
+// the same order, so both builds give the same bits.
+
+namespace {
+
+constexpr int kL = RIVAGE_BP_LANES;
+constexpr int kMaxN = 161;  // radius 80, as dual_layer_bp.cc checks
+typedef float V __attribute__((vector_size(kL * sizeof(float))));
+typedef int VI __attribute__((vector_size(kL * sizeof(int))));
+
+// Whole loads and stores (unaligned) when kFull, else `count` < kL values at the end of a row.
+template <bool kFull>
+inline V Load(const float* p, int count) {
+  V v = {};
+  __builtin_memcpy(&v, p, kFull ? sizeof(V) : count * sizeof(float));
+  return v;
+}
+template <bool kFull>
+inline VI LoadI(const int* p, int count) {
+  VI v = {};
+  __builtin_memcpy(&v, p, kFull ? sizeof(VI) : count * sizeof(int));
+  return v;
+}
+template <bool kFull>
+inline void Store(float* p, V v, int count) {
+  __builtin_memcpy(p, &v, kFull ? sizeof(V) : count * sizeof(float));
+}
+template <bool kFull>
+inline void StoreI(int* p, VI v, int count) {
+  __builtin_memcpy(p, &v, kFull ? sizeof(VI) : count * sizeof(int));
+}
+inline V Splat(float x) { return V{} + x; }
+inline VI SplatI(int x) { return VI{} + x; }
+// The same value as std::min for the numbers BP meets (no NaN, no negative zero).
+inline V Min(V a, V b) { return a < b ? a : b; }
+inline VI AbsI(VI x) { return x < 0 ? -x : x; }
+inline V ToFloat(VI x) { return __builtin_convertvector(x, V); }
+inline int MinInt(int a, int b) { return a < b ? a : b; }
+inline int MaxInt(int a, int b) { return a > b ? a : b; }
+
+// η|centre − radius + l| for label l, per lane.
+inline V SelfTerm(VI d0, int l, V eta) { return eta * ToFloat(AbsI(d0 + l)); }
+
+// The truncated-L1 distance transform of h, read at the receiver's labels (Send() of the
+// scalar solver): out[l] = min(g[clamp(l − δ)] + α·overshoot, min h + d) − min h, with
+// δ = c_sender − c_receiver per lane.
+template <int kN>
+inline void Send(int n, const V* h, VI delta, int count, V alpha, V truncation, V* out) {
+  V g[kN > 0 ? kN : kMaxN];
+  V mn = h[0];
+  g[0] = h[0];
+  for (int l = 1; l < n; ++l) {
+    g[l] = Min(h[l], g[l - 1] + alpha);
+    mn = Min(mn, h[l]);
+  }
+  for (int l = n - 2; l >= 0; --l) g[l] = Min(g[l], g[l + 1] + alpha);
+  const V cap = mn + truncation;
+  int dmin = 0, dmax = 0;
+  for (int i = 0; i < count; ++i) {
+    dmin = MinInt(dmin, delta[i]);
+    dmax = MaxInt(dmax, delta[i]);
+  }
+  if (dmin == 0 && dmax == 0) {
+    for (int l = 0; l < n; ++l) out[l] = Min(g[l], cap) - mn;
+    return;
+  }
+  for (int l = 0; l < n; ++l) {
+    const VI x = l - delta;
+    const VI xc = x < 0 ? SplatI(0) : (x > n - 1 ? SplatI(n - 1) : x);
+    // The lanes read g at labels between these two.
+    const int k0 = MaxInt(0, MinInt(n - 1, l - dmax)), k1 = MaxInt(0, MinInt(n - 1, l - dmin));
+    V v = g[k0];
+    for (int k = k0 + 1; k <= k1; ++k) v = xc == k ? g[k] : v;
+    v = v + alpha * ToFloat(AbsI(x - xc));
+    out[l] = Min(v, cap) - mn;
+  }
+}
+
+// Calls f(Whole<true or false>(), begin, count) over [p0, p1) in groups of kL lanes: whole
+// groups, then the rest, so the whole loads are fixed-size copies the compiler turns into
+// single vector moves.
+template <bool kWhole>
+struct Whole {
+  static constexpr bool value = kWhole;
+};
+template <typename F>
+inline void ForGroups(size_t p0, size_t p1, F&& f) {
+  size_t p = p0;
+  for (; p + kL <= p1; p += kL) f(Whole<true>(), p, kL);
+  if (p < p1) f(Whole<false>(), p, static_cast<int>(p1 - p));
+}
+
+template <int kN>
+void SweepT(const bp_kernels::SweepArgs& a, int x0, int x1) {
+  const int n = kN > 0 ? kN : a.n;
+  const int w = a.width, h = a.height;
+  const size_t plane = a.plane;
+  const V alpha = Splat(a.alpha), truncation = Splat(a.truncation);
+  V hv[kN > 0 ? kN : kMaxN], out[kN > 0 ? kN : kMaxN];
+  for (int pass = 0; pass < 2; ++pass) {
+    float* msg = pass == 0 ? a.forward : a.backward;
+    const long step = pass == 0 ? w : -w;
+    for (int i = 0; i + 1 < h; ++i) {
+      const int y = pass == 0 ? i : h - 1 - i;
+      const size_t row = static_cast<size_t>(y) * w;
+      ForGroups(row + x0, row + x1, [&](auto whole, size_t p, int count) {
+        constexpr bool kFull = decltype(whole)::value;
+        for (int l = 0; l < n; ++l) {
+          hv[l] =
+              Load<kFull>(a.base + l * plane + p, count) + Load<kFull>(msg + l * plane + p, count);
+        }
+        const VI delta =
+            LoadI<kFull>(a.centre + p, count) - LoadI<kFull>(a.centre + p + step, count);
+        Send<kN>(n, hv, delta, count, alpha, truncation, out);
+        for (int l = 0; l < n; ++l) Store<kFull>(msg + l * plane + p + step, out[l], count);
+      });
+    }
+  }
+}
+
+template <int kN>
+void BeliefT(const bp_kernels::BeliefArgs& a, size_t p0, size_t p1) {
+  const int n = kN > 0 ? kN : a.n;
+  const V eta = Splat(a.eta);
+  ForGroups(p0, p1, [&](auto whole, size_t p, int count) {
+    constexpr bool kFull = decltype(whole)::value;
+    const VI d0 = LoadI<kFull>(a.centre + p, count) - a.radius;
+    for (int l = 0; l < n; ++l) {
+      const size_t o = l * a.plane + p;
+      V v = SelfTerm(d0, l, eta);
+      for (int k = 0; k < a.num_in; ++k) v = v + Load<kFull>(a.in[k] + o, count);
+      Store<kFull>(a.out + o, v, count);
+    }
+  });
+}
+
+// η term + the four spatial messages (Spatial() of the scalar solver).
+template <int kN, bool kFull>
+inline void SpatialBelief(int n, size_t plane, size_t p, int count, VI d0, V eta,
+                          const float* const m[4], V* out) {
+  for (int l = 0; l < n; ++l) {
+    const size_t o = l * plane + p;
+    out[l] = SelfTerm(d0, l, eta) + Load<kFull>(m[0] + o, count) + Load<kFull>(m[1] + o, count) +
+             Load<kFull>(m[2] + o, count) + Load<kFull>(m[3] + o, count);
+  }
+}
+
+template <int kN>
+void CrossT(const bp_kernels::CrossArgs& a, size_t p0, size_t p1) {
+  const int n = kN > 0 ? kN : a.n;
+  const size_t plane = a.plane;
+  const V eta = Splat(a.eta);
+  V hf[kN > 0 ? kN : kMaxN], out[kN > 0 ? kN : kMaxN];
+  ForGroups(p0, p1, [&](auto whole, size_t p, int count) {
+    constexpr bool kFull = decltype(whole)::value;
+    const VI d0 = LoadI<kFull>(a.centre + p, count) - a.radius;
+    SpatialBelief<kN, kFull>(n, plane, p, count, d0, eta, a.spatial, hf);
+    if (a.to_v) {  // out[lv] = min_lu D(lu, lv) + hu[lu]
+      for (int lv = 0; lv < n; ++lv) {
+        const float* row = a.data + static_cast<size_t>(lv) * n * plane + p;
+        V m = Load<kFull>(row, count) + hf[0];
+        for (int lu = 1; lu < n; ++lu) {
+          m = Min(m, Load<kFull>(row + lu * plane, count) + hf[lu]);
+        }
+        out[lv] = m;
+      }
+    } else {  // out[lu] = min_lv D(lu, lv) + hv[lv]
+      for (int lu = 0; lu < n; ++lu) out[lu] = Load<kFull>(a.data + lu * plane + p, count) + hf[0];
+      for (int lv = 1; lv < n; ++lv) {
+        const float* row = a.data + static_cast<size_t>(lv) * n * plane + p;
+        for (int lu = 0; lu < n; ++lu) {
+          out[lu] = Min(out[lu], Load<kFull>(row + lu * plane, count) + hf[lv]);
+        }
+      }
+    }
+    V mn = out[0];
+    for (int l = 1; l < n; ++l) mn = Min(mn, out[l]);
+    for (int l = 0; l < n; ++l) Store<kFull>(a.out + l * plane + p, out[l] - mn, count);
+  });
+}
+
+template <int kN>
+void DecodeT(const bp_kernels::DecodeArgs& a, size_t p0, size_t p1) {
+  const int n = kN > 0 ? kN : a.n;
+  const size_t plane = a.plane;
+  const V eta = Splat(a.eta);
+  V hu[kN > 0 ? kN : kMaxN], hv[kN > 0 ? kN : kMaxN];
+  ForGroups(p0, p1, [&](auto whole, size_t p, int count) {
+    constexpr bool kFull = decltype(whole)::value;
+    SpatialBelief<kN, kFull>(n, plane, p, count, LoadI<kFull>(a.centre[0] + p, count) - a.radius,
+                             eta, a.spatial[0], hu);
+    SpatialBelief<kN, kFull>(n, plane, p, count, LoadI<kFull>(a.centre[1] + p, count) - a.radius,
+                             eta, a.spatial[1], hv);
+    V best = Splat(__builtin_inff());
+    VI bu = SplatI(0), bv = SplatI(0);
+    for (int b = 0; b < n; ++b) {
+      const float* row = a.data + static_cast<size_t>(b) * n * plane + p;
+      for (int c = 0; c < n; ++c) {
+        const V e = Load<kFull>(row + c * plane, count) + hu[c] + hv[b];
+        const VI better = e < best;
+        best = better ? e : best;
+        bu = better ? SplatI(c) : bu;
+        bv = better ? SplatI(b) : bv;
+      }
+    }
+    StoreI<kFull>(a.label_u + p, bu, count);
+    StoreI<kFull>(a.label_v + p, bv, count);
+  });
+}
+
+// Run-time label count → compile-time one (unrolled loops) for the windows SIFT Flow uses.
+template <template <int> class F, typename... Args>
+inline void Dispatch(int n, Args&&... args) {
+  switch (n) {
+    case 3:
+      return F<3>::Run(args...);
+    case 5:
+      return F<5>::Run(args...);
+    case 7:
+      return F<7>::Run(args...);
+    case 9:
+      return F<9>::Run(args...);
+    case 11:
+      return F<11>::Run(args...);
+    case 13:
+      return F<13>::Run(args...);
+    case 21:
+      return F<21>::Run(args...);
+    default:
+      return F<0>::Run(args...);
+  }
+}
+
+template <int kN>
+struct SweepF {
+  static void Run(const bp_kernels::SweepArgs& a, int x0, int x1) { SweepT<kN>(a, x0, x1); }
+};
+template <int kN>
+struct BeliefF {
+  static void Run(const bp_kernels::BeliefArgs& a, size_t p0, size_t p1) { BeliefT<kN>(a, p0, p1); }
+};
+template <int kN>
+struct CrossF {
+  static void Run(const bp_kernels::CrossArgs& a, size_t p0, size_t p1) { CrossT<kN>(a, p0, p1); }
+};
+template <int kN>
+struct DecodeF {
+  static void Run(const bp_kernels::DecodeArgs& a, size_t p0, size_t p1) { DecodeT<kN>(a, p0, p1); }
+};
+
+void SweepEntry(const bp_kernels::SweepArgs& a, int x0, int x1) {
+  Dispatch<SweepF>(a.n, a, x0, x1);
+}
+void BeliefEntry(const bp_kernels::BeliefArgs& a, size_t p0, size_t p1) {
+  Dispatch<BeliefF>(a.n, a, p0, p1);
+}
+void CrossEntry(const bp_kernels::CrossArgs& a, size_t p0, size_t p1) {
+  Dispatch<CrossF>(a.n, a, p0, p1);
+}
+void DecodeEntry(const bp_kernels::DecodeArgs& a, size_t p0, size_t p1) {
+  Dispatch<DecodeF>(a.n, a, p0, p1);
+}
+
+}  // namespace
