@@ -17,10 +17,16 @@ struct SweepArgs {
   float alpha = 0, truncation = 0;
   int width = 0, height = 0;
   size_t plane = 0;
-  const float* base = nullptr;  // n planes: the node's belief without the chain's messages
-  const int* centre = nullptr;  // window centre per pixel
-  float* forward = nullptr;     // n planes: message received from the row above...
-  float* backward = nullptr;    // ...and from the row below
+  // n planes: the node's belief without the chain's messages. When null, it is computed on
+  // the fly as η|centre − radius + l| + parts[0] + parts[1] + parts[2] (BeliefArgs' order).
+  const float* base = nullptr;
+  const float* parts[3] = {nullptr, nullptr, nullptr};
+  float eta = 0;
+  int radius = 0;
+  const int* centre = nullptr;  // window centre of pixel (x, y) at centre[y * centre_stride + x]
+  size_t centre_stride = 0;
+  float* forward = nullptr;   // n planes: message received from the row above...
+  float* backward = nullptr;  // ...and from the row below
 };
 
 // A layer's node belief from its own term and messages, per pixel:
@@ -33,7 +39,9 @@ struct BeliefArgs {
   const int* centre = nullptr;
   const float* in[4] = {nullptr, nullptr, nullptr, nullptr};
   int num_in = 0;
+  // Pixel p's label l goes to out[l * out_plane + p − out_origin].
   float* out = nullptr;
+  size_t out_plane = 0, out_origin = 0;
 };
 
 // The u↔v message through the data term D (n·n planes, D(l_u, l_v) at plane l_v·n + l_u):

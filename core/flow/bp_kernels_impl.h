@@ -61,14 +61,19 @@ inline void Send(int n, const V* h, VI delta, int count, V alpha, V truncation, 
   }
   for (int l = n - 2; l >= 0; --l) g[l] = Min(g[l], g[l + 1] + alpha);
   const V cap = mn + truncation;
+  // Most neighbours share their window centre: test all lanes at once (unused lanes are 0).
+  unsigned long long bits[sizeof(VI) / 8];
+  __builtin_memcpy(bits, &delta, sizeof(VI));
+  unsigned long long any = 0;
+  for (unsigned long long b : bits) any |= b;
+  if (any == 0) {
+    for (int l = 0; l < n; ++l) out[l] = Min(g[l], cap) - mn;
+    return;
+  }
   int dmin = 0, dmax = 0;
   for (int i = 0; i < count; ++i) {
     dmin = MinInt(dmin, delta[i]);
     dmax = MaxInt(dmax, delta[i]);
-  }
-  if (dmin == 0 && dmax == 0) {
-    for (int l = 0; l < n; ++l) out[l] = Min(g[l], cap) - mn;
-    return;
   }
   for (int l = 0; l < n; ++l) {
     const VI x = l - delta;
@@ -101,22 +106,35 @@ void SweepT(const bp_kernels::SweepArgs& a, int x0, int x1) {
   const int n = kN > 0 ? kN : a.n;
   const int w = a.width, h = a.height;
   const size_t plane = a.plane;
-  const V alpha = Splat(a.alpha), truncation = Splat(a.truncation);
+  const V alpha = Splat(a.alpha), truncation = Splat(a.truncation), eta = Splat(a.eta);
   V hv[kN > 0 ? kN : kMaxN], out[kN > 0 ? kN : kMaxN];
   for (int pass = 0; pass < 2; ++pass) {
     float* msg = pass == 0 ? a.forward : a.backward;
     const long step = pass == 0 ? w : -w;
+    const long centre_step =
+        pass == 0 ? static_cast<long>(a.centre_stride) : -static_cast<long>(a.centre_stride);
     for (int i = 0; i + 1 < h; ++i) {
       const int y = pass == 0 ? i : h - 1 - i;
       const size_t row = static_cast<size_t>(y) * w;
+      const int* centre = a.centre + static_cast<size_t>(y) * a.centre_stride - row;
       ForGroups(row + x0, row + x1, [&](auto whole, size_t p, int count) {
         constexpr bool kFull = decltype(whole)::value;
-        for (int l = 0; l < n; ++l) {
-          hv[l] =
-              Load<kFull>(a.base + l * plane + p, count) + Load<kFull>(msg + l * plane + p, count);
+        const VI c = LoadI<kFull>(centre + p, count);
+        if (a.base != nullptr) {
+          for (int l = 0; l < n; ++l) {
+            hv[l] = Load<kFull>(a.base + l * plane + p, count) +
+                    Load<kFull>(msg + l * plane + p, count);
+          }
+        } else {
+          const VI d0 = c - a.radius;
+          for (int l = 0; l < n; ++l) {
+            const size_t o = l * plane + p;
+            const V base = SelfTerm(d0, l, eta) + Load<kFull>(a.parts[0] + o, count) +
+                           Load<kFull>(a.parts[1] + o, count) + Load<kFull>(a.parts[2] + o, count);
+            hv[l] = base + Load<kFull>(msg + o, count);
+          }
         }
-        const VI delta =
-            LoadI<kFull>(a.centre + p, count) - LoadI<kFull>(a.centre + p + step, count);
+        const VI delta = c - LoadI<kFull>(centre + p + centre_step, count);
         Send<kN>(n, hv, delta, count, alpha, truncation, out);
         for (int l = 0; l < n; ++l) Store<kFull>(msg + l * plane + p + step, out[l], count);
       });
@@ -135,7 +153,7 @@ void BeliefT(const bp_kernels::BeliefArgs& a, size_t p0, size_t p1) {
       const size_t o = l * a.plane + p;
       V v = SelfTerm(d0, l, eta);
       for (int k = 0; k < a.num_in; ++k) v = v + Load<kFull>(a.in[k] + o, count);
-      Store<kFull>(a.out + o, v, count);
+      Store<kFull>(a.out + l * a.out_plane + p - a.out_origin, v, count);
     }
   });
 }

@@ -92,15 +92,7 @@ class DualLayerSolver {
         }
       }
     }
-    belief_ = &ws_->buffers[10];
-    belief_t_ = &ws_->buffers[11];
-    belief_->resize(size);
-    belief_t_->resize(size);
-    // Only the chain ends (never written by a sweep) must stay zero; the rest is overwritten.
-    left_t_ = &ws_->buffers[12];
-    right_t_ = &ws_->buffers[13];
-    left_t_->assign(size, 0.0f);
-    right_t_->assign(size, 0.0f);
+    ws_->bands.resize(threads_);
   }
 
   BpSolution Solve(const FeedbackStage* stage, double begin, double end) {
@@ -160,61 +152,85 @@ class DualLayerSolver {
     }
   }
 
-  void TransposePlanes(const Buffer& src, int w, int h, Buffer* dst) const {
-    const int n = n_;
+  // Along the rows, in bands of kBand rows: the band's beliefs (η term + cross + vertical
+  // messages) are transposed, swept as columns, and the messages transposed back. The band
+  // stays in cache, and only the chain's first and last messages need zeroing.
+  void SweepHorizontal(int layer) {
+    constexpr int kBand = 32;
+    const int bands = (h_ + kBand - 1) / kBand;
+    const size_t band_values = static_cast<size_t>(n_) * kBand * w_;
+    for (auto& band : ws_->bands) band.resize(4 * band_values);
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-    for (int l = 0; l < n; ++l) {
-      TransposePlane(src.data() + l * p_, w, h, dst->data() + l * p_);
+    for (int b = 0; b < bands; ++b) {
+      float* belief = ws_->bands[flow_internal::ThreadIndex()].data();
+      float* belief_t = belief + band_values;
+      float* left_t = belief_t + band_values;
+      float* right_t = left_t + band_values;
+      const int y0 = b * kBand, rows = std::min(kBand, h_ - y0);
+      const size_t plane = static_cast<size_t>(rows) * w_, p0 = static_cast<size_t>(y0) * w_;
+
+      bp_kernels::BeliefArgs ba;
+      ba.n = n_;
+      ba.plane = p_;
+      ba.eta = pb_.eta;
+      ba.radius = pb_.radius;
+      ba.centre = centre_[layer].data();
+      ba.in[0] = cross_[layer]->data();
+      ba.in[1] = msg_[layer][kFromUp]->data();
+      ba.in[2] = msg_[layer][kFromDown]->data();
+      ba.num_in = 3;
+      ba.out = belief;
+      ba.out_plane = plane;
+      ba.out_origin = p0;
+      k_.belief(ba, p0, p0 + plane);
+      for (int l = 0; l < n_; ++l) {
+        TransposePlane(belief + l * plane, w_, rows, belief_t + l * plane);
+        std::fill_n(left_t + l * plane, rows, 0.0f);  // nothing comes from left of x = 0...
+        std::fill_n(right_t + l * plane + plane - rows, rows, 0.0f);  // ...or right of the end
+      }
+
+      bp_kernels::SweepArgs sa;
+      sa.n = n_;
+      sa.alpha = pb_.alpha;
+      sa.truncation = pb_.truncation;
+      sa.width = rows;
+      sa.height = w_;
+      sa.plane = plane;
+      sa.base = belief_t;
+      sa.centre = centre_t_[layer].data() + y0;
+      sa.centre_stride = h_;
+      sa.forward = left_t;
+      sa.backward = right_t;
+      k_.sweep(sa, 0, rows);
+      for (int l = 0; l < n_; ++l) {
+        TransposePlane(left_t + l * plane, rows, w_, msg_[layer][kFromLeft]->data() + l * p_ + p0);
+        TransposePlane(right_t + l * plane, rows, w_,
+                       msg_[layer][kFromRight]->data() + l * p_ + p0);
+      }
     }
   }
 
-  // η term + cross + the two messages along the other axis: what a sweep adds its chain's
-  // messages to.
-  void Belief(int layer, int da, int db) {
-    bp_kernels::BeliefArgs a;
-    a.n = n_;
-    a.plane = p_;
-    a.eta = pb_.eta;
-    a.radius = pb_.radius;
-    a.centre = centre_[layer].data();
-    a.in[0] = cross_[layer]->data();
-    a.in[1] = msg_[layer][da]->data();
-    a.in[2] = msg_[layer][db]->data();
-    a.num_in = 3;
-    a.out = belief_->data();
-    ForChunks(p_, k_.lanes, [&](size_t b, size_t e) { k_.belief(a, b, e); });
-  }
-
-  void Sweep(const float* base, const int* centre, int w, int h, float* fwd, float* bwd) {
+  // Down then up each column, the beliefs (η term + cross + horizontal messages) computed on
+  // the fly; columns split among threads.
+  void SweepVertical(int layer) {
     bp_kernels::SweepArgs a;
     a.n = n_;
     a.alpha = pb_.alpha;
     a.truncation = pb_.truncation;
-    a.width = w;
-    a.height = h;
+    a.width = w_;
+    a.height = h_;
     a.plane = p_;
-    a.base = base;
-    a.centre = centre;
-    a.forward = fwd;
-    a.backward = bwd;
-    ForChunks(w, k_.lanes,
+    a.parts[0] = cross_[layer]->data();
+    a.parts[1] = msg_[layer][kFromLeft]->data();
+    a.parts[2] = msg_[layer][kFromRight]->data();
+    a.eta = pb_.eta;
+    a.radius = pb_.radius;
+    a.centre = centre_[layer].data();
+    a.centre_stride = w_;
+    a.forward = msg_[layer][kFromUp]->data();
+    a.backward = msg_[layer][kFromDown]->data();
+    ForChunks(w_, k_.lanes,
               [&](size_t b, size_t e) { k_.sweep(a, static_cast<int>(b), static_cast<int>(e)); });
-  }
-
-  // Along the rows: the vertical sweep of the transposed image, then the messages
-  // transposed back.
-  void SweepHorizontal(int layer) {
-    Belief(layer, kFromUp, kFromDown);
-    TransposePlanes(*belief_, w_, h_, belief_t_);
-    Sweep(belief_t_->data(), centre_t_[layer].data(), h_, w_, left_t_->data(), right_t_->data());
-    TransposePlanes(*left_t_, h_, w_, msg_[layer][kFromLeft]);
-    TransposePlanes(*right_t_, h_, w_, msg_[layer][kFromRight]);
-  }
-
-  void SweepVertical(int layer) {
-    Belief(layer, kFromLeft, kFromRight);
-    Sweep(belief_->data(), centre_[layer].data(), w_, h_, msg_[layer][kFromUp]->data(),
-          msg_[layer][kFromDown]->data());
   }
 
   // Message from the other layer into `to_layer` through the data term: n² mins per pixel.
@@ -260,10 +276,6 @@ class DualLayerSolver {
   BpWorkspace* ws_;
   Buffer* msg_[2][4];  // [layer][direction the message came from]
   Buffer* cross_[2];   // message received by a layer from the other one
-  Buffer* belief_;     // scratch: a sweep's base belief...
-  Buffer* belief_t_;   // ...transposed for the horizontal sweep
-  Buffer* left_t_;     // horizontal messages of the transposed image
-  Buffer* right_t_;
   std::vector<int> centre_[2];
   std::vector<int> centre_t_[2];  // transposed, for the horizontal sweep
 };

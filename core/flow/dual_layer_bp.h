@@ -55,10 +55,10 @@ struct BpSolution {
 // Scratch memory of the solver, reusable across calls (e.g. the levels of one pyramid):
 // fresh pages are expensive to fault in, so reserve once for the largest level.
 struct BpWorkspace {
-  // 8 spatial + 2 cross messages, then scratch: a belief, its transpose, and the transposed
-  // horizontal messages.
-  static constexpr int kBuffers = 14;
+  static constexpr int kBuffers = 10;  // 8 spatial + 2 cross messages
   std::vector<float, HugePageAllocator<float>> buffers[kBuffers];
+  // Per thread: a band of rows of the horizontal sweep, transposed (a few MB).
+  std::vector<std::vector<float, HugePageAllocator<float>>> bands;
   std::vector<float, HugePageAllocator<float>> data_cost;  // the caller's D_p(l_u, l_v)
   // Reserves room for problems of up to `values` = pixels × labels per layer.
   void Reserve(size_t values) {

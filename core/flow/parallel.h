@@ -18,4 +18,13 @@ inline int ResolveThreads(int requested) {
 #endif
 }
 
+// The calling thread's index in the current parallel region (0 outside one).
+inline int ThreadIndex() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
 }  // namespace rivage::flow_internal
