@@ -56,6 +56,12 @@ struct CrossArgs {
   const float* spatial[4] = {};  // the sender's messages
   bool to_v = false;             // true: u sends to v
   float* out = nullptr;          // n planes, normalised to a minimum of 0
+  // v → u only: when label_u is set, also decodes the joint labels as DecodeArgs does (the
+  // pass reads D once for both), from u's own centres and messages.
+  const int* u_centre = nullptr;
+  const float* u_spatial[4] = {};
+  int* label_u = nullptr;
+  int* label_v = nullptr;
 };
 
 // argmin over (l_u, l_v) of D + both layers' spatial beliefs.
@@ -71,6 +77,16 @@ struct DecodeArgs {
   int* label_v = nullptr;
 };
 
+// L1 distances of one descriptor (128 bytes at `a`) to `count` descriptors 128 bytes apart
+// from `b`, as floats at out[k * out_stride]: a row of the SIFT Flow data term.
+struct DistanceArgs {
+  const unsigned char* a = nullptr;
+  const unsigned char* b = nullptr;
+  int count = 0;
+  float* out = nullptr;
+  size_t out_stride = 0;
+};
+
 struct Kernels {
   const char* name;
   int lanes;
@@ -80,6 +96,7 @@ struct Kernels {
   void (*belief)(const BeliefArgs&, size_t p0, size_t p1);
   void (*cross)(const CrossArgs&, size_t p0, size_t p1);
   void (*decode)(const DecodeArgs&, size_t p0, size_t p1);
+  void (*distances)(const DistanceArgs&);
 };
 
 const Kernels& Sse2Kernels();

@@ -2,6 +2,8 @@
 // is fused and the bits match the SSE2 build): eight lanes. Only called when the CPU has AVX2.
 #include "core/flow/bp_kernels.h"
 
+#include <immintrin.h>
+
 namespace rivage::bp_kernels {
 namespace avx2 {
 #define RIVAGE_BP_LANES 8
@@ -10,8 +12,13 @@ namespace avx2 {
 }  // namespace avx2
 
 const Kernels& Avx2Kernels() {
-  static const Kernels kernels{
-      "avx2", 8, avx2::SweepEntry, avx2::BeliefEntry, avx2::CrossEntry, avx2::DecodeEntry};
+  static const Kernels kernels{"avx2",
+                               8,
+                               avx2::SweepEntry,
+                               avx2::BeliefEntry,
+                               avx2::CrossEntry,
+                               avx2::DecodeEntry,
+                               avx2::DistancesEntry};
   return kernels;
 }
 

@@ -174,7 +174,7 @@ void CrossT(const bp_kernels::CrossArgs& a, size_t p0, size_t p1) {
   const int n = kN > 0 ? kN : a.n;
   const size_t plane = a.plane;
   const V eta = Splat(a.eta);
-  V hf[kN > 0 ? kN : kMaxN], out[kN > 0 ? kN : kMaxN];
+  V hf[kN > 0 ? kN : kMaxN], hu[kN > 0 ? kN : kMaxN], out[kN > 0 ? kN : kMaxN];
   ForGroups(p0, p1, [&](auto whole, size_t p, int count) {
     constexpr bool kFull = decltype(whole)::value;
     const VI d0 = LoadI<kFull>(a.centre + p, count) - a.radius;
@@ -188,7 +188,7 @@ void CrossT(const bp_kernels::CrossArgs& a, size_t p0, size_t p1) {
         }
         out[lv] = m;
       }
-    } else {  // out[lu] = min_lv D(lu, lv) + hv[lv]
+    } else if (a.label_u == nullptr) {  // out[lu] = min_lv D(lu, lv) + hv[lv]
       for (int lu = 0; lu < n; ++lu) out[lu] = Load<kFull>(a.data + lu * plane + p, count) + hf[0];
       for (int lv = 1; lv < n; ++lv) {
         const float* row = a.data + static_cast<size_t>(lv) * n * plane + p;
@@ -196,6 +196,25 @@ void CrossT(const bp_kernels::CrossArgs& a, size_t p0, size_t p1) {
           out[lu] = Min(out[lu], Load<kFull>(row + lu * plane, count) + hf[lv]);
         }
       }
+    } else {  // the same, and DecodeT's argmin of D + hu + hv (hv = hf) on the same loads
+      SpatialBelief<kN, kFull>(n, plane, p, count, LoadI<kFull>(a.u_centre + p, count) - a.radius,
+                               eta, a.u_spatial, hu);
+      V best = Splat(__builtin_inff());
+      VI bu = SplatI(0), bv = SplatI(0);
+      for (int lv = 0; lv < n; ++lv) {
+        const float* row = a.data + static_cast<size_t>(lv) * n * plane + p;
+        for (int lu = 0; lu < n; ++lu) {
+          const V d = Load<kFull>(row + lu * plane, count);
+          out[lu] = lv == 0 ? d + hf[0] : Min(out[lu], d + hf[lv]);
+          const V e = d + hu[lu] + hf[lv];
+          const VI better = e < best;
+          best = better ? e : best;
+          bu = better ? SplatI(lu) : bu;
+          bv = better ? SplatI(lv) : bv;
+        }
+      }
+      StoreI<kFull>(a.label_u + p, bu, count);
+      StoreI<kFull>(a.label_v + p, bv, count);
     }
     V mn = out[0];
     for (int l = 1; l < n; ++l) mn = Min(mn, out[l]);
@@ -230,6 +249,35 @@ void DecodeT(const bp_kernels::DecodeArgs& a, size_t p0, size_t p1) {
     StoreI<kFull>(a.label_u + p, bu, count);
     StoreI<kFull>(a.label_v + p, bv, count);
   });
+}
+
+// SAD of 128-byte descriptors: a's bytes stay in registers for the whole row.
+void DistancesEntry(const bp_kernels::DistanceArgs& args) {
+#if RIVAGE_BP_LANES == 8
+  __m256i a[4];
+  for (int i = 0; i < 4; ++i)
+    a[i] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(args.a) + i);
+  for (int k = 0; k < args.count; ++k) {
+    const __m256i* b = reinterpret_cast<const __m256i*>(args.b + k * 128);
+    __m256i acc = _mm256_sad_epu8(a[0], _mm256_loadu_si256(b));
+    for (int i = 1; i < 4; ++i)
+      acc = _mm256_add_epi64(acc, _mm256_sad_epu8(a[i], _mm256_loadu_si256(b + i)));
+    const __m128i s = _mm_add_epi64(_mm256_castsi256_si128(acc), _mm256_extracti128_si256(acc, 1));
+    args.out[k * args.out_stride] =
+        static_cast<float>(_mm_cvtsi128_si32(s) + _mm_extract_epi16(s, 4));
+  }
+#else
+  __m128i a[8];
+  for (int i = 0; i < 8; ++i) a[i] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(args.a) + i);
+  for (int k = 0; k < args.count; ++k) {
+    const __m128i* b = reinterpret_cast<const __m128i*>(args.b + k * 128);
+    __m128i acc = _mm_sad_epu8(a[0], _mm_loadu_si128(b));
+    for (int i = 1; i < 8; ++i)
+      acc = _mm_add_epi64(acc, _mm_sad_epu8(a[i], _mm_loadu_si128(b + i)));
+    args.out[k * args.out_stride] =
+        static_cast<float>(_mm_cvtsi128_si32(acc) + _mm_extract_epi16(acc, 4));
+  }
+#endif
 }
 
 // Run-time label count → compile-time one (unrolled loops) for the windows SIFT Flow uses.

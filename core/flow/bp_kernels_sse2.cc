@@ -1,6 +1,8 @@
 // SSE2 build of the BP kernels (every x86-64 CPU has SSE2): four lanes.
 #include "core/flow/bp_kernels.h"
 
+#include <immintrin.h>
+
 namespace rivage::bp_kernels {
 namespace sse2 {
 #define RIVAGE_BP_LANES 4
@@ -9,8 +11,13 @@ namespace sse2 {
 }  // namespace sse2
 
 const Kernels& Sse2Kernels() {
-  static const Kernels kernels{
-      "sse2", 4, sse2::SweepEntry, sse2::BeliefEntry, sse2::CrossEntry, sse2::DecodeEntry};
+  static const Kernels kernels{"sse2",
+                               4,
+                               sse2::SweepEntry,
+                               sse2::BeliefEntry,
+                               sse2::CrossEntry,
+                               sse2::DecodeEntry,
+                               sse2::DistancesEntry};
   return kernels;
 }
 

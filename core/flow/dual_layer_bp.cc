@@ -79,8 +79,6 @@ class DualLayerSolver {
         msg_[layer][d] = &ws_->buffers[layer * 4 + d];
         msg_[layer][d]->assign(size, 0.0f);
       }
-      cross_[layer] = &ws_->buffers[8 + layer];
-      cross_[layer]->assign(size, 0.0f);
       centre_[layer].assign(p_, 0);
       const int* c = layer == 0 ? pb.centre_u : pb.centre_v;
       if (c != nullptr) std::copy(c, c + p_, centre_[layer].begin());
@@ -92,6 +90,10 @@ class DualLayerSolver {
         }
       }
     }
+    // One cross buffer serves both layers: each layer's is consumed by its own sweeps before
+    // the other layer's is computed.
+    cross_ = &ws_->buffers[8];
+    cross_->resize(size);
     ws_->bands.resize(threads_);
   }
 
@@ -108,9 +110,13 @@ class DualLayerSolver {
       for (int layer = 0; layer < 2; ++layer) {
         SweepHorizontal(layer);
         SweepVertical(layer);
-        UpdateCross(1 - layer);
+        // The last message of an iteration also decodes it (Decode's labels, one pass).
+        if (layer == 0) {
+          UpdateCross(1);
+        } else {
+          UpdateCross(0, lu.data(), lv.data());
+        }
       }
-      Decode(lu.data(), lv.data());
       const double e = DualLayerEnergy(pb_, lu.data(), lv.data());
       best.energy_per_iteration.push_back(e);
       best.iterations_run = it + 1;
@@ -175,7 +181,7 @@ class DualLayerSolver {
       ba.eta = pb_.eta;
       ba.radius = pb_.radius;
       ba.centre = centre_[layer].data();
-      ba.in[0] = cross_[layer]->data();
+      ba.in[0] = cross_->data();
       ba.in[1] = msg_[layer][kFromUp]->data();
       ba.in[2] = msg_[layer][kFromDown]->data();
       ba.num_in = 3;
@@ -220,7 +226,7 @@ class DualLayerSolver {
     a.width = w_;
     a.height = h_;
     a.plane = p_;
-    a.parts[0] = cross_[layer]->data();
+    a.parts[0] = cross_->data();
     a.parts[1] = msg_[layer][kFromLeft]->data();
     a.parts[2] = msg_[layer][kFromRight]->data();
     a.eta = pb_.eta;
@@ -234,7 +240,8 @@ class DualLayerSolver {
   }
 
   // Message from the other layer into `to_layer` through the data term: n² mins per pixel.
-  void UpdateCross(int to_layer) {
+  // With lu/lv (to_layer 0 only), also decodes the labels in the same pass (see Decode).
+  void UpdateCross(int to_layer, int* lu = nullptr, int* lv = nullptr) {
     const int from = 1 - to_layer;
     bp_kernels::CrossArgs a;
     a.n = n_;
@@ -245,7 +252,13 @@ class DualLayerSolver {
     a.centre = centre_[from].data();
     for (int d = 0; d < 4; ++d) a.spatial[d] = msg_[from][d]->data();
     a.to_v = to_layer == 1;
-    a.out = cross_[to_layer]->data();
+    a.out = cross_->data();
+    if (lu != nullptr) {
+      a.u_centre = centre_[0].data();
+      for (int d = 0; d < 4; ++d) a.u_spatial[d] = msg_[0][d]->data();
+      a.label_u = lu;
+      a.label_v = lv;
+    }
     ForChunks(p_, k_.lanes, [&](size_t b, size_t e) { k_.cross(a, b, e); });
   }
 
@@ -275,7 +288,7 @@ class DualLayerSolver {
   BpWorkspace own_;  // used when the caller gives no workspace
   BpWorkspace* ws_;
   Buffer* msg_[2][4];  // [layer][direction the message came from]
-  Buffer* cross_[2];   // message received by a layer from the other one
+  Buffer* cross_;      // message received by the layer being swept from the other one
   std::vector<int> centre_[2];
   std::vector<int> centre_t_[2];  // transposed, for the horizontal sweep
 };

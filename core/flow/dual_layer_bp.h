@@ -55,7 +55,7 @@ struct BpSolution {
 // Scratch memory of the solver, reusable across calls (e.g. the levels of one pyramid):
 // fresh pages are expensive to fault in, so reserve once for the largest level.
 struct BpWorkspace {
-  static constexpr int kBuffers = 10;  // 8 spatial + 2 cross messages
+  static constexpr int kBuffers = 9;  // 8 spatial messages + 1 cross message
   std::vector<float, HugePageAllocator<float>> buffers[kBuffers];
   // Per thread: a band of rows of the horizontal sweep, transposed (a few MB).
   std::vector<std::vector<float, HugePageAllocator<float>>> bands;

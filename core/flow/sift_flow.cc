@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/flow/bp_kernels.h"
 #include "core/flow/dual_layer_bp.h"
 #include "core/flow/flow_tools.h"
 #include "core/flow/parallel.h"
@@ -40,6 +41,7 @@ void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int
   const size_t plane = static_cast<size_t>(w) * h;
   cost->resize(plane * nn);
   float* out = cost->data();
+  const bp_kernels::Kernels& kernels = bp_kernels::BestKernels();
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads) if (threads > 1)
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
@@ -53,11 +55,18 @@ void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int
           for (int lu = 0; lu < n; ++lu) o[lu * plane] = -1.0f;
           continue;
         }
-        for (int lu = 0; lu < n; ++lu) {
-          const int bx = bx0 + lu;
-          o[lu * plane] = (bx < 0 || bx >= b.width)
-                              ? -1.0f
-                              : static_cast<float>(SiftDistance(da, b.at(bx, by)));
+        // Labels whose match falls inside b: [lu0, lu1).
+        const int lu0 = std::clamp(-bx0, 0, n), lu1 = std::clamp(b.width - bx0, lu0, n);
+        for (int lu = 0; lu < lu0; ++lu) o[lu * plane] = -1.0f;
+        for (int lu = lu1; lu < n; ++lu) o[lu * plane] = -1.0f;
+        if (lu1 > lu0) {
+          bp_kernels::DistanceArgs args;
+          args.a = da;
+          args.b = b.at(bx0 + lu0, by);
+          args.count = lu1 - lu0;
+          args.out = o + lu0 * plane;
+          args.out_stride = plane;
+          kernels.distances(args);
         }
       }
     }
