@@ -9,6 +9,13 @@
 // same order per pixel, so they give bit-identical messages and labels.
 namespace rivage::bp_kernels {
 
+// The data term D (n·n planes, D(l_u, l_v) at plane l_v·n + l_u): weight_p · min(cost, cap).
+struct DataTerm {
+  const unsigned short* cost = nullptr;
+  const float* weight = nullptr;  // null: 1
+  float cap = 0;                  // +inf: none
+};
+
 // Messages along one axis of a domain `width` × `height` (row-major, rows `width` apart):
 // lanes run along a row, the chain of messages runs down the columns. The horizontal sweep of
 // the image is this sweep on the transposed image.
@@ -44,14 +51,14 @@ struct BeliefArgs {
   size_t out_plane = 0, out_origin = 0;
 };
 
-// The u↔v message through the data term D (n·n planes, D(l_u, l_v) at plane l_v·n + l_u):
-// the sender's belief (η term + its four spatial messages), minimised over its labels.
+// The u↔v message through the data term D: the sender's belief (η term + its four spatial
+// messages), minimised over its labels.
 struct CrossArgs {
   int n = 0;
   size_t plane = 0;
   float eta = 0;
   int radius = 0;
-  const float* data = nullptr;
+  DataTerm data;
   const int* centre = nullptr;   // the sender's centres
   const float* spatial[4] = {};  // the sender's messages
   bool to_v = false;             // true: u sends to v
@@ -70,7 +77,7 @@ struct DecodeArgs {
   size_t plane = 0;
   float eta = 0;
   int radius = 0;
-  const float* data = nullptr;
+  DataTerm data;
   const int* centre[2] = {};
   const float* spatial[2][4] = {};
   int* label_u = nullptr;
@@ -78,12 +85,12 @@ struct DecodeArgs {
 };
 
 // L1 distances of one descriptor (128 bytes at `a`) to `count` descriptors 128 bytes apart
-// from `b`, as floats at out[k * out_stride]: a row of the SIFT Flow data term.
+// from `b`, at out[k * out_stride]: a row of the SIFT Flow data term.
 struct DistanceArgs {
   const unsigned char* a = nullptr;
   const unsigned char* b = nullptr;
   int count = 0;
-  float* out = nullptr;
+  unsigned short* out = nullptr;
   size_t out_stride = 0;
 };
 

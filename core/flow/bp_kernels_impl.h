@@ -35,8 +35,39 @@ template <bool kFull>
 inline void StoreI(int* p, VI v, int count) {
   __builtin_memcpy(p, &v, kFull ? sizeof(VI) : count * sizeof(int));
 }
+// D for kL pixels from the 16-bit costs: weight · min(cost, cap), as BpProblem::DataCost.
+typedef unsigned short VU16 __attribute__((vector_size(kL * sizeof(unsigned short))));
+struct DataLoader {
+  const unsigned short* cost;
+  V weight;
+  V cap;
+};
+// Weight 1 and no cap: D = cost (kPlain).
+inline bool IsPlain(const bp_kernels::DataTerm& d) {
+  return d.weight == nullptr && !(d.cap < __builtin_inff());
+}
+template <bool kFull>
+inline DataLoader MakeLoader(const bp_kernels::DataTerm& d, size_t p, int count);
+template <bool kFull, bool kPlain>
+inline V LoadD(const DataLoader& l, size_t offset, int count) {
+  VU16 c = {};
+  __builtin_memcpy(&c, l.cost + offset, kFull ? sizeof(VU16) : count * sizeof(unsigned short));
+  const V f = __builtin_convertvector(c, V);
+  if (kPlain) return f;
+  return l.weight * (l.cap < f ? l.cap : f);
+}
+
 inline V Splat(float x) { return V{} + x; }
 inline VI SplatI(int x) { return VI{} + x; }
+template <bool kFull>
+inline DataLoader MakeLoader(const bp_kernels::DataTerm& d, size_t p, int count) {
+  DataLoader l;
+  l.cost = d.cost + p;
+  l.cap = Splat(d.cap);
+  l.weight = d.weight != nullptr ? Load<kFull>(d.weight + p, count) : Splat(1.0f);
+  return l;
+}
+
 // The same value as std::min for the numbers BP meets (no NaN, no negative zero).
 inline V Min(V a, V b) { return a < b ? a : b; }
 inline VI AbsI(VI x) { return x < 0 ? -x : x; }
@@ -169,7 +200,7 @@ inline void SpatialBelief(int n, size_t plane, size_t p, int count, VI d0, V eta
   }
 }
 
-template <int kN>
+template <int kN, bool kPlain>
 void CrossT(const bp_kernels::CrossArgs& a, size_t p0, size_t p1) {
   const int n = kN > 0 ? kN : a.n;
   const size_t plane = a.plane;
@@ -177,23 +208,25 @@ void CrossT(const bp_kernels::CrossArgs& a, size_t p0, size_t p1) {
   V hf[kN > 0 ? kN : kMaxN], hu[kN > 0 ? kN : kMaxN], out[kN > 0 ? kN : kMaxN];
   ForGroups(p0, p1, [&](auto whole, size_t p, int count) {
     constexpr bool kFull = decltype(whole)::value;
+    const DataLoader data = MakeLoader<kFull>(a.data, p, count);
     const VI d0 = LoadI<kFull>(a.centre + p, count) - a.radius;
     SpatialBelief<kN, kFull>(n, plane, p, count, d0, eta, a.spatial, hf);
     if (a.to_v) {  // out[lv] = min_lu D(lu, lv) + hu[lu]
       for (int lv = 0; lv < n; ++lv) {
-        const float* row = a.data + static_cast<size_t>(lv) * n * plane + p;
-        V m = Load<kFull>(row, count) + hf[0];
+        const size_t row = static_cast<size_t>(lv) * n * plane;
+        V m = LoadD<kFull, kPlain>(data, row, count) + hf[0];
         for (int lu = 1; lu < n; ++lu) {
-          m = Min(m, Load<kFull>(row + lu * plane, count) + hf[lu]);
+          m = Min(m, LoadD<kFull, kPlain>(data, row + lu * plane, count) + hf[lu]);
         }
         out[lv] = m;
       }
     } else if (a.label_u == nullptr) {  // out[lu] = min_lv D(lu, lv) + hv[lv]
-      for (int lu = 0; lu < n; ++lu) out[lu] = Load<kFull>(a.data + lu * plane + p, count) + hf[0];
+      for (int lu = 0; lu < n; ++lu)
+        out[lu] = LoadD<kFull, kPlain>(data, lu * plane, count) + hf[0];
       for (int lv = 1; lv < n; ++lv) {
-        const float* row = a.data + static_cast<size_t>(lv) * n * plane + p;
+        const size_t row = static_cast<size_t>(lv) * n * plane;
         for (int lu = 0; lu < n; ++lu) {
-          out[lu] = Min(out[lu], Load<kFull>(row + lu * plane, count) + hf[lv]);
+          out[lu] = Min(out[lu], LoadD<kFull, kPlain>(data, row + lu * plane, count) + hf[lv]);
         }
       }
     } else {  // the same, and DecodeT's argmin of D + hu + hv (hv = hf) on the same loads
@@ -202,9 +235,9 @@ void CrossT(const bp_kernels::CrossArgs& a, size_t p0, size_t p1) {
       V best = Splat(__builtin_inff());
       VI bu = SplatI(0), bv = SplatI(0);
       for (int lv = 0; lv < n; ++lv) {
-        const float* row = a.data + static_cast<size_t>(lv) * n * plane + p;
+        const size_t row = static_cast<size_t>(lv) * n * plane;
         for (int lu = 0; lu < n; ++lu) {
-          const V d = Load<kFull>(row + lu * plane, count);
+          const V d = LoadD<kFull, kPlain>(data, row + lu * plane, count);
           out[lu] = lv == 0 ? d + hf[0] : Min(out[lu], d + hf[lv]);
           const V e = d + hu[lu] + hf[lv];
           const VI better = e < best;
@@ -222,7 +255,7 @@ void CrossT(const bp_kernels::CrossArgs& a, size_t p0, size_t p1) {
   });
 }
 
-template <int kN>
+template <int kN, bool kPlain>
 void DecodeT(const bp_kernels::DecodeArgs& a, size_t p0, size_t p1) {
   const int n = kN > 0 ? kN : a.n;
   const size_t plane = a.plane;
@@ -230,6 +263,7 @@ void DecodeT(const bp_kernels::DecodeArgs& a, size_t p0, size_t p1) {
   V hu[kN > 0 ? kN : kMaxN], hv[kN > 0 ? kN : kMaxN];
   ForGroups(p0, p1, [&](auto whole, size_t p, int count) {
     constexpr bool kFull = decltype(whole)::value;
+    const DataLoader data = MakeLoader<kFull>(a.data, p, count);
     SpatialBelief<kN, kFull>(n, plane, p, count, LoadI<kFull>(a.centre[0] + p, count) - a.radius,
                              eta, a.spatial[0], hu);
     SpatialBelief<kN, kFull>(n, plane, p, count, LoadI<kFull>(a.centre[1] + p, count) - a.radius,
@@ -237,9 +271,9 @@ void DecodeT(const bp_kernels::DecodeArgs& a, size_t p0, size_t p1) {
     V best = Splat(__builtin_inff());
     VI bu = SplatI(0), bv = SplatI(0);
     for (int b = 0; b < n; ++b) {
-      const float* row = a.data + static_cast<size_t>(b) * n * plane + p;
+      const size_t row = static_cast<size_t>(b) * n * plane;
       for (int c = 0; c < n; ++c) {
-        const V e = Load<kFull>(row + c * plane, count) + hu[c] + hv[b];
+        const V e = LoadD<kFull, kPlain>(data, row + c * plane, count) + hu[c] + hv[b];
         const VI better = e < best;
         best = better ? e : best;
         bu = better ? SplatI(c) : bu;
@@ -264,7 +298,7 @@ void DistancesEntry(const bp_kernels::DistanceArgs& args) {
       acc = _mm256_add_epi64(acc, _mm256_sad_epu8(a[i], _mm256_loadu_si256(b + i)));
     const __m128i s = _mm_add_epi64(_mm256_castsi256_si128(acc), _mm256_extracti128_si256(acc, 1));
     args.out[k * args.out_stride] =
-        static_cast<float>(_mm_cvtsi128_si32(s) + _mm_extract_epi16(s, 4));
+        static_cast<unsigned short>(_mm_cvtsi128_si32(s) + _mm_extract_epi16(s, 4));
   }
 #else
   __m128i a[8];
@@ -275,7 +309,7 @@ void DistancesEntry(const bp_kernels::DistanceArgs& args) {
     for (int i = 1; i < 8; ++i)
       acc = _mm_add_epi64(acc, _mm_sad_epu8(a[i], _mm_loadu_si128(b + i)));
     args.out[k * args.out_stride] =
-        static_cast<float>(_mm_cvtsi128_si32(acc) + _mm_extract_epi16(acc, 4));
+        static_cast<unsigned short>(_mm_cvtsi128_si32(acc) + _mm_extract_epi16(acc, 4));
   }
 #endif
 }
@@ -313,11 +347,15 @@ struct BeliefF {
 };
 template <int kN>
 struct CrossF {
-  static void Run(const bp_kernels::CrossArgs& a, size_t p0, size_t p1) { CrossT<kN>(a, p0, p1); }
+  static void Run(const bp_kernels::CrossArgs& a, size_t p0, size_t p1) {
+    IsPlain(a.data) ? CrossT<kN, true>(a, p0, p1) : CrossT<kN, false>(a, p0, p1);
+  }
 };
 template <int kN>
 struct DecodeF {
-  static void Run(const bp_kernels::DecodeArgs& a, size_t p0, size_t p1) { DecodeT<kN>(a, p0, p1); }
+  static void Run(const bp_kernels::DecodeArgs& a, size_t p0, size_t p1) {
+    IsPlain(a.data) ? DecodeT<kN, true>(a, p0, p1) : DecodeT<kN, false>(a, p0, p1);
+  }
 };
 
 void SweepEntry(const bp_kernels::SweepArgs& a, int x0, int x1) {

@@ -248,7 +248,8 @@ class DualLayerSolver {
     a.plane = p_;
     a.eta = pb_.eta;
     a.radius = pb_.radius;
-    a.data = pb_.data_cost;
+    a.data = {pb_.data_cost, pb_.data_weight,
+              pb_.data_cap > 0 ? pb_.data_cap : std::numeric_limits<float>::infinity()};
     a.centre = centre_[from].data();
     for (int d = 0; d < 4; ++d) a.spatial[d] = msg_[from][d]->data();
     a.to_v = to_layer == 1;
@@ -269,7 +270,8 @@ class DualLayerSolver {
     a.plane = p_;
     a.eta = pb_.eta;
     a.radius = pb_.radius;
-    a.data = pb_.data_cost;
+    a.data = {pb_.data_cost, pb_.data_weight,
+              pb_.data_cap > 0 ? pb_.data_cap : std::numeric_limits<float>::infinity()};
     for (int layer = 0; layer < 2; ++layer) {
       a.centre[layer] = centre_[layer].data();
       for (int d = 0; d < 4; ++d) a.spatial[layer][d] = msg_[layer][d]->data();
@@ -303,13 +305,19 @@ BpSolution SolveDualLayerBp(const BpProblem& pb, const FeedbackStage* stage, dou
   RIVAGE_CHECK(pb.data_cost != nullptr, "dual-layer BP: no data cost");
   RIVAGE_CHECK(pb.alpha >= 0 && pb.truncation >= 0 && pb.eta >= 0,
                "dual-layer BP: alpha, d and eta must be >= 0");
+  RIVAGE_CHECK(pb.data_cap >= 0, "dual-layer BP: the data cap must be >= 0");
   DualLayerSolver solver(pb, ws);
   return solver.Solve(stage, begin, end);
 }
 
+float BpProblem::DataCost(size_t p, int k) const {
+  float c = data_cost[static_cast<size_t>(k) * width * height + p];
+  if (data_cap > 0) c = std::min(c, data_cap);
+  return data_weight != nullptr ? data_weight[p] * c : c;
+}
+
 double DualLayerEnergy(const BpProblem& pb, const int* lu, const int* lv) {
   const int w = pb.width, h = pb.height, n = pb.num_labels(), r = pb.radius;
-  const size_t plane = static_cast<size_t>(w) * h;
   auto cu = [&](int p) { return (pb.centre_u ? pb.centre_u[p] : 0) + lu[p] - r; };
   auto cv = [&](int p) { return (pb.centre_v ? pb.centre_v[p] : 0) + lv[p] - r; };
   auto smooth = [&](int a, int b) {
@@ -321,7 +329,7 @@ double DualLayerEnergy(const BpProblem& pb, const int* lu, const int* lv) {
     for (int x = 0; x < w; ++x) {
       const int p = y * w + x;
       const int u = cu(p), v = cv(p);
-      row_sum += pb.data_cost[static_cast<size_t>(lv[p] * n + lu[p]) * plane + p];
+      row_sum += pb.DataCost(p, lv[p] * n + lu[p]);
       row_sum += pb.eta * static_cast<float>(std::abs(u) + std::abs(v));
       if (x + 1 < w) row_sum += smooth(u, cu(p + 1)) + smooth(v, cv(p + 1));
       if (y + 1 < h) row_sum += smooth(u, cu(p + w)) + smooth(v, cv(p + w));

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/flow/huge_page_allocator.h"
@@ -21,9 +23,15 @@ struct BpProblem {
   int width = 0;
   int height = 0;
   int radius = 0;  // num_labels = 2 * radius + 1 per layer
-  // D_p(l_u, l_v) at data_cost[(l_v * n + l_u) * width * height + p], n = num_labels: one
-  // plane of pixels per label pair, so that SIMD lanes run over neighbouring pixels.
-  const float* data_cost = nullptr;
+  // D_p(l_u, l_v) = weight_p · min(c, cap) with the integer cost c (a SIFT L1 distance: at
+  // most 128·255) at data_cost[(l_v * n + l_u) * width * height + p], n = num_labels: one
+  // plane of pixels per label pair, so that SIMD lanes run over neighbouring pixels, in 16
+  // bits to halve the memory the solver streams through.
+  const uint16_t* data_cost = nullptr;
+  const float* data_weight = nullptr;  // per pixel; null means 1 everywhere
+  float data_cap = 0.0f;               // 0 means none
+  // D_p(l_u, l_v) for label pair k = l_v * n + l_u, exactly as the solver computes it.
+  float DataCost(size_t p, int k) const;
   // Per-pixel window centres (displacements); null means all zero.
   const int* centre_u = nullptr;
   const int* centre_v = nullptr;
@@ -59,7 +67,7 @@ struct BpWorkspace {
   std::vector<float, HugePageAllocator<float>> buffers[kBuffers];
   // Per thread: a band of rows of the horizontal sweep, transposed (a few MB).
   std::vector<std::vector<float, HugePageAllocator<float>>> bands;
-  std::vector<float, HugePageAllocator<float>> data_cost;  // the caller's D_p(l_u, l_v)
+  std::vector<uint16_t, HugePageAllocator<uint16_t>> data_cost;  // the caller's costs
   // Reserves room for problems of up to `values` = pixels × labels per layer.
   void Reserve(size_t values) {
     for (auto& b : buffers) b.reserve(values);

@@ -31,16 +31,18 @@ cv::Mat MaskWeights(const cv::Mat& mask, int width, int height, float mask_weigh
   return w;
 }
 
-// D_p(l_u, l_v) = weight_p · min(‖a(p) − b(p + c_p + l − r)‖₁, cap), one plane of pixels per
-// label pair (dual_layer_bp.h). A match outside b costs the median in-image cost (the
-// release's rule), so borders neither attract nor repel.
+// The integer part of D_p(l_u, l_v) = weight_p · min(‖a(p) − b(p + c_p + l − r)‖₁, cap), one
+// plane of pixels per label pair (dual_layer_bp.h); the weights and the cap are applied by
+// the solver. A match outside b costs the median in-image cost (the release's rule), so
+// borders neither attract nor repel.
 void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int>& cu,
-                   const std::vector<int>& cv, int radius, const cv::Mat& weights, float cap,
-                   int threads, std::vector<float, HugePageAllocator<float>>* cost) {
+                   const std::vector<int>& cv, int radius, int threads,
+                   std::vector<uint16_t, HugePageAllocator<uint16_t>>* cost) {
+  constexpr uint16_t kOutside = 0xffff;  // above any distance (128 · 255)
   const int w = a.width, h = a.height, n = 2 * radius + 1, nn = n * n;
   const size_t plane = static_cast<size_t>(w) * h;
   cost->resize(plane * nn);
-  float* out = cost->data();
+  uint16_t* out = cost->data();
   const bp_kernels::Kernels& kernels = bp_kernels::BestKernels();
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads) if (threads > 1)
   for (int y = 0; y < h; ++y) {
@@ -50,15 +52,12 @@ void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int
       const int bx0 = x + cu[p] - radius, by0 = y + cv[p] - radius;
       for (int lv = 0; lv < n; ++lv) {
         const int by = by0 + lv;
-        float* o = out + static_cast<size_t>(lv) * n * plane + p;
-        if (by < 0 || by >= b.height) {
-          for (int lu = 0; lu < n; ++lu) o[lu * plane] = -1.0f;
-          continue;
-        }
+        uint16_t* o = out + static_cast<size_t>(lv) * n * plane + p;
         // Labels whose match falls inside b: [lu0, lu1).
-        const int lu0 = std::clamp(-bx0, 0, n), lu1 = std::clamp(b.width - bx0, lu0, n);
-        for (int lu = 0; lu < lu0; ++lu) o[lu * plane] = -1.0f;
-        for (int lu = lu1; lu < n; ++lu) o[lu * plane] = -1.0f;
+        const int lu0 = by < 0 || by >= b.height ? n : std::clamp(-bx0, 0, n);
+        const int lu1 = std::clamp(b.width - bx0, lu0, n);
+        for (int lu = 0; lu < lu0; ++lu) o[lu * plane] = kOutside;
+        for (int lu = lu1; lu < n; ++lu) o[lu * plane] = kOutside;
         if (lu1 > lu0) {
           bp_kernels::DistanceArgs args;
           args.a = da;
@@ -73,44 +72,30 @@ void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int
   }
   // Median of in-image costs from a regular sample (8k values estimate it well), taken in
   // pixel-major order (pixel, then label pair).
-  std::vector<float> sample;
+  std::vector<uint16_t> sample;
   const size_t total = cost->size(), step = std::max<size_t>(1, total / 8192);
   sample.reserve(total / step + 1);
   for (size_t i = 0; i < total; i += step) {
-    const float c = out[(i % nn) * plane + i / nn];
-    if (c >= 0) sample.push_back(c);
+    const uint16_t c = out[(i % nn) * plane + i / nn];
+    if (c != kOutside) sample.push_back(c);
   }
-  float median = 0;
+  uint16_t median = 0;
   if (!sample.empty()) {
     std::nth_element(sample.begin(), sample.begin() + sample.size() / 2, sample.end());
     median = sample[sample.size() / 2];
   }
-  const bool weighted = !weights.empty();
-  if (!weighted && cap <= 0) {  // only the outside entries change
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        const size_t p = static_cast<size_t>(y) * w + x;
-        if (x + cu[p] - radius >= 0 && x + cu[p] + radius < b.width && y + cv[p] - radius >= 0 &&
-            y + cv[p] + radius < b.height) {
-          continue;  // the whole window lies inside b
-        }
-        for (int i = 0; i < nn; ++i) {
-          float& o = out[i * plane + p];
-          o = o < 0 ? median : o;
-        }
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const size_t p = static_cast<size_t>(y) * w + x;
+      if (x + cu[p] - radius >= 0 && x + cu[p] + radius < b.width && y + cv[p] - radius >= 0 &&
+          y + cv[p] + radius < b.height) {
+        continue;  // the whole window lies inside b
       }
-    }
-    return;
-  }
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-  for (int i = 0; i < nn; ++i) {
-    float* o = out + i * plane;
-    for (size_t p = 0; p < plane; ++p) {
-      const float wt = weighted ? weights.ptr<float>(p / w)[p % w] : 1.0f;
-      float c = o[p] < 0 ? median : o[p];
-      if (cap > 0) c = std::min(c, cap);
-      o[p] = wt * c;
+      for (int i = 0; i < nn; ++i) {
+        uint16_t& o = out[i * plane + p];
+        if (o == kOutside) o = median;
+      }
     }
   }
 }
@@ -171,13 +156,16 @@ void RunBoth(bool parallel, F1&& f1, F2&& f2) {
 // One level's energy as the solver and SiftFlowEnergyOf both see it: the options'
 // smoothness over a window of `radius` around the per-pixel centres; `eta` is the level's
 // small-displacement weight (doubled per coarser level by the solver).
-BpProblem LevelProblem(const SiftFlowOptions& options, int w, int h, int radius, const float* cost,
-                       const int* centre_u, const int* centre_v, float eta) {
+BpProblem LevelProblem(const SiftFlowOptions& options, int w, int h, int radius,
+                       const uint16_t* cost, const cv::Mat& weights, const int* centre_u,
+                       const int* centre_v, float eta) {
   BpProblem pb;
   pb.width = w;
   pb.height = h;
   pb.radius = radius;
   pb.data_cost = cost;
+  pb.data_weight = weights.empty() ? nullptr : weights.ptr<float>();
+  pb.data_cap = options.data_truncation;
   pb.centre_u = centre_u;
   pb.centre_v = centre_v;
   pb.alpha = options.alpha;
@@ -252,7 +240,7 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
     max_cost = std::max(max_cost, pixels * n * n);
   }
   workspace.Reserve(max_values);
-  std::vector<float, HugePageAllocator<float>>& cost = workspace.data_cost;
+  std::vector<uint16_t, HugePageAllocator<uint16_t>>& cost = workspace.data_cost;
   cost.reserve(max_cost);
   for (int k = levels - 1; k >= first_level; --k) {
     Timer level_timer;
@@ -267,10 +255,10 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
     }
     const int radius = options.RadiusAt(k, levels);
     weights = MaskWeights(mask, w, h, options.mask_weight);
-    BuildDataCost(sa, sb, cu, cv, radius, weights, options.data_truncation, threads, &cost);
+    BuildDataCost(sa, sb, cu, cv, radius, threads, &cost);
     if (stage != nullptr) stage->ThrowIfCancelled();
 
-    pb = LevelProblem(options, w, h, radius, cost.data(), cu.data(), cv.data(),
+    pb = LevelProblem(options, w, h, radius, cost.data(), weights, cu.data(), cv.data(),
                       options.eta * static_cast<float>(1 << k));
     pb.iterations = k == levels - 1 ? options.top_iterations : options.lower_iterations;
     pb.tolerance = options.tolerance;
@@ -299,8 +287,7 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
     if (k == first_level) {
       const int n = pb.num_labels();
       double data = 0;
-      for (int p = 0; p < w * h; ++p)
-        data += cost[static_cast<size_t>(sol.label_v[p] * n + sol.label_u[p]) * w * h + p];
+      for (int p = 0; p < w * h; ++p) data += pb.DataCost(p, sol.label_v[p] * n + sol.label_u[p]);
       result.data_energy = data;
     }
     work_done += level_work;
@@ -390,13 +377,12 @@ double SiftFlowEnergyOf(const SiftImage& a, const SiftImage& b, const cv::Mat& f
   // solver's data term; only the out-of-image cost (median over the windows) can differ a
   // little, the solver's windows being centred on the coarser flow instead.
   const int r = options.RadiusAt(0, options.pyramid_levels);
-  std::vector<float, HugePageAllocator<float>> cost;
+  std::vector<uint16_t, HugePageAllocator<uint16_t>> cost;
   const cv::Mat weights = MaskWeights(mask, w, h, options.mask_weight);
-  BuildDataCost(a, b, cu, cv, r, weights, options.data_truncation,
-                flow_internal::ResolveThreads(options.num_threads), &cost);
+  BuildDataCost(a, b, cu, cv, r, flow_internal::ResolveThreads(options.num_threads), &cost);
   std::fill(zero.begin(), zero.end(), r);
   const BpProblem pb =
-      LevelProblem(options, w, h, r, cost.data(), cu.data(), cv.data(), options.eta);
+      LevelProblem(options, w, h, r, cost.data(), weights, cu.data(), cv.data(), options.eta);
   return DualLayerEnergy(pb, zero.data(), zero.data());
 }
 

@@ -41,7 +41,7 @@ double WinnerTakeAll(const BpProblem& pb) {
   for (int i = 0; i < p; ++i) {
     int best = 0;
     for (int k = 1; k < n * n; ++k) {
-      if (pb.data_cost[k * p + i] < pb.data_cost[best * p + i]) best = k;
+      if (pb.DataCost(i, k) < pb.DataCost(i, best)) best = k;
     }
     lu[i] = best % n;
     lv[i] = best / n;
@@ -57,7 +57,7 @@ double IcmMinimum(const BpProblem& pb) {
   for (int i = 0; i < p; ++i) {
     int best = 0;
     for (int k = 1; k < n * n; ++k) {
-      if (pb.data_cost[k * p + i] < pb.data_cost[best * p + i]) best = k;
+      if (pb.DataCost(i, k) < pb.DataCost(i, best)) best = k;
     }
     lu[i] = best % n;
     lv[i] = best / n;
@@ -85,10 +85,10 @@ double IcmMinimum(const BpProblem& pb) {
   return e;
 }
 
-std::vector<float> RandomCosts(int pixels, int n, bool separable, uint32_t seed, float scale) {
+std::vector<uint16_t> RandomCosts(int pixels, int n, bool separable, uint32_t seed, float scale) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> dist(0.0f, scale);
-  std::vector<float> cost(static_cast<size_t>(pixels) * n * n);
+  std::vector<uint16_t> cost(static_cast<size_t>(pixels) * n * n);
   for (int p = 0; p < pixels; ++p) {
     std::vector<float> cu(n), cv(n);
     for (auto& c : cu) c = std::round(dist(rng));
@@ -96,14 +96,14 @@ std::vector<float> RandomCosts(int pixels, int n, bool separable, uint32_t seed,
     for (int lv = 0; lv < n; ++lv) {
       for (int lu = 0; lu < n; ++lu) {
         cost[static_cast<size_t>(lv * n + lu) * pixels + p] =
-            separable ? cu[lu] + cv[lv] : std::round(dist(rng));
+            static_cast<uint16_t>(separable ? cu[lu] + cv[lv] : std::round(dist(rng)));
       }
     }
   }
   return cost;
 }
 
-BpProblem Problem(int w, int h, int radius, const std::vector<float>& cost) {
+BpProblem Problem(int w, int h, int radius, const std::vector<uint16_t>& cost) {
   BpProblem pb;
   pb.width = w;
   pb.height = h;
@@ -121,7 +121,7 @@ BpProblem Problem(int w, int h, int radius, const std::vector<float>& cost) {
 // exact: it must find the exhaustive minimum.
 TEST(DualLayerBp, ChainMatchesExhaustiveMinimum) {
   for (uint32_t seed = 1; seed <= 6; ++seed) {
-    const std::vector<float> cost = RandomCosts(4, 5, /*separable=*/true, seed, 20.0f);
+    const std::vector<uint16_t> cost = RandomCosts(4, 5, /*separable=*/true, seed, 20.0f);
     const BpProblem pb = Problem(4, 1, 2, cost);
     const BpSolution sol = SolveDualLayerBp(pb);
     EXPECT_NEAR(sol.energy, ExhaustiveMinimum(pb), 1e-3) << "seed " << seed;
@@ -132,7 +132,7 @@ TEST(DualLayerBp, ChainMatchesExhaustiveMinimum) {
 // The same with per-pixel window centres: exercises the shifted distance transform.
 TEST(DualLayerBp, ChainWithMovingWindowsMatchesExhaustiveMinimum) {
   for (uint32_t seed = 11; seed <= 16; ++seed) {
-    const std::vector<float> cost = RandomCosts(4, 5, true, seed, 20.0f);
+    const std::vector<uint16_t> cost = RandomCosts(4, 5, true, seed, 20.0f);
     std::mt19937 rng(seed);
     std::vector<int> cu(4), cv(4);
     for (auto& c : cu) c = static_cast<int>(rng() % 9) - 4;
@@ -156,7 +156,7 @@ TEST(DualLayerBp, ChainWithMovingWindowsMatchesExhaustiveMinimum) {
 TEST(DualLayerBp, BeatsNaiveReferenceOnTinyGrids) {
   double bp_total = 0, icm_total = 0, exact_total = 0;
   for (uint32_t seed = 21; seed <= 30; ++seed) {
-    const std::vector<float> cost = RandomCosts(4, 3, /*separable=*/false, seed, 25.0f);
+    const std::vector<uint16_t> cost = RandomCosts(4, 3, /*separable=*/false, seed, 25.0f);
     const BpProblem pb = Problem(2, 2, 1, cost);
     const double bp = SolveDualLayerBp(pb).energy;
     const double icm = IcmMinimum(pb);
@@ -176,13 +176,13 @@ TEST(DualLayerBp, SmoothnessFillsInAmbiguousPixels) {
   // 12×1 chain: every pixel prefers u-label 3 weakly, except a middle pixel with a stronger
   // (but isolated) preference for 0: the smoothness cost must override it.
   const int w = 12, n = 5;
-  std::vector<float> cost(static_cast<size_t>(w) * n * n);
+  std::vector<uint16_t> cost(static_cast<size_t>(w) * n * n);
   for (int p = 0; p < w; ++p) {
     for (int lv = 0; lv < n; ++lv) {
       for (int lu = 0; lu < n; ++lu) {
         float c = (lu == 3 ? 0.0f : 4.0f) + (lv == 2 ? 0.0f : 4.0f);
         if (p == 6) c = (lu == 0 ? 0.0f : 5.0f) + (lv == 2 ? 0.0f : 4.0f);
-        cost[static_cast<size_t>(lv * n + lu) * w + p] = c;
+        cost[static_cast<size_t>(lv * n + lu) * w + p] = static_cast<uint16_t>(c);
       }
     }
   }
@@ -195,8 +195,8 @@ TEST(DualLayerBp, SmoothnessFillsInAmbiguousPixels) {
 }
 
 TEST(DualLayerBp, WorkspaceReuseGivesTheSameResult) {
-  const std::vector<float> big = RandomCosts(30, 5, false, 41, 30.0f);
-  const std::vector<float> small = RandomCosts(6, 3, false, 42, 30.0f);
+  const std::vector<uint16_t> big = RandomCosts(30, 5, false, 41, 30.0f);
+  const std::vector<uint16_t> small = RandomCosts(6, 3, false, 42, 30.0f);
   const BpProblem pa = Problem(6, 5, 2, big), pb = Problem(3, 2, 1, small);
   BpWorkspace ws;
   const BpSolution a1 = SolveDualLayerBp(pa, nullptr, 0, 1, &ws);
@@ -211,14 +211,14 @@ TEST(DualLayerBp, WorkspaceReuseGivesTheSameResult) {
 
 // The SSE2 and AVX2 kernels, on one thread or two, must give the same bits: windows that move
 // per pixel (shifted distance transforms), rows that are not a multiple of the lanes, label
-// counts with a compiled kernel (7) and without one (15).
+// counts with a compiled kernel (7) and without one (15), plain and weighted, capped data.
 TEST(DualLayerBp, InstructionSetsAndThreadsAgreeBitForBit) {
   struct Case {
     int w, h, radius;
   };
   for (const Case c : {Case{61, 47, 3}, Case{19, 13, 7}}) {
     const int pixels = c.w * c.h, n = 2 * c.radius + 1;
-    const std::vector<float> cost = RandomCosts(pixels, n, false, 77, 40.0f);
+    const std::vector<uint16_t> cost = RandomCosts(pixels, n, false, 77, 40.0f);
     std::mt19937 rng(78);
     std::vector<int> cu(pixels), cv(pixels);
     for (int p = 0; p < pixels; ++p) {  // smooth-ish centres with steps, as an upsampled flow
@@ -229,6 +229,13 @@ TEST(DualLayerBp, InstructionSetsAndThreadsAgreeBitForBit) {
     pb.centre_u = cu.data();
     pb.centre_v = cv.data();
     pb.iterations = 12;
+    // The second case weights and caps the data term (the shore mask's path).
+    std::vector<float> weight(pixels);
+    for (auto& wt : weight) wt = 1.0f + static_cast<float>(rng() % 64) / 128.0f;
+    if (c.radius == 7) {
+      pb.data_weight = weight.data();
+      pb.data_cap = 33.5f;
+    }
     pb.kernels = &bp_kernels::Sse2Kernels();
     const BpSolution reference = SolveDualLayerBp(pb);
     EXPECT_LT(reference.energy, WinnerTakeAll(pb));
@@ -250,7 +257,7 @@ TEST(DualLayerBp, InstructionSetsAndThreadsAgreeBitForBit) {
 }
 
 TEST(DualLayerBp, CancelThrows) {
-  const std::vector<float> cost = RandomCosts(16, 5, false, 5, 10.0f);
+  const std::vector<uint16_t> cost = RandomCosts(16, 5, false, 5, 10.0f);
   const BpProblem pb = Problem(4, 4, 2, cost);
   Feedback feedback;
   feedback.Cancel();
