@@ -318,25 +318,41 @@ float BpProblem::DataCost(size_t p, int k) const {
 
 double DualLayerEnergy(const BpProblem& pb, const int* lu, const int* lv) {
   const int w = pb.width, h = pb.height, n = pb.num_labels(), r = pb.radius;
-  auto cu = [&](int p) { return (pb.centre_u ? pb.centre_u[p] : 0) + lu[p] - r; };
-  auto cv = [&](int p) { return (pb.centre_v ? pb.centre_v[p] : 0) + lv[p] - r; };
+  const size_t plane = static_cast<size_t>(w) * h;
+  // Displacements of two rows at a time (this one and the next), for the neighbour terms.
+  std::vector<int> u(2 * static_cast<size_t>(w)), v(u.size());
+  auto fill = [&](int y, int* ru, int* rv) {
+    for (int x = 0; x < w; ++x) {
+      const size_t p = static_cast<size_t>(y) * w + x;
+      ru[x] = (pb.centre_u ? pb.centre_u[p] : 0) + lu[p] - r;
+      rv[x] = (pb.centre_v ? pb.centre_v[p] : 0) + lv[p] - r;
+    }
+  };
   auto smooth = [&](int a, int b) {
     return std::min(pb.alpha * static_cast<float>(std::abs(a - b)), pb.truncation);
   };
-  double total = 0.0;
+  // Every term is a float and, for the energies SIFT Flow meets, every partial sum is exact in
+  // double, so four accumulators (no chain of dependent adds) give the plain sum's value.
+  double acc[4] = {0, 0, 0, 0};
+  fill(0, u.data(), v.data());
   for (int y = 0; y < h; ++y) {
-    double row_sum = 0.0;
+    int* ru = u.data() + (y % 2) * w;
+    int* rv = v.data() + (y % 2) * w;
+    int* du = u.data() + ((y + 1) % 2) * w;
+    int* dv = v.data() + ((y + 1) % 2) * w;
+    if (y + 1 < h) fill(y + 1, du, dv);
     for (int x = 0; x < w; ++x) {
-      const int p = y * w + x;
-      const int u = cu(p), v = cv(p);
-      row_sum += pb.DataCost(p, lv[p] * n + lu[p]);
-      row_sum += pb.eta * static_cast<float>(std::abs(u) + std::abs(v));
-      if (x + 1 < w) row_sum += smooth(u, cu(p + 1)) + smooth(v, cv(p + 1));
-      if (y + 1 < h) row_sum += smooth(u, cu(p + w)) + smooth(v, cv(p + w));
+      const size_t p = static_cast<size_t>(y) * w + x;
+      float c = pb.data_cost[static_cast<size_t>(lv[p] * n + lu[p]) * plane + p];
+      if (pb.data_cap > 0) c = std::min(c, pb.data_cap);
+      if (pb.data_weight != nullptr) c = pb.data_weight[p] * c;
+      acc[0] += c;
+      acc[1] += pb.eta * static_cast<float>(std::abs(ru[x]) + std::abs(rv[x]));
+      if (x + 1 < w) acc[2] += smooth(ru[x], ru[x + 1]) + smooth(rv[x], rv[x + 1]);
+      if (y + 1 < h) acc[3] += smooth(ru[x], du[x]) + smooth(rv[x], dv[x]);
     }
-    total += row_sum;
   }
-  return total;
+  return (acc[0] + acc[1]) + (acc[2] + acc[3]);
 }
 
 }  // namespace rivage
