@@ -77,7 +77,13 @@ class DualLayerSolver {
     for (int layer = 0; layer < 2; ++layer) {
       for (int d = 0; d < 4; ++d) {
         msg_[layer][d] = &ws_->buffers[layer * 4 + d];
-        msg_[layer][d]->assign(size, 0.0f);
+        // Read before they are first written: every message of v (the first cross message
+        // reads them) and u's vertical ones (u's first horizontal sweep reads them).
+        if (layer == 1 || d == kFromUp || d == kFromDown) {
+          msg_[layer][d]->assign(size, 0.0f);
+        } else {
+          msg_[layer][d]->resize(size);
+        }
       }
       centre_[layer].assign(p_, 0);
       const int* c = layer == 0 ? pb.centre_u : pb.centre_v;
