@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <future>
 #include <string>
 #include <vector>
 
@@ -122,14 +123,17 @@ int RunRegister(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   const std::string path_a = args.positional()[0], path_b = args.positional()[1];
-  cv::Mat a = ReadInput(path_a, ImageMode::kColor);
-  cv::Mat b = ReadInput(path_b, ImageMode::kColor);
-  if (args.Has("size")) {
-    int w = 0, h = 0;
-    ParseSize(args.Get("size"), &w, &h);
-    a = ResizeArea(a, w, h);
-    b = ResizeArea(b, w, h);
-  } else if (a.size() != b.size()) {
+  int w = 0, h = 0;
+  if (args.Has("size")) ParseSize(args.Get("size"), &w, &h);
+  // The two images are decoded (and resized) on two threads: part of every run's fixed cost.
+  auto load = [&](const std::string& path) {
+    cv::Mat image = ReadInput(path, ImageMode::kColor);
+    return w > 0 ? ResizeArea(image, w, h) : image;
+  };
+  std::future<cv::Mat> loading_b = std::async(std::launch::async, load, path_b);
+  cv::Mat a = load(path_a);
+  cv::Mat b = loading_b.get();
+  if (w == 0 && a.size() != b.size()) {
     throw Error(StringPrintf("%s is %dx%d but %s is %dx%d: give --size WxH to register them",
                              path_a.c_str(), a.cols, a.rows, path_b.c_str(), b.cols, b.rows));
   }
@@ -165,13 +169,18 @@ int RunRegister(int argc, char** argv) {
     result = ComputeSiftFlow(a, b, mask, options, &feedback);
     if (!quiet) bar.Finish();
   }
-  const cv::Mat warped = WarpByFlow(b, result.flow);
+  // The outputs, on two threads: the warp and what shows it, then the rest.
+  cv::Mat warped;
+  std::future<void> writing = std::async(std::launch::async, [&] {
+    warped = WarpByFlow(b, result.flow);
+    WriteImage(JoinPath(out, "warped.png"), warped);
+    WriteFlickerGif(JoinPath(out, "flicker.gif"), {a, warped}, 50);
+  });
   WriteFlo(JoinPath(out, "flow.flo"), result.flow);
-  WriteImage(JoinPath(out, "warped.png"), warped);
   // Full scale 4000: a poor match of two unit-norm 128-D descriptors scaled by 255.
   WriteImage(JoinPath(out, "cost.png"), CostToImage(result.cost, 4000.0f));
   if (!result.consistency.empty()) WriteImage(JoinPath(out, "consistency.png"), result.consistency);
-  WriteFlickerGif(JoinPath(out, "flicker.gif"), {a, warped}, 50);
+  writing.get();
 
   std::vector<BenchRow> rows;
   if (args.Flag("bench")) {
