@@ -104,6 +104,9 @@ struct Kernels {
   void (*cross)(const CrossArgs&, size_t p0, size_t p1);
   void (*decode)(const DecodeArgs&, size_t p0, size_t p1);
   void (*distances)(const DistanceArgs&);
+  // dst[x * dst_stride + y] = src[y * src_stride + x] for a w × h block (lanes × lanes tiles).
+  void (*transpose)(const float* src, int w, int h, size_t src_stride, float* dst,
+                    size_t dst_stride);
 };
 
 const Kernels& Sse2Kernels();

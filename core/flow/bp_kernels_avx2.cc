@@ -18,7 +18,8 @@ const Kernels& Avx2Kernels() {
                                avx2::BeliefEntry,
                                avx2::CrossEntry,
                                avx2::DecodeEntry,
-                               avx2::DistancesEntry};
+                               avx2::DistancesEntry,
+                               avx2::TransposeEntry};
   return kernels;
 }
 

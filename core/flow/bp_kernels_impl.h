@@ -314,6 +314,51 @@ void DistancesEntry(const bp_kernels::DistanceArgs& args) {
 #endif
 }
 
+// One lanes × lanes tile in registers (AVX2: 8 × 8 with unpacks, shuffles and lane swaps;
+// SSE2: 4 × 4), the edges element by element.
+void TransposeEntry(const float* src, int w, int h, size_t ss, float* dst, size_t ds) {
+  int y = 0;
+  for (; y + kL <= h; y += kL) {
+    int x = 0;
+    for (; x + kL <= w; x += kL) {
+      const float* s = src + y * ss + x;
+      float* d = dst + x * ds + y;
+#if RIVAGE_BP_LANES == 8
+      __m256 r[8], t[8], u[8];
+      for (int i = 0; i < 8; ++i) r[i] = _mm256_loadu_ps(s + i * ss);
+      for (int i = 0; i < 8; i += 2) {
+        t[i] = _mm256_unpacklo_ps(r[i], r[i + 1]);
+        t[i + 1] = _mm256_unpackhi_ps(r[i], r[i + 1]);
+      }
+      for (int i = 0; i < 8; i += 4) {
+        u[i] = _mm256_shuffle_ps(t[i], t[i + 2], 0x44);
+        u[i + 1] = _mm256_shuffle_ps(t[i], t[i + 2], 0xee);
+        u[i + 2] = _mm256_shuffle_ps(t[i + 1], t[i + 3], 0x44);
+        u[i + 3] = _mm256_shuffle_ps(t[i + 1], t[i + 3], 0xee);
+      }
+      for (int i = 0; i < 4; ++i) {
+        _mm256_storeu_ps(d + i * ds, _mm256_permute2f128_ps(u[i], u[i + 4], 0x20));
+        _mm256_storeu_ps(d + (i + 4) * ds, _mm256_permute2f128_ps(u[i], u[i + 4], 0x31));
+      }
+#else
+      __m128 r0 = _mm_loadu_ps(s), r1 = _mm_loadu_ps(s + ss), r2 = _mm_loadu_ps(s + 2 * ss),
+             r3 = _mm_loadu_ps(s + 3 * ss);
+      _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+      _mm_storeu_ps(d, r0);
+      _mm_storeu_ps(d + ds, r1);
+      _mm_storeu_ps(d + 2 * ds, r2);
+      _mm_storeu_ps(d + 3 * ds, r3);
+#endif
+    }
+    for (; x < w; ++x) {
+      for (int k = 0; k < kL; ++k) dst[x * ds + y + k] = src[(y + k) * ss + x];
+    }
+  }
+  for (; y < h; ++y) {
+    for (int x = 0; x < w; ++x) dst[x * ds + y] = src[y * ss + x];
+  }
+}
+
 // Run-time label count → compile-time one (unrolled loops) for the windows SIFT Flow uses.
 template <template <int> class F, typename... Args>
 inline void Dispatch(int n, Args&&... args) {

@@ -17,7 +17,8 @@ const Kernels& Sse2Kernels() {
                                sse2::BeliefEntry,
                                sse2::CrossEntry,
                                sse2::DecodeEntry,
-                               sse2::DistancesEntry};
+                               sse2::DistancesEntry,
+                               sse2::TransposeEntry};
   return kernels;
 }
 

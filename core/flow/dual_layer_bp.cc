@@ -1,7 +1,5 @@
 #include "core/flow/dual_layer_bp.h"
 
-#include <xmmintrin.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -19,42 +17,6 @@ namespace {
 constexpr int kMaxLabels = 161;  // radius 80
 
 using Buffer = std::vector<float, HugePageAllocator<float>>;
-
-// dst = srcᵀ for one plane: src has h rows of w floats, dst w rows of h.
-void TransposePlane(const float* src, int w, int h, float* dst) {
-  constexpr int kTile = 32;  // tiles that stay in L1 while read by rows and written by columns
-  for (int y0 = 0; y0 < h; y0 += kTile) {
-    const int y1 = std::min(h, y0 + kTile);
-    for (int x0 = 0; x0 < w; x0 += kTile) {
-      const int x1 = std::min(w, x0 + kTile);
-      int y = y0;
-      for (; y + 4 <= y1; y += 4) {
-        int x = x0;
-        for (; x + 4 <= x1; x += 4) {
-          __m128 r0 = _mm_loadu_ps(src + static_cast<size_t>(y) * w + x);
-          __m128 r1 = _mm_loadu_ps(src + static_cast<size_t>(y + 1) * w + x);
-          __m128 r2 = _mm_loadu_ps(src + static_cast<size_t>(y + 2) * w + x);
-          __m128 r3 = _mm_loadu_ps(src + static_cast<size_t>(y + 3) * w + x);
-          _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
-          _mm_storeu_ps(dst + static_cast<size_t>(x) * h + y, r0);
-          _mm_storeu_ps(dst + static_cast<size_t>(x + 1) * h + y, r1);
-          _mm_storeu_ps(dst + static_cast<size_t>(x + 2) * h + y, r2);
-          _mm_storeu_ps(dst + static_cast<size_t>(x + 3) * h + y, r3);
-        }
-        for (; x < x1; ++x) {
-          for (int k = 0; k < 4; ++k) {
-            dst[static_cast<size_t>(x) * h + y + k] = src[static_cast<size_t>(y + k) * w + x];
-          }
-        }
-      }
-      for (; y < y1; ++y) {
-        for (int x = x0; x < x1; ++x) {
-          dst[static_cast<size_t>(x) * h + y] = src[static_cast<size_t>(y) * w + x];
-        }
-      }
-    }
-  }
-}
 
 // Min-sum dual-layer BP on label planes. The per-pixel maths are the kernels'
 // (bp_kernels.h); this class owns the buffers, the order of the updates and the threads.
@@ -196,7 +158,7 @@ class DualLayerSolver {
       ba.out_origin = p0;
       k_.belief(ba, p0, p0 + plane);
       for (int l = 0; l < n_; ++l) {
-        TransposePlane(belief + l * plane, w_, rows, belief_t + l * plane);
+        k_.transpose(belief + l * plane, w_, rows, w_, belief_t + l * plane, rows);
         std::fill_n(left_t + l * plane, rows, 0.0f);  // nothing comes from left of x = 0...
         std::fill_n(right_t + l * plane + plane - rows, rows, 0.0f);  // ...or right of the end
       }
@@ -215,9 +177,10 @@ class DualLayerSolver {
       sa.backward = right_t;
       k_.sweep(sa, 0, rows);
       for (int l = 0; l < n_; ++l) {
-        TransposePlane(left_t + l * plane, rows, w_, msg_[layer][kFromLeft]->data() + l * p_ + p0);
-        TransposePlane(right_t + l * plane, rows, w_,
-                       msg_[layer][kFromRight]->data() + l * p_ + p0);
+        k_.transpose(left_t + l * plane, rows, w_, rows,
+                     msg_[layer][kFromLeft]->data() + l * p_ + p0, w_);
+        k_.transpose(right_t + l * plane, rows, w_, rows,
+                     msg_[layer][kFromRight]->data() + l * p_ + p0, w_);
       }
     }
   }
