@@ -1,6 +1,7 @@
 #include "app/cli/arg_parser.h"
 
 #include <cstdio>
+#include <exception>
 
 #include "core/util/error.h"
 #include "core/util/text.h"
@@ -125,6 +126,18 @@ int HandleParse(ArgParser& parser, int argc, char** argv) {
   }
   std::fprintf(stderr, "rivage-cli: %s\n\n%s", parser.error().c_str(), parser.Usage().c_str());
   return kExitUsage;
+}
+
+int RunGuarded(const char* name, int (*run)(int, char**), int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const Cancelled&) {
+    std::fprintf(stderr, "rivage-cli %s: cancelled\n", name);
+    return kExitCancelled;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rivage-cli %s: error: %s\n", name, e.what());
+    return kExitFailure;
+  }
 }
 
 }  // namespace rivage::cli

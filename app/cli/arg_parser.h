@@ -65,4 +65,8 @@ inline constexpr int kExitCancelled = 4;
 // Standard handling of Parse(): prints help or the usage error; returns -1 to continue.
 int HandleParse(ArgParser& parser, int argc, char** argv);
 
+// Runs one subcommand, turning its exceptions into a message on stderr and an exit code
+// (Cancelled: kExitCancelled, any other: kExitFailure).
+int RunGuarded(const char* name, int (*run)(int, char**), int argc, char** argv);
+
 }  // namespace rivage::cli

@@ -1,14 +1,38 @@
 // rivage-cli: batch tool for the Rivage pipeline (survey import, simulation, SLAM,
 // registration, ...). One subcommand per step; `rivage-cli CMD --help` documents each.
+#include <unistd.h>
+
+#include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstring>
-#include <exception>
+#include <string>
 
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
-#include "core/util/error.h"
 
 namespace {
+
+// `slam` is a program of its own next to this one, run in this process's place (as git runs
+// its subcommands): Ceres, OpenCV's video module and their dependencies (some 25 shared
+// libraries) then load only for SLAM instead of at every start of rivage-cli, where they
+// cost a registration ~15 ms.
+int RunSlamProgram(int argc, char** argv) {
+  char self[PATH_MAX];
+  const ssize_t len = readlink("/proc/self/exe", self, sizeof(self) - 1);
+  std::string program = "rivage-cli-slam";
+  if (len > 0) {
+    const std::string path(self, static_cast<size_t>(len));
+    program = path.substr(0, path.rfind('/') + 1) + program;
+  }
+  // argv[-1] is "slam": it becomes the program's name.
+  argv[-1] = program.data();
+  execv(program.c_str(), argv - 1);
+  std::fprintf(stderr, "rivage-cli slam: error: cannot run %s: %s\n", program.c_str(),
+               std::strerror(errno));
+  (void)argc;
+  return rivage::cli::kExitFailure;
+}
 
 struct Command {
   const char* name;
@@ -17,11 +41,16 @@ struct Command {
 };
 
 constexpr Command kCommands[] = {
-    {"info", "import a survey and summarise it (frames, images, flags, problems)", rivage::cli::RunInfo},
-    {"register", "register image B onto image A with SIFT Flow (flow, warp, cost, report)", rivage::cli::RunRegister},
-    {"simulate", "simulate lakeshore surveys across the seasons, with ground truth", rivage::cli::RunSimulate},
-    {"truth-flow", "write the true dense correspondence between two simulated frames (.flo)", rivage::cli::RunTruthFlow},
-    {"slam", "visual SLAM over a survey: optimised poses, landmarks, shore map, report", rivage::cli::RunSlam},
+    {"info", "import a survey and summarise it (frames, images, flags, problems)",
+     rivage::cli::RunInfo},
+    {"register", "register image B onto image A with SIFT Flow (flow, warp, cost, report)",
+     rivage::cli::RunRegister},
+    {"simulate", "simulate lakeshore surveys across the seasons, with ground truth",
+     rivage::cli::RunSimulate},
+    {"truth-flow", "write the true dense correspondence between two simulated frames (.flo)",
+     rivage::cli::RunTruthFlow},
+    {"slam", "visual SLAM over a survey: optimised poses, landmarks, shore map, report",
+     RunSlamProgram},
 };
 
 void PrintHelp() {
@@ -46,15 +75,7 @@ int main(int argc, char** argv) {
   }
   for (const Command& c : kCommands) {
     if (std::strcmp(argv[1], c.name) != 0) continue;
-    try {
-      return c.run(argc - 2, argv + 2);
-    } catch (const rivage::Cancelled&) {
-      std::fprintf(stderr, "rivage-cli %s: cancelled\n", c.name);
-      return rivage::cli::kExitCancelled;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "rivage-cli %s: error: %s\n", c.name, e.what());
-      return rivage::cli::kExitFailure;
-    }
+    return rivage::cli::RunGuarded(c.name, c.run, argc - 2, argv + 2);
   }
   std::fprintf(stderr, "rivage-cli: unknown command '%s'\n\n", argv[1]);
   PrintHelp();

@@ -48,19 +48,38 @@ void ParseSize(const std::string& text, int* w, int* h) {
   *h = static_cast<int>(*ph);
 }
 
-// OpenCV's DeepFlow (contrib optflow), loaded only when --bench asks for it: linking
-// opencv_optflow would pull imgcodecs and GDAL into every rivage-cli start-up. Null when the
-// library is not installed.
-cv::Ptr<cv::DenseOpticalFlow> LoadDeepFlow() {
-  const std::string lib =
-      "libopencv_optflow.so." + std::to_string(CV_VERSION_MAJOR * 100 + CV_VERSION_MINOR);
+// OpenCV's own dense flows for --bench, loaded only then: linking their modules would put
+// them and their dependencies (opencv_optflow: imgcodecs and GDAL; opencv_video: dnn,
+// protobuf, ...) into every rivage-cli start-up. Null when the library is not installed.
+void* OpenCvSymbol(const char* module, const char* symbol) {
+  const std::string lib = std::string("libopencv_") + module + ".so." +
+                          std::to_string(CV_VERSION_MAJOR * 100 + CV_VERSION_MINOR);
+  // The handle stays open for the process's lifetime.
   void* handle = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) return nullptr;
+  return handle != nullptr ? dlsym(handle, symbol) : nullptr;
+}
+
+// cv::optflow::createOptFlow_DeepFlow()
+cv::Ptr<cv::DenseOpticalFlow> LoadDeepFlow() {
   using Create = cv::Ptr<cv::DenseOpticalFlow> (*)();
-  // cv::optflow::createOptFlow_DeepFlow(); the handle stays open for the process's lifetime.
-  void* symbol = dlsym(handle, "_ZN2cv7optflow22createOptFlow_DeepFlowEv");
-  if (symbol == nullptr) return nullptr;
-  return reinterpret_cast<Create>(symbol)();
+  void* f = OpenCvSymbol("optflow", "_ZN2cv7optflow22createOptFlow_DeepFlowEv");
+  return f != nullptr ? reinterpret_cast<Create>(f)() : nullptr;
+}
+
+// cv::DISOpticalFlow::create(preset)
+cv::Ptr<cv::DISOpticalFlow> LoadDis(int preset) {
+  using Create = cv::Ptr<cv::DISOpticalFlow> (*)(int);
+  void* f = OpenCvSymbol("video", "_ZN2cv14DISOpticalFlow6createEi");
+  return f != nullptr ? reinterpret_cast<Create>(f)(preset) : nullptr;
+}
+
+// cv::calcOpticalFlowFarneback
+using FarnebackFn = void (*)(cv::InputArray, cv::InputArray, cv::InputOutputArray, double, int, int,
+                             int, int, double, int);
+FarnebackFn LoadFarneback() {
+  return reinterpret_cast<FarnebackFn>(OpenCvSymbol(
+      "video",
+      "_ZN2cv24calcOpticalFlowFarnebackERKNS_11_InputArrayES2_RKNS_17_InputOutputArrayEdiiiidi"));
 }
 
 struct BenchRow {
@@ -214,12 +233,18 @@ int RunRegister(int argc, char** argv) {
     cv::Mat ga, gb, flow;
     cv::cvtColor(a, ga, cv::COLOR_BGR2GRAY);
     cv::cvtColor(b, gb, cv::COLOR_BGR2GRAY);
-    cv::Ptr<cv::DISOpticalFlow> dis = cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM);
-    t = MedianSeconds(runs, [&] { dis->calc(ga, gb, flow); });
-    add_row("opencv-dis-medium", t, flow);
-    t = MedianSeconds(
-        runs, [&] { cv::calcOpticalFlowFarneback(ga, gb, flow, 0.5, 5, 15, 5, 7, 1.5, 0); });
-    add_row("opencv-farneback", t, flow);
+    if (cv::Ptr<cv::DISOpticalFlow> dis = LoadDis(cv::DISOpticalFlow::PRESET_MEDIUM)) {
+      t = MedianSeconds(runs, [&] { dis->calc(ga, gb, flow); });
+      add_row("opencv-dis-medium", t, flow);
+    } else {
+      std::fprintf(stderr, "note: OpenCV's video module (DIS) not found; row left out\n");
+    }
+    if (const FarnebackFn farneback = LoadFarneback()) {
+      t = MedianSeconds(runs, [&] { farneback(ga, gb, flow, 0.5, 5, 15, 5, 7, 1.5, 0); });
+      add_row("opencv-farneback", t, flow);
+    } else {
+      std::fprintf(stderr, "note: OpenCV's video module (Farneback) not found; row left out\n");
+    }
     cv::Ptr<cv::DenseOpticalFlow> deep = LoadDeepFlow();
     if (deep) {
       t = MedianSeconds(runs, [&] { deep->calc(ga, gb, flow); });

@@ -25,13 +25,17 @@ long PeakRssKb() {
 }  // namespace
 
 int RunSlam(int argc, char** argv) {
-  ArgParser args("slam SURVEY_DIR --out DIR",
-                 "Visual SLAM over one survey (paper §5.1-5.2): tracks Harris corners with KLT, optimises the "
-                 "factor graph of GPS, compass, IMU, constant speed, motion model and reprojections, and writes "
-                 "poses.csv, landmarks.csv, tracks.csv, reprojection.csv and report.json.");
-  args.AddPositional("SURVEY_DIR", "a Symphony Lake survey folder (YYMMDD) or a generic survey folder");
+  ArgParser args(
+      "slam SURVEY_DIR --out DIR",
+      "Visual SLAM over one survey (paper §5.1-5.2): tracks Harris corners with KLT, optimises the "
+      "factor graph of GPS, compass, IMU, constant speed, motion model and reprojections, and "
+      "writes "
+      "poses.csv, landmarks.csv, tracks.csv, reprojection.csv and report.json.");
+  args.AddPositional("SURVEY_DIR",
+                     "a Symphony Lake survey folder (YYMMDD) or a generic survey folder");
   args.AddOption("out", "DIR", "output folder (created)");
-  args.AddOption("step", "N", "use every N-th row (0: automatic, >= 0.5 s between used frames)", "0");
+  args.AddOption("step", "N", "use every N-th row (0: automatic, >= 0.5 s between used frames)",
+                 "0");
   args.AddOption("threads", "N", "solver threads", "2");
   args.AddOption("window", "N", "frames per optimisation window on long surveys", "300");
   args.AddFlag("no-turn-gain", "do not model the compass's deviation in turns (for comparison)");
@@ -59,7 +63,8 @@ int RunSlam(int argc, char** argv) {
   CreateDirectories(out_dir);
 
   ProgressBar bar("slam " + survey.id);
-  Feedback feedback([&bar](double fraction, const std::string& message) { bar.Update(fraction, message); });
+  Feedback feedback(
+      [&bar](double fraction, const std::string& message) { bar.Update(fraction, message); });
 
   SlamReportContext context;
   context.survey_dir = survey_dir;
@@ -75,7 +80,8 @@ int RunSlam(int argc, char** argv) {
     context.tracks_reused = true;
   } else {
     TrackingStats stats;
-    tracks = TrackSurveyFeatures(survey, selection.frames, options.tracker, FeedbackStage(&feedback, 0.0, 0.5), &stats);
+    tracks = TrackSurveyFeatures(survey, selection.frames, options.tracker,
+                                 FeedbackStage(&feedback, 0.0, 0.5), &stats);
     context.images_tracked = stats.images_tracked;
     context.images_unreadable = stats.images_unreadable;
     context.tracking_s = stats.tracking_s;
@@ -86,7 +92,8 @@ int RunSlam(int argc, char** argv) {
   Feedback back_end([&feedback](double fraction, const std::string& message) {
     feedback.SetProgress(0.5 + 0.5 * fraction, message);
   });
-  const SlamResult result = OptimiseSlam(survey.camera, selection.frames, std::move(tracks), options, &back_end);
+  const SlamResult result =
+      OptimiseSlam(survey.camera, selection.frames, std::move(tracks), options, &back_end);
   bar.Finish();
 
   TruthMetrics truth_metrics;
@@ -106,27 +113,35 @@ int RunSlam(int argc, char** argv) {
   WriteTextFile(JoinPath(out_dir, kSlamReprojectionFile), FormatReprojectionCsv(result));
   WriteTextFile(JoinPath(out_dir, kSlamReportFile), FormatSlamReport(result, context));
 
-  std::printf("survey %s: %zu of %zu rows used (step %d, %d segment(s)), %d images tracked\n", survey.id.c_str(),
-              result.graph.frames.size(), survey.frames.size(), selection.step, selection.segments,
-              context.images_tracked);
-  for (const auto& [reason, count] : selection.skipped) std::printf("  skipped %-20s %d rows\n", reason.c_str(), count);
-  if (context.images_unreadable) std::printf("  skipped unreadable images %d\n", context.images_unreadable);
+  std::printf("survey %s: %zu of %zu rows used (step %d, %d segment(s)), %d images tracked\n",
+              survey.id.c_str(), result.graph.frames.size(), survey.frames.size(), selection.step,
+              selection.segments, context.images_tracked);
+  for (const auto& [reason, count] : selection.skipped)
+    std::printf("  skipped %-20s %d rows\n", reason.c_str(), count);
+  if (context.images_unreadable)
+    std::printf("  skipped unreadable images %d\n", context.images_unreadable);
   std::printf("  landmarks %d of %zu tracks (", result.landmarks_valid, result.graph.tracks.size());
   bool first = true;
   for (const auto& [reason, count] : result.landmarks_dropped) {
     std::printf("%s%s %d", first ? "dropped: " : ", ", reason.c_str(), count);
     first = false;
   }
-  std::printf(")\n  reprojection error %.2f px before, %.2f px after, over %d observations (%d outliers dropped)\n",
-              result.reproj_before_px, result.reproj_after_px, result.observations, result.outlier_observations);
+  std::printf(
+      ")\n  reprojection error %.2f px before, %.2f px after, over %d observations (%d outliers "
+      "dropped)\n",
+      result.reproj_before_px, result.reproj_after_px, result.observations,
+      result.outlier_observations);
   if (context.truth) {
-    std::printf("  against truth: position RMSE %.3f m (GPS %.3f m), heading RMSE %.3f deg (compass %.3f deg)\n",
-                truth_metrics.position_rmse_m, truth_metrics.gps_rmse_m, truth_metrics.heading_rmse_deg,
-                truth_metrics.compass_rmse_deg);
+    std::printf(
+        "  against truth: position RMSE %.3f m (GPS %.3f m), heading RMSE %.3f deg (compass %.3f "
+        "deg)\n",
+        truth_metrics.position_rmse_m, truth_metrics.gps_rmse_m, truth_metrics.heading_rmse_deg,
+        truth_metrics.compass_rmse_deg);
   }
-  std::printf("  %.1f s, peak memory %.0f MB; wrote %s\n", context.time_s, context.peak_rss_kb / 1024.0,
-              out_dir.c_str());
-  for (const Diagnostic& d : import.diagnostics.errors()) std::fprintf(stderr, "%s\n", d.ToString().c_str());
+  std::printf("  %.1f s, peak memory %.0f MB; wrote %s\n", context.time_s,
+              context.peak_rss_kb / 1024.0, out_dir.c_str());
+  for (const Diagnostic& d : import.diagnostics.errors())
+    std::fprintf(stderr, "%s\n", d.ToString().c_str());
   return import.diagnostics.HasErrors() ? kExitInputProblems : kExitOk;
 }
 
