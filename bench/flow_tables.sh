@@ -33,17 +33,23 @@ python3 -c "import json; d=json.load(open('$OUT/p/report.json')); print('energy'
 echo "## symphony 704x480, frames 0783 -> 0784"
 "$CLI" register "$SYM/0783.jpg" "$SYM/0784.jpg" --out "$OUT/s" --bench --runs 1
 
-echo "## whole process (wall s, peak RSS kB)"
-for size in 320x240 704x480; do
-  for i in 1 2 3; do
-    /usr/bin/time -f "$size aloe %e s %M kB" "$CLI" register "$DATA/aloeL.jpg" "$DATA/aloeR.jpg" --size $size \
-      --out "$OUT/t" --quiet >/dev/null
-  done
-done
-for i in 1 2 3; do
-  /usr/bin/time -f "704x480 symphony %e s %M kB" "$CLI" register "$SYM/0783.jpg" "$SYM/0784.jpg" --out "$OUT/t" --quiet >/dev/null
-done
-/usr/bin/time -f "startup only (rivage-cli --help) %e s" "$CLI" --help >/dev/null
+echo "## whole process: wall s, CPU s (user+sys), peak RSS kB; 5 runs each, interleaved with the"
+echo "## baseline binary RIVAGE_BASELINE_CLI when given (e.g. a build of the previous commit)"
+# $1 label, then the command line after the binary.
+time_runs() {
+  local label=$1; shift
+  for bin in "$CLI" ${RIVAGE_BASELINE_CLI:-}; do
+    local name=rivage; [ "$bin" = "$CLI" ] || name=baseline
+    for i in 1 2 3 4 5; do
+      /usr/bin/time -f "$label $name %e %U %S %M" "$bin" "$@" --out "$OUT/t" --quiet >/dev/null
+    done
+  done 2>&1 | awk '{ printf "%s %s wall %.2f s cpu %.2f s %d kB\n", $1, $2, $3, $4 + $5, $6 }'
+}
+time_runs "320x240-aloe" register "$DATA/aloeL.jpg" "$DATA/aloeR.jpg" --size 320x240
+time_runs "320x240-symphony" register "$SYM/0783.jpg" "$SYM/0784.jpg" --size 320x240
+time_runs "704x480-symphony" register "$SYM/0783.jpg" "$SYM/0784.jpg"
+time_runs "704x480-symphony-1core-fwd" register "$SYM/0783.jpg" "$SYM/0784.jpg" --threads 1 --no-consistency
+for i in 1 2 3; do /usr/bin/time -f "startup only (rivage-cli --help) %e s %U+%S cpu" "$CLI" --help >/dev/null; done
 
 echo "## symphony consecutive frames: energy, normalised energy, consistency, flow_s"
 for size in 704x480 320x240; do

@@ -179,6 +179,37 @@ SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options
   return sift;
 }
 
+namespace {
+
+// One output row of DownsampleSift: the vertical pass on the rows around 2y into `col`, then
+// the horizontal taps around 2x. Cloned for AVX2 (8 floats per vector instead of 4): the same
+// multiplies and adds per element, no FMA, so the same bytes on every CPU.
+__attribute__((target_clones("avx2", "default"))) void DownsampleRow(const SiftImage& in,
+                                                                     const float* k, int y,
+                                                                     float* col, SiftImage* out) {
+  constexpr int kD = SiftImage::kDims;
+  const size_t values = static_cast<size_t>(in.width) * kD;
+  for (size_t i = 0; i < values; ++i) col[i] = 0.0f;
+  for (int t = -2; t <= 2; ++t) {
+    const int sy = std::clamp(2 * y + t, 0, in.height - 1);
+    const uint8_t* src = in.at(0, sy);
+    const float wt = k[t + 2];
+    for (size_t i = 0; i < values; ++i) col[i] += wt * src[i];
+  }
+  for (int x = 0; x < out->width; ++x) {
+    float acc[kD] = {};
+    for (int t = -2; t <= 2; ++t) {
+      const float* c = col + static_cast<size_t>(std::clamp(2 * x + t, 0, in.width - 1)) * kD;
+      const float wt = k[t + 2];
+      for (int d = 0; d < kD; ++d) acc[d] += wt * c[d];
+    }
+    uint8_t* o = out->at(x, y);
+    for (int d = 0; d < kD; ++d) o[d] = static_cast<uint8_t>(std::min(255.0f, acc[d] + 0.5f));
+  }
+}
+
+}  // namespace
+
 SiftImage DownsampleSift(const SiftImage& in, int num_threads) {
   RIVAGE_CHECK(!in.empty(), "SIFT pyramid: empty descriptor image");
   const int threads = flow_internal::ResolveThreads(num_threads);
@@ -191,32 +222,11 @@ SiftImage DownsampleSift(const SiftImage& in, int num_threads) {
   out.width = (in.width + 1) / 2;
   out.height = (in.height + 1) / 2;
   out.data.resize(static_cast<size_t>(out.width) * out.height * SiftImage::kDims);
-  constexpr int kD = SiftImage::kDims;
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
-    std::vector<float> col(static_cast<size_t>(in.width) * kD);
+    std::vector<float> col(static_cast<size_t>(in.width) * SiftImage::kDims);
 #pragma omp for schedule(static)
-    for (int y = 0; y < out.height; ++y) {
-      // Vertical pass on the rows around 2y, then horizontal taps around 2x.
-      std::fill(col.begin(), col.end(), 0.0f);
-      for (int t = -2; t <= 2; ++t) {
-        const int sy = std::clamp(2 * y + t, 0, in.height - 1);
-        const uint8_t* src = in.at(0, sy);
-        const float wt = k[t + 2];
-        for (size_t i = 0; i < col.size(); ++i) col[i] += wt * src[i];
-      }
-      for (int x = 0; x < out.width; ++x) {
-        float acc[kD] = {};
-        for (int t = -2; t <= 2; ++t) {
-          const float* c =
-              col.data() + static_cast<size_t>(std::clamp(2 * x + t, 0, in.width - 1)) * kD;
-          const float wt = k[t + 2];
-          for (int d = 0; d < kD; ++d) acc[d] += wt * c[d];
-        }
-        uint8_t* o = out.at(x, y);
-        for (int d = 0; d < kD; ++d) o[d] = static_cast<uint8_t>(std::min(255.0f, acc[d] + 0.5f));
-      }
-    }
+    for (int y = 0; y < out.height; ++y) DownsampleRow(in, k, y, col.data(), &out);
   }
   return out;
 }
