@@ -19,6 +19,8 @@ struct DataTerm {
 // Messages along one axis of a domain `width` × `height` (row-major, rows `width` apart):
 // lanes run along a row, the chain of messages runs down the columns. The horizontal sweep of
 // the image is this sweep on the transposed image.
+struct CrossArgs;
+
 struct SweepArgs {
   int n = 0;  // labels
   float alpha = 0, truncation = 0;
@@ -34,6 +36,9 @@ struct SweepArgs {
   size_t centre_stride = 0;
   float* forward = nullptr;   // n planes: message received from the row above...
   float* backward = nullptr;  // ...and from the row below
+  // Optional (domain = the image): the cross message the swept layer sends next, computed
+  // row by row as the backward pass finishes each row, into the buffer `parts` read.
+  const CrossArgs* cross = nullptr;
 };
 
 // A layer's node belief from its own term and messages, per pixel:

@@ -133,6 +133,92 @@ inline void ForGroups(size_t p0, size_t p1, F&& f) {
 }
 
 template <int kN>
+void BeliefT(const bp_kernels::BeliefArgs& a, size_t p0, size_t p1) {
+  const int n = kN > 0 ? kN : a.n;
+  const V eta = Splat(a.eta);
+  ForGroups(p0, p1, [&](auto whole, size_t p, int count) {
+    constexpr bool kFull = decltype(whole)::value;
+    const VI d0 = LoadI<kFull>(a.centre + p, count) - a.radius;
+    for (int l = 0; l < n; ++l) {
+      const size_t o = l * a.plane + p;
+      V v = SelfTerm(d0, l, eta);
+      for (int k = 0; k < a.num_in; ++k) v = v + Load<kFull>(a.in[k] + o, count);
+      Store<kFull>(a.out + l * a.out_plane + p - a.out_origin, v, count);
+    }
+  });
+}
+
+// η term + the four spatial messages (Spatial() of the scalar solver).
+template <int kN, bool kFull>
+inline void SpatialBelief(int n, size_t plane, size_t p, int count, VI d0, V eta,
+                          const float* const m[4], V* out) {
+  for (int l = 0; l < n; ++l) {
+    const size_t o = l * plane + p;
+    out[l] = SelfTerm(d0, l, eta) + Load<kFull>(m[0] + o, count) + Load<kFull>(m[1] + o, count) +
+             Load<kFull>(m[2] + o, count) + Load<kFull>(m[3] + o, count);
+  }
+}
+
+// One group of kL pixels of CrossT.
+template <int kN, bool kPlain, bool kFull>
+inline void CrossGroup(const bp_kernels::CrossArgs& a, size_t p, int count) {
+  const int n = kN > 0 ? kN : a.n;
+  const size_t plane = a.plane;
+  const V eta = Splat(a.eta);
+  V hf[kN > 0 ? kN : kMaxN], hu[kN > 0 ? kN : kMaxN], out[kN > 0 ? kN : kMaxN];
+  const DataLoader data = MakeLoader<kFull>(a.data, p, count);
+  const VI d0 = LoadI<kFull>(a.centre + p, count) - a.radius;
+  SpatialBelief<kN, kFull>(n, plane, p, count, d0, eta, a.spatial, hf);
+  if (a.to_v) {  // out[lv] = min_lu D(lu, lv) + hu[lu]
+    for (int lv = 0; lv < n; ++lv) {
+      const size_t row = static_cast<size_t>(lv) * n * plane;
+      V m = LoadD<kFull, kPlain>(data, row, count) + hf[0];
+      for (int lu = 1; lu < n; ++lu) {
+        m = Min(m, LoadD<kFull, kPlain>(data, row + lu * plane, count) + hf[lu]);
+      }
+      out[lv] = m;
+    }
+  } else if (a.label_u == nullptr) {  // out[lu] = min_lv D(lu, lv) + hv[lv]
+    for (int lu = 0; lu < n; ++lu) out[lu] = LoadD<kFull, kPlain>(data, lu * plane, count) + hf[0];
+    for (int lv = 1; lv < n; ++lv) {
+      const size_t row = static_cast<size_t>(lv) * n * plane;
+      for (int lu = 0; lu < n; ++lu) {
+        out[lu] = Min(out[lu], LoadD<kFull, kPlain>(data, row + lu * plane, count) + hf[lv]);
+      }
+    }
+  } else {  // the same, and DecodeT's argmin of D + hu + hv (hv = hf) on the same loads
+    SpatialBelief<kN, kFull>(n, plane, p, count, LoadI<kFull>(a.u_centre + p, count) - a.radius,
+                             eta, a.u_spatial, hu);
+    V best = Splat(__builtin_inff());
+    VI bu = SplatI(0), bv = SplatI(0);
+    for (int lv = 0; lv < n; ++lv) {
+      const size_t row = static_cast<size_t>(lv) * n * plane;
+      for (int lu = 0; lu < n; ++lu) {
+        const V d = LoadD<kFull, kPlain>(data, row + lu * plane, count);
+        out[lu] = lv == 0 ? d + hf[0] : Min(out[lu], d + hf[lv]);
+        const V e = d + hu[lu] + hf[lv];
+        const VI better = e < best;
+        best = better ? e : best;
+        bu = better ? SplatI(lu) : bu;
+        bv = better ? SplatI(lv) : bv;
+      }
+    }
+    StoreI<kFull>(a.label_u + p, bu, count);
+    StoreI<kFull>(a.label_v + p, bv, count);
+  }
+  V mn = out[0];
+  for (int l = 1; l < n; ++l) mn = Min(mn, out[l]);
+  for (int l = 0; l < n; ++l) Store<kFull>(a.out + l * plane + p, out[l] - mn, count);
+}
+
+template <int kN, bool kPlain>
+void CrossT(const bp_kernels::CrossArgs& a, size_t p0, size_t p1) {
+  ForGroups(p0, p1, [&](auto whole, size_t p, int count) {
+    CrossGroup<kN, kPlain, decltype(whole)::value>(a, p, count);
+  });
+}
+
+template <int kN, bool kPlain>
 void SweepT(const bp_kernels::SweepArgs& a, int x0, int x1) {
   const int n = kN > 0 ? kN : a.n;
   const int w = a.width, h = a.height;
@@ -168,91 +254,17 @@ void SweepT(const bp_kernels::SweepArgs& a, int x0, int x1) {
         const VI delta = c - LoadI<kFull>(centre + p + centre_step, count);
         Send<kN>(n, hv, delta, count, alpha, truncation, out);
         for (int l = 0; l < n; ++l) Store<kFull>(msg + l * plane + p + step, out[l], count);
+        // Row y's messages are final once the backward pass leaves it, and its belief has
+        // been read: its cross message can replace the one the sweep read (still in cache).
+        if (pass == 1 && a.cross != nullptr) CrossGroup<kN, kPlain, kFull>(*a.cross, p, count);
       });
     }
   }
-}
-
-template <int kN>
-void BeliefT(const bp_kernels::BeliefArgs& a, size_t p0, size_t p1) {
-  const int n = kN > 0 ? kN : a.n;
-  const V eta = Splat(a.eta);
-  ForGroups(p0, p1, [&](auto whole, size_t p, int count) {
-    constexpr bool kFull = decltype(whole)::value;
-    const VI d0 = LoadI<kFull>(a.centre + p, count) - a.radius;
-    for (int l = 0; l < n; ++l) {
-      const size_t o = l * a.plane + p;
-      V v = SelfTerm(d0, l, eta);
-      for (int k = 0; k < a.num_in; ++k) v = v + Load<kFull>(a.in[k] + o, count);
-      Store<kFull>(a.out + l * a.out_plane + p - a.out_origin, v, count);
-    }
-  });
-}
-
-// η term + the four spatial messages (Spatial() of the scalar solver).
-template <int kN, bool kFull>
-inline void SpatialBelief(int n, size_t plane, size_t p, int count, VI d0, V eta,
-                          const float* const m[4], V* out) {
-  for (int l = 0; l < n; ++l) {
-    const size_t o = l * plane + p;
-    out[l] = SelfTerm(d0, l, eta) + Load<kFull>(m[0] + o, count) + Load<kFull>(m[1] + o, count) +
-             Load<kFull>(m[2] + o, count) + Load<kFull>(m[3] + o, count);
+  if (a.cross != nullptr) {  // row 0, which the backward pass only sends to
+    ForGroups(x0, x1, [&](auto whole, size_t p, int count) {
+      CrossGroup<kN, kPlain, decltype(whole)::value>(*a.cross, p, count);
+    });
   }
-}
-
-template <int kN, bool kPlain>
-void CrossT(const bp_kernels::CrossArgs& a, size_t p0, size_t p1) {
-  const int n = kN > 0 ? kN : a.n;
-  const size_t plane = a.plane;
-  const V eta = Splat(a.eta);
-  V hf[kN > 0 ? kN : kMaxN], hu[kN > 0 ? kN : kMaxN], out[kN > 0 ? kN : kMaxN];
-  ForGroups(p0, p1, [&](auto whole, size_t p, int count) {
-    constexpr bool kFull = decltype(whole)::value;
-    const DataLoader data = MakeLoader<kFull>(a.data, p, count);
-    const VI d0 = LoadI<kFull>(a.centre + p, count) - a.radius;
-    SpatialBelief<kN, kFull>(n, plane, p, count, d0, eta, a.spatial, hf);
-    if (a.to_v) {  // out[lv] = min_lu D(lu, lv) + hu[lu]
-      for (int lv = 0; lv < n; ++lv) {
-        const size_t row = static_cast<size_t>(lv) * n * plane;
-        V m = LoadD<kFull, kPlain>(data, row, count) + hf[0];
-        for (int lu = 1; lu < n; ++lu) {
-          m = Min(m, LoadD<kFull, kPlain>(data, row + lu * plane, count) + hf[lu]);
-        }
-        out[lv] = m;
-      }
-    } else if (a.label_u == nullptr) {  // out[lu] = min_lv D(lu, lv) + hv[lv]
-      for (int lu = 0; lu < n; ++lu)
-        out[lu] = LoadD<kFull, kPlain>(data, lu * plane, count) + hf[0];
-      for (int lv = 1; lv < n; ++lv) {
-        const size_t row = static_cast<size_t>(lv) * n * plane;
-        for (int lu = 0; lu < n; ++lu) {
-          out[lu] = Min(out[lu], LoadD<kFull, kPlain>(data, row + lu * plane, count) + hf[lv]);
-        }
-      }
-    } else {  // the same, and DecodeT's argmin of D + hu + hv (hv = hf) on the same loads
-      SpatialBelief<kN, kFull>(n, plane, p, count, LoadI<kFull>(a.u_centre + p, count) - a.radius,
-                               eta, a.u_spatial, hu);
-      V best = Splat(__builtin_inff());
-      VI bu = SplatI(0), bv = SplatI(0);
-      for (int lv = 0; lv < n; ++lv) {
-        const size_t row = static_cast<size_t>(lv) * n * plane;
-        for (int lu = 0; lu < n; ++lu) {
-          const V d = LoadD<kFull, kPlain>(data, row + lu * plane, count);
-          out[lu] = lv == 0 ? d + hf[0] : Min(out[lu], d + hf[lv]);
-          const V e = d + hu[lu] + hf[lv];
-          const VI better = e < best;
-          best = better ? e : best;
-          bu = better ? SplatI(lu) : bu;
-          bv = better ? SplatI(lv) : bv;
-        }
-      }
-      StoreI<kFull>(a.label_u + p, bu, count);
-      StoreI<kFull>(a.label_v + p, bv, count);
-    }
-    V mn = out[0];
-    for (int l = 1; l < n; ++l) mn = Min(mn, out[l]);
-    for (int l = 0; l < n; ++l) Store<kFull>(a.out + l * plane + p, out[l] - mn, count);
-  });
 }
 
 template <int kN, bool kPlain>
@@ -384,7 +396,10 @@ inline void Dispatch(int n, Args&&... args) {
 
 template <int kN>
 struct SweepF {
-  static void Run(const bp_kernels::SweepArgs& a, int x0, int x1) { SweepT<kN>(a, x0, x1); }
+  static void Run(const bp_kernels::SweepArgs& a, int x0, int x1) {
+    a.cross != nullptr && !IsPlain(a.cross->data) ? SweepT<kN, false>(a, x0, x1)
+                                                  : SweepT<kN, true>(a, x0, x1);
+  }
 };
 template <int kN>
 struct BeliefF {

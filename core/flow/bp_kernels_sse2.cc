@@ -3,6 +3,9 @@
 
 #include <immintrin.h>
 
+#include <cstdlib>
+#include <cstring>
+
 namespace rivage::bp_kernels {
 namespace sse2 {
 #define RIVAGE_BP_LANES 4
@@ -23,7 +26,12 @@ const Kernels& Sse2Kernels() {
 }
 
 const Kernels& BestKernels() {
-  static const Kernels& best = __builtin_cpu_supports("avx2") ? Avx2Kernels() : Sse2Kernels();
+  // RIVAGE_FLOW_KERNELS=sse2 forces the portable kernels (to compare or time them).
+  static const Kernels& best = []() -> const Kernels& {
+    const char* force = std::getenv("RIVAGE_FLOW_KERNELS");
+    if (force != nullptr && std::strcmp(force, "sse2") == 0) return Sse2Kernels();
+    return __builtin_cpu_supports("avx2") ? Avx2Kernels() : Sse2Kernels();
+  }();
   return best;
 }
 

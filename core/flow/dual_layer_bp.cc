@@ -77,13 +77,9 @@ class DualLayerSolver {
       if (stage != nullptr) stage->ThrowIfCancelled();
       for (int layer = 0; layer < 2; ++layer) {
         SweepHorizontal(layer);
-        SweepVertical(layer);
-        // The last message of an iteration also decodes it (Decode's labels, one pass).
-        if (layer == 0) {
-          UpdateCross(1);
-        } else {
-          UpdateCross(0, lu.data(), lv.data());
-        }
+        // Also sends the cross message to the other layer; the last one of an iteration also
+        // decodes it (Decode's labels).
+        SweepVertical(layer, layer == 1 ? lu.data() : nullptr, layer == 1 ? lv.data() : nullptr);
       }
       const double e = DualLayerEnergy(pb_, lu.data(), lv.data());
       best.energy_per_iteration.push_back(e);
@@ -186,8 +182,10 @@ class DualLayerSolver {
   }
 
   // Down then up each column, the beliefs (η term + cross + horizontal messages) computed on
-  // the fly; columns split among threads.
-  void SweepVertical(int layer) {
+  // the fly; columns split among threads. Each row's cross message to the other layer is
+  // computed as soon as the up pass leaves the row (and decoded with lu/lv).
+  void SweepVertical(int layer, int* lu, int* lv) {
+    const bp_kernels::CrossArgs cross = CrossTo(1 - layer, lu, lv);
     bp_kernels::SweepArgs a;
     a.n = n_;
     a.alpha = pb_.alpha;
@@ -204,13 +202,14 @@ class DualLayerSolver {
     a.centre_stride = w_;
     a.forward = msg_[layer][kFromUp]->data();
     a.backward = msg_[layer][kFromDown]->data();
+    a.cross = &cross;
     ForChunks(w_, k_.lanes,
               [&](size_t b, size_t e) { k_.sweep(a, static_cast<int>(b), static_cast<int>(e)); });
   }
 
   // Message from the other layer into `to_layer` through the data term: n² mins per pixel.
   // With lu/lv (to_layer 0 only), also decodes the labels in the same pass (see Decode).
-  void UpdateCross(int to_layer, int* lu = nullptr, int* lv = nullptr) {
+  bp_kernels::CrossArgs CrossTo(int to_layer, int* lu = nullptr, int* lv = nullptr) const {
     const int from = 1 - to_layer;
     bp_kernels::CrossArgs a;
     a.n = n_;
@@ -229,6 +228,11 @@ class DualLayerSolver {
       a.label_u = lu;
       a.label_v = lv;
     }
+    return a;
+  }
+
+  void UpdateCross(int to_layer) {
+    const bp_kernels::CrossArgs a = CrossTo(to_layer);
     ForChunks(p_, k_.lanes, [&](size_t b, size_t e) { k_.cross(a, b, e); });
   }
 
