@@ -99,6 +99,17 @@ struct DistanceArgs {
   size_t out_stride = 0;
 };
 
+// One row of dense SIFT descriptors from the pooled orientation planes (dense_sift.cc):
+// element k = (j·4 + i)·8 + b of pixel x is rows[j][b][clamp(x + offset[i])], then Lowe's
+// normalisation with a contrast floor, into bytes (128 per pixel at out).
+struct DescribeArgs {
+  const float* rows[4][8] = {};
+  int offset[4] = {};
+  int width = 0;
+  float norm_floor = 0;
+  unsigned char* out = nullptr;
+};
+
 struct Kernels {
   const char* name;
   int lanes;
@@ -112,6 +123,7 @@ struct Kernels {
   // dst[x * dst_stride + y] = src[y * src_stride + x] for a w × h block (lanes × lanes tiles).
   void (*transpose)(const float* src, int w, int h, size_t src_stride, float* dst,
                     size_t dst_stride);
+  void (*describe_row)(const DescribeArgs&);
 };
 
 const Kernels& Sse2Kernels();

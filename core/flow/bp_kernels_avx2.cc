@@ -19,7 +19,8 @@ const Kernels& Avx2Kernels() {
                                avx2::CrossEntry,
                                avx2::DecodeEntry,
                                avx2::DistancesEntry,
-                               avx2::TransposeEntry};
+                               avx2::TransposeEntry,
+                               avx2::DescribeRowEntry};
   return kernels;
 }
 

@@ -371,6 +371,52 @@ void TransposeEntry(const float* src, int w, int h, size_t ss, float* dst, size_
   }
 }
 
+// Dense SIFT normalisation, kL pixels at once: each lane performs the scalar definition's
+// operations (dense_sift.cc's history: L2 norm, clip at 0.2 after scaling by
+// 1/max(norm, floor), renormalise to min(1, norm/floor)·255) in its order. The lanes overlap
+// the two long chains of sums, which bound the scalar code.
+void DescribeRowEntry(const bp_kernels::DescribeArgs& a) {
+  constexpr int kDims = 128;
+  const int w = a.width;
+  const V floor_norm = Splat(a.norm_floor);
+  V desc[kDims];
+  for (int x = 0; x < w; x += kL) {
+    const int count = MinInt(kL, w - x);
+    const bool inside = count == kL && x + a.offset[0] >= 0 && x + kL - 1 + a.offset[3] < w;
+    V n2 = Splat(0.0f);
+    for (int k = 0; k < kDims; ++k) {
+      const int j = k / 32, i = k / 8 % 4, b = k % 8;
+      const float* row = a.rows[j][b];
+      if (inside) {
+        desc[k] = Load<true>(row + x + a.offset[i], kL);
+      } else {  // clamped reads at the image's edges
+        V v = {};
+        for (int l = 0; l < count; ++l) v[l] = row[MaxInt(0, MinInt(w - 1, x + l + a.offset[i]))];
+        desc[k] = v;
+      }
+      n2 += desc[k] * desc[k];
+    }
+    V norm;
+    for (int l = 0; l < kL; ++l) norm[l] = __builtin_sqrtf(n2[l]);
+    const V scale = 1.0f / (norm < floor_norm ? floor_norm : norm);
+    V c2 = Splat(0.0f);
+    for (int k = 0; k < kDims; ++k) {
+      desc[k] = Min(desc[k] * scale, Splat(0.2f));
+      c2 += desc[k] * desc[k];
+    }
+    V root;
+    for (int l = 0; l < kL; ++l) root[l] = __builtin_sqrtf(c2[l]);
+    const V ratio = norm / floor_norm;
+    const V out_scale = c2 > 0 ? 255.0f * Min(Splat(1.0f), ratio) / root : Splat(0.0f);
+    for (int k = 0; k < kDims; ++k) {
+      const VI byte = __builtin_convertvector(Min(Splat(255.0f), desc[k] * out_scale + 0.5f), VI);
+      for (int l = 0; l < count; ++l) {
+        a.out[static_cast<size_t>(x + l) * kDims + k] = static_cast<unsigned char>(byte[l]);
+      }
+    }
+  }
+}
+
 // Run-time label count → compile-time one (unrolled loops) for the windows SIFT Flow uses.
 template <template <int> class F, typename... Args>
 inline void Dispatch(int n, Args&&... args) {

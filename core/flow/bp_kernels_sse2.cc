@@ -21,7 +21,8 @@ const Kernels& Sse2Kernels() {
                                sse2::CrossEntry,
                                sse2::DecodeEntry,
                                sse2::DistancesEntry,
-                               sse2::TransposeEntry};
+                               sse2::TransposeEntry,
+                               sse2::DescribeRowEntry};
   return kernels;
 }
 

@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/flow/bp_kernels.h"
 #include "core/flow/parallel.h"
 #include "core/util/error.h"
 
@@ -14,25 +15,6 @@ namespace {
 
 constexpr int kBins = 8;
 constexpr int kCells = 4;
-
-// Four neighbouring pixels' values (GCC vector type) and the scalar helpers the descriptor
-// normalisation is written with, for float and for lanes alike.
-constexpr int kLanes = 4;
-typedef float Lanes __attribute__((vector_size(kLanes * sizeof(float))));
-typedef int LaneMask __attribute__((vector_size(kLanes * sizeof(int))));
-inline float Min(float a, float b) { return std::min(a, b); }
-inline float Max(float a, float b) { return std::max(a, b); }
-inline float Sqrt(float a) { return std::sqrt(a); }
-inline float Select(bool c, float a, float b) { return c ? a : b; }
-// min/max with std::min/std::max's choice: (b < a) ? b : a and (a < b) ? b : a.
-inline Lanes Min(Lanes a, Lanes b) { return b < a ? b : a; }
-inline Lanes Max(Lanes a, Lanes b) { return a < b ? b : a; }
-inline Lanes Sqrt(Lanes a) {
-  Lanes r = a;
-  for (int l = 0; l < kLanes; ++l) r[l] = std::sqrt(a[l]);
-  return r;
-}
-inline Lanes Select(LaneMask c, Lanes a, Lanes b) { return c ? a : b; }
 
 }  // namespace
 
@@ -102,79 +84,24 @@ SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options
   // Cell centres at offsets round((i − 1.5)·cell): −4, −1, 2, 5 for cell 3.
   int offset[kCells];
   for (int i = 0; i < kCells; ++i) offset[i] = static_cast<int>(std::floor((i - 1.5) * cs + 0.5));
-  // Columns whose 4 cells all lie inside the image take the lane path below.
-  const int x_lo = std::max(0, -offset[0]), x_hi = std::min(w, w - offset[kCells - 1]);
 
   SiftImage sift;
   sift.width = w;
   sift.height = h;
   sift.data.resize(static_cast<size_t>(w) * h * SiftImage::kDims);
-  const float floor_norm = options.norm_floor;
-  // Normalises one descriptor (element k from get(k)) into bytes, Lowe's scheme with the
-  // contrast floor. Written once for a single pixel (float) and for kLanes neighbouring
-  // pixels (one per lane); each lane does exactly the single-pixel operations, in the same
-  // order, so both give the same bytes. The lanes overlap the long chains of the two sums.
-  auto normalise = [&](auto zero, auto get, auto put) {
-    using T = decltype(zero);
-    T desc[SiftImage::kDims];
-    T n2 = zero;
-    for (int k = 0; k < SiftImage::kDims; ++k) {
-      desc[k] = get(k);
-      n2 += desc[k] * desc[k];
-    }
-    const T norm = Sqrt(n2);
-    const T scale = 1.0f / Max(norm, zero + floor_norm);
-    T c2 = zero;
-    for (T& v : desc) {
-      v = Min(v * scale, zero + 0.2f);
-      c2 += v * v;
-    }
-    // Renormalise to the pre-clip norm: 1 for a normal patch, below 1 for a flat one, so
-    // flat patches keep their low contrast.
-    const T out_scale =
-        Select(c2 > 0, 255.0f * Min(zero + 1.0f, norm / floor_norm) / Sqrt(c2), zero);
-    for (int k = 0; k < SiftImage::kDims; ++k)
-      put(k, Min(zero + 255.0f, desc[k] * out_scale + 0.5f));
-  };
+  const bp_kernels::Kernels& kernels = bp_kernels::BestKernels();
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (int y = 0; y < h; ++y) {
-    const float* rows[kCells][kBins];
+    bp_kernels::DescribeArgs args;
     for (int j = 0; j < kCells; ++j) {
       const int cy = std::clamp(y + offset[j], 0, h - 1);
-      for (int b = 0; b < kBins; ++b) rows[j][b] = planes[b].ptr<float>(cy);
+      for (int b = 0; b < kBins; ++b) args.rows[j][b] = planes[b].ptr<float>(cy);
+      args.offset[j] = offset[j];
     }
-    // Element k = (j·4 + i)·8 + b: cell row j, cell column i, orientation b.
-    auto scalar_pixel = [&](int x) {
-      uint8_t* out = sift.at(x, y);
-      normalise(
-          0.0f,
-          [&](int k) {
-            const int j = k / (kCells * kBins), i = k / kBins % kCells, b = k % kBins;
-            return rows[j][b][std::clamp(x + offset[i], 0, w - 1)];
-          },
-          [&](int k, float v) { out[k] = static_cast<uint8_t>(v); });
-    };
-    int x = 0;
-    for (; x < std::min(x_lo, w); ++x) scalar_pixel(x);
-    for (; x + kLanes <= x_hi; x += kLanes) {
-      uint8_t bytes[SiftImage::kDims][kLanes];
-      normalise(
-          Lanes{},
-          [&](int k) {
-            const int j = k / (kCells * kBins), i = k / kBins % kCells, b = k % kBins;
-            Lanes v;
-            std::memcpy(&v, rows[j][b] + x + offset[i], sizeof v);
-            return v;
-          },
-          [&](int k, Lanes v) {
-            for (int l = 0; l < kLanes; ++l) bytes[k][l] = static_cast<uint8_t>(v[l]);
-          });
-      for (int l = 0; l < kLanes; ++l) {
-        uint8_t* out = sift.at(x + l, y);
-        for (int k = 0; k < SiftImage::kDims; ++k) out[k] = bytes[k][l];
-      }
-    }
-    for (; x < w; ++x) scalar_pixel(x);
+    args.width = w;
+    args.norm_floor = options.norm_floor;
+    args.out = sift.at(0, y);
+    kernels.describe_row(args);
   }
   return sift;
 }

@@ -1,8 +1,14 @@
 #include "core/flow/dense_sift.h"
 
+#include "core/flow/bp_kernels.h"
+
 #include <cstdlib>
 
 #include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
 
 #include "core/util/error.h"
 #include "tests/core/flow/test_images.h"
@@ -83,6 +89,57 @@ TEST(DenseSift, RejectsBadInput) {
   DenseSiftOptions bad;
   bad.cell_size = 0;
   EXPECT_THROW(bad.Check(), Error);
+}
+
+// The descriptor kernels (SSE2 and AVX2) against the scalar definition, on a row whose edges
+// clamp and whose length is not a multiple of the lanes: the same bytes.
+TEST(DenseSift, DescriptorKernelsMatchTheScalarDefinition) {
+  const int w = 37;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> value(0.0f, 0.3f);
+  std::vector<float> planes(4 * 8 * w);
+  for (float& v : planes) v = value(rng);
+  for (int x = 0; x < w; ++x) {  // a flat stretch: the contrast floor's branch
+    if (x >= 20 && x < 26) {
+      for (int k = 0; k < 32; ++k) planes[k * w + x] *= 0.01f;
+    }
+  }
+  bp_kernels::DescribeArgs args;
+  const int offset[4] = {-4, -1, 2, 5};
+  for (int j = 0; j < 4; ++j) {
+    args.offset[j] = offset[j];
+    for (int b = 0; b < 8; ++b) args.rows[j][b] = planes.data() + (j * 8 + b) * w;
+  }
+  args.width = w;
+  args.norm_floor = 0.05f;
+  std::vector<uint8_t> expected(static_cast<size_t>(w) * 128);
+  for (int x = 0; x < w; ++x) {
+    float d[128], n2 = 0;
+    for (int k = 0; k < 128; ++k) {
+      const int j = k / 32, i = k / 8 % 4, b = k % 8;
+      d[k] = args.rows[j][b][std::clamp(x + offset[i], 0, w - 1)];
+      n2 += d[k] * d[k];
+    }
+    const float norm = std::sqrt(n2), scale = 1.0f / std::max(norm, args.norm_floor);
+    float c2 = 0;
+    for (float& v : d) {
+      v = std::min(v * scale, 0.2f);
+      c2 += v * v;
+    }
+    const float out_scale =
+        c2 > 0 ? 255.0f * std::min(1.0f, norm / args.norm_floor) / std::sqrt(c2) : 0.0f;
+    for (int k = 0; k < 128; ++k) {
+      expected[x * 128 + k] = static_cast<uint8_t>(std::min(255.0f, d[k] * out_scale + 0.5f));
+    }
+  }
+  std::vector<const bp_kernels::Kernels*> kernels = {&bp_kernels::Sse2Kernels()};
+  if (__builtin_cpu_supports("avx2")) kernels.push_back(&bp_kernels::Avx2Kernels());
+  for (const bp_kernels::Kernels* k : kernels) {
+    std::vector<uint8_t> out(expected.size(), 7);
+    args.out = out.data();
+    k->describe_row(args);
+    EXPECT_EQ(out, expected) << k->name;
+  }
 }
 
 }  // namespace
