@@ -1,15 +1,14 @@
 #include "core/flow/dense_sift.h"
 
-#include "core/flow/bp_kernels.h"
-
-#include <cstdlib>
-
-#include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <vector>
 
+#include <gtest/gtest.h>
+
+#include "core/flow/bp_kernels.h"
 #include "core/util/error.h"
 #include "tests/core/flow/test_images.h"
 
