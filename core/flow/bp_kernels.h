@@ -41,13 +41,18 @@ struct SweepArgs {
   const CrossArgs* cross = nullptr;
 };
 
-// A layer's node belief from its own term and messages, per pixel:
-// out = η|centre − radius + l| + in[0] + in[1] + ... (summed in this order).
-struct BeliefArgs {
+// What every per-pixel kernel needs: the label count, the plane size, and the η term
+// η|centre − radius + l| of each label.
+struct NodeTerms {
   int n = 0;
   size_t plane = 0;
   float eta = 0;
   int radius = 0;
+};
+
+// A layer's node belief from its own term and messages, per pixel:
+// out = η|centre − radius + l| + in[0] + in[1] + ... (summed in this order).
+struct BeliefArgs : NodeTerms {
   const int* centre = nullptr;
   const float* in[4] = {nullptr, nullptr, nullptr, nullptr};
   int num_in = 0;
@@ -58,11 +63,7 @@ struct BeliefArgs {
 
 // The u↔v message through the data term D: the sender's belief (η term + its four spatial
 // messages), minimised over its labels.
-struct CrossArgs {
-  int n = 0;
-  size_t plane = 0;
-  float eta = 0;
-  int radius = 0;
+struct CrossArgs : NodeTerms {
   DataTerm data;
   const int* centre = nullptr;   // the sender's centres
   const float* spatial[4] = {};  // the sender's messages
@@ -77,11 +78,7 @@ struct CrossArgs {
 };
 
 // argmin over (l_u, l_v) of D + both layers' spatial beliefs.
-struct DecodeArgs {
-  int n = 0;
-  size_t plane = 0;
-  float eta = 0;
-  int radius = 0;
+struct DecodeArgs : NodeTerms {
   DataTerm data;
   const int* centre[2] = {};
   const float* spatial[2][4] = {};

@@ -122,6 +122,27 @@ class DualLayerSolver {
     }
   }
 
+  // The fields every kernel call shares.
+  template <typename Args>
+  Args KernelArgs() const {
+    Args a;
+    a.n = n_;
+    a.plane = p_;
+    a.eta = pb_.eta;
+    a.radius = pb_.radius;
+    return a;
+  }
+  bp_kernels::SweepArgs SweepArgsFor(int width, int height, size_t plane) const {
+    bp_kernels::SweepArgs a;
+    a.n = n_;
+    a.alpha = pb_.alpha;
+    a.truncation = pb_.truncation;
+    a.width = width;
+    a.height = height;
+    a.plane = plane;
+    return a;
+  }
+
   // Along the rows, in bands of kBand rows: the band's beliefs (η term + cross + vertical
   // messages) are transposed, swept as columns, and the messages transposed back. The band
   // stays in cache, and only the chain's first and last messages need zeroing.
@@ -139,11 +160,7 @@ class DualLayerSolver {
       const int y0 = b * kBand, rows = std::min(kBand, h_ - y0);
       const size_t plane = static_cast<size_t>(rows) * w_, p0 = static_cast<size_t>(y0) * w_;
 
-      bp_kernels::BeliefArgs ba;
-      ba.n = n_;
-      ba.plane = p_;
-      ba.eta = pb_.eta;
-      ba.radius = pb_.radius;
+      auto ba = KernelArgs<bp_kernels::BeliefArgs>();
       ba.centre = centre_[layer].data();
       ba.in[0] = cross_->data();
       ba.in[1] = msg_[layer][kFromUp]->data();
@@ -159,13 +176,7 @@ class DualLayerSolver {
         std::fill_n(right_t + l * plane + plane - rows, rows, 0.0f);  // ...or right of the end
       }
 
-      bp_kernels::SweepArgs sa;
-      sa.n = n_;
-      sa.alpha = pb_.alpha;
-      sa.truncation = pb_.truncation;
-      sa.width = rows;
-      sa.height = w_;
-      sa.plane = plane;
+      bp_kernels::SweepArgs sa = SweepArgsFor(rows, w_, plane);
       sa.base = belief_t;
       sa.centre = centre_t_[layer].data() + y0;
       sa.centre_stride = h_;
@@ -186,13 +197,7 @@ class DualLayerSolver {
   // computed as soon as the up pass leaves the row (and decoded with lu/lv).
   void SweepVertical(int layer, int* lu, int* lv) {
     const bp_kernels::CrossArgs cross = CrossTo(1 - layer, lu, lv);
-    bp_kernels::SweepArgs a;
-    a.n = n_;
-    a.alpha = pb_.alpha;
-    a.truncation = pb_.truncation;
-    a.width = w_;
-    a.height = h_;
-    a.plane = p_;
+    bp_kernels::SweepArgs a = SweepArgsFor(w_, h_, p_);
     a.parts[0] = cross_->data();
     a.parts[1] = msg_[layer][kFromLeft]->data();
     a.parts[2] = msg_[layer][kFromRight]->data();
@@ -211,11 +216,7 @@ class DualLayerSolver {
   // With lu/lv (to_layer 0 only), also decodes the labels in the same pass (see Decode).
   bp_kernels::CrossArgs CrossTo(int to_layer, int* lu = nullptr, int* lv = nullptr) const {
     const int from = 1 - to_layer;
-    bp_kernels::CrossArgs a;
-    a.n = n_;
-    a.plane = p_;
-    a.eta = pb_.eta;
-    a.radius = pb_.radius;
+    auto a = KernelArgs<bp_kernels::CrossArgs>();
     a.data = {pb_.data_cost, pb_.data_weight,
               pb_.data_cap > 0 ? pb_.data_cap : std::numeric_limits<float>::infinity()};
     a.centre = centre_[from].data();
@@ -238,11 +239,7 @@ class DualLayerSolver {
 
   // Joint decision per pixel: argmin over (l_u, l_v) of D + both layers' spatial beliefs.
   void Decode(int* lu, int* lv) const {
-    bp_kernels::DecodeArgs a;
-    a.n = n_;
-    a.plane = p_;
-    a.eta = pb_.eta;
-    a.radius = pb_.radius;
+    auto a = KernelArgs<bp_kernels::DecodeArgs>();
     a.data = {pb_.data_cost, pb_.data_weight,
               pb_.data_cap > 0 ? pb_.data_cap : std::numeric_limits<float>::infinity()};
     for (int layer = 0; layer < 2; ++layer) {
