@@ -125,11 +125,19 @@ template <bool kWhole>
 struct Whole {
   static constexpr bool value = kWhole;
 };
+// A ragged end is done as a whole group that ends at p1, overlapping the previous one: every
+// caller computes its outputs from inputs that the overlapped lanes did not change, so those
+// lanes get the same values again; only a range shorter than a group takes partial loads.
 template <typename F>
 inline void ForGroups(size_t p0, size_t p1, F&& f) {
   size_t p = p0;
   for (; p + kL <= p1; p += kL) f(Whole<true>(), p, kL);
-  if (p < p1) f(Whole<false>(), p, static_cast<int>(p1 - p));
+  if (p == p1) return;
+  if (p1 - p0 >= static_cast<size_t>(kL)) {
+    f(Whole<true>(), p1 - kL, kL);
+  } else {
+    f(Whole<false>(), p, static_cast<int>(p1 - p));
+  }
 }
 
 template <int kN>
@@ -254,10 +262,15 @@ void SweepT(const bp_kernels::SweepArgs& a, int x0, int x1) {
         const VI delta = c - LoadI<kFull>(centre + p + centre_step, count);
         Send<kN>(n, hv, delta, count, alpha, truncation, out);
         for (int l = 0; l < n; ++l) Store<kFull>(msg + l * plane + p + step, out[l], count);
-        // Row y's messages are final once the backward pass leaves it, and its belief has
-        // been read: its cross message can replace the one the sweep read (still in cache).
-        if (pass == 1 && a.cross != nullptr) CrossGroup<kN, kPlain, kFull>(*a.cross, p, count);
       });
+      // Row y's messages are final once the backward pass leaves it, and its beliefs have
+      // been read: its cross message can replace the one the sweep read (still in cache).
+      // After the whole row, so that no send reads a cross message already replaced.
+      if (pass == 1 && a.cross != nullptr) {
+        ForGroups(row + x0, row + x1, [&](auto whole, size_t p, int count) {
+          CrossGroup<kN, kPlain, decltype(whole)::value>(*a.cross, p, count);
+        });
+      }
     }
   }
   if (a.cross != nullptr) {  // row 0, which the backward pass only sends to

@@ -109,12 +109,14 @@ class DualLayerSolver {
  private:
   enum Dir { kFromLeft = 0, kFromRight = 1, kFromUp = 2, kFromDown = 3 };
 
-  // Runs f(begin, end) over [0, count) cut into `threads_` chunks whose starts are multiples
-  // of `align` (whole SIMD loads).
+  // Runs f(begin, end) over [0, count) cut into at most `threads_` chunks whose starts are
+  // multiples of `align` (whole SIMD loads) and that are at least `align` long (so a ragged
+  // end can overlap its own chunk's previous group, see ForGroups).
   template <typename F>
   void ForChunks(size_t count, size_t align, F&& f) const {
-    const int chunks = threads_;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+    const int chunks =
+        static_cast<int>(std::max<size_t>(1, std::min<size_t>(threads_, count / align)));
+#pragma omp parallel for schedule(static) num_threads(chunks) if (chunks > 1)
     for (int k = 0; k < chunks; ++k) {
       const size_t b = count * k / chunks / align * align;
       const size_t e = k + 1 == chunks ? count : count * (k + 1) / chunks / align * align;
