@@ -109,29 +109,33 @@ SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options
 namespace {
 
 // One output row of DownsampleSift: the vertical pass on the rows around 2y into `col`, then
-// the horizontal taps around 2x. Cloned for AVX2 (8 floats per vector instead of 4): the same
-// multiplies and adds per element, no FMA, so the same bytes on every CPU.
+// the horizontal taps around 2x, each tap sum in one register. Cloned for AVX2 (8 floats per
+// vector instead of 4): the same multiplies and adds per element, in the same order, no FMA,
+// so the same bytes on every CPU.
 __attribute__((target_clones("avx2", "default"))) void DownsampleRow(const SiftImage& in,
                                                                      const float* k, int y,
                                                                      float* col, SiftImage* out) {
   constexpr int kD = SiftImage::kDims;
   const size_t values = static_cast<size_t>(in.width) * kD;
-  for (size_t i = 0; i < values; ++i) col[i] = 0.0f;
-  for (int t = -2; t <= 2; ++t) {
-    const int sy = std::clamp(2 * y + t, 0, in.height - 1);
-    const uint8_t* src = in.at(0, sy);
-    const float wt = k[t + 2];
-    for (size_t i = 0; i < values; ++i) col[i] += wt * src[i];
+  const uint8_t* src[5];
+  for (int t = -2; t <= 2; ++t) src[t + 2] = in.at(0, std::clamp(2 * y + t, 0, in.height - 1));
+  // The five taps in one pass, added in tap order (as five passes over `col` would).
+  for (size_t i = 0; i < values; ++i) {
+    float v = 0.0f;
+    for (int t = 0; t < 5; ++t) v += k[t] * src[t][i];
+    col[i] = v;
   }
   for (int x = 0; x < out->width; ++x) {
-    float acc[kD] = {};
+    const float* c[5];
     for (int t = -2; t <= 2; ++t) {
-      const float* c = col + static_cast<size_t>(std::clamp(2 * x + t, 0, in.width - 1)) * kD;
-      const float wt = k[t + 2];
-      for (int d = 0; d < kD; ++d) acc[d] += wt * c[d];
+      c[t + 2] = col + static_cast<size_t>(std::clamp(2 * x + t, 0, in.width - 1)) * kD;
     }
     uint8_t* o = out->at(x, y);
-    for (int d = 0; d < kD; ++d) o[d] = static_cast<uint8_t>(std::min(255.0f, acc[d] + 0.5f));
+    for (int d = 0; d < kD; ++d) {
+      float acc = 0.0f;
+      for (int t = 0; t < 5; ++t) acc += k[t] * c[t][d];
+      o[d] = static_cast<uint8_t>(std::min(255.0f, acc + 0.5f));
+    }
   }
 }
 
