@@ -430,12 +430,11 @@ void DescribeRowEntry(const bp_kernels::DescribeArgs& a) {
   }
 }
 
-// Run-time label count → compile-time one (unrolled loops) for the windows SIFT Flow uses.
+// Run-time label count → compile-time one (unrolled loops) for the windows the defaults use:
+// SIFT Flow 21 / 9 / 7 / 5, the scene score 11 / 5; other counts take the generic path.
 template <template <int> class F, typename... Args>
 inline void Dispatch(int n, Args&&... args) {
   switch (n) {
-    case 3:
-      return F<3>::Run(args...);
     case 5:
       return F<5>::Run(args...);
     case 7:
@@ -444,8 +443,6 @@ inline void Dispatch(int n, Args&&... args) {
       return F<9>::Run(args...);
     case 11:
       return F<11>::Run(args...);
-    case 13:
-      return F<13>::Run(args...);
     case 21:
       return F<21>::Run(args...);
     default:
