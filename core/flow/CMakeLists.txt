@@ -3,6 +3,7 @@ find_package(OpenMP REQUIRED)
 rivage_add_library(rivage_flow
   SOURCES
     bp_kernels_avx2.cc
+    bp_kernels_avx512.cc
     bp_kernels_sse2.cc
     dense_sift.cc
     dual_layer_bp.cc
@@ -16,6 +17,9 @@ rivage_add_library(rivage_flow
     sift_flow.cc
   PUBLIC_LINK rivage_geometry rivage_util opencv_core opencv_imgproc
   PRIVATE_LINK OpenMP::OpenMP_CXX)
-# The AVX2 kernels run only where the CPU has AVX2 (bp_kernels.h). No -mfma: fused
-# multiply-adds would change the bits.
-set_source_files_properties(bp_kernels_avx2.cc PROPERTIES COMPILE_OPTIONS "-mavx2")
+# The AVX2 and AVX-512 kernels run only where the CPU has them (bp_kernels.h). No fused
+# multiply-adds (-ffp-contract=off; AVX-512 has them built in): they would change the bits.
+set_source_files_properties(bp_kernels_avx2.cc PROPERTIES COMPILE_OPTIONS
+  "-mavx2;-ffp-contract=off")
+set_source_files_properties(bp_kernels_avx512.cc PROPERTIES COMPILE_OPTIONS
+  "-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-ffp-contract=off")

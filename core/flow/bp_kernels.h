@@ -4,9 +4,9 @@
 
 // The inner loops of the dual-layer BP solver (dual_layer_bp.cc), on label planes: every
 // buffer holds n planes of `plane` floats, label l of pixel p at [l * plane + p], so SIMD
-// lanes run over neighbouring pixels. Each kernel exists twice, compiled for SSE2 (every
-// x86-64) and for AVX2 (chosen at run time); both perform the same float operations in the
-// same order per pixel, so they give bit-identical messages and labels.
+// lanes run over neighbouring pixels. Each kernel exists three times, compiled for SSE2
+// (every x86-64), AVX2 and AVX-512 (chosen at run time); all perform the same float
+// operations in the same order per pixel, so they give bit-identical messages and labels.
 namespace rivage::bp_kernels {
 
 // The data term D (n·n planes, D(l_u, l_v) at plane l_v·n + l_u): weight_p · min(cost, cap).
@@ -125,7 +125,12 @@ struct Kernels {
 
 const Kernels& Sse2Kernels();
 const Kernels& Avx2Kernels();
-// AVX2 where the CPU has it, else SSE2.
+const Kernels& Avx512Kernels();
+// Whether this CPU can run Avx2Kernels() / Avx512Kernels().
+bool HasAvx2();
+bool HasAvx512();
+// The widest the CPU runs (AVX-512, AVX2, else SSE2); RIVAGE_FLOW_KERNELS=sse2|avx2 caps it
+// (to compare or time them).
 const Kernels& BestKernels();
 
 }  // namespace rivage::bp_kernels

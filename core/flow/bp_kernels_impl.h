@@ -312,7 +312,7 @@ void DecodeT(const bp_kernels::DecodeArgs& a, size_t p0, size_t p1) {
 
 // SAD of 128-byte descriptors: a's bytes stay in registers for the whole row.
 void DistancesEntry(const bp_kernels::DistanceArgs& args) {
-#if RIVAGE_BP_LANES == 8
+#if RIVAGE_BP_LANES >= 8
   __m256i a[4];
   for (int i = 0; i < 4; ++i)
     a[i] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(args.a) + i);
@@ -339,16 +339,17 @@ void DistancesEntry(const bp_kernels::DistanceArgs& args) {
 #endif
 }
 
-// One lanes × lanes tile in registers (AVX2: 8 × 8 with unpacks, shuffles and lane swaps;
+// One tile in registers (AVX2 and AVX-512: 8 × 8 with unpacks, shuffles and lane swaps;
 // SSE2: 4 × 4), the edges element by element.
 void TransposeEntry(const float* src, int w, int h, size_t ss, float* dst, size_t ds) {
+  constexpr int kTile = RIVAGE_BP_LANES >= 8 ? 8 : 4;
   int y = 0;
-  for (; y + kL <= h; y += kL) {
+  for (; y + kTile <= h; y += kTile) {
     int x = 0;
-    for (; x + kL <= w; x += kL) {
+    for (; x + kTile <= w; x += kTile) {
       const float* s = src + y * ss + x;
       float* d = dst + x * ds + y;
-#if RIVAGE_BP_LANES == 8
+#if RIVAGE_BP_LANES >= 8
       __m256 r[8], t[8], u[8];
       for (int i = 0; i < 8; ++i) r[i] = _mm256_loadu_ps(s + i * ss);
       for (int i = 0; i < 8; i += 2) {
@@ -376,7 +377,7 @@ void TransposeEntry(const float* src, int w, int h, size_t ss, float* dst, size_
 #endif
     }
     for (; x < w; ++x) {
-      for (int k = 0; k < kL; ++k) dst[x * ds + y + k] = src[(y + k) * ss + x];
+      for (int k = 0; k < kTile; ++k) dst[x * ds + y + k] = src[(y + k) * ss + x];
     }
   }
   for (; y < h; ++y) {

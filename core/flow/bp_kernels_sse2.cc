@@ -26,12 +26,21 @@ const Kernels& Sse2Kernels() {
   return kernels;
 }
 
+bool HasAvx2() { return __builtin_cpu_supports("avx2"); }
+
+bool HasAvx512() {
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+         __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
+}
+
 const Kernels& BestKernels() {
-  // RIVAGE_FLOW_KERNELS=sse2 forces the portable kernels (to compare or time them).
   static const Kernels& best = []() -> const Kernels& {
-    const char* force = std::getenv("RIVAGE_FLOW_KERNELS");
-    if (force != nullptr && std::strcmp(force, "sse2") == 0) return Sse2Kernels();
-    return __builtin_cpu_supports("avx2") ? Avx2Kernels() : Sse2Kernels();
+    const char* cap = std::getenv("RIVAGE_FLOW_KERNELS");
+    const bool sse2_only = cap != nullptr && std::strcmp(cap, "sse2") == 0;
+    const bool avx2_only = cap != nullptr && std::strcmp(cap, "avx2") == 0;
+    if (!sse2_only && !avx2_only && HasAvx512()) return Avx512Kernels();
+    if (!sse2_only && HasAvx2()) return Avx2Kernels();
+    return Sse2Kernels();
   }();
   return best;
 }

@@ -90,7 +90,7 @@ TEST(DenseSift, RejectsBadInput) {
   EXPECT_THROW(bad.Check(), Error);
 }
 
-// The descriptor kernels (SSE2 and AVX2) against the scalar definition, on a row whose edges
+// The descriptor kernels (SSE2, AVX2, AVX-512) against the scalar definition, on a row whose edges
 // clamp and whose length is not a multiple of the lanes: the same bytes.
 TEST(DenseSift, DescriptorKernelsMatchTheScalarDefinition) {
   const int w = 37;
@@ -132,7 +132,8 @@ TEST(DenseSift, DescriptorKernelsMatchTheScalarDefinition) {
     }
   }
   std::vector<const bp_kernels::Kernels*> kernels = {&bp_kernels::Sse2Kernels()};
-  if (__builtin_cpu_supports("avx2")) kernels.push_back(&bp_kernels::Avx2Kernels());
+  if (bp_kernels::HasAvx2()) kernels.push_back(&bp_kernels::Avx2Kernels());
+  if (bp_kernels::HasAvx512()) kernels.push_back(&bp_kernels::Avx512Kernels());
   for (const bp_kernels::Kernels* k : kernels) {
     std::vector<uint8_t> out(expected.size(), 7);
     args.out = out.data();

@@ -209,8 +209,8 @@ TEST(DualLayerBp, WorkspaceReuseGivesTheSameResult) {
   EXPECT_DOUBLE_EQ(b1.energy, b2.energy);
 }
 
-// The SSE2 and AVX2 kernels, on one thread or two, must give the same bits: windows that move
-// per pixel (shifted distance transforms), rows that are not a multiple of the lanes, label
+// The SSE2, AVX2 and AVX-512 kernels, on one thread or two, must give the same bits: windows that
+// move per pixel (shifted distance transforms), rows that are not a multiple of the lanes, label
 // counts with a compiled kernel (7) and without one (15), plain and weighted, capped data.
 TEST(DualLayerBp, InstructionSetsAndThreadsAgreeBitForBit) {
   struct Case {
@@ -241,9 +241,13 @@ TEST(DualLayerBp, InstructionSetsAndThreadsAgreeBitForBit) {
     EXPECT_LT(reference.energy, WinnerTakeAll(pb));
     std::vector<std::pair<const bp_kernels::Kernels*, int>> runs = {
         {&bp_kernels::Sse2Kernels(), 2}};
-    if (__builtin_cpu_supports("avx2")) {
+    if (bp_kernels::HasAvx2()) {
       runs.push_back({&bp_kernels::Avx2Kernels(), 1});
       runs.push_back({&bp_kernels::Avx2Kernels(), 2});
+    }
+    if (bp_kernels::HasAvx512()) {
+      runs.push_back({&bp_kernels::Avx512Kernels(), 1});
+      runs.push_back({&bp_kernels::Avx512Kernels(), 2});
     }
     for (const auto& [kernels, threads] : runs) {
       pb.kernels = kernels;

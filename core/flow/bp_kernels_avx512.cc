@@ -1,0 +1,28 @@
+// AVX-512 build of the BP kernels (compiled with -mavx512f/bw/dq/vl and -ffp-contract=off, so
+// that no multiply-add is fused and the bits match the SSE2 build): sixteen lanes. Only
+// called when the CPU has those extensions.
+#include "core/flow/bp_kernels.h"
+
+#include <immintrin.h>
+
+namespace rivage::bp_kernels {
+namespace avx512 {
+#define RIVAGE_BP_LANES 16
+#include "core/flow/bp_kernels_impl.h"
+#undef RIVAGE_BP_LANES
+}  // namespace avx512
+
+const Kernels& Avx512Kernels() {
+  static const Kernels kernels{"avx512",
+                               16,
+                               avx512::SweepEntry,
+                               avx512::BeliefEntry,
+                               avx512::CrossEntry,
+                               avx512::DecodeEntry,
+                               avx512::DistancesEntry,
+                               avx512::TransposeEntry,
+                               avx512::DescribeRowEntry};
+  return kernels;
+}
+
+}  // namespace rivage::bp_kernels
