@@ -96,7 +96,10 @@ void BM_Dis(benchmark::State& state) {
   cv::cvtColor(p.a, ga, cv::COLOR_BGR2GRAY);
   cv::cvtColor(p.b, gb, cv::COLOR_BGR2GRAY);
   auto dis = cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM);
-  for (auto _ : state) dis->calc(ga, gb, flow);
+  for (auto _ : state) {
+    flow = cv::Mat();  // DIS would refine the previous run's output instead of starting anew
+    dis->calc(ga, gb, flow);
+  }
   SetSize(state, static_cast<int>(state.range(0)));
 }
 
@@ -117,7 +120,10 @@ void BM_DeepFlow(benchmark::State& state) {
   cv::cvtColor(p.a, ga, cv::COLOR_BGR2GRAY);
   cv::cvtColor(p.b, gb, cv::COLOR_BGR2GRAY);
   auto deep = cv::optflow::createOptFlow_DeepFlow();
-  for (auto _ : state) deep->calc(ga, gb, flow);
+  for (auto _ : state) {
+    flow = cv::Mat();
+    deep->calc(ga, gb, flow);
+  }
   SetSize(state, static_cast<int>(state.range(0)));
 }
 

@@ -234,20 +234,30 @@ int RunRegister(int argc, char** argv) {
     cv::cvtColor(a, ga, cv::COLOR_BGR2GRAY);
     cv::cvtColor(b, gb, cv::COLOR_BGR2GRAY);
     if (cv::Ptr<cv::DISOpticalFlow> dis = LoadDis(cv::DISOpticalFlow::PRESET_MEDIUM)) {
-      t = MedianSeconds(runs, [&] { dis->calc(ga, gb, flow); });
+      // A fresh output each run: DIS refines a flow it is given instead of starting from zero.
+      t = MedianSeconds(runs, [&] {
+        flow = cv::Mat();
+        dis->calc(ga, gb, flow);
+      });
       add_row("opencv-dis-medium", t, flow);
     } else {
       std::fprintf(stderr, "note: OpenCV's video module (DIS) not found; row left out\n");
     }
     if (const FarnebackFn farneback = LoadFarneback()) {
-      t = MedianSeconds(runs, [&] { farneback(ga, gb, flow, 0.5, 5, 15, 5, 7, 1.5, 0); });
+      t = MedianSeconds(runs, [&] {
+        flow = cv::Mat();
+        farneback(ga, gb, flow, 0.5, 5, 15, 5, 7, 1.5, 0);
+      });
       add_row("opencv-farneback", t, flow);
     } else {
       std::fprintf(stderr, "note: OpenCV's video module (Farneback) not found; row left out\n");
     }
     cv::Ptr<cv::DenseOpticalFlow> deep = LoadDeepFlow();
     if (deep) {
-      t = MedianSeconds(runs, [&] { deep->calc(ga, gb, flow); });
+      t = MedianSeconds(runs, [&] {
+        flow = cv::Mat();
+        deep->calc(ga, gb, flow);
+      });
       add_row("opencv-deepflow", t, flow);
     } else {
       std::fprintf(stderr, "note: OpenCV's optflow (DeepFlow) not found; row left out\n");
