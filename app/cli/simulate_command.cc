@@ -51,6 +51,9 @@ int RunSimulate(int argc, char** argv) {
   args.AddOption("fps", "F", "frames per second, 10/F whole (default: tiny 1, demo 1/3)");
   args.AddOption("size", "full|half", "704x480 or 352x240 (default: half)");
   args.AddOption("threads", "N", "render threads (the output does not depend on it)", "2");
+  args.AddFlag("sensors-only",
+               "rewrite only the sensor readings (image_auxilliary.csv) of surveys simulated "
+               "before with the same arguments: images and truth do not depend on them");
   if (const int code = HandleParse(args, argc, argv); code >= 0) return code;
   if (!args.Has("out")) {
     std::fprintf(stderr, "rivage-cli simulate: --out DIR is required\n\n%s", args.Usage().c_str());
@@ -73,6 +76,7 @@ int RunSimulate(int argc, char** argv) {
       throw Error("--size must be full or half, not '" + size + "'");
   }
   options.render.threads = args.GetInt("threads");
+  options.sensors_only = args.Flag("sensors-only");
   options.ApplyPreset();
   if (args.Has("fps")) {
     // Accept 0.33 for one frame every 3 s: snap to the nearest 10 / n.
@@ -85,8 +89,13 @@ int RunSimulate(int argc, char** argv) {
       [&](double fraction, const std::string& message) { bar.Update(fraction, message); });
   const sim::SimulateResult result = sim::Simulate(args.Get("out"), options, &feedback);
   bar.Finish();
-  std::printf("wrote %zu surveys, %d frames in %.1f s (%.1f frames/s)\n", result.survey_dirs.size(),
-              result.frames, result.seconds, result.frames / std::max(1e-9, result.seconds));
+  if (options.sensors_only) {
+    std::printf("rewrote the sensor readings of %zu surveys, %d frames, in %.1f s\n", result.survey_dirs.size(),
+                result.frames, result.seconds);
+  } else {
+    std::printf("wrote %zu surveys, %d frames in %.1f s (%.1f frames/s)\n", result.survey_dirs.size(),
+                result.frames, result.seconds, result.frames / std::max(1e-9, result.seconds));
+  }
   for (const std::string& dir : result.survey_dirs) std::printf("  %s\n", dir.c_str());
   return kExitOk;
 }

@@ -190,6 +190,16 @@ SimulateResult Simulate(const std::string& out_dir, SimulateOptions options, Fee
     const int point_step =
         std::max(4, static_cast<int>(std::lround(options.truth_point_step * options.scale)));
 
+    SurveyTruth old;  // sensors only: what the folder holds
+    if (options.sensors_only) {
+      RIVAGE_CHECK(HasSurveyTruth(dir),
+                   "simulate: sensors only, but " + dir + " holds no simulated survey");
+      old = LoadSurveyTruth(dir);
+      size_t rows = 0;
+      for (size_t i = 0; i < plan.states.size(); i += image_step) ++rows;
+      RIVAGE_CHECK(old.seed == options.seed && old.date == truth.date && old.poses.size() == rows,
+                   "simulate: sensors only, but " + dir + " was simulated with other arguments");
+    }
     RenderedFrame frame;
     for (size_t i = 0; i < plan.states.size(); i += image_step) {
       render.ThrowIfCancelled();
@@ -219,6 +229,10 @@ SimulateResult Simulate(const std::string& out_dir, SimulateOptions options, Fee
       pose.world_from_camera =
           SymphonyWorldFromCamera(pose.boat_x, pose.boat_y, pose.boat_yaw, pose.pan, pose.tilt);
       truth.poses.push_back(pose);
+      if (options.sensors_only) {
+        ++done;
+        continue;
+      }
 
       RenderFrame(world, app, rays, pose.world_from_camera, s.t, options.render, &frame);
       const std::string path = JoinPath(dir, SymphonyImagePath(f.seq));
@@ -241,8 +255,18 @@ SimulateResult Simulate(const std::string& out_dir, SimulateOptions options, Fee
                          StringPrintf("survey %s, frame %zu", id.c_str(), survey.frames.size()));
     }
     WriteTextFile(JoinPath(dir, "image_auxilliary.csv"), FormatSymphonyCsv(survey));
-    WriteSurveyTruth(dir, truth);
-    WriteTruthPoints(dir, points);
+    if (options.sensors_only) {
+      // The true poses do not depend on the sensors: a mismatch means other arguments.
+      for (size_t k = 0; k < truth.poses.size(); ++k) {
+        RIVAGE_CHECK(old.poses[k].seq == truth.poses[k].seq &&
+                         std::abs(old.poses[k].boat_x - truth.poses[k].boat_x) < 1e-5 &&
+                         std::abs(old.poses[k].boat_y - truth.poses[k].boat_y) < 1e-5,
+                     "simulate: sensors only, but " + dir + " was simulated with other arguments");
+      }
+    } else {
+      WriteSurveyTruth(dir, truth);
+      WriteTruthPoints(dir, points);
+    }
     result.survey_dirs.push_back(dir);
     result.frames += static_cast<int>(survey.frames.size());
   }

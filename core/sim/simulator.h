@@ -36,6 +36,11 @@ struct SimulateOptions {
   // Write truth/points.csv: the true 3D points of a pixel grid of every frame, this many
   // pixels apart at full size.
   int truth_point_step = 48;
+  // Rewrite only each survey's image_auxilliary.csv (the sensor readings) in folders that
+  // were simulated with the same seed, preset, dates and fps: the images and the truth are
+  // rendered from the true states alone, so a new noise model needs no re-rendering. The
+  // folders' truth/poses.csv must match the planned states (else rivage::Error).
+  bool sensors_only = false;
 
   // Fills the zeros and the empty dates from the preset. Throws rivage::Error when unknown.
   void ApplyPreset();

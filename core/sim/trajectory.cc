@@ -74,7 +74,7 @@ void TrajectoryOptions::Check() const {
 void SensorNoiseOptions::Check() const {
   RIVAGE_CHECK(gps_sigma >= 0 && compass_sigma_deg >= 0 && imu_noise_deg_s >= 0,
                "SensorNoiseOptions: sigmas must be >= 0");
-  RIVAGE_CHECK(gps_correlation_s > 0 && compass_correlation_s > 0,
+  RIVAGE_CHECK(gps_correlation_s > 0 && compass_correlation_s > 0 && compass_turn_lag_s > 0,
                "SensorNoiseOptions: correlation times must be > 0");
   RIVAGE_CHECK(
       gps_bias_min <= gps_bias_max && gps_bias_min_s <= gps_bias_max_s && gps_bias_min_s > 0,
@@ -156,15 +156,18 @@ std::vector<BoatState> SimulateBoat(const std::vector<RouteLeg>& legs,
     b.x = p.x();
     b.y = p.y();
   }
+  std::vector<double> course(n);
   for (int i = 0; i < n; ++i) {
     const int i0 = std::max(0, i - 5), i1 = std::min(n - 1, i + 5);  // +-0.5 s
     const double dx = states[i1].x - states[i0].x, dy = states[i1].y - states[i0].y;
-    states[i].yaw = WrapAngle(std::atan2(dy, dx) + wobble.At(states[i].t));
+    course[i] = std::atan2(dy, dx);
+    states[i].yaw = WrapAngle(course[i] + wobble.At(states[i].t));
   }
   for (int i = 0; i < n; ++i) {
     const int i0 = std::max(0, i - 1), i1 = std::min(n - 1, i + 1);
-    states[i].omega =
-        i1 > i0 ? WrapAngle(states[i1].yaw - states[i0].yaw) / ((i1 - i0) * kStateStep) : 0.0;
+    const double dt = (i1 - i0) * kStateStep;
+    states[i].omega = i1 > i0 ? WrapAngle(states[i1].yaw - states[i0].yaw) / dt : 0.0;
+    states[i].course_rate = i1 > i0 ? WrapAngle(course[i1] - course[i0]) / dt : 0.0;
   }
   return states;
 }
@@ -197,8 +200,8 @@ std::vector<Measurement> SimulateSensors(const std::vector<BoatState>& states,
     }
   }
   std::vector<Measurement> out(states.size());
-  double omega_lowpass = 0.0;
-  const double lp = 1.0 - std::exp(-kStateStep / 3.0);
+  double turn_lowpass = 0.0;
+  const double lp = 1.0 - std::exp(-kStateStep / options.compass_turn_lag_s);
   const double max_turn = options.compass_max_deg * kDeg;
   for (size_t i = 0; i < states.size(); ++i) {
     const BoatState& s = states[i];
@@ -209,9 +212,10 @@ std::vector<Measurement> SimulateSensors(const std::vector<BoatState>& states,
           std::min({1.0, (s.t - st.begin) / 2.0, (st.end - s.t) / 2.0});  // 2 s ramps
       p += st.offset * ramp;
     }
-    omega_lowpass += lp * (s.omega - omega_lowpass);
-    const double turn_error =
-        std::clamp(options.compass_turn_gain_s * omega_lowpass, -max_turn, max_turn);
+    // The hull's wobble about the track (waves, wind) draws no extra motor current; the
+    // controller's turns do.
+    turn_lowpass += lp * (s.course_rate - turn_lowpass);
+    const double turn_error = options.compass_turn_gain_s * turn_lowpass;
     Measurement& m = out[i];
     m.x = p.x();
     m.y = p.y();

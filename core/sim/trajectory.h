@@ -11,6 +11,9 @@ namespace rivage::sim {
 struct BoatState {
   double t = 0.0;  // seconds since the survey's start
   double x = 0.0, y = 0.0, yaw = 0.0, omega = 0.0, pan = 0.0, tilt = 0.0;
+  // Rate of turn of the course over ground (rad/s): what the path controller steers, i.e.
+  // the hull's yaw rate without its wobble about the track.
+  double course_rate = 0.0;
 };
 
 // What the boat's sensors report for a state (image_auxilliary.csv's x, y, theta, omega).
@@ -39,18 +42,28 @@ struct TrajectoryOptions {
   void Check() const;
 };
 
-// Sensor noise model (docs/simulator.md). Gauss-Markov processes are first-order
-// (exponentially correlated) with the given standard deviation and correlation time.
+// Sensor noise model (docs/simulator.md, "The boat and its sensors"), after paper §5.1: GPS
+// "up to 2.5 m fluctuations" from the atmosphere, skewed farther under trees; compass "up to
+// 10 degree deviations ... during peak motor currents"; gyro "within 1 deg/s after bias
+// estimation". Gauss-Markov processes are first-order (exponentially correlated) with the
+// given standard deviation and correlation time.
 struct SensorNoiseOptions {
   double gps_sigma = 1.0;            // m per axis: fluctuations of about +-2.5 m peak
   double gps_correlation_s = 3.0;    // correlated over seconds, not minutes
   double gps_bias_per_minute = 0.5;  // biased stretches (under trees) per minute on average
   double gps_bias_min = 1.0, gps_bias_max = 1.5;        // m, offset of a stretch
   double gps_bias_min_s = 10.0, gps_bias_max_s = 30.0;  // s, its length
+  // Compass: a typical error of a few degrees (this Gauss-Markov process, peaks ~2.5 sigma)...
   double compass_sigma_deg = 1.5;
   double compass_correlation_s = 5.0;
-  double compass_turn_gain_s = 4.0;  // error per yaw rate (lagging compass in turns)...
-  double compass_max_deg = 10.0;     // ...up to this
+  // ...plus the motor-current deviation: the thrusters' differential current, which follows
+  // the path controller's turn command (the course's rate of turn, low-passed over
+  // compass_turn_lag_s for the motors' response), deflects the compass by this gain (s)
+  // times that rate. Shore curves give a degree or two; the sharp corners of the route and
+  // the operator's detours are the peaks, clipped (with the rest) at compass_max_deg.
+  double compass_turn_gain_s = 1.5;
+  double compass_turn_lag_s = 3.0;
+  double compass_max_deg = 10.0;
   double imu_bias_deg_s = 0.5;       // constant yaw-rate bias (random sign per survey)
   double imu_noise_deg_s = 1.0;      // white noise per reading
   void Check() const;

@@ -121,6 +121,64 @@ TEST(Simulator, SameSeedSameBytesOtherSeedOtherWorld) {
   EXPECT_EQ(same_images, 0);
 }
 
+TEST(Simulator, SensorsOnlyRewritesTheReadingsAndNothingElse) {
+  const std::string full = MakeTempDir(), other = MakeTempDir();
+  SimulateOptions o = Small(5);
+  o.tiny_length = 20.0;
+  o.fps = 0.5;
+  Simulate(full, o, nullptr);
+  std::map<std::string, std::string> before, after, again;
+  ReadTree(full, "", &before);
+  // Another noise model: only image_auxilliary.csv changes (images come from true states).
+  o.sensors_only = true;
+  o.noise.compass_turn_gain_s = 4.0;
+  o.noise.gps_sigma = 2.0;
+  Simulate(full, o, nullptr);
+  ReadTree(full, "", &after);
+  ASSERT_EQ(before.size(), after.size());
+  int changed = 0;
+  for (const auto& [path, bytes] : before) {
+    ASSERT_TRUE(after.count(path)) << path;
+    if (after[path] == bytes) continue;
+    EXPECT_TRUE(EndsWith(path, "image_auxilliary.csv")) << path;
+    ++changed;
+  }
+  EXPECT_EQ(changed, 2);  // both surveys
+  // Back to the first model: the same bytes as the full run.
+  o.noise = SensorNoiseOptions();
+  Simulate(full, o, nullptr);
+  ReadTree(full, "", &again);
+  EXPECT_TRUE(again == before);
+  // Folders of another seed or none at all are refused.
+  o.seed = 6;
+  EXPECT_THROW(Simulate(full, o, nullptr), Error);
+  EXPECT_THROW(Simulate(other, o, nullptr), Error);
+}
+
+TEST(Simulator, CompassDeviatesWithTheTurnsItIsSteeredThrough) {
+  // No random compass error: what is left is the motor-current deviation alone.
+  SensorNoiseOptions noise;
+  noise.compass_sigma_deg = 0.0;
+  std::vector<BoatState> states(1200);
+  for (size_t i = 0; i < states.size(); ++i) {
+    BoatState& s = states[i];
+    s.t = i * kStateStep;
+    // 0-40 s straight with the hull wobbling (yaw rate, no course change), 40-60 s a sharp
+    // turn of 20 deg/s, then 60-120 s a gentle curve of 1 deg/s.
+    s.omega = 0.02 * std::sin(s.t);
+    s.course_rate = s.t < 40 ? 0.0 : s.t < 60 ? 20 * M_PI / 180 : 1 * M_PI / 180;
+    s.omega += s.course_rate;
+  }
+  const std::vector<Measurement> readings = SimulateSensors(states, noise, 3);
+  auto deviation_deg = [&](double t) {
+    const size_t i = static_cast<size_t>(std::lround(t / kStateStep));
+    return WrapAngle(readings[i].theta - states[i].yaw) * 180 / M_PI;
+  };
+  EXPECT_NEAR(deviation_deg(39.0), 0.0, 1e-9);    // the wobble draws no motor current
+  EXPECT_NEAR(deviation_deg(59.0), 10.0, 1e-9);   // peak current: clipped at 10 deg
+  EXPECT_NEAR(deviation_deg(119.0), 1.5, 0.05);  // 1.5 s x 1 deg/s
+}
+
 TEST(Simulator, SensorNoiseAsDocumented) {
   const World& world = TestWorld();
   const std::vector<RouteLeg> legs = {{&world.main_loop(), 0.0, 600.0}};
@@ -129,7 +187,7 @@ TEST(Simulator, SensorNoiseAsDocumented) {
   const std::vector<Measurement> readings = SimulateSensors(states, SensorNoiseOptions(), 11);
   ASSERT_EQ(states.size(), readings.size());
   EXPECT_NEAR(states.back().t, 600.0 / 0.4, 1.0);
-  double ex = 0, ey = 0, exx = 0, eyy = 0, max_gps = 0, max_compass = 0, bias = 0, white = 0;
+  double ex = 0, ey = 0, exx = 0, eyy = 0, max_gps = 0, max_compass = 0, compass_sq = 0, bias = 0, white = 0;
   for (size_t i = 0; i < states.size(); ++i) {
     const double dx = readings[i].x - states[i].x, dy = readings[i].y - states[i].y;
     ex += dx;
@@ -137,7 +195,9 @@ TEST(Simulator, SensorNoiseAsDocumented) {
     exx += dx * dx;
     eyy += dy * dy;
     max_gps = std::max(max_gps, std::hypot(dx, dy));
-    max_compass = std::max(max_compass, std::abs(WrapAngle(readings[i].theta - states[i].yaw)));
+    const double compass = WrapAngle(readings[i].theta - states[i].yaw);
+    max_compass = std::max(max_compass, std::abs(compass));
+    compass_sq += compass * compass;
     bias += readings[i].omega - states[i].omega;
   }
   const double n = static_cast<double>(states.size());
@@ -150,6 +210,11 @@ TEST(Simulator, SensorNoiseAsDocumented) {
   EXPECT_GT(max_gps, 2.0);  // peaks of a few metres
   EXPECT_LT(max_gps, 6.0);
   EXPECT_LT(max_compass, 10.0 * M_PI / 180 + 1e-9);
+  // A typical error of a few degrees (not the 10 degrees of peak motor current).
+  const double compass_rmse = std::sqrt(compass_sq / n);
+  EXPECT_GT(compass_rmse, 1.0 * M_PI / 180);
+  EXPECT_LT(compass_rmse, 3.5 * M_PI / 180);
+  EXPECT_GT(max_compass, 3.0 * M_PI / 180);
   EXPECT_GT(std::abs(bias), 0.25 * M_PI / 180);  // constant yaw-rate bias ~0.5 deg/s
   EXPECT_LT(std::abs(bias), 0.6 * M_PI / 180);
   EXPECT_NEAR(std::sqrt(white / n), 1.0 * M_PI / 180, 0.15 * M_PI / 180);
