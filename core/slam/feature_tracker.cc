@@ -51,13 +51,56 @@ void FeatureTracker::Impl::Track(int frame, const cv::Mat& gray) {
   cv::calcOpticalFlowPyrLK(current_pyramid, previous_pyramid, to, back, status_backward, errors, window,
                            options.klt_levels, criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
   const float border = static_cast<float>(options.border_px);
+  auto good = [&](size_t i) {
+    const cv::Point2f& p = to[i];
+    const bool inside = p.x >= border && p.y >= border && p.x < gray.cols - 1 - border && p.y < gray.rows - 1 - border;
+    const double fb = std::hypot(back[i].x - from[i].x, back[i].y - from[i].y);
+    return status_forward[i] && status_backward[i] && inside && fb <= options.max_forward_backward_px;
+  };
+  std::vector<char> ok(live.size());
+  std::vector<float> shifts;
+  for (size_t i = 0; i < live.size(); ++i) {
+    ok[i] = good(i);
+    if (ok[i]) shifts.push_back(to[i].x - from[i].x);
+  }
+  // Far steps (seconds between frames, a sideways camera): near features move farther than
+  // KLT's pyramid reaches from a zero start. Those that failed are tried again starting at
+  // larger horizontal shifts, in the direction the tracked ones moved.
+  if (options.retry_shift_factors.size() > 0 && shifts.size() >= 10 && shifts.size() < live.size()) {
+    std::sort(shifts.begin(), shifts.end());
+    const float median = shifts[shifts.size() / 2];
+    const float extreme = median >= 0 ? shifts[shifts.size() * 9 / 10] : shifts[shifts.size() / 10];
+    for (double factor : options.retry_shift_factors) {
+      std::vector<size_t> failed;
+      std::vector<cv::Point2f> from2, to2, back2;
+      for (size_t i = 0; i < live.size(); ++i) {
+        if (ok[i]) continue;
+        failed.push_back(i);
+        from2.push_back(from[i]);
+        to2.push_back(from[i] + cv::Point2f(static_cast<float>(factor * extreme), 0.0f));
+      }
+      if (failed.empty()) break;
+      std::vector<uchar> f2, b2;
+      cv::calcOpticalFlowPyrLK(previous_pyramid, current_pyramid, from2, to2, f2, errors, window, options.klt_levels,
+                               criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
+      back2 = from2;
+      cv::calcOpticalFlowPyrLK(current_pyramid, previous_pyramid, to2, back2, b2, errors, window, options.klt_levels,
+                               criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
+      for (size_t k = 0; k < failed.size(); ++k) {
+        const size_t i = failed[k];
+        to[i] = to2[k];
+        back[i] = back2[k];
+        status_forward[i] = f2[k];
+        status_backward[i] = b2[k];
+        ok[i] = good(i);
+      }
+    }
+  }
   std::vector<FeatureTrack> kept;
   kept.reserve(live.size());
   for (size_t i = 0; i < live.size(); ++i) {
     const cv::Point2f& p = to[i];
-    const bool inside = p.x >= border && p.y >= border && p.x < gray.cols - 1 - border && p.y < gray.rows - 1 - border;
-    const double fb = std::hypot(back[i].x - from[i].x, back[i].y - from[i].y);
-    if (status_forward[i] && status_backward[i] && inside && fb <= options.max_forward_backward_px) {
+    if (ok[i]) {
       live[i].observations.push_back({frame, Eigen::Vector2d(p.x, p.y)});
       kept.push_back(std::move(live[i]));
     } else {

@@ -15,10 +15,14 @@ void TrackerOptions::Check() const {
   RIVAGE_CHECK(klt_levels >= 0, "tracker: klt_levels must be >= 0");
   RIVAGE_CHECK(max_forward_backward_px > 0, "tracker: max_forward_backward_px must be positive");
   RIVAGE_CHECK(border_px >= 0, "tracker: border_px must be >= 0");
+  for (double factor : retry_shift_factors) {
+    RIVAGE_CHECK(factor > 0, "tracker: retry_shift_factors must be positive");
+  }
 }
 
 void SlamOptions::Check() const {
   tracker.Check();
+  RIVAGE_CHECK(triangulation_iterations >= 0, "slam: triangulation_iterations must be >= 0");
   RIVAGE_CHECK(frame_step >= 0, "slam: frame_step must be >= 0 (0 = automatic)");
   RIVAGE_CHECK(auto_step_interval_s > 0, "slam: auto_step_interval_s must be positive");
   RIVAGE_CHECK(max_gap_s > 0, "slam: max_gap_s must be positive");

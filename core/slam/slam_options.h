@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 namespace rivage {
 
 // The visual front end of paper §5.1: Harris corners from a roughly uniform grid, tracked
@@ -25,6 +27,9 @@ struct TrackerOptions {
   double max_forward_backward_px = 1.0;
   // Corners closer than this to the border (px) are not used: KLT is unreliable there.
   int border_px = 8;
+  // Features KLT loses from a zero start are tried again from these multiples of the 90th
+  // percentile of the tracked features' horizontal shift (near shore moves farthest).
+  std::vector<double> retry_shift_factors = {1.5, 2.5};
 
   void Check() const;
 };
@@ -70,7 +75,11 @@ struct SlamOptions {
   double vertical_speed_sigma = 0.02;
   double sideslip_sigma = 0.05;
   // u_t: the motion model's error per square root of a second, position (m) and angle (rad).
-  double motion_position_sigma = 0.05;
+  // The velocity is a state per frame, so the model only has to hold over one interval: a
+  // hull at 0.4 m/s is off a constant-velocity step by millimetres. A looser position term
+  // (it was 5 cm) let vision trade yaw for an along-track shift (sideways camera) and cost
+  // heading on the tiny surveys (docs/benchmarks.md, "SLAM").
+  double motion_position_sigma = 0.01;
   double motion_angle_sigma = 0.005;
 
   // Robust scale (standard deviations) of q_t (Cauchy) and u_t (Huber): a sharp turn (a
@@ -85,6 +94,9 @@ struct SlamOptions {
   // Degenerate landmarks: fewer observations, less parallax (deg), closer than min_depth_m
   // or behind a camera, mean reprojection error above max_landmark_error_px (after
   // optimisation) or above max_initial_error_px (triangulated from the sensor poses).
+  // Landmarks are triangulated as the point nearest all rays, then refined by this many
+  // damped Gauss-Newton steps on their reprojection error (0: the midpoint alone).
+  int triangulation_iterations = 10;
   int min_track_length = 3;
   double min_parallax_deg = 1.0;
   double min_depth_m = 0.5;

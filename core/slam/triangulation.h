@@ -17,7 +17,9 @@ double ReprojectionErrorPx(const CameraModel& camera, const Rigid3d& world_from_
                            const Eigen::Vector3d& point_in_world, const Eigen::Vector2d& pixel);
 
 // Triangulates a landmark from its pixels in known cameras (the point nearest to all rays in
-// the least-squares sense) and says whether it is usable: enough observations, parallax of
+// the least-squares sense, then options.triangulation_iterations damped Gauss-Newton steps on
+// the reprojection error: the midpoint weighs each ray by its length, so a far observation
+// counts more than a near one) and says whether it is usable: enough observations, parallax of
 // at least min_parallax_deg between two rays, in front of every camera between min_depth_m
 // and max_depth_m, and a mean reprojection error at most max_error_px. `point` is set
 // whenever the rays are not all parallel.

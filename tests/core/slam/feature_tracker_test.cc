@@ -1,5 +1,7 @@
 #include "core/slam/feature_tracker.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -71,6 +73,37 @@ TEST(FeatureTracker, FindsNothingInFlatSkyAndBreaksOnNewSegment) {
     // No track crosses the segment break.
     EXPECT_TRUE(t.observations.back().frame < 2 || t.observations.front().frame == 2);
   }
+}
+
+// Two depths seen sideways at a far frame step: the far band (top) shifts 16 px, the near
+// band (bottom) 40 px, beyond what KLT reaches from a zero start with one pyramid level.
+// Counts the near band's features tracked to the right place.
+int NearTracks(const TrackerOptions& options) {
+  const cv::Mat far = Texture(700, 240, 4), near = Texture(700, 240, 5);
+  FeatureTracker tracker(options);
+  for (int i = 0; i < 2; ++i) {
+    cv::Mat view(480, 352, CV_8UC1);
+    far(cv::Rect(200 - 16 * i, 0, 352, 240)).copyTo(view(cv::Rect(0, 0, 352, 240)));
+    near(cv::Rect(200 - 40 * i, 0, 352, 240)).copyTo(view(cv::Rect(0, 240, 352, 240)));
+    tracker.AddImage(i, view, false);
+  }
+  int tracked = 0;
+  for (const FeatureTrack& t : tracker.Finish()) {
+    if (t.observations.size() != 2 || t.observations[0].pixel.y() < 330) continue;
+    const Eigen::Vector2d motion = t.observations[1].pixel - t.observations[0].pixel;
+    tracked += std::abs(motion.x() - 40.0) < 0.5 && std::abs(motion.y()) < 0.5;
+  }
+  return tracked;
+}
+
+TEST(FeatureTracker, RetriesLostFeaturesFromLargerShifts) {
+  TrackerOptions options;
+  options.klt_levels = 1;
+  const int with_retry = NearTracks(options);
+  options.retry_shift_factors.clear();
+  const int without = NearTracks(options);
+  EXPECT_GT(with_retry, 20) << without;
+  EXPECT_LT(without, with_retry / 4);
 }
 
 TEST(FeatureTracker, RejectsColourImages) {

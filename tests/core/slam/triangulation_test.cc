@@ -1,5 +1,7 @@
 #include "core/slam/triangulation.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "core/geometry/symphony_pose.h"
@@ -34,6 +36,48 @@ TEST(Triangulation, RecoversAPointFromExactViews) {
   EXPECT_EQ(TriangulateLandmark(camera, cameras, Project(camera, cameras, truth), SlamOptions(), 1.0, &point),
             LandmarkStatus::kValid);
   EXPECT_LT((point - truth).norm(), 1e-6);
+}
+
+double RmsErrorPx(const CameraModel& camera, const std::vector<Rigid3d>& cameras,
+                  const std::vector<Eigen::Vector2d>& pixels, const Eigen::Vector3d& point) {
+  double sum = 0.0;
+  for (size_t i = 0; i < cameras.size(); ++i) sum += std::pow(ReprojectionErrorPx(camera, cameras[i], point, pixels[i]), 2);
+  return std::sqrt(sum / cameras.size());
+}
+
+TEST(Triangulation, RefinesTheMidpointByReprojectionError) {
+  // Noisy sensor poses (the "before" of Fig. 7): headings off by up to 2 degrees, positions
+  // by decimetres. The point nearest the rays is not the one that fits the pixels best.
+  const CameraModel camera;
+  std::vector<Rigid3d> cameras;
+  const double yaw_error_deg[] = {0.0, 2.0, -1.5, 1.0, -2.0, 0.5};
+  for (int i = 0; i < 6; ++i) {
+    cameras.push_back(SymphonyWorldFromCamera(i * 1.2 + 0.2 * (i % 2), 0.3 * (i % 3), yaw_error_deg[i] * M_PI / 180,
+                                              kSymphonyPanStarboard, kSymphonyTilt));
+  }
+  const auto exact = CamerasAlongX(6, 1.2);
+  const auto pixels = Project(camera, exact, {3.0, -14.0, 2.0});
+  SlamOptions midpoint_only;
+  midpoint_only.triangulation_iterations = 0;
+  Eigen::Vector3d midpoint, refined;
+  TriangulateLandmark(camera, cameras, pixels, midpoint_only, 1e9, &midpoint);
+  TriangulateLandmark(camera, cameras, pixels, SlamOptions(), 1e9, &refined);
+  const double before = RmsErrorPx(camera, cameras, pixels, midpoint);
+  const double after = RmsErrorPx(camera, cameras, pixels, refined);
+  EXPECT_GT(before, 5.0);
+  EXPECT_LT(after, before);
+  // The refined point is a minimum: small moves only raise the squared error.
+  auto squared = [&](const Eigen::Vector3d& x) {
+    double sum = 0.0;
+    for (size_t i = 0; i < cameras.size(); ++i) sum += std::pow(ReprojectionErrorPx(camera, cameras[i], x, pixels[i]), 2);
+    return sum;
+  };
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Vector3d step = Eigen::Vector3d::Zero();
+    step[k] = 0.01;
+    EXPECT_GT(squared(refined + step), squared(refined) - 1e-6);
+    EXPECT_GT(squared(refined - step), squared(refined) - 1e-6);
+  }
 }
 
 TEST(Triangulation, FlagsDegenerateLandmarks) {
