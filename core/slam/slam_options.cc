@@ -32,7 +32,8 @@ void SlamOptions::Check() const {
     RIVAGE_CHECK(sigma > 0, "slam: every sensor standard deviation must be positive");
   }
   RIVAGE_CHECK(compass_lag_s > 0 && compass_turn_gain_sigma_s > 0 && compass_max_deviation_rad > 0, "slam: compass_lag_s and compass_turn_gain_sigma_s must be positive");
-  RIVAGE_CHECK(prior_huber > 0 && motion_huber > 0 && reprojection_loss_px > 0, "slam: robust loss scales must be positive");
+  RIVAGE_CHECK(prior_huber > 0 && motion_huber > 0 && constant_speed_huber > 0 && reprojection_loss_px > 0,
+               "slam: robust loss scales must be positive");
   RIVAGE_CHECK(min_track_length >= 2, "slam: min_track_length must be >= 2");
   RIVAGE_CHECK(min_parallax_deg >= 0, "slam: min_parallax_deg must be >= 0");
   RIVAGE_CHECK(min_depth_m > 0 && max_depth_m > min_depth_m, "slam: need 0 < min_depth_m < max_depth_m");

@@ -86,6 +86,11 @@ struct SlamOptions {
   // corner of the route) breaks the constant-rate model for one interval and the gyro then
   // reads far off it.
   double motion_huber = 3.0;
+  // Huber scale of r_t (standard deviations of its 8-residual block): at a corner of the
+  // route the boat turns ~100 degrees between two frames 3 s apart, a jump of the yaw rate
+  // the random walk cannot follow; unbounded, it dragged that frame's yaw 48 degrees off
+  // (demo 140314) rather than let the rate jump.
+  double constant_speed_huber = 5.0;
 
   // m_t^j: feature position standard deviation (px) and the robust (Cauchy) loss scale (px).
   double pixel_sigma = 1.0;

@@ -122,7 +122,7 @@ SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int m
     // r_t
     problem.AddResidualBlock(slam_cost::ConstantSpeedCost::Create(dt, options.accel_sigma, options.angular_accel_sigma,
                                                                   options.vertical_speed_sigma, options.sideslip_sigma),
-                             nullptr, prev.velocity, s.velocity);
+                             new ceres::HuberLoss(options.constant_speed_huber), prev.velocity, s.velocity);
     // u_t
     problem.AddResidualBlock(
         slam_cost::MotionModelCost::Create(dt, options.motion_position_sigma, options.motion_angle_sigma),
