@@ -24,9 +24,9 @@ struct TrackerOptions {
   int klt_window = 21;
   int klt_levels = 3;
   // A track survives a frame only when tracking back lands within this (px, of the image as
-  // read) of where it started. 0.5 rather than 1: tracks that slip along an occluding
-  // branch's edge pass at 1 px and bias the map (after-optimisation error 0.5-0.8 -> 0.4-0.6 px
-  // on the simulator, heading on the tiny surveys 0.77 -> 0.69 deg).
+  // read) of where it started. 0.5 rather than 1: slipping tracks (probably along occluding
+  // branches) passed at 1 px (after-optimisation error 0.5-0.86 -> 0.41-0.68 px on the
+  // simulator, heading on the tiny surveys 0.77 -> 0.69 deg).
   double max_forward_backward_px = 0.5;
   // Corners closer than this to the border (px) are not used: KLT is unreliable there.
   int border_px = 8;
