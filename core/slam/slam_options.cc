@@ -15,10 +15,14 @@ void TrackerOptions::Check() const {
   RIVAGE_CHECK(klt_levels >= 0, "tracker: klt_levels must be >= 0");
   RIVAGE_CHECK(max_forward_backward_px > 0, "tracker: max_forward_backward_px must be positive");
   RIVAGE_CHECK(border_px >= 0, "tracker: border_px must be >= 0");
+  for (double factor : retry_shift_factors) {
+    RIVAGE_CHECK(factor > 0, "tracker: retry_shift_factors must be positive");
+  }
 }
 
 void SlamOptions::Check() const {
   tracker.Check();
+  RIVAGE_CHECK(triangulation_iterations >= 0, "slam: triangulation_iterations must be >= 0");
   RIVAGE_CHECK(frame_step >= 0, "slam: frame_step must be >= 0 (0 = automatic)");
   RIVAGE_CHECK(auto_step_interval_s > 0, "slam: auto_step_interval_s must be positive");
   RIVAGE_CHECK(max_gap_s > 0, "slam: max_gap_s must be positive");
@@ -28,7 +32,8 @@ void SlamOptions::Check() const {
     RIVAGE_CHECK(sigma > 0, "slam: every sensor standard deviation must be positive");
   }
   RIVAGE_CHECK(compass_lag_s > 0 && compass_turn_gain_sigma_s > 0 && compass_max_deviation_rad > 0, "slam: compass_lag_s and compass_turn_gain_sigma_s must be positive");
-  RIVAGE_CHECK(prior_huber > 0 && motion_huber > 0 && reprojection_loss_px > 0, "slam: robust loss scales must be positive");
+  RIVAGE_CHECK(prior_huber > 0 && motion_huber > 0 && constant_speed_huber > 0 && reprojection_loss_px > 0,
+               "slam: robust loss scales must be positive");
   RIVAGE_CHECK(min_track_length >= 2, "slam: min_track_length must be >= 2");
   RIVAGE_CHECK(min_parallax_deg >= 0, "slam: min_parallax_deg must be >= 0");
   RIVAGE_CHECK(min_depth_m > 0 && max_depth_m > min_depth_m, "slam: need 0 < min_depth_m < max_depth_m");
