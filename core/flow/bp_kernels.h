@@ -69,19 +69,11 @@ struct CrossArgs : NodeTerms {
   const float* spatial[4] = {};  // the sender's messages
   bool to_v = false;             // true: u sends to v
   float* out = nullptr;          // n planes, normalised to a minimum of 0
-  // v → u only: when label_u is set, also decodes the joint labels as DecodeArgs does (the
-  // pass reads D once for both), from u's own centres and messages.
+  // v → u only: when label_u is set, also decodes the joint labels, the argmin over
+  // (l_u, l_v) of D + both layers' spatial beliefs (the pass reads D once for both), from u's
+  // own centres and messages.
   const int* u_centre = nullptr;
   const float* u_spatial[4] = {};
-  int* label_u = nullptr;
-  int* label_v = nullptr;
-};
-
-// argmin over (l_u, l_v) of D + both layers' spatial beliefs.
-struct DecodeArgs : NodeTerms {
-  DataTerm data;
-  const int* centre[2] = {};
-  const float* spatial[2][4] = {};
   int* label_u = nullptr;
   int* label_v = nullptr;
 };
@@ -115,7 +107,6 @@ struct Kernels {
   // Pixels [p0, p1).
   void (*belief)(const BeliefArgs&, size_t p0, size_t p1);
   void (*cross)(const CrossArgs&, size_t p0, size_t p1);
-  void (*decode)(const DecodeArgs&, size_t p0, size_t p1);
   void (*distances)(const DistanceArgs&);
   // dst[x * dst_stride + y] = src[y * src_stride + x] for a w × h block (lanes × lanes tiles).
   void (*transpose)(const float* src, int w, int h, size_t src_stride, float* dst,

@@ -17,7 +17,6 @@ const Kernels& Avx2Kernels() {
                                avx2::SweepEntry,
                                avx2::BeliefEntry,
                                avx2::CrossEntry,
-                               avx2::DecodeEntry,
                                avx2::DistancesEntry,
                                avx2::TransposeEntry,
                                avx2::DescribeRowEntry};

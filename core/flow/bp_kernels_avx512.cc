@@ -18,7 +18,6 @@ const Kernels& Avx512Kernels() {
                                avx512::SweepEntry,
                                avx512::BeliefEntry,
                                avx512::CrossEntry,
-                               avx512::DecodeEntry,
                                avx512::DistancesEntry,
                                avx512::TransposeEntry,
                                avx512::DescribeRowEntry};

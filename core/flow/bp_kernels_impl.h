@@ -194,7 +194,7 @@ inline void CrossGroup(const bp_kernels::CrossArgs& a, size_t p, int count) {
         out[lu] = Min(out[lu], LoadD<kFull, kPlain>(data, row + lu * plane, count) + hf[lv]);
       }
     }
-  } else {  // the same, and DecodeT's argmin of D + hu + hv (hv = hf) on the same loads
+  } else {  // the same, and the joint argmin of D + hu + hv (hv = hf) on the same loads
     SpatialBelief<kN, kFull>(n, plane, p, count, LoadI<kFull>(a.u_centre + p, count) - a.radius,
                              eta, a.u_spatial, hu);
     V best = Splat(__builtin_inff());
@@ -278,36 +278,6 @@ void SweepT(const bp_kernels::SweepArgs& a, int x0, int x1) {
       CrossGroup<kN, kPlain, decltype(whole)::value>(*a.cross, p, count);
     });
   }
-}
-
-template <int kN, bool kPlain>
-void DecodeT(const bp_kernels::DecodeArgs& a, size_t p0, size_t p1) {
-  const int n = kN > 0 ? kN : a.n;
-  const size_t plane = a.plane;
-  const V eta = Splat(a.eta);
-  V hu[kN > 0 ? kN : kMaxN], hv[kN > 0 ? kN : kMaxN];
-  ForGroups(p0, p1, [&](auto whole, size_t p, int count) {
-    constexpr bool kFull = decltype(whole)::value;
-    const DataLoader data = MakeLoader<kFull>(a.data, p, count);
-    SpatialBelief<kN, kFull>(n, plane, p, count, LoadI<kFull>(a.centre[0] + p, count) - a.radius,
-                             eta, a.spatial[0], hu);
-    SpatialBelief<kN, kFull>(n, plane, p, count, LoadI<kFull>(a.centre[1] + p, count) - a.radius,
-                             eta, a.spatial[1], hv);
-    V best = Splat(__builtin_inff());
-    VI bu = SplatI(0), bv = SplatI(0);
-    for (int b = 0; b < n; ++b) {
-      const size_t row = static_cast<size_t>(b) * n * plane;
-      for (int c = 0; c < n; ++c) {
-        const V e = LoadD<kFull, kPlain>(data, row + c * plane, count) + hu[c] + hv[b];
-        const VI better = e < best;
-        best = better ? e : best;
-        bu = better ? SplatI(c) : bu;
-        bv = better ? SplatI(b) : bv;
-      }
-    }
-    StoreI<kFull>(a.label_u + p, bu, count);
-    StoreI<kFull>(a.label_v + p, bv, count);
-  });
 }
 
 // SAD of 128-byte descriptors: a's bytes stay in registers for the whole row.
@@ -468,13 +438,6 @@ struct CrossF {
     IsPlain(a.data) ? CrossT<kN, true>(a, p0, p1) : CrossT<kN, false>(a, p0, p1);
   }
 };
-template <int kN>
-struct DecodeF {
-  static void Run(const bp_kernels::DecodeArgs& a, size_t p0, size_t p1) {
-    IsPlain(a.data) ? DecodeT<kN, true>(a, p0, p1) : DecodeT<kN, false>(a, p0, p1);
-  }
-};
-
 void SweepEntry(const bp_kernels::SweepArgs& a, int x0, int x1) {
   Dispatch<SweepF>(a.n, a, x0, x1);
 }
@@ -484,8 +447,4 @@ void BeliefEntry(const bp_kernels::BeliefArgs& a, size_t p0, size_t p1) {
 void CrossEntry(const bp_kernels::CrossArgs& a, size_t p0, size_t p1) {
   Dispatch<CrossF>(a.n, a, p0, p1);
 }
-void DecodeEntry(const bp_kernels::DecodeArgs& a, size_t p0, size_t p1) {
-  Dispatch<DecodeF>(a.n, a, p0, p1);
-}
-
 }  // namespace

@@ -19,7 +19,6 @@ const Kernels& Sse2Kernels() {
                                sse2::SweepEntry,
                                sse2::BeliefEntry,
                                sse2::CrossEntry,
-                               sse2::DecodeEntry,
                                sse2::DistancesEntry,
                                sse2::TransposeEntry,
                                sse2::DescribeRowEntry};

@@ -78,7 +78,7 @@ class DualLayerSolver {
       for (int layer = 0; layer < 2; ++layer) {
         SweepHorizontal(layer);
         // Also sends the cross message to the other layer; the last one of an iteration also
-        // decodes it (Decode's labels).
+        // decodes the labels.
         SweepVertical(layer, layer == 1 ? lu.data() : nullptr, layer == 1 ? lv.data() : nullptr);
       }
       const double e = DualLayerEnergy(pb_, lu.data(), lv.data());
@@ -215,7 +215,7 @@ class DualLayerSolver {
   }
 
   // Message from the other layer into `to_layer` through the data term: n² mins per pixel.
-  // With lu/lv (to_layer 0 only), also decodes the labels in the same pass (see Decode).
+  // With lu/lv (to_layer 0 only), also decodes the labels in the same pass.
   bp_kernels::CrossArgs CrossTo(int to_layer, int* lu = nullptr, int* lv = nullptr) const {
     const int from = 1 - to_layer;
     auto a = KernelArgs<bp_kernels::CrossArgs>();
@@ -239,18 +239,11 @@ class DualLayerSolver {
     ForChunks(p_, k_.lanes, [&](size_t b, size_t e) { k_.cross(a, b, e); });
   }
 
-  // Joint decision per pixel: argmin over (l_u, l_v) of D + both layers' spatial beliefs.
-  void Decode(int* lu, int* lv) const {
-    auto a = KernelArgs<bp_kernels::DecodeArgs>();
-    a.data = {pb_.data_cost, pb_.data_weight,
-              pb_.data_cap > 0 ? pb_.data_cap : std::numeric_limits<float>::infinity()};
-    for (int layer = 0; layer < 2; ++layer) {
-      a.centre[layer] = centre_[layer].data();
-      for (int d = 0; d < 4; ++d) a.spatial[layer][d] = msg_[layer][d]->data();
-    }
-    a.label_u = lu;
-    a.label_v = lv;
-    ForChunks(p_, k_.lanes, [&](size_t b, size_t e) { k_.decode(a, b, e); });
+  // Joint decision per pixel: argmin over (l_u, l_v) of D + both layers' spatial beliefs, as
+  // the v → u message computes it (its own output is not used).
+  void Decode(int* lu, int* lv) {
+    const bp_kernels::CrossArgs a = CrossTo(0, lu, lv);
+    ForChunks(p_, k_.lanes, [&](size_t b, size_t e) { k_.cross(a, b, e); });
   }
 
   const BpProblem& pb_;

@@ -260,6 +260,33 @@ TEST(DualLayerBp, InstructionSetsAndThreadsAgreeBitForBit) {
   }
 }
 
+// With no iteration the labels are each pixel's own best: argmin of D + η(|u| + |v|).
+TEST(DualLayerBp, ZeroIterationsDecodeEachPixelAlone) {
+  const int w = 9, h = 5, radius = 2, n = 2 * radius + 1;
+  const std::vector<uint16_t> cost = RandomCosts(w * h, n, false, 21, 30.0f);
+  BpProblem pb = Problem(w, h, radius, cost);
+  pb.iterations = 0;
+  const BpSolution sol = SolveDualLayerBp(pb);
+  for (int p = 0; p < w * h; ++p) {
+    double best = 1e30;
+    int bu = -1, bv = -1;
+    for (int lv = 0; lv < n; ++lv) {
+      for (int lu = 0; lu < n; ++lu) {
+        const double e =
+            pb.DataCost(p, lv * n + lu) + pb.eta * (std::abs(lu - radius) + std::abs(lv - radius));
+        if (e < best) {
+          best = e;
+          bu = lu;
+          bv = lv;
+        }
+      }
+    }
+    EXPECT_EQ(sol.label_u[p], bu) << p;
+    EXPECT_EQ(sol.label_v[p], bv) << p;
+  }
+  EXPECT_EQ(sol.iterations_run, 0);
+}
+
 TEST(DualLayerBp, CancelThrows) {
   const std::vector<uint16_t> cost = RandomCosts(16, 5, false, 5, 10.0f);
   const BpProblem pb = Problem(4, 4, 2, cost);
