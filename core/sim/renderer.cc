@@ -75,6 +75,29 @@ double WaterDistance(const Vec3& origin, const Vec3& dir, double water_z) {
                          : std::numeric_limits<double>::infinity();
 }
 
+// One pixel's camera ray, cast the same way for colour and for depth: its world direction,
+// the distance to the water plane, and the first surface before the water, whose depth is
+// measured along the optical axis (0 where the ray meets no surface).
+struct PixelRay {
+  Vec3 dir;
+  double t_water = 0.0;
+  bool on_surface = false;
+  Hit hit;
+  float depth = 0.0f;
+};
+
+PixelRay CastPixelRay(const World& world, const Appearance& app, const CameraRays& rays,
+                      const Eigen::Matrix3d& rotation, const Vec3& origin, int x, int y) {
+  const Vec3& ray = rays.At(x, y);
+  const double ray_norm = ray.norm();
+  PixelRay r;
+  r.dir = rotation * (ray / ray_norm);
+  r.t_water = WaterDistance(origin, r.dir, app.water_level_z);
+  r.on_surface = world.Intersect(origin, r.dir, 1e-3, std::min(r.t_water, 2000.0), app, &r.hit);
+  if (r.on_surface) r.depth = static_cast<float>(r.hit.t / ray_norm);
+  return r;
+}
+
 }  // namespace
 
 void RenderFrame(const World& world, const Appearance& app, const CameraRays& rays,
@@ -98,17 +121,14 @@ void RenderFrame(const World& world, const Appearance& app, const CameraRays& ra
     Vec3 reflection = Vec3::Zero();
     bool have_reflection = false;
     for (int x = 0; x < w; ++x) {
-      const Vec3& ray = rays.At(x, y);
-      const double ray_norm = ray.norm();
-      const Vec3 dir = rotation * (ray / ray_norm);
-      const double t_water = WaterDistance(origin, dir, app.water_level_z);
-      Hit hit;
+      const PixelRay r = CastPixelRay(world, app, rays, rotation, origin, x, y);
+      const Vec3& dir = r.dir;
+      const double t_water = r.t_water;
+      const float z = r.depth;
       Vec3 colour;
-      float z = 0.0f;
-      if (world.Intersect(origin, dir, 1e-3, std::min(t_water, 2000.0), app, &hit)) {
-        colour = shader.Surface(hit, dir, hit.t * pixel_angle, true);
-        colour = shader.Haze(colour, hit.t);
-        z = static_cast<float>(hit.t / ray_norm);
+      if (r.on_surface) {
+        colour = shader.Surface(r.hit, dir, r.hit.t * pixel_angle, true);
+        colour = shader.Haze(colour, r.hit.t);
       } else if (std::isfinite(t_water)) {
         // Reflections are traced on even columns and shared with the odd one beside: the
         // ripples hide the difference and it halves the cost of the water.
@@ -142,16 +162,8 @@ cv::Mat RenderDepth(const World& world, const Appearance& app, const CameraRays&
   const Vec3 origin = world_from_camera.translation;
   ForEachRow(h, threads, [&](int y) {
     float* row = depth.ptr<float>(y);
-    for (int x = 0; x < w; ++x) {
-      const Vec3& ray = rays.At(x, y);
-      const double ray_norm = ray.norm();
-      const Vec3 dir = rotation * (ray / ray_norm);
-      const double t_water = WaterDistance(origin, dir, app.water_level_z);
-      Hit hit;
-      row[x] = world.Intersect(origin, dir, 1e-3, std::min(t_water, 2000.0), app, &hit)
-                   ? static_cast<float>(hit.t / ray_norm)
-                   : 0.0f;
-    }
+    for (int x = 0; x < w; ++x)
+      row[x] = CastPixelRay(world, app, rays, rotation, origin, x, y).depth;
   });
   return depth;
 }
