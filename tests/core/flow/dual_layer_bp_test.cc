@@ -35,17 +35,24 @@ double ExhaustiveMinimum(const BpProblem& pb) {
   return best;
 }
 
-double WinnerTakeAll(const BpProblem& pb) {
+// Each pixel's label pair with the lowest data cost alone.
+void WinnerTakeAllLabels(const BpProblem& pb, std::vector<int>* lu, std::vector<int>* lv) {
   const int p = pb.width * pb.height, n = pb.num_labels();
-  std::vector<int> lu(p), lv(p);
+  lu->resize(p);
+  lv->resize(p);
   for (int i = 0; i < p; ++i) {
     int best = 0;
     for (int k = 1; k < n * n; ++k) {
       if (pb.DataCost(i, k) < pb.DataCost(i, best)) best = k;
     }
-    lu[i] = best % n;
-    lv[i] = best / n;
+    (*lu)[i] = best % n;
+    (*lv)[i] = best / n;
   }
+}
+
+double WinnerTakeAll(const BpProblem& pb) {
+  std::vector<int> lu, lv;
+  WinnerTakeAllLabels(pb, &lu, &lv);
   return DualLayerEnergy(pb, lu.data(), lv.data());
 }
 
@@ -53,15 +60,8 @@ double WinnerTakeAll(const BpProblem& pb) {
 // (each node moved to its best label given its neighbours) until nothing changes.
 double IcmMinimum(const BpProblem& pb) {
   const int p = pb.width * pb.height, n = pb.num_labels();
-  std::vector<int> lu(p), lv(p);
-  for (int i = 0; i < p; ++i) {
-    int best = 0;
-    for (int k = 1; k < n * n; ++k) {
-      if (pb.DataCost(i, k) < pb.DataCost(i, best)) best = k;
-    }
-    lu[i] = best % n;
-    lv[i] = best / n;
-  }
+  std::vector<int> lu, lv;
+  WinnerTakeAllLabels(pb, &lu, &lv);
   double e = DualLayerEnergy(pb, lu.data(), lv.data());
   for (bool changed = true; changed;) {
     changed = false;
