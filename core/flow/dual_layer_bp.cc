@@ -40,8 +40,9 @@ class DualLayerSolver {
       for (int d = 0; d < 4; ++d) {
         msg_[layer][d] = &ws_->buffers[layer * 4 + d];
         // Read before they are first written: every message of v (the first cross message
-        // reads them) and u's vertical ones (u's first horizontal sweep reads them).
-        if (layer == 1 || d == kFromUp || d == kFromDown) {
+        // reads them), u's vertical ones (u's first horizontal sweep reads them) and, with no
+        // iteration at all, u's horizontal ones too (the decode reads them).
+        if (layer == 1 || d == kFromUp || d == kFromDown || pb.iterations <= 0) {
           msg_[layer][d]->assign(size, 0.0f);
         } else {
           msg_[layer][d]->resize(size);
