@@ -230,38 +230,33 @@ int RunRegister(int argc, char** argv) {
     add_row("rivage-siftflow", t, r.flow);
     t = MedianSeconds(runs, [&] { r = ComputeSiftFlow(a, b, mask, options); });
     add_row("rivage-siftflow+fb-check", t, r.flow);
-    cv::Mat ga, gb, flow;
+    cv::Mat ga, gb;
     cv::cvtColor(a, ga, cv::COLOR_BGR2GRAY);
     cv::cvtColor(b, gb, cv::COLOR_BGR2GRAY);
-    if (cv::Ptr<cv::DISOpticalFlow> dis = LoadDis(cv::DISOpticalFlow::PRESET_MEDIUM)) {
-      // A fresh output each run: DIS refines a flow it is given instead of starting from zero.
-      t = MedianSeconds(runs, [&] {
+    // OpenCV's flows, each run from a fresh output (DIS refines a flow it is given instead of
+    // starting from zero); a row is left out, with a note, when its library is missing.
+    auto add_opencv_row = [&](const char* method, const char* library, bool available,
+                              auto&& calc) {
+      if (!available) {
+        std::fprintf(stderr, "note: OpenCV's %s not found; row left out\n", library);
+        return;
+      }
+      cv::Mat flow;
+      const double seconds = MedianSeconds(runs, [&] {
         flow = cv::Mat();
-        dis->calc(ga, gb, flow);
+        calc(flow);
       });
-      add_row("opencv-dis-medium", t, flow);
-    } else {
-      std::fprintf(stderr, "note: OpenCV's video module (DIS) not found; row left out\n");
-    }
-    if (const FarnebackFn farneback = LoadFarneback()) {
-      t = MedianSeconds(runs, [&] {
-        flow = cv::Mat();
-        farneback(ga, gb, flow, 0.5, 5, 15, 5, 7, 1.5, 0);
-      });
-      add_row("opencv-farneback", t, flow);
-    } else {
-      std::fprintf(stderr, "note: OpenCV's video module (Farneback) not found; row left out\n");
-    }
-    cv::Ptr<cv::DenseOpticalFlow> deep = LoadDeepFlow();
-    if (deep) {
-      t = MedianSeconds(runs, [&] {
-        flow = cv::Mat();
-        deep->calc(ga, gb, flow);
-      });
-      add_row("opencv-deepflow", t, flow);
-    } else {
-      std::fprintf(stderr, "note: OpenCV's optflow (DeepFlow) not found; row left out\n");
-    }
+      add_row(method, seconds, flow);
+    };
+    const cv::Ptr<cv::DISOpticalFlow> dis = LoadDis(cv::DISOpticalFlow::PRESET_MEDIUM);
+    add_opencv_row("opencv-dis-medium", "video module (DIS)", dis != nullptr,
+                   [&](cv::Mat& flow) { dis->calc(ga, gb, flow); });
+    const FarnebackFn farneback = LoadFarneback();
+    add_opencv_row("opencv-farneback", "video module (Farneback)", farneback != nullptr,
+                   [&](cv::Mat& flow) { farneback(ga, gb, flow, 0.5, 5, 15, 5, 7, 1.5, 0); });
+    const cv::Ptr<cv::DenseOpticalFlow> deep = LoadDeepFlow();
+    add_opencv_row("opencv-deepflow", "optflow (DeepFlow)", deep != nullptr,
+                   [&](cv::Mat& flow) { deep->calc(ga, gb, flow); });
     std::printf("pair %s / %s at %dx%d, %d run(s) each (median)\n", path_a.c_str(), path_b.c_str(),
                 a.cols, a.rows, runs);
     std::printf("%-26s %10s %14s %10s %10s %10s\n", "method", "time_s", "siftflow_E", "med_EPE",
