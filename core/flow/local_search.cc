@@ -52,11 +52,7 @@ LocalSearchResult LocalSearch(const LocalSearchFrames& frames, const LocalSearch
     const SiftPyramid& a = pyramids[k / n];
     const SiftPyramid& b = pyramids[n + k % n];
     if (a.levels.empty() || b.levels.empty() || cancel_only.IsCancelled()) continue;
-#ifdef _OPENMP
-    BpWorkspace* ws = &workspaces[omp_get_thread_num()];
-#else
-    BpWorkspace* ws = &workspaces[0];
-#endif
+    BpWorkspace* ws = &workspaces[flow_internal::ThreadIndex()];
     energy[k] = SiftFlowOnPyramids(a, b, cv::Mat(), single, top, nullptr, ws).energy;
   }
   cancel_only.ThrowIfCancelled();
