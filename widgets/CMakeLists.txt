@@ -20,10 +20,20 @@ rivage_add_library(rivage_widgets
     tasks/task_progress_widget.h
     timeline/survey_timeline.cc
     timeline/survey_timeline.h
+    viewers/flicker_view.cc
+    viewers/flicker_view.h
     viewers/frame_view.cc
     viewers/frame_view.h
+    viewers/image_cache.cc
+    viewers/image_cache.h
+    viewers/image_canvas.cc
+    viewers/image_canvas.h
+    viewers/side_by_side_view.cc
+    viewers/side_by_side_view.h
+    viewers/view_link.cc
+    viewers/view_link.h
     vtk/vtk_opengl_widget.cc
     vtk/vtk_opengl_widget.h
-  PUBLIC_LINK rivage_survey rivage_slam_map Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent
+  PUBLIC_LINK rivage_survey rivage_slam_map rivage_flow Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent
   PRIVATE_LINK QCustomPlotQt6::QCustomPlotQt6 ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS rivage_widgets MODULES ${VTK_LIBRARIES})

@@ -9,6 +9,7 @@ rivage_add_library(rivage_flow
     dual_layer_bp.cc
     flicker_gif.cc
     flo_io.cc
+    flow_lookup.cc
     flow_eval.cc
     flow_tools.cc
     local_search.cc

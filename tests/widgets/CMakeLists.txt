@@ -4,5 +4,6 @@ rivage_add_test(widgets_test
     slam_plot_test.cc
     task_manager_test.cc
     time_cursor_test.cc
+    viewers_test.cc
   LINK rivage_widgets Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6
   XVFB)

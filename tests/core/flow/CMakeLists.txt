@@ -4,6 +4,7 @@ rivage_add_test(rivage_flow_tests
     dual_layer_bp_test.cc
     flicker_gif_test.cc
     flo_io_test.cc
+    flow_lookup_test.cc
     local_search_test.cc
     shore_mask_test.cc
     sift_flow_test.cc
