@@ -9,3 +9,9 @@ rivage_add_benchmark(flow_bench
   SOURCES flow_bench.cc
   LINK rivage_flow opencv_imgcodecs opencv_video opencv_optflow)
 target_compile_definitions(flow_bench PRIVATE RIVAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Not a Google Benchmark: the data behind compare's quality thresholds (docs/compare.md).
+rivage_add_executable(compare_calibration
+  SOURCES compare_calibration.cc
+  LINK rivage_compare rivage_sim)
+set_target_properties(compare_calibration PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

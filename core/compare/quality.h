@@ -1,0 +1,57 @@
+#pragma once
+
+#include <string>
+
+#include <opencv2/core/mat.hpp>
+
+namespace rivage::compare {
+
+// The paper's three labels for a registered pair (§6.4): precise (almost the whole image
+// aligned), coarse (same scene, some objects aligned), misaligned (different scenes).
+enum class PairQuality { kPrecise = 0, kCoarse = 1, kMisaligned = 2 };
+inline constexpr int kNumPairQualities = 3;
+
+// "precise", "coarse", "misaligned": the names stored in the project and printed as JSON.
+const char* PairQualityName(PairQuality quality);
+// Throws rivage::Error naming `text` when it is none of the three names.
+PairQuality ParsePairQuality(const std::string& text);
+
+// The automatic guess from what the registration itself measures. The defaults were fitted
+// on simulated pairs against the truth classes below (docs/compare.md, "Quality guess"):
+// a pair is precise when its forward-backward consistency is high and its energy low,
+// misaligned when its consistency is low, coarse otherwise.
+struct QualityGuessOptions {
+  double precise_min_consistency = 0.45;
+  double precise_max_energy = 3000.0;  // normalized SIFT Flow energy (per pixel)
+  double misaligned_max_consistency = 0.12;
+  void Check() const;
+};
+
+// normalized_energy: SiftFlowResult::normalized_energy; consistency: the consistent fraction
+// in [0, 1] (a negative value, i.e. no check run, counts as 0).
+PairQuality GuessQuality(double normalized_energy, double consistency,
+                         const QualityGuessOptions& options = {});
+
+// The truth class of a registered pair of simulated frames: the share of A's pixels with a
+// known true match (core/sim/truth_flow.h) whose flow lands within `within_px` of it.
+struct TruthQualityOptions {
+  double within_px = 3.0;
+  double precise_min_share = 0.5;
+  double misaligned_max_share = 0.1;
+  // Fewer pixels with a true match than this share of the image: the frames do not see the
+  // same place (misaligned) whatever the flow.
+  double min_known_share = 0.05;
+  void Check() const;
+};
+
+struct TruthQuality {
+  PairQuality quality = PairQuality::kMisaligned;
+  double share_within = 0.0;  // of the pixels with a known true match
+  double known_share = 0.0;   // pixels with a known true match / all pixels
+};
+
+// flow and truth: CV_32FC2 of the same size; truth is NaN where unknown.
+TruthQuality TruthQualityOf(const cv::Mat& flow, const cv::Mat& truth,
+                            const TruthQualityOptions& options = {});
+
+}  // namespace rivage::compare
