@@ -44,8 +44,8 @@ constexpr double kMaxSlamInterpolationGapS = 10.0;
 class SubFeedback {
  public:
   SubFeedback(Feedback* parent, double begin, double end)
-      : parent_(parent), stage_(parent, begin, end), own_([this](double f, const std::string& m) {
-          stage_.SetProgress(f, m);
+      : parent_(parent), own_([this, begin, end](double f, const std::string& m) {
+          parent_->SetProgress(begin + (end - begin) * f, m);
           if (parent_->IsCancelled()) own_.Cancel();
         }) {}
   // Null without a parent.
@@ -57,7 +57,6 @@ class SubFeedback {
 
  private:
   Feedback* parent_;
-  FeedbackStage stage_;
   Feedback own_;
 };
 
