@@ -15,3 +15,9 @@ rivage_add_executable(compare_calibration
   SOURCES compare_calibration.cc
   LINK rivage_compare rivage_sim)
 set_target_properties(compare_calibration PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+# Recall and precision of the suggested change candidates on the simulator (docs/changes.md).
+rivage_add_executable(change_eval
+  SOURCES change_eval.cc
+  LINK rivage_changes rivage_flow rivage_sim rivage_survey)
+set_target_properties(change_eval PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

@@ -1,0 +1,6 @@
+rivage_add_test(changes_test
+  SOURCES
+    annotation_test.cc
+    change_candidates_test.cc
+    geo_test.cc
+  LINK rivage_changes opencv_imgproc)
