@@ -30,7 +30,7 @@ find_package(JPEG REQUIRED)
 find_package(PNG REQUIRED)
 if(RIVAGE_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent
-               Sql PrintSupport LinguistTools)
+               Sql PrintSupport Svg LinguistTools)
   find_package(QCustomPlotQt6 REQUIRED)  # after Qt6; the package "QCustomPlot" is Qt5
   # Listing components keeps VTK from pulling its Qt5 GUI module.
   find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonColor

@@ -10,16 +10,28 @@ rivage_add_library(rivage_widgets
     common/time_cursor.h
     map/trajectory_map_view.cc
     map/trajectory_map_view.h
+    plots/cost_matrix_view.cc
+    plots/cost_matrix_view.h
+    plots/plot_export.cc
+    plots/plot_export.h
+    plots/quality_plot.cc
+    plots/quality_plot.h
     plots/slam_plot.cc
     plots/slam_plot.h
     plots/survey_plot.cc
     plots/survey_plot.h
+    tasks/jobs_panel.cc
+    tasks/jobs_panel.h
     tasks/task_manager.cc
     tasks/task_manager.h
     tasks/task_progress_widget.cc
     tasks/task_progress_widget.h
+    timeline/project_timeline.cc
+    timeline/project_timeline.h
     timeline/survey_timeline.cc
     timeline/survey_timeline.h
+    viewers/flicker_panel.cc
+    viewers/flicker_panel.h
     viewers/flicker_view.cc
     viewers/flicker_view.h
     viewers/frame_view.cc
@@ -35,5 +47,5 @@ rivage_add_library(rivage_widgets
     vtk/vtk_opengl_widget.cc
     vtk/vtk_opengl_widget.h
   PUBLIC_LINK rivage_survey rivage_slam_map rivage_flow Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent
-  PRIVATE_LINK QCustomPlotQt6::QCustomPlotQt6 ${VTK_LIBRARIES})
+  PRIVATE_LINK QCustomPlotQt6::QCustomPlotQt6 Qt6::Svg ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS rivage_widgets MODULES ${VTK_LIBRARIES})

@@ -74,5 +74,21 @@ TEST(TimeCursor, TimelineViewerAndPlotFollowIt) {
   EXPECT_EQ(cursor.survey(), 0);
 }
 
+TEST(TimeCursor, HoldsTheCurrentPairToo) {
+  TimeCursor cursor;
+  EXPECT_EQ(cursor.comparison(), 0);
+  EXPECT_EQ(cursor.pair(), -1);
+  int signals_seen = 0;
+  QObject::connect(&cursor, &TimeCursor::pairChanged, [&](qint64 c, int k) {
+    ++signals_seen;
+    EXPECT_EQ(c, 3);
+    EXPECT_EQ(k, 5);
+  });
+  cursor.setPair(3, 5);
+  cursor.setPair(3, 5);  // unchanged: no signal
+  EXPECT_EQ(signals_seen, 1);
+  EXPECT_EQ(cursor.pair(), 5);
+}
+
 }  // namespace
 }  // namespace rivage

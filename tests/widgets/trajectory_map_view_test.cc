@@ -4,6 +4,7 @@
 
 #include <QElapsedTimer>
 #include <QImage>
+#include <QMouseEvent>
 
 #include "tests/support/qt_app.h"
 #include "widgets/common/survey_model.h"
@@ -97,6 +98,30 @@ TEST(TrajectoryMapView, CursorRayFollowsTheTimeCursor) {
     }
   EXPECT_GT(below, 20);
   EXPECT_EQ(above, 0);
+}
+
+TEST(TrajectoryMapView, ClickingTheTrajectoryMovesTheCursorToTheNearestFrame) {
+  testing::App();
+  SurveyModel model;
+  TimeCursor cursor;
+  TrajectoryMapView view(&model, &cursor);
+  model.setSurveys(EastwardSurvey(), "test");
+  cursor.setCurrent(0, 0);
+  RenderAndGrab(view);
+  // Frame 80 is at x = 30 m: click 3 px off the track there.
+  const QPointF at = view.toWidget(30.0, 0.0) + QPointF(0, 3);
+  EXPECT_NEAR(view.toWorld(view.toWidget(12.5, -3.0)).x(), 12.5, 1e-6);
+  QMouseEvent press(QEvent::MouseButtonPress, at, view.mapToGlobal(at), Qt::LeftButton,
+                    Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&view, &press);
+  QMouseEvent release(QEvent::MouseButtonRelease, at, view.mapToGlobal(at), Qt::LeftButton,
+                      Qt::NoButton, Qt::NoModifier);
+  QApplication::sendEvent(&view, &release);
+  EXPECT_EQ(cursor.survey(), 0);
+  EXPECT_EQ(cursor.frame(), 80);
+  // Far from every track: nothing is picked.
+  int s = -1, f = -1;
+  EXPECT_FALSE(view.frameAt(view.toWidget(30.0, 40.0), &s, &f));
 }
 
 }  // namespace

@@ -9,4 +9,11 @@ void TimeCursor::setCurrent(int survey, int frame) {
   emit changed(survey_, frame_);
 }
 
+void TimeCursor::setPair(qint64 comparison, int pair) {
+  if (comparison == comparison_ && pair == pair_) return;
+  comparison_ = comparison;
+  pair_ = pair;
+  emit pairChanged(comparison_, pair_);
+}
+
 }  // namespace rivage

@@ -16,6 +16,7 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
+#include <QMouseEvent>
 
 #include <algorithm>
 #include <vector>
@@ -180,7 +181,73 @@ void TrajectoryMapView::resetView() {
 
 void TrajectoryMapView::mousePressEvent(QMouseEvent* event) {
   user_moved_ = true;
+  press_at_ = event->position();
   VtkOpenGLWidget::mousePressEvent(event);
+}
+
+void TrajectoryMapView::mouseReleaseEvent(QMouseEvent* event) {
+  VtkOpenGLWidget::mouseReleaseEvent(event);
+  if (event->button() != Qt::LeftButton || (event->position() - press_at_).manhattanLength() > 4)
+    return;
+  int s = -1, f = -1;
+  if (frameAt(event->position(), &s, &f)) cursor_->setCurrent(s, f);
+}
+
+void TrajectoryMapView::mouseMoveEvent(QMouseEvent* event) {
+  VtkOpenGLWidget::mouseMoveEvent(event);
+  int s = -1, f = -1;
+  if (event->buttons() == Qt::NoButton && frameAt(event->position(), &s, &f)) {
+    const Survey& survey = model_->survey(s);
+    const Frame& frame = survey.frames[f];
+    setToolTip(tr("Survey %1 · image %2 · t+%3 s")
+                   .arg(QString::fromStdString(survey.id))
+                   .arg(frame.seq)
+                   .arg(frame.t - survey.frames.front().t, 0, 'f', 1));
+  } else {
+    setToolTip(QString());
+  }
+}
+
+QPointF TrajectoryMapView::toWorld(QPointF p) {
+  // The camera looks straight down (resetView): a parallel projection whose height spans
+  // twice the parallel scale.
+  vtkCamera* camera = renderer()->GetActiveCamera();
+  double focal[3];
+  camera->GetFocalPoint(focal);
+  const double per_px = 2.0 * camera->GetParallelScale() / std::max(1, height());
+  return {focal[0] + (p.x() - width() / 2.0) * per_px,
+          focal[1] - (p.y() - height() / 2.0) * per_px};
+}
+
+QPointF TrajectoryMapView::toWidget(double x, double y) {
+  vtkCamera* camera = renderer()->GetActiveCamera();
+  double focal[3];
+  camera->GetFocalPoint(focal);
+  const double per_px = 2.0 * camera->GetParallelScale() / std::max(1, height());
+  return {width() / 2.0 + (x - focal[0]) / per_px, height() / 2.0 - (y - focal[1]) / per_px};
+}
+
+bool TrajectoryMapView::frameAt(QPointF p, int* survey, int* frame, double max_px) {
+  const QPointF w = toWorld(p);
+  const double per_px =
+      2.0 * renderer()->GetActiveCamera()->GetParallelScale() / std::max(1, height());
+  double best = max_px * per_px * max_px * per_px;
+  bool found = false;
+  for (int s = 0; s < model_->count(); ++s) {
+    const std::vector<Frame>& frames = model_->survey(s).frames;
+    for (int f = 0; f < static_cast<int>(frames.size()); ++f) {
+      const double dx = frames[f].x - w.x(), dy = frames[f].y - w.y();
+      const double d = dx * dx + dy * dy;
+      // The current survey wins ties, so a click on overlapping tracks stays on it.
+      if (d < best || (d == best && s == cursor_->survey())) {
+        best = d;
+        *survey = s;
+        *frame = f;
+        found = true;
+      }
+    }
+  }
+  return found;
 }
 
 void TrajectoryMapView::wheelEvent(QWheelEvent* event) {

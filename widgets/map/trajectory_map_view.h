@@ -20,10 +20,19 @@ class TrajectoryMapView : public VtkOpenGLWidget {
 
   // Fits the camera to all trajectories.
   void resetView();
+  // The map's local metric point (east, north) under a widget point, and back (top view).
+  QPointF toWorld(QPointF widget_point);
+  QPointF toWidget(double x, double y);
+  // The frame drawn nearest to a widget point, within `max_px`; false when none.
+  bool frameAt(QPointF widget_point, int* survey, int* frame, double max_px = 14.0);
 
  protected:
   void resizeGL(int w, int h) override;
   void mousePressEvent(QMouseEvent* event) override;
+  // A click (not a drag) on a trajectory moves the cursor to the nearest frame; hovering
+  // names the survey and time.
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
 
  private slots:
@@ -36,6 +45,7 @@ class TrajectoryMapView : public VtkOpenGLWidget {
   TimeCursor* cursor_;
   std::unique_ptr<Scene> scene_;
   bool user_moved_ = false;  // keeps the user's zoom/pan across resizes
+  QPointF press_at_;
 };
 
 }  // namespace rivage

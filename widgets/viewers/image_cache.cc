@@ -69,6 +69,11 @@ void ImageCache::prefetch(const QStringList& paths) {
   }
 }
 
+void ImageCache::clear() {
+  entries_.clear();
+  bytes_ = 0;
+}
+
 void ImageCache::store(const QString& path, Entry entry) {
   pending_.remove(path);
   entry.used = ++clock_;

@@ -33,6 +33,8 @@ class ImageCache : public QObject {
   QString error(const QString& path) const;
   // Queues decoding of what is not yet kept, in this order, without touching recency.
   void prefetch(const QStringList& paths);
+  // Forgets every decoded image (decodes under way still land).
+  void clear();
   qint64 bytes() const { return bytes_; }
   qint64 budget() const { return budget_; }
   int pending() const { return static_cast<int>(pending_.size()); }
