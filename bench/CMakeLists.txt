@@ -21,3 +21,5 @@ rivage_add_executable(change_eval
   SOURCES change_eval.cc
   LINK rivage_changes rivage_flow rivage_sim rivage_survey)
 set_target_properties(change_eval PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+rivage_add_benchmark(viewset_bench SOURCES viewset_bench.cc LINK rivage_cover)

@@ -13,7 +13,8 @@ rivage_add_executable(rivage-cli
     register_command.cc
     simulate_command.cc
     truth_flow_command.cc
-  LINK rivage_cli_lib rivage_survey rivage_sim rivage_flow rivage_image_io ${CMAKE_DL_LIBS})
+    viewset_command.cc
+  LINK rivage_cli_lib rivage_survey rivage_sim rivage_flow rivage_cover rivage_image_io ${CMAKE_DL_LIBS})
 
 rivage_add_executable(rivage-cli-slam
   SOURCES

@@ -9,5 +9,6 @@ int RunRegister(int argc, char** argv);
 int RunSimulate(int argc, char** argv);
 int RunTruthFlow(int argc, char** argv);
 int RunSlam(int argc, char** argv);
+int RunViewSet(int argc, char** argv);
 
 }  // namespace rivage::cli

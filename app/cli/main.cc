@@ -51,6 +51,8 @@ constexpr Command kCommands[] = {
      rivage::cli::RunTruthFlow},
     {"slam", "visual SLAM over a survey: optimised poses, landmarks, shore map, report",
      RunSlamProgram},
+    {"viewset", "select the minimum view set of two aligned surveys (pairs covering the shore)",
+     rivage::cli::RunViewSet},
 };
 
 void PrintHelp() {

@@ -311,8 +311,13 @@ ViewSet SelectViewSet(const Survey& a, const SlamMap* slam_a, const Survey& b,
       continue;
     }
     Candidate c{fa, fb, {}};
-    std::set_intersection(va.cells[fa].begin(), va.cells[fa].end(), vb.cells[fb].begin(),
-                          vb.cells[fb].end(), std::back_inserter(c.cells));
+    if (options.pair_sees_both) {
+      std::set_intersection(va.cells[fa].begin(), va.cells[fa].end(), vb.cells[fb].begin(),
+                            vb.cells[fb].end(), std::back_inserter(c.cells));
+    } else {
+      for (int cell : va.cells[fa])
+        if (result.shore[cell].seen_by_b) c.cells.push_back(cell);
+    }
     if (c.cells.empty()) {
       ++rej.no_common_shore;
       continue;
@@ -365,6 +370,8 @@ ViewSet SelectViewSet(const Survey& a, const SlamMap* slam_a, const Survey& b,
     return x.a_frame != y.a_frame ? x.a_frame < y.a_frame : x.b_frame < y.b_frame;
   });
   for (const ShoreCell& c : result.shore) {
+    result.seen_a_cells += c.seen_by_a;
+    result.seen_b_cells += c.seen_by_b;
     result.covisible_cells += c.seen_by_a && c.seen_by_b;
     result.covered_cells += c.covered;
   }

@@ -34,8 +34,13 @@ struct ViewSetOptions {
   // Similar view (paper §6.1): camera positions at most this far apart...
   double max_position_distance_m = 5.0;
   // ...and the points where both optical axes meet the shore (d out along the axis) at most
-  // this far apart: about half of the ~9 m of shore an image shows at d.
+  // this far apart: about half of the ~10 m of shore an image shows at d.
   double max_axis_distance_m = 5.0;
+  // What a pair covers. false (the paper's Fig. 14): the cells A's image sees that survey B
+  // sees too, from any of its accepted poses; the similar-view test vouches for B's image.
+  // true: only the cells both images of the pair see (stricter: ±ε arcs of two poses a GPS
+  // error apart overlap little).
+  bool pair_sees_both = false;
   // Use the SLAM poses (seq-matched; others keep the survey's own) when a SlamMap is given.
   bool use_slam_poses = true;
   void Check() const;
@@ -82,8 +87,10 @@ struct ViewSet {
   ViewSetRejections rejected;
   int accepted = 0;  // candidates left after the rejections
   std::vector<ShoreCell> shore;
-  int shore_cells = 0;      // cells of the rasterised shore
-  int covisible_cells = 0;  // seen by both surveys
+  int shore_cells = 0;   // cells of the rasterised shore
+  int seen_a_cells = 0;  // seen by some accepted pose of A
+  int seen_b_cells = 0;
+  int covisible_cells = 0;  // seen by both surveys (the paper's "co-visible shore")
   int covered_cells = 0;    // seen by a selected pair
   // covered / co-visible (0 when nothing is co-visible): the part of the shore that both
   // surveys see which the selection lets a person compare.

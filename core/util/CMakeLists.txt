@@ -4,6 +4,7 @@ rivage_add_library(rivage_util
     feedback.cc
     file.cc
     json_writer.cc
+    staged_dir.cc
     text.cc
   PUBLIC_LINK Threads::Threads)
 

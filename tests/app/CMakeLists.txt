@@ -19,3 +19,8 @@ if(RIVAGE_BUILD_GUI)
     LINK rivage_gui
     XVFB)
 endif()
+
+rivage_add_test(cli_viewset_test
+  SOURCES cli_viewset_test.cc
+  LINK rivage_util)
+add_dependencies(cli_viewset_test rivage-cli)

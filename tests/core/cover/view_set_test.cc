@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include "core/cover/view_set_io.h"
 #include "core/util/error.h"
+#include "core/util/file.h"
+#include "tests/support/temp_dir.h"
 
 namespace rivage::cover {
 namespace {
@@ -264,6 +267,30 @@ TEST(ViewSet, StopsWhenCancelled) {
   feedback.Cancel();
   EXPECT_THROW(SelectViewSet(a, nullptr, a, nullptr, SameIndex(a, a), ViewSetOptions(), &feedback),
                Cancelled);
+}
+
+TEST(ViewSetIo, TheCsvReadsBackAsAnAlignmentAndTheReportNamesEveryCount) {
+  const Survey a = StraightSurvey("140616", 60, 0.5);
+  const Survey b = StraightSurvey("140707", 60, 0.5, 0.0, 5000);
+  const ViewSet vs =
+      SelectViewSet(a, nullptr, b, nullptr, SameIndex(a, b), ViewSetOptions(), nullptr);
+  testing::TempDir dir;
+  WriteViewSetCsv(dir / "viewset.csv", vs);
+  const align::Alignment back = align::ReadAlignmentCsv(dir / "viewset.csv");
+  ASSERT_EQ(back.matches.size(), vs.pairs.size());
+  for (size_t i = 0; i < vs.pairs.size(); ++i) {
+    EXPECT_EQ(back.matches[i].a_seq, vs.pairs[i].a_seq);
+    EXPECT_EQ(back.matches[i].b_seq, vs.pairs[i].b_seq);
+  }
+  WriteShoreCellsCsv(dir / "shore.csv", vs);
+  const std::string shore = ReadTextFile(dir / "shore.csv");
+  EXPECT_EQ(shore.rfind("x,y,seen_by_a,seen_by_b,coverable,covered\n", 0), 0u);
+  EXPECT_EQ(std::count(shore.begin(), shore.end(), '\n'), vs.shore_cells + 1);
+  const std::string json = ViewSetReportJson(vs, ViewSetOptions(), a.id, b.id);
+  for (const char* key :
+       {"\"candidates\": 60,", "\"selected\": ", "\"coverage\": 1,",
+        "\"time_s\": ", "\"far_axes\": 0,", "\"a\": \"140616\"", "\"shore_distance_m\": 10,"})
+    EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
 }
 
 }  // namespace

@@ -2,6 +2,7 @@ rivage_add_test(util_test
   SOURCES
     feedback_test.cc
     json_writer_test.cc
+    staged_dir_test.cc
     text_test.cc
   LINK rivage_util)
 
