@@ -49,3 +49,13 @@ rivage_add_library(rivage_widgets
   PUBLIC_LINK rivage_survey rivage_slam_map rivage_flow Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent
   PRIVATE_LINK QCustomPlotQt6::QCustomPlotQt6 Qt6::Svg ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS rivage_widgets MODULES ${VTK_LIBRARIES})
+
+# The labelling tools (issue 12): a library of their own so that the workstation's and the
+# labels' widgets are listed apart.
+rivage_add_library(rivage_label_widgets
+  SOURCES
+    labels/labeling_panel.cc
+    labels/labeling_panel.h
+    labels/labeling_session.cc
+    labels/labeling_session.h
+  PUBLIC_LINK rivage_labels Qt6::Widgets)

@@ -1,6 +1,7 @@
 #include "core/changes/annotation.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 #include "core/util/error.h"
@@ -68,6 +69,20 @@ std::vector<Eigen::Vector2d> ParsePolygon(std::string_view text) {
     points.emplace_back(*x, *y);
   }
   return points;
+}
+
+std::string PolygonToText(const std::vector<Eigen::Vector2d>& polygon) {
+  std::string out;
+  char buffer[64];
+  for (const Eigen::Vector2d& p : polygon) {
+    if (!out.empty()) out += ' ';
+    for (int i = 0; i < 2; ++i) {
+      const auto r = std::to_chars(buffer, buffer + sizeof(buffer), p[i]);
+      out.append(buffer, r.ptr);
+      if (i == 0) out += ',';
+    }
+  }
+  return out;
 }
 
 void ValidateAnnotation(const Annotation& a) {

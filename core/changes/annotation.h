@@ -43,6 +43,8 @@ bool IsValidCategoryName(std::string_view name);
 
 // Parses "x,y x,y x,y ..." (pixels). Throws rivage::Error naming the point at fault.
 std::vector<Eigen::Vector2d> ParsePolygon(std::string_view text);
+// The inverse: "x,y x,y ..." with each number in its shortest exact form.
+std::string PolygonToText(const std::vector<Eigen::Vector2d>& polygon);
 
 // Throws rivage::Error naming the field: fewer than 3 points, points outside the image,
 // category not a slug, severity not 1..3, image not a or b.

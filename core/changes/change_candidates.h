@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -39,6 +41,7 @@ struct ChangeCandidate {
   double score = 0.0;  // peak robust z-score of the region's cells
   int cells = 0;       // cells above the threshold
   Eigen::Vector3d place = Eigen::Vector3d::Constant(NAN);  // local metres (PlaceOfPixel)
+  std::string status = "open";  // open, accepted (an annotation was made of it), rejected
 };
 
 // reference, warped: 8-bit BGR (or gray) of one size, warped black outside the target.

@@ -26,7 +26,9 @@ std::set<int64_t> LatestIds(const std::vector<Label>& history) {
 }
 
 // "ax ay bx by;ax ay bx by"
-std::string PointsField(const std::vector<PointMatch>& points) {
+}  // namespace
+
+std::string PointsToText(const std::vector<PointMatch>& points) {
   std::string out;
   for (const PointMatch& p : points) {
     if (!out.empty()) out += ';';
@@ -36,7 +38,7 @@ std::string PointsField(const std::vector<PointMatch>& points) {
   return out;
 }
 
-std::vector<PointMatch> ParsePoints(const std::string& text, const std::string& where) {
+std::vector<PointMatch> PointsFromText(const std::string& text, const std::string& where) {
   std::vector<PointMatch> points;
   std::vector<std::string_view> groups, numbers;
   if (Trim(text).empty()) return points;
@@ -56,6 +58,8 @@ std::vector<PointMatch> ParsePoints(const std::string& text, const std::string& 
   }
   return points;
 }
+
+namespace {
 
 int64_t IntField(const std::string& text, const std::string& where, const char* column) {
   const auto v = ParseInteger(text);
@@ -217,7 +221,7 @@ std::string LabelsToCsv(const std::vector<Label>& history) {
                                              std::to_string(l.b_width),
                                              std::to_string(l.b_height),
                                              std::to_string(l.start_b_seq),
-                                             PointsField(l.points),
+                                             PointsToText(l.points),
                                              latest.count(l.id) ? "1" : "0"};
     for (int c = 0; c < kNumColumns; ++c) out += (c ? "," : "") + fields[c];
     out += '\n';
@@ -263,7 +267,7 @@ std::vector<Label> LabelsFromCsv(std::string_view text, const std::string& sourc
     l.b_width = static_cast<int>(IntField(f[14], where, "b_width"));
     l.b_height = static_cast<int>(IntField(f[15], where, "b_height"));
     l.start_b_seq = IntField(f[16], where, "start_b_seq");
-    l.points = ParsePoints(f[17], where);
+    l.points = PointsFromText(f[17], where);
     labels.push_back(std::move(l));
   }
   return labels;

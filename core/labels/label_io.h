@@ -38,4 +38,9 @@ struct CsvRow {
 };
 std::vector<CsvRow> ParseCsv(std::string_view text, const std::string& source);
 
+// Correspondence points as text: "ax ay bx by;ax ay bx by" (labels.csv's points column).
+std::string PointsToText(const std::vector<PointMatch>& points);
+// Throws rivage::Error starting with `where` when a group is not four numbers.
+std::vector<PointMatch> PointsFromText(const std::string& text, const std::string& where);
+
 }  // namespace rivage

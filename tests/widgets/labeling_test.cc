@@ -1,0 +1,126 @@
+// The labelling flow driven by key events, as a person types them (QWERTY and AZERTY).
+#include <QKeyEvent>
+#include <QTest>
+#include <QUndoStack>
+
+#include <gtest/gtest.h>
+
+#include "core/labels/label_journal.h"
+#include "tests/support/qt_app.h"
+#include "widgets/labels/labeling_panel.h"
+#include "widgets/labels/labeling_session.h"
+
+namespace rivage {
+namespace {
+
+std::vector<LabelingPair> Pairs(int n) {
+  std::vector<LabelingPair> pairs;
+  for (int i = 0; i < n; ++i) pairs.push_back({i, "140616", "140707", 100 + i, 200 + i});
+  return pairs;
+}
+
+std::vector<std::string> Latest(LabelJournal* journal, int n) {
+  std::vector<std::string> out(n, "-");
+  for (const Label& l : LatestLabels(journal->Labels(7))) out[l.pair] = l.value;
+  return out;
+}
+
+// A key event as an AZERTY keyboard sends it: the key code is the one of the physical key's
+// position on a QWERTY board (what some X servers report), the text is the typed character.
+void TypeAzerty(QWidget* w, Qt::Key qwerty_position, const QString& text) {
+  QKeyEvent press(QEvent::KeyPress, qwerty_position, Qt::NoModifier, text);
+  QKeyEvent release(QEvent::KeyRelease, qwerty_position, Qt::NoModifier, text);
+  QApplication::sendEvent(w, &press);
+  QApplication::sendEvent(w, &release);
+}
+
+TEST(Labeling, KeysLabelAndAdvanceWithLiveShares) {
+  testing::App();
+  MemoryLabelJournal journal;
+  LabelingSession session(&journal, 7, Pairs(4), "tester");
+  LabelingPanel panel(&session);
+  panel.show();
+  QTest::keyClick(&panel, Qt::Key_G);
+  EXPECT_EQ(session.current(), 1);  // the next pair at once
+  QTest::keyClick(&panel, Qt::Key_C);
+  QTest::keyClick(&panel, Qt::Key_B);
+  EXPECT_EQ(Latest(&journal, 4),
+            (std::vector<std::string>{"precise", "coarse", "misaligned", "-"}));
+  EXPECT_EQ(session.counts().total(), 3);
+  EXPECT_TRUE(panel.sharesText().contains("precise 1 (33 %)")) << panel.sharesText().toStdString();
+  const auto labels = journal.Labels(7);
+  ASSERT_EQ(labels.size(), 3u);
+  EXPECT_EQ(labels[1].a_seq, 101);
+  EXPECT_EQ(labels[1].author, "tester");
+  EXPECT_GE(labels[1].seconds, 0.0);
+}
+
+TEST(Labeling, AzertyCharactersLabelToo) {
+  testing::App();
+  MemoryLabelJournal journal;
+  LabelingSession session(&journal, 7, Pairs(3), "tester");
+  LabelingPanel panel(&session);
+  // On AZERTY the letters g, c, b sit where QWERTY has them, but the reported code may be
+  // anything: the character decides. "q" (AZERTY's A position) labels nothing.
+  TypeAzerty(&panel, Qt::Key_A, "q");
+  EXPECT_EQ(session.counts().total(), 0);
+  TypeAzerty(&panel, Qt::Key_unknown, "g");
+  TypeAzerty(&panel, Qt::Key_unknown, "C");  // caps lock
+  TypeAzerty(&panel, Qt::Key_unknown, "b");
+  EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"precise", "coarse", "misaligned"}));
+  int toggles = 0;
+  QObject::connect(&session, &LabelingSession::sideBySideToggled, [&] { ++toggles; });
+  TypeAzerty(&panel, Qt::Key_Space, " ");
+  EXPECT_EQ(toggles, 1);
+}
+
+TEST(Labeling, UndoRedoRoundTripAndTheStackSurvivesAReopen) {
+  testing::App();
+  MemoryLabelJournal journal;
+  {
+    LabelingSession session(&journal, 7, Pairs(3), "tester");
+    LabelingPanel panel(&session);
+    QTest::keyClick(&panel, Qt::Key_G);  // pair 0 precise
+    QTest::keyClick(&panel, Qt::Key_C);  // pair 1 coarse
+    session.setCurrent(0);
+    QTest::keyClick(&panel, Qt::Key_B);  // pair 0 re-labelled misaligned
+    EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"misaligned", "coarse", "-"}));
+    QTest::keyClick(&panel, Qt::Key_Z, Qt::ControlModifier);  // undo: pair 0 precise again
+    EXPECT_EQ(session.current(), 0);
+    EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"precise", "coarse", "-"}));
+    session.undoStack()->undo();  // pair 1 unlabelled
+    EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"precise", "-", "-"}));
+    session.undoStack()->redo();
+    EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"precise", "coarse", "-"}));
+    EXPECT_EQ(session.undoStack()->index(), 2);
+  }
+  // History is append-only: 3 labels, 2 undos, 1 redo.
+  EXPECT_EQ(journal.Labels(7).size(), 6u);
+  // Reopened: the same stack, nothing written by the rebuild; redo still possible.
+  LabelingSession again(&journal, 7, Pairs(3), "tester");
+  EXPECT_EQ(journal.Labels(7).size(), 6u);
+  EXPECT_EQ(again.undoStack()->count(), 3);
+  EXPECT_EQ(again.undoStack()->index(), 2);
+  ASSERT_TRUE(again.undoStack()->canRedo());
+  again.undoStack()->redo();
+  EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"misaligned", "coarse", "-"}));
+  again.undoStack()->undo();
+  again.undoStack()->undo();
+  again.undoStack()->undo();
+  EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"-", "-", "-"}));
+  EXPECT_EQ(again.counts().total(), 0);
+}
+
+TEST(Labeling, AViewerWatchedByThePanelLabelsBeforeItsOwnKeys) {
+  testing::App();
+  MemoryLabelJournal journal;
+  LabelingSession session(&journal, 7, Pairs(2), "tester");
+  LabelingPanel panel(&session);
+  QWidget viewer;
+  panel.watch(&viewer);
+  QTest::keyClick(&viewer, Qt::Key_B);
+  EXPECT_EQ(Latest(&journal, 2), (std::vector<std::string>{"misaligned", "-"}));
+}
+
+}  // namespace
+}  // namespace rivage

@@ -1,0 +1,178 @@
+#include "widgets/labels/labeling_session.h"
+
+#include <QKeyEvent>
+#include <QUndoCommand>
+#include <QUndoStack>
+
+#include "core/util/error.h"
+
+namespace rivage {
+
+// One label of the stack. Its first redo() (on push) writes nothing: the session stored the
+// label before pushing it, so that a label that cannot be stored never enters the stack.
+class QualityCommand : public QUndoCommand {
+ public:
+  QualityCommand(LabelingSession* session, const LabelAction& action)
+      : QUndoCommand(QString::fromStdString(action.text)), session_(session), action_(action) {}
+
+  void redo() override {
+    if (skip_next_redo_) {
+      skip_next_redo_ = false;
+      return;
+    }
+    if (session_->restoring_) return;
+    Run([&] { session_->journal_->RedoAction(session_->stackName(), action_.position); });
+  }
+  void undo() override {
+    if (session_->restoring_) return;
+    Run([&] { session_->journal_->UndoAction(session_->stackName(), action_.position); });
+  }
+  int pair() const { return action_.after.pair; }
+
+ private:
+  template <typename F>
+  void Run(F&& f) {
+    try {
+      f();
+    } catch (const Error& e) {
+      emit session_->failed(QString::fromStdString(e.what()));
+    }
+    session_->Refresh();
+    session_->setCurrent(pair());
+  }
+
+  LabelingSession* session_;
+  LabelAction action_;
+  bool skip_next_redo_ = true;
+};
+
+LabelingSession::LabelingSession(LabelJournal* journal, int64_t comparison,
+                                 std::vector<LabelingPair> pairs, QString author, QObject* parent)
+    : QObject(parent),
+      journal_(journal),
+      comparison_(comparison),
+      pairs_(std::move(pairs)),
+      author_(std::move(author)),
+      undo_stack_(new QUndoStack(this)) {
+  if (pairs_.empty()) throw Error("labelling: the comparison has no registered pair");
+  // Rebuild the persisted stack: push every action without writing, then step back to the
+  // saved index without writing either.
+  const PersistedStack stack = journal_->LoadStack(stackName());
+  restoring_ = true;
+  for (const LabelAction& action : stack.actions) {
+    undo_stack_->push(new QualityCommand(this, action));
+  }
+  undo_stack_->setIndex(stack.index);
+  undo_stack_->setClean();
+  restoring_ = false;
+  Refresh();
+  shown_.start();
+}
+
+LabelingSession::~LabelingSession() {
+  // The commands must not write while the stack is destroyed.
+  restoring_ = true;
+}
+
+std::string LabelingSession::stackName() const { return "quality:" + std::to_string(comparison_); }
+
+std::optional<AlignmentQuality> LabelingSession::qualityOf(int pair) const {
+  if (pair < 0 || pair >= static_cast<int>(latest_.size())) return std::nullopt;
+  return latest_[pair];
+}
+
+void LabelingSession::Refresh() {
+  latest_.assign(pairs_.size(), std::nullopt);
+  const std::vector<Label> latest = LatestLabels(journal_->Labels(comparison_));
+  for (const Label& l : latest) {
+    if (l.kind != LabelKind::kQuality || l.pair < 0 || l.pair >= pairCount()) continue;
+    latest_[l.pair] = ParseAlignmentQuality(l.value);
+  }
+  counts_ = CountQualities(latest, comparison_);
+  emit countsChanged();
+}
+
+void LabelingSession::label(AlignmentQuality quality) {
+  const LabelingPair& pair = currentPair();
+  LabelAction action;
+  action.position = undo_stack_->index();
+  action.after.kind = LabelKind::kQuality;
+  action.after.comparison = comparison_;
+  action.after.pair = pair.index;
+  action.after.a_survey = pair.a_survey;
+  action.after.b_survey = pair.b_survey;
+  action.after.a_seq = pair.a_seq;
+  action.after.b_seq = pair.b_seq;
+  action.after.value = AlignmentQualityName(quality);
+  action.after.seconds = shown_.elapsed() / 1000.0;
+  action.after.author = author_.toStdString();
+  action.before = action.after;
+  action.before.seconds = 0;
+  const auto previous = qualityOf(current_);
+  action.before.value = previous ? AlignmentQualityName(*previous) : kLabelCleared;
+  action.text = tr("Pair %1: %2").arg(pair.index).arg(action.after.value.c_str()).toStdString();
+  try {
+    journal_->PushAction(stackName(), action);
+  } catch (const Error& e) {
+    emit failed(QString::fromStdString(e.what()));
+    return;
+  }
+  undo_stack_->push(new QualityCommand(this, action));
+  Refresh();
+  next();
+}
+
+std::optional<AlignmentQuality> LabelingSession::QualityOfKey(const QKeyEvent* event) {
+  if (event->modifiers() & (Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier)) {
+    return std::nullopt;
+  }
+  // The character first: it is what the person typed whatever the layout.
+  const QString text = event->text().toLower();
+  if (text == QLatin1String("g")) return AlignmentQuality::kPrecise;
+  if (text == QLatin1String("c")) return AlignmentQuality::kCoarse;
+  if (text == QLatin1String("b")) return AlignmentQuality::kMisaligned;
+  if (!text.isEmpty()) return std::nullopt;
+  switch (event->key()) {
+    case Qt::Key_G:
+      return AlignmentQuality::kPrecise;
+    case Qt::Key_C:
+      return AlignmentQuality::kCoarse;
+    case Qt::Key_B:
+      return AlignmentQuality::kMisaligned;
+    default:
+      return std::nullopt;
+  }
+}
+
+bool LabelingSession::handleKey(const QKeyEvent* event) {
+  if (const auto q = QualityOfKey(event)) {
+    label(*q);
+    return true;
+  }
+  if (event->matches(QKeySequence::Undo)) {
+    undo_stack_->undo();
+    return true;
+  }
+  if (event->matches(QKeySequence::Redo)) {
+    undo_stack_->redo();
+    return true;
+  }
+  if (event->key() == Qt::Key_Space && !(event->modifiers() & Qt::ControlModifier)) {
+    emit sideBySideToggled();
+    return true;
+  }
+  return false;
+}
+
+void LabelingSession::setCurrent(int pair) {
+  pair = std::clamp(pair, 0, pairCount() - 1);
+  if (pair == current_) return;
+  current_ = pair;
+  shown_.restart();
+  emit currentChanged(current_);
+}
+
+void LabelingSession::next() { setCurrent(current_ + 1); }
+void LabelingSession::previous() { setCurrent(current_ - 1); }
+
+}  // namespace rivage
