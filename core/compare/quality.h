@@ -16,13 +16,14 @@ const char* PairQualityName(PairQuality quality);
 // Throws rivage::Error naming `text` when it is none of the three names.
 PairQuality ParsePairQuality(const std::string& text);
 
-// The automatic guess from what the registration itself measures. The defaults were fitted
-// on simulated pairs against the truth classes below (docs/compare.md, "Quality guess"):
-// a pair is precise when its forward-backward consistency is high and its energy low,
-// misaligned when its consistency is low, coarse otherwise.
+// The automatic guess from what the registration itself measures: a pair is precise when its
+// forward-backward consistency is high and its energy low, misaligned when its consistency is
+// low, coarse otherwise. The defaults were fitted on 202 simulated half-size (352 x 240) pairs
+// against the truth classes below (docs/compare.md, "Quality guess": bench/compare_calibration
+// and bench/compare_quality_fit.py); the energy scale changes with the image size.
 struct QualityGuessOptions {
-  double precise_min_consistency = 0.45;
-  double precise_max_energy = 3000.0;  // normalized SIFT Flow energy (per pixel)
+  double precise_min_consistency = 0.27;
+  double precise_max_energy = 1800.0;  // SIFT Flow energy per pixel (normalized_energy)
   double misaligned_max_consistency = 0.12;
   void Check() const;
 };
