@@ -19,6 +19,7 @@
 #include <QMouseEvent>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "widgets/common/survey_model.h"
@@ -94,6 +95,8 @@ vtkSmartPointer<vtkActor> PolylineActor(const std::vector<Eigen::Vector3d>& poin
 
 struct TrajectoryMapView::Scene {
   std::vector<vtkSmartPointer<vtkActor>> trajectories;
+  vtkSmartPointer<vtkActor> frustums;
+  int frustum_count = 0;
   vtkSmartPointer<vtkActor> cursor;
   vtkNew<vtkTextActor> legend;
 };
@@ -113,6 +116,12 @@ TrajectoryMapView::TrajectoryMapView(SurveyModel* model, TimeCursor* cursor, QWi
 TrajectoryMapView::~TrajectoryMapView() = default;
 
 void TrajectoryMapView::rebuild() {
+  rebuildScene();
+  resetView();
+  updateCursor();
+}
+
+void TrajectoryMapView::rebuildScene() {
   for (auto& actor : scene_->trajectories) renderer()->RemoveActor(actor);
   scene_->trajectories.clear();
   QString legend;
@@ -122,9 +131,12 @@ void TrajectoryMapView::rebuild() {
     points.reserve(survey.frames.size());
     for (const Frame& f : survey.frames) points.emplace_back(f.x, f.y, 0.0);
     const SlamMap* slam = model_->slam(s);
-    // With SLAM results the raw GPS track is dimmed under the optimised trajectory.
+    // With SLAM results the raw GPS track is dimmed under the optimised trajectory; with a
+    // comparison shown, its two surveys stand out.
+    const bool compared = s == reference_ || s == target_;
+    const float width = reference_ < 0 ? 3.0f : compared ? 4.0f : 1.0f;
     auto actor = PolylineActor(points, slam ? SurveyColor(s).darker(220) : SurveyColor(s),
-                               slam ? 1.0f : 3.0f);
+                               slam ? 1.0f : width);
     renderer()->AddActor(actor);
     scene_->trajectories.push_back(actor);
     if (slam != nullptr) {
@@ -143,8 +155,59 @@ void TrajectoryMapView::rebuild() {
     legend += QLatin1Char('\n');
   }
   scene_->legend->SetInput(legend.trimmed().toUtf8().constData());
-  resetView();
+  rebuildFrustums();
+}
+
+void TrajectoryMapView::setComparison(int reference, int target, const std::vector<int>& frames) {
+  if (reference == reference_ && target == target_ && frames == viewset_frames_) return;
+  reference_ = reference;
+  target_ = target;
+  viewset_frames_ = frames;
+  rebuildScene();  // keeps the user's view
   updateCursor();
+}
+
+int TrajectoryMapView::frustumCount() const { return scene_->frustum_count; }
+
+void TrajectoryMapView::rebuildFrustums() {
+  if (scene_->frustums) renderer()->RemoveActor(scene_->frustums);
+  scene_->frustums = nullptr;
+  scene_->frustum_count = 0;
+  if (reference_ < 0 || reference_ >= model_->count()) return;
+  const Survey& survey = model_->survey(reference_);
+  // The horizontal field of view from the camera model: half-angle atan(w / 2 fx).
+  const double half = std::atan2(0.5 * survey.camera.width, survey.camera.fx);
+  constexpr double kRange = 25.0;
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> lines;
+  for (int f : viewset_frames_) {
+    if (f < 0 || f >= static_cast<int>(survey.frames.size())) continue;
+    const Frame& frame = survey.frames[f];
+    Eigen::Vector3d dir = survey.ViewDirection(frame);
+    dir.z() = 0;
+    if (dir.norm() < 1e-6) continue;
+    dir.normalize();
+    const Eigen::Vector3d side(-dir.y(), dir.x(), 0);
+    const Eigen::Vector3d o(frame.x, frame.y, 0.15);
+    const Eigen::Vector3d l = o + kRange * (std::cos(half) * dir + std::sin(half) * side);
+    const Eigen::Vector3d r = o + kRange * (std::cos(half) * dir - std::sin(half) * side);
+    const vtkIdType ids[4] = {pts->InsertNextPoint(o.data()), pts->InsertNextPoint(l.data()),
+                              pts->InsertNextPoint(r.data()), 0};
+    const vtkIdType wedge[4] = {ids[0], ids[1], ids[2], ids[0]};
+    lines->InsertNextCell(4, wedge);
+    ++scene_->frustum_count;
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(pts);
+  poly->SetLines(lines);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(poly);
+  scene_->frustums = vtkSmartPointer<vtkActor>::New();
+  scene_->frustums->SetMapper(mapper);
+  scene_->frustums->GetProperty()->SetColor(1.0, 0.85, 0.2);
+  scene_->frustums->GetProperty()->SetOpacity(0.8);
+  scene_->frustums->GetProperty()->LightingOff();
+  renderer()->AddActor(scene_->frustums);
 }
 
 void TrajectoryMapView::resetView() {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "widgets/vtk/vtk_opengl_widget.h"
 
@@ -23,6 +24,11 @@ class TrajectoryMapView : public VtkOpenGLWidget {
   // The map's local metric point (east, north) under a widget point, and back (top view).
   QPointF toWorld(QPointF widget_point);
   QPointF toWidget(double x, double y);
+  // The current comparison: the reference and target trajectories drawn wide (others thin)
+  // and a camera frustum (footprint wedge, 25 m) at each view-set frame of the reference.
+  // Negative surveys clear it.
+  void setComparison(int reference, int target, const std::vector<int>& reference_frames);
+  int frustumCount() const;
   // The frame drawn nearest to a widget point, within `max_px`; false when none.
   bool frameAt(QPointF widget_point, int* survey, int* frame, double max_px = 14.0);
 
@@ -38,12 +44,17 @@ class TrajectoryMapView : public VtkOpenGLWidget {
  private slots:
   void rebuild();
   void updateCursor();
+  void rebuildScene();
+  void rebuildFrustums();
 
  private:
   struct Scene;
   SurveyModel* model_;
   TimeCursor* cursor_;
   std::unique_ptr<Scene> scene_;
+  int reference_ = -1;
+  int target_ = -1;
+  std::vector<int> viewset_frames_;
   bool user_moved_ = false;  // keeps the user's zoom/pan across resizes
   QPointF press_at_;
 };
