@@ -46,7 +46,8 @@ rivage_add_library(rivage_widgets
     viewers/view_link.h
     vtk/vtk_opengl_widget.cc
     vtk/vtk_opengl_widget.h
-  PUBLIC_LINK rivage_survey rivage_slam_map rivage_flow Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent
+  PUBLIC_LINK rivage_survey rivage_slam_map rivage_flow rivage_engine Qt6::Widgets
+              Qt6::OpenGLWidgets Qt6::Concurrent
   PRIVATE_LINK QCustomPlotQt6::QCustomPlotQt6 Qt6::Svg ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS rivage_widgets MODULES ${VTK_LIBRARIES})
 

@@ -8,8 +8,9 @@
 
 namespace rivage::cli {
 
-void ArgParser::AddPositional(const std::string& name, const std::string& help, bool required) {
-  positionals_.push_back({name, help, required});
+void ArgParser::AddPositional(const std::string& name, const std::string& help, bool required,
+                              bool repeated) {
+  positionals_.push_back({name, help, required, repeated});
 }
 
 void ArgParser::AddFlag(const std::string& name, const std::string& help) {
@@ -65,7 +66,8 @@ bool ArgParser::Parse(int argc, char** argv) {
     error_ = "missing argument " + positionals_[positional_values_.size()].name;
     return false;
   }
-  if (positional_values_.size() > positionals_.size()) {
+  const bool repeated = !positionals_.empty() && positionals_.back().repeated;
+  if (!repeated && positional_values_.size() > positionals_.size()) {
     error_ = "unexpected argument '" + positional_values_[positionals_.size()] + "'";
     return false;
   }
@@ -74,8 +76,16 @@ bool ArgParser::Parse(int argc, char** argv) {
 
 std::string ArgParser::Usage() const {
   // The positionals are listed from their declarations, so only the command's name is kept.
-  std::string out = "usage: rivage-cli " + command_.substr(0, command_.find(' '));
-  for (const auto& p : positionals_) out += p.required ? " " + p.name : " [" + p.name + "]";
+  // A command of two words ("project info") keeps both: the name ends where its first
+  // positional starts.
+  const size_t end = positionals_.empty() ? std::string::npos
+                                          : command_.find(" " + positionals_.front().name);
+  std::string out = "usage: rivage-cli " +
+                    command_.substr(0, end != std::string::npos ? end : command_.find(' '));
+  for (const auto& p : positionals_) {
+    const std::string name = p.name + (p.repeated ? "..." : "");
+    out += p.required ? " " + name : " [" + name + "]";
+  }
   if (!options_.empty()) out += " [options]";
   out += "\n\n" + summary_ + "\n";
   if (!positionals_.empty()) {

@@ -13,7 +13,9 @@ class ArgParser {
   ArgParser(std::string command, std::string summary)
       : command_(std::move(command)), summary_(std::move(summary)) {}
 
-  void AddPositional(const std::string& name, const std::string& help, bool required = true);
+  // A `repeated` positional (the last one only) takes every remaining argument.
+  void AddPositional(const std::string& name, const std::string& help, bool required = true,
+                     bool repeated = false);
   void AddFlag(const std::string& name, const std::string& help);
   void AddOption(const std::string& name, const std::string& value_name, const std::string& help,
                  const std::string& default_value = {});
@@ -43,6 +45,7 @@ class ArgParser {
     std::string name;
     std::string help;
     bool required;
+    bool repeated;
   };
   std::string command_;
   std::string summary_;

@@ -5,6 +5,7 @@
 namespace rivage::cli {
 
 int RunInfo(int argc, char** argv);
+int RunProject(int argc, char** argv);
 int RunRegister(int argc, char** argv);
 int RunSimulate(int argc, char** argv);
 int RunTruthFlow(int argc, char** argv);

@@ -11,18 +11,6 @@
 namespace rivage::cli {
 namespace {
 
-void WriteDiagnostics(JsonWriter& json, const char* key, const std::vector<Diagnostic>& list) {
-  json.Key(key).BeginArray();
-  for (const Diagnostic& d : list) {
-    json.BeginObject()
-        .Field("file", d.file)
-        .Field("line", d.line)
-        .Field("message", d.message)
-        .EndObject();
-  }
-  json.EndArray();
-}
-
 std::string FlagList(uint32_t flags) {
   std::string out;
   for (FrameFlag flag : kAllFrameFlags) {
@@ -61,18 +49,7 @@ int RunInfo(int argc, char** argv) {
     json.Field("id", survey.id);
     json.Key("date");
     survey.date ? json.Value(survey.date->ToIso()) : json.Null();
-    json.Field("source", report.source);
-    json.Field("rows", report.rows);
-    json.Field("frames", static_cast<int>(survey.frames.size()));
-    json.Field("rejected", report.rejected);
-    json.Field("images_found", report.images_found);
-    json.Field("images_missing", report.images_missing);
-    json.Key("flagged").BeginObject().Field("total", report.flagged);
-    for (const auto& [name, count] : report.flag_counts) json.Field(name, count);
-    json.EndObject();
-    json.Key("rejected_reasons").BeginObject();
-    for (const auto& [name, count] : report.rejected_counts) json.Field(name, count);
-    json.EndObject();
+    WriteImportCountsJson(json, report, static_cast<int>(survey.frames.size()));
     if (!survey.frames.empty()) {
       json.Field("duration_s", survey.frames.back().t - survey.frames.front().t);
     }
@@ -97,8 +74,8 @@ int RunInfo(int argc, char** argv) {
         .Field("easting", survey.origin.easting)
         .Field("northing", survey.origin.northing)
         .EndObject();
-    WriteDiagnostics(json, "warnings", diags.warnings());
-    WriteDiagnostics(json, "errors", diags.errors());
+    WriteDiagnosticsJson(json, "warnings", diags.warnings());
+    WriteDiagnosticsJson(json, "errors", diags.errors());
     if (args.Flag("frames")) {
       json.Key("frame_list").BeginArray();
       for (const Frame& f : survey.frames) {

@@ -43,6 +43,8 @@ struct Command {
 constexpr Command kCommands[] = {
     {"info", "import a survey and summarise it (frames, images, flags, problems)",
      rivage::cli::RunInfo},
+    {"project", "create a project file from survey folders, or summarise one (create, info)",
+     rivage::cli::RunProject},
     {"register", "register image B onto image A with SIFT Flow (flow, warp, cost, report)",
      rivage::cli::RunRegister},
     {"simulate", "simulate lakeshore surveys across the seasons, with ground truth",

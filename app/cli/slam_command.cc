@@ -80,8 +80,8 @@ int RunSlam(int argc, char** argv) {
     context.tracks_reused = true;
   } else {
     TrackingStats stats;
-    tracks = TrackSurveyFeatures(survey, selection.frames, options.tracker,
-                                 FeedbackStage(&feedback, 0.0, 0.5), &stats);
+    Feedback front_end = feedback.Sub(0.0, 0.5);
+    tracks = TrackSurveyFeatures(survey, selection.frames, options.tracker, &front_end, &stats);
     context.images_tracked = stats.images_tracked;
     context.images_unreadable = stats.images_unreadable;
     context.tracking_s = stats.tracking_s;
@@ -89,9 +89,7 @@ int RunSlam(int argc, char** argv) {
   }
 
   // The back end reports into the second half of the bar.
-  Feedback back_end([&feedback](double fraction, const std::string& message) {
-    feedback.SetProgress(0.5 + 0.5 * fraction, message);
-  });
+  Feedback back_end = feedback.Sub(0.5, 1.0);
   const SlamResult result =
       OptimiseSlam(survey.camera, selection.frames, std::move(tracks), options, &back_end);
   bar.Finish();

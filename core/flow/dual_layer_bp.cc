@@ -66,7 +66,7 @@ class DualLayerSolver {
     ws_->bands.resize(threads_);
   }
 
-  BpSolution Solve(const FeedbackStage* stage, double begin, double end) {
+  BpSolution Solve(Feedback* stage, double begin, double end) {
     BpSolution best;
     best.energy = std::numeric_limits<double>::infinity();
     std::vector<int> lu(p_), lv(p_);
@@ -263,7 +263,7 @@ class DualLayerSolver {
 
 }  // namespace
 
-BpSolution SolveDualLayerBp(const BpProblem& pb, const FeedbackStage* stage, double begin,
+BpSolution SolveDualLayerBp(const BpProblem& pb, Feedback* stage, double begin,
                             double end, BpWorkspace* ws) {
   RIVAGE_CHECK(pb.width > 0 && pb.height > 0, "dual-layer BP: empty problem");
   RIVAGE_CHECK(pb.radius >= 0 && pb.num_labels() <= kMaxLabels,

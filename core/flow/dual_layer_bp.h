@@ -8,7 +8,7 @@
 
 namespace rivage {
 
-class FeedbackStage;
+class Feedback;
 namespace bp_kernels {
 struct Kernels;
 }
@@ -79,7 +79,7 @@ struct BpWorkspace {
 // the lowest-energy labelling seen over the iterations, not the last one. Throws
 // rivage::Cancelled through `stage` when cancelled; reports iterations as progress from
 // progress_begin to progress_end of the stage.
-BpSolution SolveDualLayerBp(const BpProblem& problem, const FeedbackStage* stage = nullptr,
+BpSolution SolveDualLayerBp(const BpProblem& problem, Feedback* stage = nullptr,
                             double progress_begin = 0.0, double progress_end = 1.0,
                             BpWorkspace* workspace = nullptr);
 

@@ -45,7 +45,7 @@ LocalSearchResult LocalSearch(const LocalSearchFrames& frames, const LocalSearch
   if (feedback != nullptr) feedback->SetProgress(0.2, "local search: descriptors");
   const int top = options.flow.pyramid_levels - 1;
   std::vector<double> energy(static_cast<size_t>(n) * n, std::numeric_limits<double>::quiet_NaN());
-  const FeedbackStage cancel_only(feedback, 0.2, 0.2);
+  const Feedback cancel_only(feedback, 0.2, 0.2);
   std::vector<BpWorkspace> workspaces(threads);  // one per thread, reused across pairs
 #pragma omp parallel for schedule(dynamic) num_threads(threads) if (threads > 1)
   for (int k = 0; k < n * n; ++k) {
@@ -79,7 +79,7 @@ LocalSearchResult LocalSearch(const LocalSearchFrames& frames, const LocalSearch
   }
   if (feedback != nullptr)
     feedback->SetProgress(0.5, "local search: full pyramid on the best pair");
-  const FeedbackStage full_stage(feedback, 0.5, 1.0);
+  Feedback full_stage(feedback, 0.5, 1.0);
   result.flow = SiftFlowOnPyramids(pyramids[best_k / n], pyramids[n + best_k % n], cv::Mat(),
                                    options.flow, 0, &full_stage);
   if (feedback != nullptr) feedback->SetProgress(1.0, "local search done");

@@ -208,7 +208,7 @@ SiftPyramid BuildSiftPyramid(const cv::Mat& image, const SiftFlowOptions& option
 
 SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, const cv::Mat& mask,
                                   const SiftFlowOptions& options, int first_level,
-                                  const FeedbackStage* stage, BpWorkspace* caller_workspace) {
+                                  Feedback* stage, BpWorkspace* caller_workspace) {
   options.Check();
   const int levels = static_cast<int>(a.levels.size());
   RIVAGE_CHECK(levels >= 1 && b.levels.size() == a.levels.size(),
@@ -339,7 +339,7 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
   const double sift_seconds = timer.ElapsedSeconds();
   if (feedback != nullptr) feedback->SetProgress(0.1, "dense SIFT");
   SiftFlowResult result, back;
-  const FeedbackStage fwd_stage(feedback, 0.1, 1.0);
+  Feedback fwd_stage(feedback, 0.1, 1.0);
   const SiftFlowOptions& job = split ? half : options;
   if (backward) {
     // Progress and cancellation go through the forward job (a Feedback listener runs on the

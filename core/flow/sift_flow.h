@@ -10,7 +10,7 @@
 namespace rivage {
 
 class Feedback;
-class FeedbackStage;
+class Feedback;
 struct BpWorkspace;
 
 // SIFT Flow (Liu, Yuen & Torralba, TPAMI 2011) as tailored in the paper (§6.2, §6.3).
@@ -88,7 +88,7 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
 // caller across calls (loops over many pairs), one per thread.
 SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, const cv::Mat& mask,
                                   const SiftFlowOptions& options, int first_level,
-                                  const FeedbackStage* stage, BpWorkspace* workspace = nullptr);
+                                  Feedback* stage, BpWorkspace* workspace = nullptr);
 
 // The SIFT Flow energy of any integer flow (e.g. another method's, rounded) between two
 // descriptor images, with the options' parameters at level 0: lets baselines be compared on

@@ -122,7 +122,7 @@ SimulateResult Simulate(const std::string& out_dir, SimulateOptions options, Fee
   options.ApplyPreset();
   options.Check();
   Timer timer;
-  FeedbackStage build(feedback, 0.0, 0.02);
+  Feedback build(feedback, 0.0, 0.02);
   build.SetProgress(0.0, "building the lake");
   WorldOptions world_options;
   world_options.seed = options.seed;
@@ -159,7 +159,7 @@ SimulateResult Simulate(const std::string& out_dir, SimulateOptions options, Fee
   CreateDirectories(out_dir);
   SimulateResult result;
   size_t done = 0;
-  FeedbackStage render(feedback, 0.02, 1.0);
+  Feedback render(feedback, 0.02, 1.0);
   for (const Plan& plan : plans) {
     const std::string id =
         StringPrintf("%02d%02d%02d", plan.date.year % 100, plan.date.month, plan.date.day);

@@ -64,7 +64,7 @@ SlamResult OptimiseSlam(const CameraModel& camera, std::vector<SlamFrame> frames
                         const SlamOptions& options, Feedback* feedback) {
   options.Check();
   const Timer timer;
-  const FeedbackStage progress(feedback, 0.0, 1.0);
+  Feedback progress(feedback, 0.0, 1.0);
   SlamResult result;
   SlamGraph& graph = result.graph;
   graph.camera = camera;
@@ -183,9 +183,10 @@ SlamResult OptimiseSlam(const CameraModel& camera, std::vector<SlamFrame> frames
 }
 
 std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey, const std::vector<SlamFrame>& frames,
-                                              const TrackerOptions& options, FeedbackStage feedback,
+                                              const TrackerOptions& options, Feedback* feedback,
                                               TrackingStats* stats) {
   const Timer timer;
+  Feedback progress(feedback, 0.0, 1.0);  // a null feedback is allowed
   FeatureTracker tracker(options);
   TrackingStats local;
   bool break_next = true;
@@ -204,9 +205,9 @@ std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey, const std::v
   std::future<cv::Mat> next;
   if (!frames.empty()) next = load(0);
   for (size_t i = 0; i < frames.size(); ++i) {
-    feedback.ThrowIfCancelled();
+    progress.ThrowIfCancelled();
     if (i % 5 == 0) {
-      feedback.SetProgress(static_cast<double>(i) / frames.size(),
+      progress.SetProgress(static_cast<double>(i) / frames.size(),
                            StringPrintf("tracking %zu/%zu", i + 1, frames.size()));
     }
     const Frame& frame = survey.frames[frames[i].frame_index];
@@ -228,7 +229,7 @@ std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey, const std::v
   }
   local.tracking_s = timer.ElapsedSeconds();
   if (stats) *stats = local;
-  feedback.SetProgress(1.0, "tracked");
+  progress.SetProgress(1.0, "tracked");
   std::vector<FeatureTrack> tracks = tracker.Finish();
   // Observations are in the calibrated camera's pixels even if the images were resized.
   if (!image_size.empty() && (image_size.width != survey.camera.width || image_size.height != survey.camera.height)) {

@@ -52,7 +52,7 @@ struct TrackingStats {
 
 // The front end over a survey's images (8-bit grayscale, full resolution), frame by frame.
 std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey, const std::vector<SlamFrame>& frames,
-                                              const TrackerOptions& options, FeedbackStage feedback,
+                                              const TrackerOptions& options, Feedback* feedback,
                                               TrackingStats* stats);
 
 }  // namespace rivage

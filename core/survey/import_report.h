@@ -9,6 +9,8 @@
 
 namespace rivage {
 
+class JsonWriter;
+
 // What an import read, kept and refused, and why: shown by `rivage-cli info` and the GUI.
 struct ImportReport {
   std::string source;  // the file read
@@ -25,5 +27,12 @@ struct ImportReport {
 // Sets images_found, images_missing, flagged and flag_counts from the frames' flags (the
 // counts are derived, never kept by hand).
 void CountFrames(const std::vector<Frame>& frames, ImportReport* report);
+
+// Into an open JSON object, the report's counts as `rivage-cli info --json` prints them:
+// source, rows, frames, rejected, images_found, images_missing, flagged (total and per flag),
+// rejected_reasons.
+void WriteImportCountsJson(JsonWriter& json, const ImportReport& report, int frames);
+// `key`: [{"file", "line", "message"}, ...].
+void WriteDiagnosticsJson(JsonWriter& json, const char* key, const std::vector<Diagnostic>& list);
 
 }  // namespace rivage

@@ -18,20 +18,12 @@ void Feedback::SetProgress(double fraction, const std::string& message) {
     message_ = message;
   }
   if (listener_) listener_(fraction, message);
+  if (parent_ != nullptr) parent_->SetProgress(begin_ + (end_ - begin_) * fraction, message);
 }
 
 std::string Feedback::Message() const {
   std::lock_guard<std::mutex> lock(message_mutex_);
   return message_;
-}
-
-void FeedbackStage::SetProgress(double fraction, const std::string& message) const {
-  if (parent_ == nullptr) return;
-  parent_->SetProgress(begin_ + (end_ - begin_) * std::clamp(fraction, 0.0, 1.0), message);
-}
-
-void FeedbackStage::ThrowIfCancelled() const {
-  if (parent_ != nullptr) parent_->ThrowIfCancelled();
 }
 
 }  // namespace rivage

@@ -62,5 +62,21 @@ TEST(ArgParser, HelpIsNotAnError) {
   EXPECT_NE(p.Usage().find("--size WxH"), std::string::npos);
 }
 
+TEST(ArgParser, ARepeatedPositionalTakesTheRest) {
+  ArgParser p("project create P DIR", "summary");
+  p.AddPositional("P", "project");
+  p.AddPositional("DIR", "folders", true, true);
+  ASSERT_TRUE(Parse(p, {"p.rivage", "a", "b", "c"}));
+  EXPECT_EQ(p.positional().size(), 4u);
+  EXPECT_EQ(p.positional()[3], "c");
+  EXPECT_NE(p.Usage().find("usage: rivage-cli project create P DIR..."), std::string::npos)
+      << p.Usage();
+  ArgParser q("project create P DIR", "summary");
+  q.AddPositional("P", "project");
+  q.AddPositional("DIR", "folders", true, true);
+  EXPECT_FALSE(Parse(q, {"p.rivage"}));
+  EXPECT_EQ(q.error(), "missing argument DIR");
+}
+
 }  // namespace
 }  // namespace rivage::cli

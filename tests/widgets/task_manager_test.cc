@@ -78,5 +78,42 @@ TEST(TaskManager, CancelStopsTheWork) {
   EXPECT_EQ(outcome, "cancelled");
 }
 
+TEST(TaskManager, GivesIdsPerTaskCancelAndStatus) {
+  testing::App();
+  TaskManager manager(nullptr, 2);
+  Qt::HANDLE thread1 = nullptr, thread2 = nullptr;
+  QString outcome1, outcome2;
+  const engine::task_t slow =
+      manager.addTask(std::make_unique<CountingTask>(100000, false, &thread1, &outcome1));
+  const engine::task_t quick =
+      manager.addTask(std::make_unique<CountingTask>(20, false, &thread2, &outcome2));
+  EXPECT_NE(slow, quick);
+  EXPECT_EQ(manager.activeCount(), 2);
+  manager.cancel(slow);
+  ASSERT_TRUE(manager.waitForIdle(10000));
+  EXPECT_EQ(outcome1, "cancelled");
+  EXPECT_EQ(outcome2, "ok");
+  ASSERT_NE(manager.status(slow), nullptr);
+  EXPECT_EQ(manager.status(slow)->state, engine::TaskState::kCancelled);
+  EXPECT_EQ(manager.status(quick)->state, engine::TaskState::kDone);
+  EXPECT_EQ(manager.status(quick)->name, "counting");
+  EXPECT_EQ(manager.statuses().size(), 2u);
+  EXPECT_EQ(manager.status(12345), nullptr);
+}
+
+TEST(TaskManager, DependantsOfAFailedTaskSayWhyOnTheGuiThread) {
+  testing::App();
+  TaskManager manager;
+  Qt::HANDLE thread1 = nullptr, thread2 = nullptr;
+  QString outcome1, outcome2;
+  const engine::task_t first =
+      manager.addTask(std::make_unique<CountingTask>(3, true, &thread1, &outcome1));
+  manager.addTask(std::make_unique<CountingTask>(3, false, &thread2, &outcome2), {first});
+  ASSERT_TRUE(manager.waitForIdle(10000));
+  EXPECT_EQ(outcome1, "data.csv:3: broken");
+  EXPECT_EQ(outcome2, "not run: 'counting' (#1) failed: data.csv:3: broken");
+  EXPECT_EQ(thread2, QThread::currentThreadId());
+}
+
 }  // namespace
 }  // namespace rivage

@@ -2,105 +2,104 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
-#include <QPointer>
-#include <QThreadPool>
-#include <atomic>
 
 #include "core/util/error.h"
 #include "core/util/feedback.h"
 
 namespace rivage {
 
-struct TaskManager::Running {
-  std::unique_ptr<Task> task;
-  std::unique_ptr<Feedback> feedback;
-  QString description;
-  double progress = 0.0;
-  std::atomic<bool> done{false};
-  std::atomic<int> last_percent{-1};
-};
-
-TaskManager::TaskManager(QObject* parent) : QObject(parent) {}
+TaskManager::TaskManager(QObject* parent, int threads) : QObject(parent) {
+  engine::EngineOptions options;
+  options.threads = threads;
+  engine_ = std::make_unique<engine::Engine>(options);
+  // Worker threads: the status crosses to the GUI thread as a queued call (dropped if this
+  // object is gone by then).
+  engine_->AddObserver([this](const engine::TaskStatus& status) {
+    QMetaObject::invokeMethod(
+        this, [this, status] { onStatus(status); }, Qt::QueuedConnection);
+  });
+}
 
 TaskManager::~TaskManager() {
-  cancelAll();
-  for (auto& r : running_)
-    while (!r->done.load()) QThreadPool::globalInstance()->waitForDone(50);
+  engine_->CancelAll();
+  engine_.reset();  // waits for the workers; their last statuses are never delivered
 }
 
-int TaskManager::activeCount() const { return static_cast<int>(running_.size()); }
-
-void TaskManager::addTask(std::unique_ptr<Task> task) {
-  auto running = std::make_unique<Running>();
-  Running* r = running.get();
-  r->description = task->description();
-  r->task = std::move(task);
-  QPointer<TaskManager> self(this);
-  // Progress crosses to the GUI thread at most once per percent.
-  r->feedback = std::make_unique<Feedback>([self, r](double fraction, const std::string&) {
-    const int percent = static_cast<int>(fraction * 100.0);
-    if (r->last_percent.exchange(percent) == percent) return;
-    QMetaObject::invokeMethod(
-        self,
-        [self, r, fraction] {
-          if (self) self->onProgress(r, fraction);
-        },
-        Qt::QueuedConnection);
-  });
-  running_.push_back(std::move(running));
+engine::task_t TaskManager::addTask(std::unique_ptr<Task> task,
+                                    const std::vector<engine::task_t>& dependencies) {
+  Task* t = task.get();
+  engine::TaskSpec spec;
+  spec.name = task->description().toStdString();
+  spec.dependencies = dependencies;
+  spec.run = [t](Feedback& feedback) {
+    t->run(feedback);
+    // A task that returns after a cancel did not finish its work.
+    if (feedback.IsCancelled()) throw Cancelled();
+  };
+  // The entry exists before any status can arrive, so activeCount() counts the task at once.
+  const engine::task_t id = engine_->Add(std::move(spec));
+  Entry& entry = entries_[id];
+  if (entry.status.id == 0) entry.status = engine_->Status(id);
+  entry.task = std::move(task);
   emit activeCountChanged(activeCount());
-  emit progressChanged(r->description, 0.0);
-  QThreadPool::globalInstance()->start([self, r] {
-    bool ok = true, cancelled = false;
-    QString error;
-    try {
-      r->task->run(*r->feedback);
-      if (r->feedback->IsCancelled()) ok = false, cancelled = true;
-    } catch (const Cancelled&) {
-      ok = false;
-      cancelled = true;
-    } catch (const std::exception& e) {
-      ok = false;
-      error = QString::fromUtf8(e.what());
+  emit progressChanged(t->description(), 0.0);
+  return id;
+}
+
+int TaskManager::activeCount() const {
+  int n = 0;
+  for (const auto& [id, entry] : entries_) n += entry.status.finished() ? 0 : 1;
+  return n;
+}
+
+std::vector<engine::TaskStatus> TaskManager::statuses() const {
+  std::vector<engine::TaskStatus> out;
+  for (const auto& [id, entry] : entries_) out.push_back(entry.status);
+  return out;
+}
+
+const engine::TaskStatus* TaskManager::status(engine::task_t id) const {
+  const auto it = entries_.find(id);
+  return it == entries_.end() ? nullptr : &it->second.status;
+}
+
+void TaskManager::onStatus(const engine::TaskStatus& status) {
+  Entry& entry = entries_[status.id];
+  // Statuses of one task arrive in order; nothing follows its final one but stale progress.
+  if (entry.status.finished()) return;
+  entry.status = status;
+  emit taskStatusChanged(status.id);
+  const QString description = QString::fromStdString(status.name);
+  if (!status.finished()) {
+    double sum = 0.0;
+    int active = 0;
+    for (const auto& [id, e] : entries_) {
+      if (e.status.finished()) continue;
+      sum += e.status.progress;
+      ++active;
     }
-    QMetaObject::invokeMethod(
-        self,
-        [self, r, ok, cancelled, error] {
-          if (self) self->onDone(r, ok, cancelled, error);
-        },
-        Qt::QueuedConnection);
-    r->done.store(true);
-  });
-}
-
-void TaskManager::onProgress(Running* r, double fraction) {
-  r->progress = fraction;
-  double sum = 0.0;
-  for (const auto& x : running_) sum += x->progress;
-  emit progressChanged(r->description, running_.empty() ? 1.0 : sum / running_.size());
-}
-
-void TaskManager::onDone(Running* r, bool ok, bool cancelled, const QString& error) {
-  r->task->finished(ok, cancelled, error);
-  const QString description = r->description;
-  for (auto it = running_.begin(); it != running_.end(); ++it) {
-    if (it->get() != r) continue;
-    while (!r->done.load()) QThreadPool::globalInstance()->waitForDone(5);
-    running_.erase(it);
-    break;
+    emit progressChanged(description, active == 0 ? 1.0 : sum / active);
+    return;
+  }
+  const bool ok = status.state == engine::TaskState::kDone;
+  const bool cancelled = status.state == engine::TaskState::kCancelled;
+  const QString error = ok ? QString() : QString::fromStdString(status.error);
+  if (entry.task) {
+    std::unique_ptr<Task> task = std::move(entry.task);
+    task->finished(ok, cancelled, error);
   }
   emit taskFinished(description, ok, cancelled ? tr("cancelled") : error);
   emit activeCountChanged(activeCount());
 }
 
-void TaskManager::cancelAll() {
-  for (auto& r : running_) r->feedback->Cancel();
-}
+void TaskManager::cancel(qint64 id) { engine_->Cancel(id); }
+
+void TaskManager::cancelAll() { engine_->CancelAll(); }
 
 bool TaskManager::waitForIdle(int timeout_ms) {
   QElapsedTimer timer;
   timer.start();
-  while (!running_.empty()) {
+  while (activeCount() > 0) {
     if (timer.elapsed() > timeout_ms) return false;
     QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
   }

@@ -292,7 +292,7 @@ TEST(DualLayerBp, CancelThrows) {
   const BpProblem pb = Problem(4, 4, 2, cost);
   Feedback feedback;
   feedback.Cancel();
-  const FeedbackStage stage(&feedback, 0, 1);
+  Feedback stage(&feedback, 0, 1);
   EXPECT_THROW(SolveDualLayerBp(pb, &stage), Cancelled);
   BpProblem bad = pb;
   bad.data_cost = nullptr;

@@ -30,22 +30,44 @@ TEST(Feedback, CancelThrowsAtSafePoints) {
   EXPECT_THROW(feedback.ThrowIfCancelled(), Cancelled);
 }
 
-TEST(FeedbackStage, MapsOntoParentRange) {
-  Feedback feedback;
-  FeedbackStage stage(&feedback, 0.5, 0.75);
-  stage.SetProgress(0.5);
+TEST(FeedbackSub, MapsOntoParentRangeAndSharesCancellation) {
+  std::vector<double> seen;
+  Feedback feedback([&](double f, const std::string&) { seen.push_back(f); });
+  Feedback stage = feedback.Sub(0.5, 0.75);
+  stage.SetProgress(0.5, "half");
+  EXPECT_DOUBLE_EQ(stage.Progress(), 0.5);
   EXPECT_DOUBLE_EQ(feedback.Progress(), 0.625);
+  EXPECT_EQ(feedback.Message(), "half");
   stage.SetProgress(2.0);
   EXPECT_DOUBLE_EQ(feedback.Progress(), 0.75);
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_DOUBLE_EQ(seen[0], 0.625);
+  EXPECT_FALSE(stage.IsCancelled());
   feedback.Cancel();
   EXPECT_TRUE(stage.IsCancelled());
   EXPECT_THROW(stage.ThrowIfCancelled(), Cancelled);
 }
 
-TEST(FeedbackStage, NullParentIsANoOp) {
-  FeedbackStage stage(nullptr, 0.0, 1.0);
+TEST(FeedbackSub, StagesNestAndCancellingAStageLeavesTheParentRunning) {
+  Feedback feedback;
+  Feedback outer = feedback.Sub(0.0, 0.5);
+  Feedback inner = outer.Sub(0.5, 1.0);
+  inner.SetProgress(0.5);
+  EXPECT_DOUBLE_EQ(outer.Progress(), 0.75);
+  EXPECT_DOUBLE_EQ(feedback.Progress(), 0.375);
+  inner.Cancel();
+  EXPECT_TRUE(inner.IsCancelled());
+  EXPECT_FALSE(outer.IsCancelled());
+  EXPECT_FALSE(feedback.IsCancelled());
+}
+
+TEST(FeedbackSub, NullParentIsAStandaloneFeedback) {
+  Feedback stage(nullptr, 0.0, 1.0);
   EXPECT_NO_THROW(stage.SetProgress(0.5));
+  EXPECT_DOUBLE_EQ(stage.Progress(), 0.5);
   EXPECT_FALSE(stage.IsCancelled());
+  stage.Cancel();
+  EXPECT_THROW(stage.ThrowIfCancelled(), Cancelled);
 }
 
 }  // namespace

@@ -1,0 +1,3 @@
+rivage_add_test(engine_test
+  SOURCES engine_test.cc
+  LINK rivage_engine)
