@@ -67,6 +67,20 @@ TEST(TaskManager, ErrorsArriveWithTheirMessage) {
   EXPECT_EQ(signalled, "data.csv:3: broken");
 }
 
+TEST(TaskManager, ATaskFailingAtOnceStillFinishesOnTheGuiThread) {
+  testing::App();
+  TaskManager manager;
+  for (int i = 0; i < 20; ++i) {  // the engine may be done before addTask returns
+    Qt::HANDLE thread = nullptr;
+    QString outcome;
+    manager.addTask(std::make_unique<CountingTask>(0, true, &thread, &outcome));
+    EXPECT_EQ(manager.activeCount(), 1);
+    ASSERT_TRUE(manager.waitForIdle(10000));
+    EXPECT_EQ(outcome, "data.csv:3: broken");
+    EXPECT_EQ(thread, QThread::currentThreadId());
+  }
+}
+
 TEST(TaskManager, CancelStopsTheWork) {
   testing::App();
   TaskManager manager;

@@ -36,10 +36,13 @@ engine::task_t TaskManager::addTask(std::unique_ptr<Task> task,
     // A task that returns after a cancel did not finish its work.
     if (feedback.IsCancelled()) throw Cancelled();
   };
-  // The entry exists before any status can arrive, so activeCount() counts the task at once.
+  // The entry exists before any status arrives, so activeCount() counts the task at once. It
+  // starts as queued whatever the engine's state is by now: finished() must come from the
+  // final status's delivery, never from here.
   const engine::task_t id = engine_->Add(std::move(spec));
   Entry& entry = entries_[id];
-  if (entry.status.id == 0) entry.status = engine_->Status(id);
+  entry.status.id = id;
+  entry.status.name = t->description().toStdString();
   entry.task = std::move(task);
   emit activeCountChanged(activeCount());
   emit progressChanged(t->description(), 0.0);
@@ -65,8 +68,12 @@ const engine::TaskStatus* TaskManager::status(engine::task_t id) const {
 
 void TaskManager::onStatus(const engine::TaskStatus& status) {
   Entry& entry = entries_[status.id];
-  // Statuses of one task arrive in order; nothing follows its final one but stale progress.
+  // Statuses are posted from several threads: the "queued" one (from Add's thread) may land
+  // after "running", and nothing after the final one matters.
   if (entry.status.finished()) return;
+  if (status.state == engine::TaskState::kQueued &&
+      entry.status.state != engine::TaskState::kQueued)
+    return;
   entry.status = status;
   emit taskStatusChanged(status.id);
   const QString description = QString::fromStdString(status.name);
