@@ -23,3 +23,10 @@ rivage_add_executable(change_eval
 set_target_properties(change_eval PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 
 rivage_add_benchmark(viewset_bench SOURCES viewset_bench.cc LINK rivage_cover)
+
+# Next-pair latency and peak memory of the workstation on a stored comparison (printed table,
+# not Google Benchmark: it needs a window under Xvfb). docs/benchmarks.md has the figures.
+if(RIVAGE_BUILD_GUI)
+  rivage_add_executable(workstation_bench SOURCES workstation_bench.cc LINK rivage_gui)
+  set_target_properties(workstation_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endif()

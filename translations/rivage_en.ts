@@ -2,9 +2,20 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
+    <name>rivage::ComparisonController</name>
+    <message numerus="yes">
+        <location filename="../app/gui/comparison_controller.cc" line="+125"/>
+        <source>comparison %1 has no pair %2 (it has %n pair(s), from 0)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>rivage::MainWindow</name>
     <message numerus="yes">
-        <location filename="../app/gui/main_window.cc" line="+175"/>
+        <location filename="../app/gui/main_window_open.cc" line="+148"/>
         <source>%1: %n survey(s)</source>
         <translation>
             <numerusform>%1: %n survey</numerusform>
@@ -39,7 +50,7 @@
 <context>
     <name>rivage::TrajectoryMapView</name>
     <message numerus="yes">
-        <location filename="../widgets/map/trajectory_map_view.cc" line="+136"/>
+        <location filename="../widgets/map/trajectory_map_view.cc" line="+162"/>
         <source>%1 — %n frame(s)</source>
         <translation>
             <numerusform>%1 — %n frame</numerusform>

@@ -2,6 +2,238 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
 <context>
+    <name>QCustomPlot</name>
+    <message>
+        <location filename="../widgets/plots/plot_export.cc" line="+35"/>
+        <source>%1: unknown format &apos;%2&apos; (use .png, .svg or .pdf)</source>
+        <translation>%1 : format « %2 » inconnu (utilisez .png, .svg ou .pdf)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Cannot write %1</source>
+        <translation>Impossible d’écrire %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Export as PNG, SVG or PDF…</source>
+        <translation>Exporter en PNG, SVG ou PDF…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+4"/>
+        <source>Export plot</source>
+        <translation>Exporter le graphique</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>Images (*.png *.svg *.pdf)</source>
+        <translation>Images (*.png *.svg *.pdf)</translation>
+    </message>
+</context>
+<context>
+    <name>rivage::ComparisonController</name>
+    <message>
+        <location filename="../app/gui/comparison_controller.cc" line="+110"/>
+        <source>unknown survey &apos;%1&apos; (not in the project)</source>
+        <translation>relevé « %1 » inconnu (absent du projet)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>no comparison of %2 onto %1 in the project (run: rivage-cli compare P.rivage %1 %2)</source>
+        <translation>aucune comparaison de %2 sur %1 dans le projet (lancez : rivage-cli compare P.rivage %1 %2)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>unknown comparison %1</source>
+        <translation>comparaison %1 inconnue</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>comparison %1 has no pair %2 (it has %n pair(s), from 0)</source>
+        <translation>
+            <numerusform>la comparaison %1 n’a pas de paire %2 (elle a %n paire, à partir de 0)</numerusform>
+            <numerusform>la comparaison %1 n’a pas de paire %2 (elle a %n paires, à partir de 0)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+58"/>
+        <source>%1 · image %2 (reference)</source>
+        <translation>%1 · image %2 (référence)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 · image %2 (target)</source>
+        <translation>%1 · image %2 (cible)</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Comparison %1 · pair %2 of %3 · %4</source>
+        <translation>Comparaison %1 · paire %2 sur %3 · %4</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+10"/>
+        <source>Loading…</source>
+        <translation>Chargement…</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>frame %1 of the reference is not in the survey</source>
+        <translation>l’image %1 de la référence n’est pas dans le relevé</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>, registered</source>
+        <translation>, recalée</translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>%1 registered onto %2 · image %3</source>
+        <translation>%1 recalé sur %2 · image %3</translation>
+    </message>
+</context>
+<context>
+    <name>rivage::CostMatrixView</name>
+    <message>
+        <location filename="../widgets/plots/cost_matrix_view.cc" line="+18"/>
+        <source>Cost (low: same place)</source>
+        <translation>Coût (bas : même lieu)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Alignment path</source>
+        <translation>Chemin d’alignement</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Current pair</source>
+        <translation>Paire courante</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>Frame of %1 (reference)</source>
+        <translation>Image de %1 (référence)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frame of %1 (target)</source>
+        <translation>Image de %1 (cible)</translation>
+    </message>
+</context>
+<context>
+    <name>rivage::FlickerPanel</name>
+    <message>
+        <location filename="../widgets/viewers/flicker_panel.cc" line="+23"/>
+        <source>Registered</source>
+        <translation>Recalée</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Previous pair (Left, Page Up)</source>
+        <translation>Paire précédente (Gauche, Page préc.)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Next pair (Right, Page Down)</source>
+        <translation>Paire suivante (Droite, Page suiv.)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Blink</source>
+        <translation>Clignoter</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Blink the images (P); Space flips by hand</source>
+        <translation>Faire clignoter les images (P) ; Espace bascule à la main</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source> ms</source>
+        <translation> ms</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time each image stays on screen</source>
+        <translation>Durée d’affichage de chaque image</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Flicker</source>
+        <translation>Clignotement</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Difference</source>
+        <translation>Différence</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Blend</source>
+        <translation>Mélange</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Swipe</source>
+        <translation>Rideau</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Flicker: one image at a time · Difference: |A − B| · Blend: A and B mixed · Swipe: A left of the split, B right</source>
+        <translation>Clignotement : une image à la fois · Différence : |A − B| · Mélange : A et B mêlées · Rideau : A à gauche de la séparation, B à droite</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Show the target warped onto the reference (else the original)</source>
+        <translation>Montrer la cible recalée sur la référence (sinon l’originale)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Blend weight or reveal position</source>
+        <translation>Poids du mélange ou position du rideau</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No lock</source>
+        <translation>Pas de lien</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Lock zoom</source>
+        <translation>Lier le zoom</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Lock zoom + pan</source>
+        <translation>Lier zoom + déplacement</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How the other views follow this one&apos;s zoom and pan</source>
+        <translation>Comment les autres vues suivent le zoom et le déplacement de celle-ci</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fit</source>
+        <translation>Ajuster</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fit the image in the view (F)</source>
+        <translation>Ajuster l’image à la vue (F)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>1:1</source>
+        <translation>1:1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>One image pixel per screen pixel (A)</source>
+        <translation>Un pixel d’image par pixel d’écran (A)</translation>
+    </message>
+</context>
+<context>
     <name>rivage::FrameView</name>
     <message>
         <location filename="../widgets/viewers/frame_view.cc" line="+24"/>
@@ -25,64 +257,356 @@
     </message>
 </context>
 <context>
+    <name>rivage::ImageCache</name>
+    <message>
+        <location filename="../widgets/viewers/image_cache.cc" line="+63"/>
+        <source>Cannot read %1: %2</source>
+        <translation>Impossible de lire %1 : %2</translation>
+    </message>
+</context>
+<context>
+    <name>rivage::JobsPanel</name>
+    <message>
+        <location filename="../widgets/tasks/jobs_panel.cc" line="+16"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 h %2 min</source>
+        <translation>%1 h %2 min</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>queued</source>
+        <translation>en attente</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>running</source>
+        <translation>en cours</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>done</source>
+        <translation>terminée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>failed</source>
+        <translation>échouée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>cancelled</source>
+        <translation>annulée</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Clear finished</source>
+        <translation>Effacer les terminées</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Remove finished, failed and cancelled tasks from the list</source>
+        <translation>Retirer de la liste les tâches terminées, échouées et annulées</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Task</source>
+        <translation>Tâche</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>State</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Progress</source>
+        <translation>Avancement</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Elapsed / left</source>
+        <translation>Écoulé / restant</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Error</source>
+        <translation>Erreur</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop this task</source>
+        <translation>Arrêter cette tâche</translation>
+    </message>
+</context>
+<context>
+    <name>rivage::LabelingPanel</name>
+    <message>
+        <location filename="../widgets/labels/labeling_panel.cc" line="+23"/>
+        <source>precise</source>
+        <translation>précise</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>coarse</source>
+        <translation>grossière</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>misaligned</source>
+        <translation>mal alignée</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Precise (G)</source>
+        <translation>Précise (G)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Coarse (C)</source>
+        <translation>Grossière (C)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Misaligned (B)</source>
+        <translation>Mal alignée (B)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Undo</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Redo</source>
+        <translation>Rétablir</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Pair %1 of %2: %3 frame %4 / %5 frame %6 - %7</source>
+        <translation>Paire %1 sur %2 : %3 image %4 / %5 image %6 - %7</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>not labelled</source>
+        <translation>non étiquetée</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Labelled %1 of %2: precise %3, coarse %4, misaligned %5</source>
+        <translation>Étiquetées %1 sur %2 : précises %3, grossières %4, mal alignées %5</translation>
+    </message>
+</context>
+<context>
+    <name>rivage::LabelingSession</name>
+    <message>
+        <location filename="../widgets/labels/labeling_session.cc" line="+113"/>
+        <source>Pair %1: %2</source>
+        <translation>Paire %1 : %2</translation>
+    </message>
+</context>
+<context>
     <name>rivage::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cc" line="+36"/>
+        <location filename="../app/gui/main_window.cc" line="+44"/>
         <source>Rivage — lakeshore survey inspection</source>
         <translation>Rivage — inspection des relevés de rive</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+18"/>
+        <source>SLAM reprojection</source>
+        <translation>Reprojection SLAM</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Quality vs weeks apart</source>
+        <translation>Qualité selon l’écart en semaines</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Heading</source>
         <translation>Cap</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>SLAM</source>
-        <translation>SLAM</translation>
+        <location line="+9"/>
+        <source>Flicker</source>
+        <translation>Clignotement</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+2"/>
+        <source>Side by side</source>
+        <translation>Côte à côte</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cost matrix</source>
+        <translation>Matrice de coût</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Frame</source>
+        <translation>Image</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Timeline</source>
+        <translation>Frise</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Plots</source>
+        <translation>Graphiques</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Jobs</source>
+        <translation>Tâches</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Open a project or a survey folder (File menu)</source>
+        <translation>Ouvrez un projet ou un dossier de relevé (menu Fichier)</translation>
+    </message>
+    <message>
+        <location line="-18"/>
         <source>Import problems</source>
         <translation>Problèmes d’import</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <source>Open a survey folder (File ▸ Open)</source>
-        <translation>Ouvrez un dossier de relevé (Fichier ▸ Ouvrir)</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location filename="../app/gui/main_window_menus.cc" line="+40"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
+        <source>Open &amp;project…</source>
+        <translation>Ouvrir un &amp;projet…</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>&amp;Open survey folder…</source>
         <translation>&amp;Ouvrir un dossier de relevé…</translation>
     </message>
     <message>
         <location line="+3"/>
+        <source>&amp;Recent</source>
+        <translation>&amp;Récents</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
+        <location line="+9"/>
+        <source>&amp;Compare</source>
+        <translation>&amp;Comparer</translation>
+    </message>
+    <message>
         <location line="+2"/>
+        <source>&amp;Start comparison of the picked surveys</source>
+        <translation>&amp;Lancer la comparaison des relevés choisis</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Cancel the running comparison</source>
+        <translation>&amp;Annuler la comparaison en cours</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Previous pair</source>
+        <translation>Paire &amp;précédente</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Next pair</source>
+        <translation>Paire &amp;suivante</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Blink / pause</source>
+        <translation>&amp;Clignoter / pause</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Flip</source>
+        <translation>&amp;Basculer</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Registered / original target</source>
+        <translation>Cible &amp;recalée / originale</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Time-lapse of this place (every comparison)</source>
+        <translation>&amp;Série temporelle de ce lieu (toutes les comparaisons)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>F&amp;it images</source>
+        <translation>&amp;Ajuster les images</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Actual size (1:1)</source>
+        <translation>&amp;Taille réelle (1:1)</translation>
+    </message>
+    <message>
+        <location line="-43"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>&amp;Reset map view</source>
         <translation>&amp;Recadrer la carte</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Reset the panel &amp;layout</source>
+        <translation>Réinitialiser la &amp;disposition des panneaux</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>&amp;Settings</source>
+        <translation>&amp;Réglages</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Keyboard shortcuts…</source>
+        <translation>&amp;Raccourcis clavier…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>&amp;Shortcuts help</source>
+        <translation>Aide des &amp;raccourcis</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Shortcuts</source>
+        <translation>Raccourcis</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>&amp;About Rivage</source>
         <translation>À &amp;propos de Rivage</translation>
     </message>
@@ -97,50 +621,286 @@
         <translation>Rivage aligne et recale des relevés répétés d’une rive de lac pour qu’une personne puisse en inspecter les changements (méthode de Griffith &amp; Pradalier).</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+4"/>
+        <source>Main</source>
+        <translation>Principale</translation>
+    </message>
+    <message>
+        <location line="+26"/>
         <source>Open survey folder</source>
         <translation>Ouvrir un dossier de relevé</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+6"/>
+        <source>Open project</source>
+        <translation>Ouvrir un projet</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Rivage projects (*.rivage)</source>
+        <translation>Projets Rivage (*.rivage)</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main_window_open.cc" line="+32"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+80"/>
         <source>Opening %1…</source>
         <translation>Ouverture de %1…</translation>
     </message>
     <message numerus="yes">
-        <location line="+32"/>
+        <location line="+36"/>
         <source>%1: %n survey(s)</source>
-        <translation><numerusform>%1 : %n relevé</numerusform><numerusform>%1 : %n relevés</numerusform></translation>
+        <translation>
+            <numerusform>%1 : %n relevé</numerusform>
+            <numerusform>%1 : %n relevés</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
         <source>%n frame(s)</source>
-        <translation><numerusform>%n image</numerusform><numerusform>%n images</numerusform></translation>
+        <translation>
+            <numerusform>%n image</numerusform>
+            <numerusform>%n images</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
         <source>%n error(s)</source>
-        <translation><numerusform>%n erreur</numerusform><numerusform>%n erreurs</numerusform></translation>
+        <translation>
+            <numerusform>%n erreur</numerusform>
+            <numerusform>%n erreurs</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
         <source>%n warning(s)</source>
-        <translation><numerusform>%n avertissement</numerusform><numerusform>%n avertissements</numerusform></translation>
+        <translation>
+            <numerusform>%n avertissement</numerusform>
+            <numerusform>%n avertissements</numerusform>
+        </translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Cannot open %1</source>
         <translation>Impossible d’ouvrir %1</translation>
     </message>
+    <message>
+        <location filename="../app/gui/main_window_compare.cc" line="+69"/>
+        <source>Pick a reference and a different target on the timeline of a project first</source>
+        <translation>Choisissez d’abord une référence et une cible différente sur la frise d’un projet</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>A comparison is already running (cancel it in Jobs)</source>
+        <translation>Une comparaison est déjà en cours (annulez-la dans Tâches)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Comparing %1 onto %2…</source>
+        <translation>Comparaison de %1 sur %2…</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Comparison of %1 onto %2 cancelled</source>
+        <translation>Comparaison de %1 sur %2 annulée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Comparison of %1 onto %2 done</source>
+        <translation>Comparaison de %1 sur %2 terminée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Comparison of %1 onto %2 failed: %3</source>
+        <translation>Échec de la comparaison de %1 sur %2 : %3</translation>
+    </message>
+</context>
+<context>
+    <name>rivage::ProjectTimeline</name>
+    <message>
+        <location filename="../widgets/timeline/project_timeline.cc" line="+24"/>
+        <source>Click: reference survey · Shift+click or right-click: target · Left/Right then R or T with the keyboard</source>
+        <translation>Clic : relevé de référence · Maj+clic ou clic droit : cible · au clavier, Gauche/Droite puis R ou T</translation>
+    </message>
+    <message>
+        <location line="+81"/>
+        <source>No survey in the project</source>
+        <translation>Aucun relevé dans le projet</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>%1 w</source>
+        <translation>%1 sem.</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>R</source>
+        <comment>reference survey</comment>
+        <translation>R</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>T</source>
+        <comment>target survey</comment>
+        <translation>C</translation>
+    </message>
+</context>
+<context>
+    <name>rivage::QualityPlot</name>
+    <message>
+        <location filename="../widgets/plots/quality_plot.cc" line="+16"/>
+        <source>Precise</source>
+        <translation>Précise</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Coarse</source>
+        <translation>Grossière</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Misaligned</source>
+        <translation>Mal alignée</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Weeks between the surveys</source>
+        <translation>Semaines entre les relevés</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Share of pairs (%)</source>
+        <translation>Part des paires (%)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Registration quality against time apart</source>
+        <translation>Qualité du recalage selon le temps écoulé</translation>
+    </message>
+</context>
+<context>
+    <name>rivage::ShortcutsDialog</name>
+    <message>
+        <location filename="../app/gui/shortcuts.cc" line="+46"/>
+        <source>Keyboard shortcuts</source>
+        <translation>Raccourcis clavier</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Action</source>
+        <translation>Action</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Shortcut</source>
+        <translation>Raccourci</translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>In the flicker and side-by-side viewers</source>
+        <translation>Dans les visionneuses clignotante et côte à côte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Space</source>
+        <translation>Espace</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Flip to the other image (and pause)</source>
+        <translation>Basculer sur l’autre image (et mettre en pause)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Blink / pause</source>
+        <translation>Clignoter / pause</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Left, Right, Page Up, Page Down</source>
+        <translation>Gauche, Droite, Page préc., Page suiv.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Previous / next pair</source>
+        <translation>Paire précédente / suivante</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Zoom in, zoom out, fit, 1:1</source>
+        <translation>Zoom avant, zoom arrière, ajuster, 1:1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Wheel, drag</source>
+        <translation>Molette, glisser</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Zoom about the cursor, pan</source>
+        <translation>Zoomer autour du curseur, déplacer</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>On the timeline</source>
+        <translation>Sur la frise</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Click, Shift+click</source>
+        <translation>Clic, Maj+clic</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pick the reference, the target</source>
+        <translation>Choisir la référence, la cible</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Left, Right then R, T</source>
+        <translation>Gauche, Droite puis R, T</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Pick with the keyboard</source>
+        <translation>Choisir au clavier</translation>
+    </message>
+</context>
+<context>
+    <name>rivage::SideBySideView</name>
+    <message>
+        <location filename="../widgets/viewers/side_by_side_view.cc" line="+42"/>
+        <source>Move the mouse over either image: its match is marked in the other</source>
+        <translation>Survolez l’une des images : le point correspondant est marqué dans l’autre</translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>A (%1, %2) → B (%3, %4)</source>
+        <translation>A (%1, %2) → B (%3, %4)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>A (%1, %2): no match</source>
+        <translation>A (%1, %2) : pas de correspondance</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>B (%1, %2) ← A (%3, %4)</source>
+        <translation>B (%1, %2) ← A (%3, %4)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>B (%1, %2): no match</source>
+        <translation>B (%1, %2) : pas de correspondance</translation>
+    </message>
 </context>
 <context>
     <name>rivage::SlamPlot</name>
     <message>
-        <location filename="../widgets/plots/slam_plot.cc" line="+25"/>
+        <location filename="../widgets/plots/slam_plot.cc" line="+26"/>
         <source>Before optimisation</source>
         <translation>Avant optimisation</translation>
     </message>
@@ -155,7 +915,7 @@
         <translation>Erreur de reprojection moyenne (px)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>SLAM accuracy per survey</source>
         <translation>Précision du SLAM par relevé</translation>
     </message>
@@ -244,7 +1004,7 @@
 <context>
     <name>rivage::TaskManager</name>
     <message>
-        <location filename="../widgets/tasks/task_manager.cc" line="+92"/>
+        <location filename="../widgets/tasks/task_manager.cc" line="+98"/>
         <source>cancelled</source>
         <translation>annulé</translation>
     </message>
@@ -265,9 +1025,17 @@
 <context>
     <name>rivage::TrajectoryMapView</name>
     <message numerus="yes">
-        <location filename="../widgets/map/trajectory_map_view.cc" line="+136"/>
+        <location filename="../widgets/map/trajectory_map_view.cc" line="+162"/>
         <source>%1 — %n frame(s)</source>
-        <translation><numerusform>%1 — %n image</numerusform><numerusform>%1 — %n images</numerusform></translation>
+        <translation>
+            <numerusform>%1 — %n image</numerusform>
+            <numerusform>%1 — %n images</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+112"/>
+        <source>Survey %1 · image %2 · t+%3 s</source>
+        <translation>Relevé %1 · image %2 · t+%3 s</translation>
     </message>
 </context>
 </TS>

@@ -1,13 +1,24 @@
 set(CMAKE_AUTOMOC ON)
+set(CMAKE_AUTORCC ON)
 
 # The window and its translations as a library, so GUI tests drive the real window.
 rivage_add_library(rivage_gui
   SOURCES
+    compare_job.cc
+    compare_job.h
+    comparison_controller.cc
+    comparison_controller.h
     main_window.cc
     main_window.h
+    main_window_compare.cc
+    main_window_menus.cc
+    main_window_open.cc
+    shortcuts.cc
+    shortcuts.h
     translations.cc
     translations.h
-  PUBLIC_LINK rivage_widgets Qt6::Widgets)
+    ${PROJECT_SOURCE_DIR}/resources/icons.qrc
+  PUBLIC_LINK rivage_widgets rivage_project rivage_engine Qt6::Widgets)
 
 # Embeds the compiled .qm under :/i18n/. scripts/update-translations.sh refreshes the .ts
 # from app/ and widgets/ sources.

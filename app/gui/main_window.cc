@@ -1,30 +1,36 @@
 #include "app/gui/main_window.h"
 
 #include <QApplication>
+#include <QCloseEvent>
 #include <QDockWidget>
-#include <QFileDialog>
 #include <QKeyEvent>
 #include <QListWidget>
-#include <QMenuBar>
-#include <QMessageBox>
-#include <QSplitter>
+#include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
-#include <functional>
-
-#include "core/util/error.h"
-#include "core/util/feedback.h"
+#include "app/gui/comparison_controller.h"
 #include "widgets/common/survey_model.h"
 #include "widgets/common/time_cursor.h"
 #include "widgets/map/trajectory_map_view.h"
+#include "widgets/plots/cost_matrix_view.h"
+#include "widgets/plots/quality_plot.h"
 #include "widgets/plots/slam_plot.h"
 #include "widgets/plots/survey_plot.h"
+#include "widgets/tasks/jobs_panel.h"
 #include "widgets/tasks/task_manager.h"
 #include "widgets/tasks/task_progress_widget.h"
+#include "widgets/timeline/project_timeline.h"
 #include "widgets/timeline/survey_timeline.h"
+#include "widgets/viewers/flicker_panel.h"
 #include "widgets/viewers/frame_view.h"
+#include "widgets/viewers/side_by_side_view.h"
+#include "widgets/viewers/view_link.h"
+
+// The icons are compiled into this static library: their registration must be pulled in by
+// hand, at global scope (Q_INIT_RESOURCE cannot be used inside a namespace).
+static void InitIconResources() { Q_INIT_RESOURCE(icons); }
 
 namespace rivage {
 
@@ -32,158 +38,120 @@ MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       model_(new SurveyModel(this)),
       tasks_(new TaskManager(this)),
-      cursor_(new TimeCursor(this)) {
+      cursor_(new TimeCursor(this)),
+      link_(new ViewLink(this)) {
+  InitIconResources();
   setWindowTitle(tr("Rivage — lakeshore survey inspection"));
+  setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
   map_ = new TrajectoryMapView(model_, cursor_);
+  setCentralWidget(map_);
   frame_view_ = new FrameView(model_, cursor_);
   plot_ = new SurveyPlot(model_, cursor_);
-  timeline_ = new SurveyTimeline(model_, cursor_);
-
   slam_plot_ = new SlamPlot(model_, cursor_);
-  plots_ = new QTabWidget;
-  plots_->addTab(plot_, tr("Heading"));
-  plots_->addTab(slam_plot_, tr("SLAM"));
-  auto* right = new QSplitter(Qt::Vertical);
-  right->addWidget(frame_view_);
-  right->addWidget(plots_);
-  right->setSizes({330, 270});
-  plot_->setMinimumHeight(220);
-  auto* split = new QSplitter(Qt::Horizontal);
-  split->addWidget(map_);
-  split->addWidget(right);
-  split->setStretchFactor(0, 3);
-  split->setStretchFactor(1, 2);
-
-  auto* central = new QWidget;
-  auto* layout = new QVBoxLayout(central);
-  layout->setContentsMargins(4, 4, 4, 4);
-  layout->addWidget(split, 1);
-  layout->addWidget(timeline_);
-  setCentralWidget(central);
-
+  quality_ = new QualityPlot;
+  timeline_ = new SurveyTimeline(model_, cursor_);
+  project_timeline_ = new ProjectTimeline;
+  flicker_ = new FlickerPanel(link_);
+  side_ = new SideBySideView;
+  side_->addTo(link_);
+  matrix_ = new CostMatrixView;
+  jobs_ = new JobsPanel;
   problems_ = new QListWidget;
-  auto* dock = new QDockWidget(tr("Import problems"), this);
-  dock->setObjectName(QStringLiteral("problems"));
-  dock->setWidget(problems_);
-  addDockWidget(Qt::BottomDockWidgetArea, dock);
-  resizeDocks({dock}, {90}, Qt::Vertical);
+
+  plots_ = new QTabWidget;
+  plots_->addTab(slam_plot_, tr("SLAM reprojection"));
+  plots_->addTab(quality_, tr("Quality vs weeks apart"));
+  plots_->addTab(plot_, tr("Heading"));
+  plot_->setMinimumHeight(200);
+  auto* timeline_box = new QWidget;
+  auto* timeline_layout = new QVBoxLayout(timeline_box);
+  timeline_layout->setContentsMargins(2, 2, 2, 2);
+  timeline_layout->addWidget(project_timeline_, 1);
+  timeline_layout->addWidget(timeline_);
+
+  QDockWidget* flicker =
+      addPanel(QStringLiteral("flicker"), tr("Flicker"), flicker_, Qt::RightDockWidgetArea);
+  QDockWidget* side =
+      addPanel(QStringLiteral("side"), tr("Side by side"), side_, Qt::RightDockWidgetArea);
+  QDockWidget* matrix =
+      addPanel(QStringLiteral("matrix"), tr("Cost matrix"), matrix_, Qt::RightDockWidgetArea);
+  QDockWidget* frame =
+      addPanel(QStringLiteral("frame"), tr("Frame"), frame_view_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(flicker, side);
+  tabifyDockWidget(flicker, matrix);
+  tabifyDockWidget(flicker, frame);
+  flicker->raise();
+  QDockWidget* timeline =
+      addPanel(QStringLiteral("timeline"), tr("Timeline"), timeline_box, Qt::BottomDockWidgetArea);
+  QDockWidget* plots =
+      addPanel(QStringLiteral("plots"), tr("Plots"), plots_, Qt::BottomDockWidgetArea);
+  QDockWidget* jobs = addPanel(QStringLiteral("jobs"), tr("Jobs"), jobs_, Qt::BottomDockWidgetArea);
+  QDockWidget* problems = addPanel(QStringLiteral("problems"), tr("Import problems"), problems_,
+                                   Qt::BottomDockWidgetArea);
+  splitDockWidget(timeline, plots, Qt::Horizontal);
+  tabifyDockWidget(plots, jobs);
+  tabifyDockWidget(plots, problems);
+  plots->raise();
+  resizeDocks({flicker}, {620}, Qt::Horizontal);
+  resizeDocks({timeline, plots}, {230, 230}, Qt::Vertical);
+
+  comparisons_ = new ComparisonController(
+      model_, cursor_, {flicker_, side_, matrix_, project_timeline_, quality_, map_}, this);
+  connect(model_, &SurveyModel::surveysChanged, this,
+          [this] { comparisons_->setProject(nullptr); });
+  // The jobs panel lists every task of the window's engine: opening, comparisons' steps.
+  connect(jobs_, &JobsPanel::cancelRequested, tasks_, &TaskManager::cancel);
+  connect(tasks_, &TaskManager::taskStatusChanged, this, &MainWindow::showJob);
   buildMenus();
   statusBar()->addPermanentWidget(new TaskProgressWidget(tasks_));
-  statusBar()->showMessage(tr("Open a survey folder (File ▸ Open)"));
-  resize(1280, 800);
+  statusBar()->showMessage(tr("Open a project or a survey folder (File menu)"));
+  resize(1400, 900);
+  default_layout_ = saveState();
+  // The layout of the last session (kept across projects: opening one does not touch it).
+  QSettings settings;
+  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
 }
 
-void MainWindow::buildMenus() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  QAction* open = file->addAction(tr("&Open survey folder…"), this, &MainWindow::openDialog);
-  open->setShortcut(QKeySequence::Open);
-  file->addSeparator();
-  QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::quit);
-  quit->setShortcut(QKeySequence::Quit);
-  QMenu* view = menuBar()->addMenu(tr("&View"));
-  view->addAction(tr("&Reset map view"), this, [this] { map_->resetView(); });
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&About Rivage"), this, [this] {
-    QMessageBox::about(this, tr("About Rivage"),
-                       tr("Rivage aligns and registers repeated lakeshore surveys so that a person "
-                          "can inspect changes (method of Griffith & Pradalier)."));
-  });
+MainWindow::~MainWindow() = default;
+
+QDockWidget* MainWindow::addPanel(const QString& name, const QString& title, QWidget* widget,
+                                  Qt::DockWidgetArea area) {
+  auto* dock = new QDockWidget(title, this);
+  dock->setObjectName(name);  // saveState() keys the layout by it
+  dock->setWidget(widget);
+  addDockWidget(area, dock);
+  panels_.emplace_back(name, dock);
+  return dock;
 }
 
-void MainWindow::openDialog() {
-  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open survey folder"));
-  if (!dir.isEmpty()) openPath(dir);
+QStringList MainWindow::panelNames() {
+  return {QStringLiteral("map"),  QStringLiteral("timeline"), QStringLiteral("flicker"),
+          QStringLiteral("side"), QStringLiteral("matrix"),   QStringLiteral("jobs"),
+          QStringLiteral("plots")};
 }
 
-namespace {
-
-// Imports the surveys on a worker thread; the GUI thread then hands them to the model.
-class OpenSurveysTask : public Task {
- public:
-  using Done =
-      std::function<void(bool ok, const QString& error, SurveySet set,
-                         std::vector<std::unique_ptr<SlamMap>> slam, QStringList problems)>;
-  OpenSurveysTask(QString path, Done done) : path_(std::move(path)), done_(std::move(done)) {}
-  QString description() const override { return MainWindow::tr("Opening %1").arg(path_); }
-  void run(Feedback& feedback) override {
-    feedback.SetProgress(0.0);
-    set_ = LoadSurveySet(path_.toStdString());
-    // SLAM results saved beside each survey (<survey>/slam/), shown on the map and plots.
-    for (size_t i = 0; i < set_.surveys.size(); ++i) {
-      feedback.ThrowIfCancelled();
-      feedback.SetProgress(0.5 + 0.5 * i / set_.surveys.size());
-      const std::string dir = SlamDirOf(set_.surveys[i].root);
-      std::unique_ptr<SlamMap> slam;
-      if (HasSlamMap(dir)) {
-        try {
-          slam = std::make_unique<SlamMap>(ReadSlamMap(dir));
-        } catch (const Error& e) {
-          problems_ << QString::fromUtf8(e.what());
-        }
-      }
-      slam_.push_back(std::move(slam));
-    }
-    feedback.SetProgress(1.0);
+bool MainWindow::showPanel(const QString& name) {
+  if (name == QLatin1String("map")) {
+    map_->setFocus();
+    return true;
   }
-  void finished(bool ok, bool, const QString& error) override {
-    done_(ok, error, std::move(set_), std::move(slam_), problems_);
+  for (const auto& [panel, dock] : panels_) {
+    if (panel != name) continue;
+    dock->show();
+    dock->raise();
+    if (name == QLatin1String("plots")) plots_->setCurrentWidget(slam_plot_);
+    dock->widget()->setFocus();
+    return true;
   }
-
- private:
-  QString path_;
-  Done done_;
-  SurveySet set_;
-  std::vector<std::unique_ptr<SlamMap>> slam_;
-  QStringList problems_;
-};
-
-}  // namespace
-
-void MainWindow::openPath(const QString& path) {
-  problems_->clear();
-  statusBar()->showMessage(tr("Opening %1…").arg(path));
-  tasks_->addTask(std::make_unique<OpenSurveysTask>(
-      path, [this, path](bool ok, const QString& error, SurveySet set,
-                         std::vector<std::unique_ptr<SlamMap>> slam, QStringList problems) {
-        if (ok)
-          showOpened(path, std::move(set), std::move(slam), problems);
-        else
-          showOpenFailure(path, error);
-      }));
+  return false;
 }
 
-void MainWindow::showOpened(const QString& path, SurveySet set,
-                            std::vector<std::unique_ptr<SlamMap>> slam,
-                            const QStringList& slam_problems) {
-  int frames = 0, errors = 0, warnings = 0;
-  for (size_t i = 0; i < set.surveys.size(); ++i) {
-    frames += static_cast<int>(set.surveys[i].frames.size());
-    for (const Diagnostic& d : set.reports[i].diagnostics.errors()) {
-      problems_->addItem(QString::fromStdString(d.ToString()));
-      ++errors;
-    }
-    for (const Diagnostic& d : set.reports[i].diagnostics.warnings()) {
-      problems_->addItem(QString::fromStdString(d.ToString()));
-      ++warnings;
-    }
-  }
-  for (const std::string& failure : set.failures)
-    problems_->addItem(QString::fromStdString(failure));
-  for (const QString& problem : slam_problems) problems_->addItem(problem);
-  const int count = static_cast<int>(set.surveys.size());
-  model_->setSurveys(std::move(set), path, std::move(slam));
-  cursor_->setCurrent(0, 0);
-  statusBar()->showMessage(tr("%1: %n survey(s)", nullptr, count).arg(path) + QStringLiteral(", ") +
-                           tr("%n frame(s)", nullptr, frames) + QStringLiteral(", ") +
-                           tr("%n error(s)", nullptr, errors) + QStringLiteral(", ") +
-                           tr("%n warning(s)", nullptr, warnings));
-  emit surveysOpened(true);
-}
-
-void MainWindow::showOpenFailure(const QString& path, const QString& error) {
-  problems_->addItem(error);
-  statusBar()->showMessage(tr("Cannot open %1").arg(path));
-  emit surveysOpened(false);
+void MainWindow::closeEvent(QCloseEvent* event) {
+  QSettings settings;
+  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  settings.setValue(QStringLiteral("window/state"), saveState());
+  QMainWindow::closeEvent(event);
 }
 
 void MainWindow::keyPressEvent(QKeyEvent* event) {

@@ -19,6 +19,10 @@ if(RIVAGE_BUILD_GUI)
     SOURCES main_window_test.cc
     LINK rivage_gui
     XVFB)
+  rivage_add_test(workstation_test
+    SOURCES workstation_test.cc
+    LINK rivage_gui rivage_flow
+    XVFB)
 endif()
 
 rivage_add_test(cli_viewset_test

@@ -108,10 +108,15 @@ TEST(MainWindow, SpeaksFrench) {
   ASSERT_TRUE(InstallTranslations(*app, QStringLiteral("fr")));
   MainWindow window;
   const auto menus = window.menuBar()->actions();
-  ASSERT_GE(menus.size(), 3);
+  ASSERT_EQ(menus.size(), 5);
   EXPECT_EQ(menus[0]->text(), QStringLiteral("&Fichier"));
   EXPECT_EQ(menus[1]->text(), QStringLiteral("&Affichage"));
-  EXPECT_EQ(menus[2]->text(), QStringLiteral("&Aide"));
+  EXPECT_EQ(menus[2]->text(), QStringLiteral("&Comparer"));
+  EXPECT_EQ(menus[3]->text(), QStringLiteral("&Réglages"));
+  EXPECT_EQ(menus[4]->text(), QStringLiteral("&Aide"));
+  // Every panel's title is translated too.
+  EXPECT_TRUE(window.showPanel("flicker"));
+  EXPECT_FALSE(window.showPanel("nonexistent"));
   EXPECT_TRUE(window.windowTitle().contains(QStringLiteral("inspection des relevés")));
 }
 

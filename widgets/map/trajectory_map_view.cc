@@ -127,14 +127,23 @@ void TrajectoryMapView::rebuildScene() {
   QString legend;
   for (int s = 0; s < model_->count(); ++s) {
     const Survey& survey = model_->survey(s);
+    // At most ~2,000 points a line: 33 surveys of 4,000 frames stay quick to draw in software
+    // OpenGL, and a frame every ~2 m is finer than the map shows.
+    const size_t stride = std::max<size_t>(1, survey.frames.size() / 2000);
     std::vector<Eigen::Vector3d> points;
-    points.reserve(survey.frames.size());
-    for (const Frame& f : survey.frames) points.emplace_back(f.x, f.y, 0.0);
+    points.reserve(survey.frames.size() / stride + 1);
+    for (size_t i = 0; i < survey.frames.size(); i += stride)
+      points.emplace_back(survey.frames[i].x, survey.frames[i].y, 0.0);
+    if (!survey.frames.empty() && (survey.frames.size() - 1) % stride != 0)
+      points.emplace_back(survey.frames.back().x, survey.frames.back().y, 0.0);
     const SlamMap* slam = model_->slam(s);
     // With SLAM results the raw GPS track is dimmed under the optimised trajectory; with a
     // comparison shown, its two surveys stand out.
     const bool compared = s == reference_ || s == target_;
-    const float width = reference_ < 0 ? 3.0f : compared ? 4.0f : 1.0f;
+    // Wide lines are drawn as tubes, costly in software OpenGL: many surveys get thin ones.
+    const float width = reference_ >= 0       ? (compared ? 4.0f : 1.0f)
+                        : model_->count() > 8 ? 1.0f
+                                              : 3.0f;
     auto actor = PolylineActor(points, slam ? SurveyColor(s).darker(220) : SurveyColor(s),
                                slam ? 1.0f : width);
     renderer()->AddActor(actor);

@@ -47,6 +47,7 @@ FlickerPanel::FlickerPanel(ViewLink* link, QWidget* parent)
   registered_->setToolTip(tr("Show the target warped onto the reference (else the original)"));
   slider_->setRange(0, 100);
   slider_->setValue(50);
+  slider_->setMinimumWidth(90);
   slider_->setToolTip(tr("Blend weight or reveal position"));
   lock_->addItems({tr("No lock"), tr("Lock zoom"), tr("Lock zoom + pan")});
   lock_->setCurrentIndex(static_cast<int>(link->mode()));

@@ -1,0 +1,105 @@
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "core/project/records.h"
+
+namespace rivage {
+
+namespace project {
+class Project;
+}
+class CostMatrixView;
+class FlickerPanel;
+class ImageCache;
+class ProjectTimeline;
+class QualityPlot;
+class SideBySideView;
+class SurveyModel;
+class TimeCursor;
+class TrajectoryMapView;
+
+// What the workstation shows of a project's comparisons: it reads the project (read-only,
+// through core/project), and feeds the flicker and side-by-side viewers, the cost matrix, the
+// timeline's comparisons and the quality plot with the current comparison and pair (the
+// TimeCursor's). Images and flows are decoded ahead by the ImageCache, never on the GUI thread.
+class ComparisonController : public QObject {
+  Q_OBJECT
+
+ public:
+  struct Views {
+    FlickerPanel* flicker = nullptr;
+    SideBySideView* side = nullptr;
+    CostMatrixView* matrix = nullptr;
+    ProjectTimeline* timeline = nullptr;
+    QualityPlot* quality = nullptr;
+    TrajectoryMapView* map = nullptr;
+  };
+  ComparisonController(SurveyModel* model, TimeCursor* cursor, Views views,
+                       QObject* parent = nullptr);
+  ~ComparisonController() override;
+
+  // The project whose surveys the model holds (same order); null to close.
+  void setProject(std::shared_ptr<project::Project> project);
+  project::Project* project() const { return project_.get(); }
+  // Re-reads comparisons and pairs (after a comparison ran).
+  void reload();
+
+  // Shows pair `pair` of the newest comparison of survey a (reference) onto b (target).
+  // Returns an empty string, or a message saying what is unknown (survey, comparison, pair).
+  QString showComparison(const QString& a, const QString& b, int pair);
+  // Shows pair `pair` of comparison `id`; same errors.
+  QString showPair(qint64 id, int pair);
+  // The current comparison, or null.
+  const project::ComparisonRecord* current() const;
+  int pairCount() const;
+  // Time-lapse: the flicker blinks the reference frame and every registered target of it, from
+  // all the comparisons of the same reference that hold a pair of that frame (by date).
+  void setTimeLapse(bool on);
+  bool timeLapse() const { return time_lapse_; }
+  // The pair's images (and flow) are decoded and on screen.
+  bool pairShown() const { return shown_; }
+  ImageCache* cache() const { return cache_; }
+  // Survey index in the model of a survey id, or -1.
+  int surveyIndex(const QString& id) const;
+  std::vector<project::ComparisonRecord> comparisonsOf(int a, int b) const;
+
+ public slots:
+  void next();
+  void previous();
+
+ signals:
+  // The current pair is on screen (for screenshots and tests).
+  void pairShownChanged(bool shown);
+
+ private:
+  struct PairPaths;
+  PairPaths pathsOf(const project::PairRecord& pair) const;
+  void present();
+  void prefetchAround();
+  // The registered images of the current reference frame in every comparison of its survey.
+  void timeLapseImages(const PairPaths& current, QStringList* paths, QStringList* labels) const;
+  void refreshTimeline();
+  void refreshQuality();
+  void refreshMatrix();
+  int frameOfSeq(int survey, seq_t seq) const;
+
+  SurveyModel* model_;
+  TimeCursor* cursor_;
+  Views views_;
+  ImageCache* cache_;
+  std::shared_ptr<project::Project> project_;
+  std::vector<project::ComparisonRecord> comparisons_;
+  std::vector<project::PairRecord> pairs_;  // of the current comparison
+  int current_ = -1;                        // index into comparisons_
+  mutable std::map<int, std::map<seq_t, int>> frame_of_seq_;
+  bool shown_ = false;
+  bool syncing_timeline_ = false;
+  bool time_lapse_ = false;  // showPair() moving the timeline's picks itself
+};
+
+}  // namespace rivage

@@ -1,0 +1,161 @@
+// Opening a project file or survey folders, in the background.
+#include <QFileInfo>
+#include <QListWidget>
+#include <QStatusBar>
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <thread>
+
+#include "app/gui/comparison_controller.h"
+#include "app/gui/main_window.h"
+#include "core/project/project.h"
+#include "core/survey/survey_loader.h"
+#include "core/survey/survey_set.h"
+#include "core/util/error.h"
+#include "core/util/feedback.h"
+#include "widgets/common/survey_model.h"
+#include "widgets/common/time_cursor.h"
+#include "widgets/tasks/task_manager.h"
+
+namespace rivage {
+namespace {
+
+// Imports the surveys (of a project, or of a folder) on a worker thread; the GUI thread then
+// hands them to the model.
+class OpenTask : public Task {
+ public:
+  using Done = std::function<void(bool ok, const QString& error, SurveySet set,
+                                  std::vector<std::unique_ptr<SlamMap>> slam, QStringList problems,
+                                  std::shared_ptr<project::Project> project)>;
+  OpenTask(QString path, Done done) : path_(std::move(path)), done_(std::move(done)) {}
+  QString description() const override { return MainWindow::tr("Opening %1").arg(path_); }
+  void run(Feedback& feedback) override {
+    feedback.SetProgress(0.0);
+    if (QFileInfo(path_).isFile())
+      LoadProject(feedback);
+    else
+      set_ = LoadSurveySet(path_.toStdString());
+    // SLAM results saved beside each survey (<survey>/slam/), shown on the map and plots.
+    for (size_t i = 0; i < set_.surveys.size(); ++i) {
+      feedback.ThrowIfCancelled();
+      feedback.SetProgress(0.5 + 0.5 * i / set_.surveys.size());
+      const std::string dir = SlamDirOf(set_.surveys[i].root);
+      std::unique_ptr<SlamMap> slam;
+      if (HasSlamMap(dir)) {
+        try {
+          slam = std::make_unique<SlamMap>(ReadSlamMap(dir));
+        } catch (const Error& e) {
+          problems_ << QString::fromUtf8(e.what());
+        }
+      }
+      slam_.push_back(std::move(slam));
+    }
+    feedback.SetProgress(1.0);
+  }
+  void finished(bool ok, bool, const QString& error) override {
+    done_(ok, error, std::move(set_), std::move(slam_), problems_, std::move(project_));
+  }
+
+ private:
+  // The project's surveys, in its order (by date, then id), read where they were imported
+  // from. The project is opened read-only: the workstation never writes behind the CLI's back.
+  void LoadProject(Feedback& feedback) {
+    project_ = std::make_shared<project::Project>(
+        project::Project::Open(path_.toStdString(), project::OpenMode::kReadOnly));
+    const std::vector<project::SurveyRecord> records = project_->Surveys();
+    // One survey per worker at a time: 33 surveys of 4,000 frames import in parallel.
+    const size_t n = records.size();
+    std::vector<std::optional<Survey>> surveys(n);
+    std::vector<ImportReport> reports(n);
+    std::vector<std::string> errors(n);
+    std::atomic<size_t> next{0}, done{0};
+    const auto work = [&] {
+      for (size_t i; (i = next++) < n && !feedback.IsCancelled();) {
+        try {
+          surveys[i] = LoadSurvey(records[i].root, &reports[i]);
+        } catch (const Error& e) {
+          errors[i] = e.what();
+        }
+        feedback.SetProgress(0.5 * (++done) / n);
+      }
+    };
+    std::vector<std::thread> threads;
+    const size_t count = std::min<size_t>(n, std::max(1u, std::thread::hardware_concurrency()));
+    for (size_t t = 1; t < count; ++t) threads.emplace_back(work);
+    work();
+    for (std::thread& t : threads) t.join();
+    feedback.ThrowIfCancelled();
+    for (size_t i = 0; i < n; ++i) {
+      if (surveys[i]) {
+        set_.surveys.push_back(std::move(*surveys[i]));
+        set_.reports.push_back(std::move(reports[i]));
+      } else {
+        // Reported, not dropped silently; the other surveys open.
+        set_.failures.push_back(errors[i]);
+      }
+    }
+  }
+
+  QString path_;
+  Done done_;
+  SurveySet set_;
+  std::vector<std::unique_ptr<SlamMap>> slam_;
+  QStringList problems_;
+  std::shared_ptr<project::Project> project_;
+};
+
+}  // namespace
+
+void MainWindow::openPath(const QString& path) {
+  problems_->clear();
+  statusBar()->showMessage(tr("Opening %1…").arg(path));
+  tasks_->addTask(std::make_unique<OpenTask>(
+      path, [this, path](bool ok, const QString& error, SurveySet set,
+                         std::vector<std::unique_ptr<SlamMap>> slam, QStringList problems,
+                         std::shared_ptr<project::Project> project) {
+        if (ok)
+          showOpened(path, std::move(set), std::move(slam), problems, std::move(project));
+        else
+          showOpenFailure(path, error);
+      }));
+}
+
+void MainWindow::showOpened(const QString& path, SurveySet set,
+                            std::vector<std::unique_ptr<SlamMap>> slam,
+                            const QStringList& slam_problems,
+                            std::shared_ptr<project::Project> project) {
+  int frames = 0, errors = 0, warnings = 0;
+  for (size_t i = 0; i < set.surveys.size(); ++i) {
+    frames += static_cast<int>(set.surveys[i].frames.size());
+    for (const Diagnostic& d : set.reports[i].diagnostics.errors()) {
+      problems_->addItem(QString::fromStdString(d.ToString()));
+      ++errors;
+    }
+    for (const Diagnostic& d : set.reports[i].diagnostics.warnings()) {
+      problems_->addItem(QString::fromStdString(d.ToString()));
+      ++warnings;
+    }
+  }
+  for (const std::string& failure : set.failures)
+    problems_->addItem(QString::fromStdString(failure));
+  for (const QString& problem : slam_problems) problems_->addItem(problem);
+  const int count = static_cast<int>(set.surveys.size());
+  model_->setSurveys(std::move(set), path, std::move(slam));
+  comparisons_->setProject(std::move(project));
+  cursor_->setCurrent(0, 0);
+  rememberRecent(path);
+  statusBar()->showMessage(tr("%1: %n survey(s)", nullptr, count).arg(path) + QStringLiteral(", ") +
+                           tr("%n frame(s)", nullptr, frames) + QStringLiteral(", ") +
+                           tr("%n error(s)", nullptr, errors) + QStringLiteral(", ") +
+                           tr("%n warning(s)", nullptr, warnings));
+  emit surveysOpened(true);
+}
+
+void MainWindow::showOpenFailure(const QString& path, const QString& error) {
+  problems_->addItem(error);
+  statusBar()->showMessage(tr("Cannot open %1").arg(path));
+  emit surveysOpened(false);
+}
+
+}  // namespace rivage
