@@ -22,7 +22,7 @@ include(RivageHelpers)
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d video
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d video dnn
              optflow ximgproc)
 find_package(Ceres 2 REQUIRED)
 find_package(SQLite3 REQUIRED)

@@ -1,22 +1,32 @@
 rivage_add_library(rivage_cli_lib
   SOURCES
     arg_parser.cc
+    child_program.cc
     interrupt.cc
     progress_bar.cc
   PUBLIC_LINK rivage_util)
+
+# What `align` and `align-eval` share: options, the SLAM child process, the outputs.
+rivage_add_library(rivage_cli_align
+  SOURCES
+    align_common.cc
+  PUBLIC_LINK rivage_cli_lib rivage_align
+  PRIVATE_LINK rivage_slam_map rivage_image_io)
 
 # rivage-cli links no Ceres and no OpenCV video module: `slam` runs rivage-cli-slam (main.cc),
 # and register --bench opens OpenCV's flows with dlopen, so every start stays light.
 rivage_add_executable(rivage-cli
   SOURCES
     main.cc
+    align_command.cc
     info_command.cc
     project_command.cc
     register_command.cc
     simulate_command.cc
     truth_flow_command.cc
     viewset_command.cc
-  LINK rivage_cli_lib rivage_survey rivage_sim rivage_flow rivage_cover rivage_project
+  LINK rivage_cli_lib rivage_cli_align rivage_survey rivage_sim rivage_flow rivage_cover
+       rivage_project
        rivage_image_io ${CMAKE_DL_LIBS})
 
 rivage_add_executable(rivage-cli-slam
@@ -25,3 +35,16 @@ rivage_add_executable(rivage-cli-slam
     slam_command.cc
   LINK rivage_cli_lib rivage_survey rivage_sim rivage_slam rivage_image_io)
 add_dependencies(rivage-cli rivage-cli-slam)
+
+# align-eval's Fig. 9-12 plots need Qt and QCustomPlot: a program of its own, which
+# `rivage-cli align-eval` runs in its place (main.cc), so rivage-cli starts without Qt.
+if(RIVAGE_BUILD_GUI)
+  rivage_add_executable(rivage-cli-align-eval
+    SOURCES
+      align_eval_main.cc
+      align_eval_command.cc
+      align_plots.cc
+    LINK rivage_cli_align rivage_align_eval rivage_sim rivage_survey Qt6::Widgets Qt6::PrintSupport
+         Qt6::Svg QCustomPlotQt6::QCustomPlotQt6)
+  add_dependencies(rivage-cli rivage-cli-align-eval)
+endif()

@@ -4,6 +4,8 @@
 // Returns a process exit code (app/cli/arg_parser.h).
 namespace rivage::cli {
 
+int RunAlign(int argc, char** argv);
+int RunAlignEval(int argc, char** argv);
 int RunInfo(int argc, char** argv);
 int RunProject(int argc, char** argv);
 int RunRegister(int argc, char** argv);

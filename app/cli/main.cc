@@ -3,32 +3,27 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <climits>
 #include <cstdio>
 #include <cstring>
 #include <string>
 
 #include "app/cli/arg_parser.h"
+#include "app/cli/child_program.h"
 #include "app/cli/commands.h"
 
 namespace {
 
-// `slam` is a program of its own next to this one, run in this process's place (as git runs
-// its subcommands): Ceres, OpenCV's video module and their dependencies (some 25 shared
-// libraries) then load only for SLAM instead of at every start of rivage-cli, where they
-// cost a registration ~15 ms.
-int RunSlamProgram(int argc, char** argv) {
-  char self[PATH_MAX];
-  const ssize_t len = readlink("/proc/self/exe", self, sizeof(self) - 1);
-  std::string program = "rivage-cli-slam";
-  if (len > 0) {
-    const std::string path(self, static_cast<size_t>(len));
-    program = path.substr(0, path.rfind('/') + 1) + program;
-  }
-  // argv[-1] is "slam": it becomes the program's name.
+// `slam` and `align-eval` are programs of their own next to this one, run in this process's
+// place (as git runs its subcommands): Ceres, OpenCV's video module (slam), Qt and QCustomPlot
+// (align-eval's plots) and their dependencies then load only for them instead of at every
+// start of rivage-cli, where they cost a registration ~15 ms.
+int RunSiblingProgram(int argc, char** argv) {
+  // argv[-1] is the subcommand ("slam"): the program is rivage-cli-slam, and that becomes
+  // its name.
+  std::string program = rivage::cli::SiblingProgram(std::string("rivage-cli-") + argv[-1]);
   argv[-1] = program.data();
   execv(program.c_str(), argv - 1);
-  std::fprintf(stderr, "rivage-cli slam: error: cannot run %s: %s\n", program.c_str(),
+  std::fprintf(stderr, "rivage-cli: error: cannot run %s: %s\n", program.c_str(),
                std::strerror(errno));
   (void)argc;
   return rivage::cli::kExitFailure;
@@ -52,7 +47,11 @@ constexpr Command kCommands[] = {
     {"truth-flow", "write the true dense correspondence between two simulated frames (.flo)",
      rivage::cli::RunTruthFlow},
     {"slam", "visual SLAM over a survey: optimised poses, landmarks, shore map, report",
-     RunSlamProgram},
+     RunSiblingProgram},
+    {"align", "coarse alignment of two surveys: the frame of B for each frame of A",
+     rivage::cli::RunAlign},
+    {"align-eval", "run the alignment methods against a reference; Fig. 9-12 plots and tables",
+     RunSiblingProgram},
     {"viewset", "select the minimum view set of two aligned surveys (pairs covering the shore)",
      rivage::cli::RunViewSet},
 };

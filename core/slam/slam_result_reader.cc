@@ -111,4 +111,14 @@ SlamMap ReadSlamMap(const std::string& slam_dir) {
   return map;
 }
 
+std::map<seq_t, std::vector<int64_t>> ReadSlamObservations(const std::string& slam_dir) {
+  std::map<seq_t, std::vector<int64_t>> seen;
+  const std::string tracks = JoinPath(slam_dir, "tracks.csv");
+  ReadCsv(tracks, [&](const auto& c, const auto& f, int line) {
+    const auto id = static_cast<int64_t>(Number(c, f, "track_id", tracks, line));
+    seen[static_cast<seq_t>(Number(c, f, "seq", tracks, line))].push_back(id);
+  });
+  return seen;
+}
+
 }  // namespace rivage

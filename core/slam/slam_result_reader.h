@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -44,5 +45,8 @@ std::string SlamDirOf(const std::string& survey_dir);
 bool HasSlamMap(const std::string& slam_dir);
 // Throws rivage::Error naming the file and line of anything malformed.
 SlamMap ReadSlamMap(const std::string& slam_dir);
+// tracks.csv read back as, per frame seq, the ids of the landmarks it observed (track ids are
+// landmark ids; tracks left out of the map appear too: intersect with the landmarks).
+std::map<seq_t, std::vector<int64_t>> ReadSlamObservations(const std::string& slam_dir);
 
 }  // namespace rivage

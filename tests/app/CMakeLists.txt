@@ -6,6 +6,12 @@ rivage_add_test(cli_test
   LINK rivage_cli_lib rivage_util)
 add_dependencies(cli_test rivage-cli)
 
+rivage_add_test(cli_align_test
+  SOURCES cli_align_test.cc
+  LINK rivage_align rivage_sim
+  LABELS sim)
+add_dependencies(cli_align_test rivage-cli)
+
 if(RIVAGE_BUILD_GUI)
   rivage_add_test(gui_app_test
     SOURCES gui_app_test.cc
