@@ -4,10 +4,10 @@
 #include <cstdint>
 #include <cstring>
 
-#include <opencv2/dnn.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/align/cnn_network.h"
 #include "core/flow/dual_layer_bp.h"
 #include "core/flow/scene_match.h"
 #include "core/util/error.h"
@@ -93,60 +93,31 @@ class SeqSlamScorer : public SceneScorer {
   AlignOptions options_;
 };
 
-// cnn: one layer of a user-supplied network as a whole-image descriptor, L2-normalised;
-// cost = -(normalised dot product) (the paper's Conv3). One network per thread: a cv::dnn::Net
-// is not safe to run from two threads.
+// cnn: one layer of a user-supplied network as a whole-image descriptor (cnn_network.h, a
+// plugin: OpenCV DNN loads only for this method); cost = -(normalised dot product), the
+// paper's Conv3. One network per thread: a cv::dnn::Net is not safe to run from two threads.
 class CnnScorer : public SceneScorer {
  public:
-  CnnScorer(const AlignOptions& o, int threads) : options_(o) {
-    if (!FileExists(o.cnn_model)) throw Error(o.cnn_model + ": no such network file");
-    if (!o.cnn_weights.empty() && !FileExists(o.cnn_weights))
-      throw Error(o.cnn_weights + ": no such weights file");
-    for (int t = 0; t < threads; ++t) {
-      cv::dnn::Net net;
-      try {
-        net = cv::dnn::readNet(o.cnn_model, o.cnn_weights);
-      } catch (const cv::Exception& e) {
-        throw Error(o.cnn_model +
-                    ": not a network OpenCV DNN can read (ONNX, Caffe, ...): " + e.err);
-      }
-      if (net.empty()) throw Error(o.cnn_model + ": not a network OpenCV DNN can read (empty)");
-      if (!o.cnn_layer.empty() && net.getLayerId(o.cnn_layer) < 0) {
-        std::string names;
-        for (const std::string& n : net.getLayerNames()) names += (names.empty() ? "" : ", ") + n;
-        throw Error(o.cnn_model + ": no layer '" + o.cnn_layer + "' (layers: " + names + ")");
-      }
-      nets_.push_back(net);
-    }
+  CnnScorer(const AlignOptions& o, int threads) : model_(o.cnn_model) {
+    const CnnNetworkSpec spec{o.cnn_model, o.cnn_weights, o.cnn_layer, o.cnn_width, o.cnn_height};
+    for (int t = 0; t < threads; ++t) nets_.push_back(OpenCnnNetwork(spec));
   }
   cv::Mat Extract(const std::string& path, int thread) override {
-    const cv::Mat image = Read(path, ImageMode::kColor);
-    // CaffeNet's input: BGR, 0-255, ImageNet mean subtracted.
-    const cv::Mat blob =
-        cv::dnn::blobFromImage(image, 1.0, cv::Size(options_.cnn_width, options_.cnn_height),
-                               cv::Scalar(104, 117, 123), false, false);
-    cv::dnn::Net& net = nets_[thread];
-    cv::Mat out;
     try {
-      net.setInput(blob);
-      out = options_.cnn_layer.empty() ? net.forward() : net.forward(options_.cnn_layer);
-    } catch (const cv::Exception& e) {
-      throw Error(options_.cnn_model + ": the network failed on " + path + ": " + e.err);
+      return nets_[thread]->Describe(Read(path, ImageMode::kColor));
+    } catch (const std::runtime_error& e) {
+      if (dynamic_cast<const Error*>(&e)) throw;
+      throw Error(std::string(e.what()) + " (" + path + ")");
     }
-    cv::Mat flat = out.reshape(1, 1).clone();
-    flat.convertTo(flat, CV_32F);
-    const double n = cv::norm(flat);
-    if (n > 0) flat /= n;
-    return flat;
   }
   double Cost(size_t i, size_t j, int) override {
-    if (a_[i].cols != b_[j].cols) throw Error(options_.cnn_model + ": descriptors differ in size");
+    if (a_[i].cols != b_[j].cols) throw Error(model_ + ": descriptors differ in size");
     return -a_[i].dot(b_[j]);
   }
 
  private:
-  AlignOptions options_;
-  std::vector<cv::dnn::Net> nets_;
+  std::string model_;
+  std::vector<std::unique_ptr<CnnNetwork>> nets_;
 };
 
 }  // namespace
