@@ -40,6 +40,9 @@ struct EvalPair {
   std::map<int, cv::Vec3d> changes;
 };
 
+// The `changes` command's default: the same options, cells not gated by the shore mask.
+constexpr const char* kNoMask = "no shore mask (the changes command's default)";
+
 struct Row {
   std::string name;
   ChangeCandidateOptions options;
@@ -163,14 +166,14 @@ int Main(int argc, char** argv) {
     return row;
   };
   const std::vector<Row> rows = {
-      variant("default", [](ChangeCandidateOptions&) {}),
+      variant("shore mask gate (SuggestChanges defaults)", [](ChangeCandidateOptions&) {}),
       variant("no consistency gate",
               [](ChangeCandidateOptions& o) { o.min_consistent_fraction = 0; }),
       variant("colour only", [](ChangeCandidateOptions& o) { o.structure_weight = 0; }),
       variant("8 px cells", [](ChangeCandidateOptions& o) { o.cell_px = 8; }),
       variant("32 px cells", [](ChangeCandidateOptions& o) { o.cell_px = 32; }),
       variant("z > 5", [](ChangeCandidateOptions& o) { o.z_threshold = 5; }),
-      variant("no shore mask", [](ChangeCandidateOptions&) {})};
+      variant(kNoMask, [](ChangeCandidateOptions&) {})};
 
   std::printf(
       "| options | candidates | recall of in-view changes in top %d | precision of top %d |\n", top,
@@ -180,7 +183,7 @@ int Main(int argc, char** argv) {
     std::vector<ChangeCandidate> all;
     for (size_t k = 0; k < pairs.size(); ++k) {
       const EvalPair& p = pairs[k];
-      const bool use_mask = row.name != "no shore mask";
+      const bool use_mask = row.name != kNoMask;
       for (ChangeCandidate c : SuggestChanges(p.reference, p.warped, p.consistency,
                                               use_mask ? p.mask : cv::Mat(), row.options)) {
         c.pair = static_cast<int>(k);

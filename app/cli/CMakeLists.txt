@@ -25,8 +25,12 @@ rivage_add_executable(rivage-cli
     simulate_command.cc
     truth_flow_command.cc
     viewset_command.cc
-  LINK rivage_cli_lib rivage_cli_align rivage_survey rivage_sim rivage_flow rivage_cover
-       rivage_project
+    label_command.cc
+    annotate_command.cc
+    changes_command.cc
+    export_command.cc
+  LINK rivage_cli_lib rivage_cli_align rivage_project_export rivage_survey rivage_sim rivage_flow
+       rivage_cover rivage_project
        rivage_image_io ${CMAKE_DL_LIBS})
 
 rivage_add_executable(rivage-cli-slam

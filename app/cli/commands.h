@@ -13,5 +13,9 @@ int RunSimulate(int argc, char** argv);
 int RunTruthFlow(int argc, char** argv);
 int RunSlam(int argc, char** argv);
 int RunViewSet(int argc, char** argv);
+int RunLabel(int argc, char** argv);
+int RunAnnotate(int argc, char** argv);
+int RunChanges(int argc, char** argv);
+int RunExport(int argc, char** argv);
 
 }  // namespace rivage::cli

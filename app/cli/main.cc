@@ -54,6 +54,14 @@ constexpr Command kCommands[] = {
      RunSiblingProgram},
     {"viewset", "select the minimum view set of two aligned surveys (pairs covering the shore)",
      rivage::cli::RunViewSet},
+    {"label", "store alignment-quality labels read from stdin, each committed on its own",
+     rivage::cli::RunLabel},
+    {"annotate", "mark a change on an image of a registered pair (polygon, category, note)",
+     rivage::cli::RunAnnotate},
+    {"changes", "suggest the changes of a comparison (regions that differ beyond the season)",
+     rivage::cli::RunChanges},
+    {"export", "write labels, changes (GeoJSON, COCO, crops) and an HTML report of a project",
+     rivage::cli::RunExport},
 };
 
 void PrintHelp() {

@@ -6,6 +6,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/interrupt.h"
 #include "app/cli/progress_bar.h"
+#include "core/labels/label_store.h"
 #include "core/project/project.h"
 #include "core/project/survey_import.h"
 #include "core/util/feedback.h"
@@ -92,12 +93,16 @@ int RunProjectInfo(int argc, char** argv) {
   std::vector<project::ComparisonRecord> comparisons;
   std::vector<project::QualityCounts> quality;
   int schema = 0;
+  int64_t labels = 0, annotations = 0;
   project.Read([&] {  // every number below describes the same moment
     counts = project.Counts();
     surveys = project.Surveys();
     comparisons = project.Comparisons();
     for (const auto& c : comparisons) quality.push_back(project.CountQuality(c.id));
     schema = project.SchemaVersion();
+    LabelStore store(&project);  // read-only: no tables yet counts 0
+    labels = store.CountLabels();
+    annotations = store.CountAnnotations();
   });
 
   if (args.Flag("json")) {
@@ -138,6 +143,7 @@ int RunProjectInfo(int argc, char** argv) {
     json.Field("alignments", counts.alignments).Field("viewsets", counts.viewsets);
     json.Field("pairs", counts.pairs);
     WriteQuality(json, counts.quality);
+    json.Field("labels", labels).Field("annotations", annotations);
     json.EndObject();
     std::printf("%s\n", json.str().c_str());
     return kExitOk;
@@ -156,6 +162,8 @@ int RunProjectInfo(int argc, char** argv) {
   }
   std::printf("  pairs        %d (%d precise, %d coarse, %d misaligned)\n", counts.pairs,
               counts.quality.precise, counts.quality.coarse, counts.quality.misaligned);
+  std::printf("  labels       %lld\n  annotations  %lld\n", static_cast<long long>(labels),
+              static_cast<long long>(annotations));
   return kExitOk;
 }
 

@@ -35,6 +35,7 @@ struct ChangeCandidateOptions {
 };
 
 struct ChangeCandidate {
+  int64_t id = 0;      // the project's candidate id (0 before it is stored)
   int pair = -1;       // pair index in the comparison (set by the caller)
   char image = 'a';    // the image the box is in: 'a' (reference; the warp is in its frame)
   cv::Rect bbox;       // pixels of the reference image

@@ -1,7 +1,5 @@
 #include "core/export/export_writers.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -304,42 +302,6 @@ std::string HtmlEscape(const std::string& text) {
     }
   }
   return out;
-}
-
-ExportFolder::ExportFolder(const std::string& path) : path_(path) {
-  while (!path_.empty() && path_.back() == '/') path_.pop_back();
-  if (path_.empty()) throw Error("export: empty output folder name");
-  if (FileExists(path_)) throw Error(path_ + ": exists and is not a folder");
-  partial_ = path_ + StringPrintf(".partial-%d", static_cast<int>(::getpid()));
-  std::error_code ec;
-  std::filesystem::remove_all(partial_, ec);
-  CreateDirectories(partial_);
-}
-
-ExportFolder::~ExportFolder() {
-  if (!committed_) {
-    std::error_code ec;
-    std::filesystem::remove_all(partial_, ec);
-  }
-}
-
-std::string ExportFolder::File(const std::string& relative) const {
-  const std::string path = JoinPath(partial_, relative);
-  CreateDirectories(std::filesystem::path(path).parent_path().string());
-  return path;
-}
-
-void ExportFolder::Commit() {
-  std::error_code ec;
-  const std::string old = path_ + StringPrintf(".old-%d", static_cast<int>(::getpid()));
-  if (IsDirectory(path_)) {
-    std::filesystem::rename(path_, old, ec);
-    if (ec) throw Error(path_ + ": cannot replace the previous export: " + ec.message());
-  }
-  std::filesystem::rename(partial_, path_, ec);
-  if (ec) throw Error(path_ + ": cannot write: " + ec.message());
-  committed_ = true;
-  std::filesystem::remove_all(old, ec);
 }
 
 }  // namespace rivage

@@ -79,22 +79,4 @@ std::string Base64(const std::string& bytes);
 // HTML text escaping (&, <, >, ", ').
 std::string HtmlEscape(const std::string& text);
 
-// An output folder written whole or not at all: files go into a temporary sibling folder,
-// which Commit() renames to `path` (replacing a previous export); destroyed uncommitted, the
-// temporary folder is removed and `path` is untouched.
-class ExportFolder {
- public:
-  explicit ExportFolder(const std::string& path);
-  ~ExportFolder();
-  ExportFolder(const ExportFolder&) = delete;
-  ExportFolder& operator=(const ExportFolder&) = delete;
-  // Where to write `relative` now (parent folders created).
-  std::string File(const std::string& relative) const;
-  void Commit();
-
- private:
-  std::string path_, partial_;
-  bool committed_ = false;
-};
-
 }  // namespace rivage

@@ -35,3 +35,8 @@ rivage_add_test(cli_viewset_test
   SOURCES cli_viewset_test.cc
   LINK rivage_util)
 add_dependencies(cli_viewset_test rivage-cli)
+
+rivage_add_test(cli_labels_test
+  SOURCES cli_labels_test.cc
+  LINK rivage_label_store)
+add_dependencies(cli_labels_test rivage-cli)

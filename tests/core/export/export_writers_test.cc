@@ -102,30 +102,6 @@ TEST(ExportWriters, Base64MatchesRfc4648) {
   EXPECT_EQ(Base64("foobar"), "Zm9vYmFy");
 }
 
-TEST(ExportWriters, ExportFolderIsWholeOrAbsent) {
-  TempDir dir;
-  const std::string out = dir / "export";
-  {
-    ExportFolder folder(out);
-    WriteTextFile(folder.File("a/b.txt"), "x");
-    // Destroyed uncommitted (as when an error is thrown half-way): nothing appears.
-  }
-  EXPECT_FALSE(IsDirectory(out));
-  {
-    ExportFolder folder(out);
-    WriteTextFile(folder.File("one.txt"), "1");
-    folder.Commit();
-  }
-  EXPECT_EQ(ReadTextFile(out + "/one.txt"), "1");
-  {
-    ExportFolder folder(out);  // a second export replaces the first whole
-    WriteTextFile(folder.File("two.txt"), "2");
-    folder.Commit();
-  }
-  EXPECT_FALSE(FileExists(out + "/one.txt"));
-  EXPECT_EQ(ReadTextFile(out + "/two.txt"), "2");
-}
-
 TEST(ExportWriters, MapAndCrops) {
   const cv::Mat map = DrawChangeMap({{{0, 0}, {10, 5}, {20, 0}}}, {{10, 2}});
   EXPECT_EQ(map.size(), cv::Size(640, 480));

@@ -1,0 +1,312 @@
+#include "core/export/project_export.h"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "core/changes/geo.h"
+#include "core/compare/pair_files.h"
+#include "core/compare/pair_registration.h"
+#include "core/export/export_writers.h"
+#include "core/flow/flicker_gif.h"
+#include "core/flow/flow_tools.h"
+#include "core/labels/label_io.h"
+#include "core/labels/label_store.h"
+#include "core/project/project.h"
+#include "core/slam/slam_result_reader.h"
+#include "core/survey/survey_loader.h"
+#include "core/util/error.h"
+#include "core/util/feedback.h"
+#include "core/util/file.h"
+#include "core/util/image_io.h"
+#include "core/util/staged_dir.h"
+#include "core/util/text.h"
+
+namespace rivage {
+namespace {
+
+const Frame& FrameOf(const Survey& survey, int64_t seq) {
+  for (const Frame& f : survey.frames) {
+    if (f.seq == seq) return f;
+  }
+  throw Error(
+      StringPrintf("survey %s has no frame %lld", survey.id.c_str(), static_cast<long long>(seq)));
+}
+
+// A file of the staged export, its folder created.
+std::string Out(const StagedDirectory& folder, const std::string& relative) {
+  const std::string path = folder.File(relative);
+  CreateDirectories(std::filesystem::path(path).parent_path().string());
+  return path;
+}
+
+std::string PairFolder(project::Project& project, const project::PairRecord& pair) {
+  return std::filesystem::path(project.CachePath(pair.warp)).parent_path().string();
+}
+
+}  // namespace
+
+struct ComparisonScene::State {
+  Survey a, b;
+  std::optional<SlamMap> slam_a, slam_b;
+  std::vector<Eigen::Vector3d> shore_a, shore_b;
+  std::unique_ptr<LocalToWgs84> geo;
+};
+
+namespace {
+
+Survey LoadProjectSurvey(project::Project& project, const std::string& id) {
+  const auto record = project.FindSurvey(id);
+  if (!record) throw Error(project.path() + ": survey " + id + " is not in the project");
+  ImportReport report;
+  return LoadSurvey(record->root, &report);
+}
+
+std::optional<SlamMap> LoadSlam(const Survey& survey, std::vector<Eigen::Vector3d>* shore) {
+  const std::string dir = SlamDirOf(survey.root);
+  if (!HasSlamMap(dir)) return std::nullopt;
+  SlamMap map = ReadSlamMap(dir);
+  for (const SlamLandmarkRow& l : map.landmarks) {
+    if (l.cls == "shore") shore->push_back(l.point);
+  }
+  return map;
+}
+
+}  // namespace
+
+ComparisonScene::ComparisonScene(project::Project& project, int64_t comparison)
+    : state_(std::make_unique<State>()) {
+  const auto record = project.FindComparison(comparison);
+  if (!record) {
+    throw Error(StringPrintf("%s: comparison %lld does not exist", project.path().c_str(),
+                             static_cast<long long>(comparison)));
+  }
+  state_->a = LoadProjectSurvey(project, record->a);
+  state_->b = LoadProjectSurvey(project, record->b);
+  state_->slam_a = LoadSlam(state_->a, &state_->shore_a);
+  state_->slam_b = LoadSlam(state_->b, &state_->shore_b);
+  state_->geo = std::make_unique<LocalToWgs84>(state_->a.origin);
+}
+
+ComparisonScene::~ComparisonScene() = default;
+
+const Survey& ComparisonScene::a() const { return state_->a; }
+const Survey& ComparisonScene::b() const { return state_->b; }
+const Survey& ComparisonScene::survey(char image) const {
+  return image == 'b' ? state_->b : state_->a;
+}
+
+Eigen::Vector3d ComparisonScene::PlaceOf(char image, int64_t seq,
+                                         const Eigen::Vector2d& pixel) const {
+  const Survey& s = survey(image);
+  const std::optional<SlamMap>& slam = image == 'b' ? state_->slam_b : state_->slam_a;
+  const Frame& frame = FrameOf(s, seq);
+  const Rigid3d pose = compare::WorldFromCameraBySlam(s, frame, slam ? &*slam : nullptr);
+  // Both surveys share the local frame: either shore map places a pixel.
+  const std::vector<Eigen::Vector3d>& own = image == 'b' ? state_->shore_b : state_->shore_a;
+  const std::vector<Eigen::Vector3d>& other = image == 'b' ? state_->shore_a : state_->shore_b;
+  return PlaceOfPixel(pixel, pose, s.camera, own.empty() ? other : own);
+}
+
+Eigen::Vector2d ComparisonScene::LonLat(const Eigen::Vector3d& place) const {
+  return state_->geo->LonLat(place.x(), place.y());
+}
+
+void ComparisonChangesOptions::Check() const {
+  candidates.Check();
+  RIVAGE_CHECK(merge_distance_m >= 0, "ComparisonChangesOptions.merge_distance_m must be >= 0");
+}
+
+std::vector<ChangeCandidate> SuggestComparisonChanges(project::Project& project, int64_t comparison,
+                                                      const ComparisonChangesOptions& options,
+                                                      Feedback* feedback) {
+  options.Check();
+  const ComparisonScene scene(project, comparison);
+  const std::vector<project::PairRecord> pairs = project.Pairs(comparison);
+  std::vector<ChangeCandidate> all;
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    if (feedback != nullptr) {
+      feedback->ThrowIfCancelled();
+      feedback->SetProgress(static_cast<double>(i) / pairs.size(),
+                            StringPrintf("pair %zu of %zu", i + 1, pairs.size()));
+    }
+    const project::PairRecord& pair = pairs[i];
+    const cv::Mat warped = ReadImage(project.CachePath(pair.warp));
+    const cv::Mat consistency =
+        pair.consistency.empty() ? cv::Mat()
+                                 : ReadImage(project.CachePath(pair.consistency), ImageMode::kGray);
+    const std::string mask_path = JoinPath(PairFolder(project, pair), compare::kPairMaskFile);
+    const cv::Mat mask = options.use_shore_mask && FileExists(mask_path)
+                             ? ReadImage(mask_path, ImageMode::kGray)
+                             : cv::Mat();
+    const Frame& frame = FrameOf(scene.a(), pair.a_seq);
+    const cv::Mat original = ReadImage(scene.a().ImagePath(frame));
+    const cv::Mat reference = original.size() == warped.size()
+                                  ? original
+                                  : ResizeArea(original, warped.cols, warped.rows);
+    const double sx = static_cast<double>(original.cols) / warped.cols;
+    const double sy = static_cast<double>(original.rows) / warped.rows;
+    for (ChangeCandidate c :
+         SuggestChanges(reference, warped, consistency,
+                        mask.size() == warped.size() ? mask : cv::Mat(), options.candidates)) {
+      c.pair = pair.index;
+      c.bbox = cv::Rect(static_cast<int>(std::floor(c.bbox.x * sx)),
+                        static_cast<int>(std::floor(c.bbox.y * sy)),
+                        static_cast<int>(std::ceil(c.bbox.width * sx)),
+                        static_cast<int>(std::ceil(c.bbox.height * sy)));
+      const Eigen::Vector2d centre(c.bbox.x + c.bbox.width / 2.0, c.bbox.y + c.bbox.height / 2.0);
+      c.place = scene.PlaceOf('a', pair.a_seq, centre);
+      all.push_back(c);
+    }
+  }
+  LabelStore store(&project);
+  store.StoreCandidates(comparison, RankCandidates(all, options.merge_distance_m, 0));
+  if (feedback != nullptr) feedback->SetProgress(1.0);
+  return store.Candidates(comparison);
+}
+
+ExportSummary ExportProject(project::Project& project, const std::string& out_dir,
+                            Feedback* feedback) {
+  ExportSummary summary;
+  LabelStore store(&project);
+  StagedDirectory folder(out_dir);
+  const std::vector<Label> labels = store.Labels();
+  const std::vector<Label> latest = LatestLabels(labels);
+  std::map<std::pair<int64_t, int>, std::string> labelled;
+  for (const Label& l : latest) {
+    if (l.kind == LabelKind::kQuality) labelled[{l.comparison, l.pair}] = l.value;
+  }
+
+  ReportInput report;
+  report.title = "Rivage: " + std::filesystem::path(project.path()).filename().string();
+  std::vector<ExportPair> all_pairs;
+  std::map<int64_t, std::unique_ptr<ComparisonScene>> scenes;
+  std::vector<std::vector<Eigen::Vector2d>> trajectories;
+  std::set<std::string> drawn;
+  for (const project::ComparisonRecord& c : project.Comparisons()) {
+    if (feedback != nullptr) feedback->ThrowIfCancelled();
+    ReportComparison rc;
+    rc.id = c.id;
+    rc.a_survey = c.a;
+    rc.b_survey = c.b;
+    for (const project::PairRecord& p : project.Pairs(c.id)) {
+      ExportPair e;
+      e.comparison = c.id;
+      e.index = p.index;
+      e.a_survey = c.a;
+      e.b_survey = c.b;
+      e.a_seq = p.a_seq;
+      e.b_seq = p.b_seq;
+      e.auto_quality = project::QualityName(p.quality);
+      const auto it = labelled.find({c.id, p.index});
+      if (it != labelled.end()) e.labelled_quality = it->second;
+      e.energy = p.energy;
+      e.consistency = p.consistent_fraction;
+      rc.auto_precise += p.quality == project::Quality::kPrecise;
+      rc.auto_coarse += p.quality == project::Quality::kCoarse;
+      rc.auto_misaligned += p.quality == project::Quality::kMisaligned;
+      rc.pairs.push_back(e);
+      all_pairs.push_back(e);
+    }
+    rc.labelled = CountQualities(latest, c.id);
+    report.comparisons.push_back(rc);
+    ++summary.comparisons;
+  }
+  summary.pairs = static_cast<int>(all_pairs.size());
+  WriteTextFile(Out(folder, "pairs.csv"), PairsCsv(all_pairs));
+  WriteLabelsCsv(Out(folder, "labels.csv"), labels);
+  WriteLabelsJson(Out(folder, "labels.json"), labels);
+  summary.labels = static_cast<int>(labels.size());
+  summary.files = 4;
+
+  // Coarse-alignment truth per pair of surveys, in align-eval --truth's format.
+  std::map<std::pair<std::string, std::string>, std::string> truth;
+  for (const Label& l : latest) {
+    if (l.kind != LabelKind::kCoarseTruth) continue;
+    std::string& text = truth[{l.a_survey, l.b_survey}];
+    if (text.empty()) text = "a_seq,b_seq,score,seconds\n";
+    text += StringPrintf("%lld,%lld,0,%s\n", static_cast<long long>(l.a_seq),
+                         static_cast<long long>(l.b_seq), CsvNumber(l.seconds).c_str());
+  }
+  for (const auto& [key, text] : truth) {
+    WriteTextFile(Out(folder, "coarse_truth_" + key.first + "_" + key.second + ".csv"), text);
+    ++summary.files;
+  }
+
+  const std::vector<Annotation> annotations = store.Annotations();
+  std::vector<PlacedAnnotation> placed;
+  std::vector<Eigen::Vector2d> places;
+  for (size_t i = 0; i < annotations.size(); ++i) {
+    if (feedback != nullptr) {
+      feedback->ThrowIfCancelled();
+      feedback->SetProgress(static_cast<double>(i) / annotations.size(), "changes");
+    }
+    const Annotation& a = annotations[i];
+    auto& scene = scenes[a.comparison];
+    if (!scene) {
+      scene = std::make_unique<ComparisonScene>(project, a.comparison);
+      for (const Survey* s : {&scene->a(), &scene->b()}) {
+        if (!drawn.insert(s->id).second) continue;
+        std::vector<Eigen::Vector2d> line;
+        for (const Frame& f : s->frames) line.emplace_back(f.x, f.y);
+        trajectories.push_back(std::move(line));
+      }
+    }
+    PlacedAnnotation p;
+    p.annotation = a;
+    if (a.place.allFinite()) p.lon_lat = scene->LonLat(a.place);
+    const Survey& survey = scene->survey(a.image);
+    const Frame& frame = FrameOf(survey, a.frame_seq);
+    p.image_file = survey.ImagePath(frame);
+    places.push_back(a.place.head<2>());
+
+    // Crops of both dates at the change: the reference frame and the target warped onto it
+    // (the same pixels show the same place); for a mark on the target, its own frame.
+    ReportChange rc;
+    rc.placed = p;
+    const auto pair = project.FindPair(a.comparison, a.pair);
+    const std::string dir = StringPrintf("changes/%lld/", static_cast<long long>(a.id));
+    try {
+      const cv::Mat image = ReadImage(p.image_file);
+      cv::Mat other;
+      if (pair && a.image == 'a') {
+        other = ReadImage(project.CachePath(pair->warp));
+        if (other.size() != image.size()) other = ResizeArea(other, image.cols, image.rows);
+      } else if (pair) {
+        other = ReadImage(scene->a().ImagePath(FrameOf(scene->a(), pair->a_seq)));
+        if (other.size() != image.size()) other = ResizeArea(other, image.cols, image.rows);
+      }
+      const cv::Rect2d box = a.BoundingBox();
+      const cv::Mat crop = CropAround(image, box);
+      const cv::Mat crop_other = other.empty() ? cv::Mat() : CropAround(other, box);
+      const cv::Mat& crop_a = a.image == 'a' ? crop : crop_other;
+      const cv::Mat& crop_b = a.image == 'a' ? crop_other : crop;
+      if (!crop_a.empty()) WriteImage(rc.crop_a = Out(folder, dir + "a.png"), crop_a);
+      if (!crop_b.empty()) WriteImage(rc.crop_b = Out(folder, dir + "b.png"), crop_b);
+      if (!crop_a.empty() && !crop_b.empty()) {
+        WriteFlickerGif(rc.flicker_gif = Out(folder, dir + "flicker.gif"), {crop_a, crop_b}, 50);
+      }
+      summary.files += 3;
+    } catch (const Error& e) {
+      // The change is exported without pictures, and the report says why.
+      rc.placed.annotation.note += std::string(rc.placed.annotation.note.empty() ? "" : " ") +
+                                   "[no pictures: " + e.what() + "]";
+    }
+    report.changes.push_back(rc);
+    placed.push_back(p);
+  }
+  summary.annotations = static_cast<int>(placed.size());
+  WriteTextFile(Out(folder, "changes.geojson"), ChangesGeoJson(placed));
+  WriteTextFile(Out(folder, "changes_coco.json"), ChangesCoco(placed));
+  report.map_png = Out(folder, "map.png");
+  WriteImage(report.map_png, DrawChangeMap(trajectories, places));
+  WriteTextFile(Out(folder, "report.html"), ReportHtml(report));
+  summary.files += 4;
+  folder.Commit();
+  if (feedback != nullptr) feedback->SetProgress(1.0);
+  return summary;
+}
+
+}  // namespace rivage

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/changes/annotation.h"
+#include "core/changes/change_candidates.h"
+
+namespace rivage {
+
+class Feedback;
+struct Survey;
+struct SlamMap;
+
+namespace project {
+class Project;
+}
+
+// What the labelling commands and the GUI need of a comparison besides its rows: its two
+// surveys (loaded from their folders), their SLAM maps when there are, and the geographic
+// conversion of their local frame.
+class ComparisonScene {
+ public:
+  ComparisonScene(project::Project& project, int64_t comparison);
+  ~ComparisonScene();
+
+  const Survey& a() const;
+  const Survey& b() const;
+  // The survey of image 'a' or 'b', and its frame with this seq (throws when absent).
+  const Survey& survey(char image) const;
+  // The 3D place (local metres) of a pixel of frame `seq` of image 'a' or 'b' (PlaceOfPixel
+  // with the SLAM pose and shore map; GPS/compass pose and a 12 m depth without SLAM).
+  Eigen::Vector3d PlaceOf(char image, int64_t seq, const Eigen::Vector2d& pixel) const;
+  // (lon, lat) of a local point.
+  Eigen::Vector2d LonLat(const Eigen::Vector3d& place) const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// Candidates of every registered pair of a comparison (SuggestChanges on the pair's files in
+// the project's cache), boxes in pixels of the reference frame, placed, ranked with one per
+// place (RankCandidates, merge_distance_m), stored in the project (replacing the open ones of
+// an earlier run) and returned, strongest first.
+struct ComparisonChangesOptions {
+  ChangeCandidateOptions candidates;
+  double merge_distance_m = 3.0;  // a place seen by consecutive pairs counts once
+  // Gate the cells by the pair's shore mask. Off: on three simulated comparisons the mask
+  // (SLAM shore points as discs) cut the planted changes at the water line out more often
+  // than it removed false candidates (docs/changes.md).
+  bool use_shore_mask = false;
+  void Check() const;
+};
+std::vector<ChangeCandidate> SuggestComparisonChanges(project::Project& project, int64_t comparison,
+                                                      const ComparisonChangesOptions& options,
+                                                      Feedback* feedback = nullptr);
+
+// `rivage-cli export P.rivage --out DIR`: pairs.csv, labels.csv, labels.json,
+// changes.geojson, changes_coco.json, coarse_truth_A_B.csv per surveys labelled (for
+// align-eval --truth), changes/N/{a.png,b.png,flicker.gif}, map.png and report.html, all in
+// DIR written whole or not at all. Returns the number of files written.
+struct ExportSummary {
+  int comparisons = 0, pairs = 0, labels = 0, annotations = 0, files = 0;
+};
+ExportSummary ExportProject(project::Project& project, const std::string& out_dir,
+                            Feedback* feedback = nullptr);
+
+}  // namespace rivage

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/changes/annotation.h"
+#include "core/changes/change_candidates.h"
+#include "core/labels/label.h"
+#include "core/labels/label_journal.h"
+
+namespace rivage::project {
+class Project;
+struct SchemaModule;
+}  // namespace rivage::project
+
+namespace rivage {
+
+// The "labels" schema module of the project file (docs/project-file.md): labels (the whole
+// history), label_actions and label_stacks (the undo stacks, persisted), annotations,
+// change_categories (user-added) and change_candidates.
+const project::SchemaModule& LabelsSchema();
+
+// Labels, the undo stacks, annotations and change candidates of a project. Every method that
+// writes is one transaction (joining the caller's inside Project::Write); an id returned
+// means the row is committed. Migrates the project's "labels" module when opened read-write;
+// on a read-only project whose file has no labels tables yet, reads return nothing.
+class LabelStore : public LabelJournal {
+ public:
+  explicit LabelStore(project::Project* project);
+
+  // Validates the label (ValidateLabel; the pair must exist in the comparison, whose surveys
+  // and frames fill a_survey, a_seq, b_survey, b_seq when empty), stamps created_at when
+  // empty, stores it; returns its id. Throws rivage::Error naming what is wrong.
+  int64_t AddLabel(Label label);
+  // Every label, in id order (comparison 0: all).
+  std::vector<Label> Labels(int64_t comparison = 0) override;
+  int64_t CountLabels();
+
+  // --- Undo stacks (one per name, e.g. "quality:3"; LabelJournal) ---
+  Label PushAction(const std::string& stack, LabelAction action) override;
+  Label UndoAction(const std::string& stack, int position) override;
+  Label RedoAction(const std::string& stack, int position) override;
+  PersistedStack LoadStack(const std::string& stack) override;
+
+  // --- Annotations ---
+  // Validates (ValidateAnnotation; the category must be a default one or added with
+  // AddCategory, or `add_category`), stamps created_at; returns the id.
+  int64_t AddAnnotation(Annotation annotation, bool add_category = true);
+  std::vector<Annotation> Annotations(int64_t comparison = 0);
+  int64_t CountAnnotations();
+  void AddCategory(const std::string& name);
+  std::vector<std::string> Categories();  // the defaults, then the user's
+
+  // --- Change candidates of a comparison (a re-run replaces them) ---
+  void StoreCandidates(int64_t comparison, const std::vector<ChangeCandidate>& candidates);
+  std::vector<ChangeCandidate> Candidates(int64_t comparison);
+  bool HasCandidates(int64_t comparison);
+  // status: accepted or rejected (or open again).
+  void SetCandidateStatus(int64_t candidate, const std::string& status);
+
+ private:
+  bool HasTables();
+  Label Store(Label label);
+  Label Replay(const std::string& stack, int position, bool redo);
+  project::Project* project_;
+};
+
+}  // namespace rivage

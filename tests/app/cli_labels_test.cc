@@ -1,0 +1,128 @@
+// rivage-cli label / annotate / export on a project built through core/project.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <thread>
+
+#include "core/labels/label_io.h"
+#include "core/labels/label_store.h"
+#include "core/project/project.h"
+#include "core/util/file.h"
+#include "tests/support/label_project.h"
+#include "tests/support/run_process.h"
+#include "tests/support/temp_dir.h"
+
+namespace rivage {
+namespace {
+using testing::BinaryPath;
+using testing::RunProcess;
+using testing::TempDir;
+
+// A project with a comparison of `pairs` pairs (no images: labels need none).
+int64_t MakeProject(const std::string& path, int pairs) {
+  project::Project p = project::Project::Create(path);
+  return testing::PopulateLabelProject(&p, pairs);
+}
+
+TEST(CliLabels, StdinLinesAreAcknowledgedAfterCommitAndBadLinesNamed) {
+  TempDir dir;
+  const std::string path = dir / "p.rivage";
+  const int64_t c = MakeProject(path, 3);
+  const std::string input = dir.Write(
+      "in.txt", std::to_string(c) + " 0 precise\n" + std::to_string(c) + " 1 splendid\n\n" +
+                    std::to_string(c) + " 7 coarse\n" + std::to_string(c) + " 2 misaligned\n");
+  const auto r = RunProcess(BinaryPath("rivage-cli") + " label " + path + " --stdin < " + input);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("committed 1\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("committed 2\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("line 2: quality 'splendid' is not precise, coarse or misaligned"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("line 4: comparison " + std::to_string(c) + " has no pair 7"),
+            std::string::npos)
+      << r.output;
+  project::Project p = project::Project::Open(path);
+  EXPECT_EQ(LabelStore(&p).CountLabels(), 2);
+}
+
+TEST(CliLabels, SigkillDuringAStreamLosesNoAcknowledgedLabel) {
+  TempDir dir;
+  const std::string path = dir / "p.rivage";
+  const int64_t c = MakeProject(path, 5);
+  int to_child[2], from_child[2];
+  ASSERT_EQ(::pipe(to_child), 0);
+  ASSERT_EQ(::pipe(from_child), 0);
+  const std::string cli = BinaryPath("rivage-cli");
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::dup2(to_child[0], 0);
+    ::dup2(from_child[1], 1);
+    ::close(to_child[1]);
+    ::close(from_child[0]);
+    ::execl(cli.c_str(), cli.c_str(), "label", path.c_str(), "--stdin",
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::close(to_child[0]);
+  ::close(from_child[1]);
+  FILE* out = ::fdopen(to_child[1], "w");
+  FILE* in = ::fdopen(from_child[0], "r");
+  // Many lines in flight; kill once 60 are acknowledged, while more are being written.
+  for (int i = 0; i < 400; ++i)
+    std::fprintf(out, "%lld %d misaligned\n", static_cast<long long>(c), i % 5);
+  std::fflush(out);
+  long acked = 0;
+  char line[128];
+  while (acked < 60 && std::fgets(line, sizeof(line), in) != nullptr) {
+    if (std::sscanf(line, "committed %ld", &acked) != 1) ADD_FAILURE() << line;
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status));
+  std::fclose(out);
+  std::fclose(in);
+  ASSERT_EQ(acked, 60);
+  project::Project p = project::Project::Open(path);
+  EXPECT_EQ(p.CheckIntegrity(), "ok");
+  EXPECT_GE(LabelStore(&p).CountLabels(), acked);
+}
+
+TEST(CliLabels, ExportedLabelsParseBack) {
+  TempDir dir;
+  const std::string path = dir / "p.rivage";
+  const int64_t c = MakeProject(path, 2);
+  const std::string input =
+      dir.Write("in.txt", std::to_string(c) + " 0 precise\n" + std::to_string(c) + " 0 coarse\n");
+  ASSERT_EQ(
+      RunProcess(BinaryPath("rivage-cli") + " label " + path + " --stdin < " + input).exit_code, 0);
+  const auto r =
+      RunProcess(BinaryPath("rivage-cli") + " export " + path + " --quiet --out " + (dir / "ex"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto labels = ReadLabelsCsv(dir / "ex/labels.csv");
+  ASSERT_EQ(labels.size(), 2u);
+  EXPECT_EQ(labels[1].value, "coarse");
+  EXPECT_EQ(ReadLabelsJson(dir / "ex/labels.json"), labels);
+  const std::string pairs = ReadTextFile(dir / "ex/pairs.csv");
+  EXPECT_NE(pairs.find("," + std::string("coarse") + ","), std::string::npos) << pairs;
+  const auto geo = nlohmann::json::parse(ReadTextFile(dir / "ex/changes.geojson"));
+  EXPECT_EQ(geo["type"], "FeatureCollection");
+  EXPECT_TRUE(FileExists(dir / "ex/report.html"));
+  // An export that fails leaves no folder: a project that does not exist.
+  const auto bad = RunProcess(BinaryPath("rivage-cli") + " export " + (dir / "none.rivage") +
+                              " --quiet --out " + (dir / "ex2"));
+  EXPECT_EQ(bad.exit_code, 3) << bad.output;
+  EXPECT_FALSE(IsDirectory(dir / "ex2"));
+}
+
+}  // namespace
+}  // namespace rivage
