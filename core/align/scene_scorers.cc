@@ -62,8 +62,11 @@ class SiftFlowScorer : public SceneScorer {
   void Prepare(std::vector<cv::Mat> a, std::vector<cv::Mat> b) override {
     da_.clear();
     db_.clear();
-    for (const cv::Mat& m : a) da_.push_back(ComputeSceneDescriptor(m, options_));
-    for (const cv::Mat& m : b) db_.push_back(ComputeSceneDescriptor(m, options_));
+    // Frames without a partner in the window have no feature (and are never scored).
+    for (const cv::Mat& m : a)
+      da_.push_back(m.empty() ? SceneDescriptor() : ComputeSceneDescriptor(m, options_));
+    for (const cv::Mat& m : b)
+      db_.push_back(m.empty() ? SceneDescriptor() : ComputeSceneDescriptor(m, options_));
   }
   double Cost(size_t i, size_t j, int thread) override {
     return SceneMatchingEnergy(da_[i], db_[j], options_, &workspaces_[thread]);

@@ -219,6 +219,24 @@ layer { name: "relu1" type: "ReLU" bottom: "pool1" top: "relu1" }
   }
 }
 
+TEST_F(AlignSurveysTest, PartialOverlapScoresOnlyFramesWithAPartner) {
+  // B keeps its first half: A's later frames have no partner in the window, get no feature
+  // (siftflow builds no descriptor for them) and stay unmatched.
+  Survey half = *b_;
+  half.frames.resize(half.frames.size() / 2);
+  for (AlignMethod m : {AlignMethod::kSiftFlow, AlignMethod::kSeqSlam}) {
+    SCOPED_TRACE(AlignMethodName(m));
+    const AlignResult r = AlignSurveysDetailed(*a_, half, Options(m, cache_.path()));
+    EXPECT_LT(r.stats.features_computed, static_cast<int>(r.matrix.rows() + r.matrix.cols()));
+    EXPECT_GE(r.alignment.matches.size(), 8u);
+    EXPECT_LT(r.alignment.matches.size(), r.matrix.rows());
+    // The truth over all of B. seqslam is weak on these quarter-size images (0.31 here).
+    if (m == AlignMethod::kSiftFlow) {
+      EXPECT_GE(WithinThreeSeconds(r.alignment, *a_, *b_), 0.5);
+    }
+  }
+}
+
 TEST_F(AlignSurveysTest, CancelStopsTheMatrix) {
   Feedback feedback;
   feedback.Cancel();
