@@ -103,11 +103,11 @@ int main(int argc, char** argv) {
               static_cast<long long>(pair.coarse_b_seq), static_cast<long long>(pair.a_seq),
               static_cast<long long>(pair.b_seq), pair.search_energy, pair.normalized_energy,
               pair.consistency, pair.mask_share, tq.share_within, tq.known_share,
-              compare::PairQualityName(tq.quality), compare::PairQualityName(pair.quality));
+              rivage::project::QualityName(tq.quality), rivage::project::QualityName(pair.quality));
           std::fprintf(stderr, "%s %s a %lld b %lld shift %d: E %.0f c %.3f truth %.3f (%s)\n",
                        sa.id.c_str(), sb.id.c_str(), static_cast<long long>(pair.a_seq),
                        static_cast<long long>(pair.b_seq), shift, pair.normalized_energy,
-                       pair.consistency, tq.share_within, compare::PairQualityName(tq.quality));
+                       pair.consistency, tq.share_within, rivage::project::QualityName(tq.quality));
         }
       }
       rivage::WriteTextFile(out_path, csv);  // after each survey pair: partial runs keep data

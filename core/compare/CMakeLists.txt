@@ -4,5 +4,5 @@ rivage_add_library(rivage_compare
     pair_files.cc
     pair_registration.cc
     quality.cc
-  PUBLIC_LINK rivage_flow rivage_survey rivage_slam_map rivage_util
+  PUBLIC_LINK rivage_flow rivage_project rivage_survey rivage_slam_map rivage_util
   PRIVATE_LINK rivage_image_io)

@@ -6,25 +6,6 @@
 
 namespace rivage::compare {
 
-const char* PairQualityName(PairQuality quality) {
-  switch (quality) {
-    case PairQuality::kPrecise:
-      return "precise";
-    case PairQuality::kCoarse:
-      return "coarse";
-    case PairQuality::kMisaligned:
-      return "misaligned";
-  }
-  return "misaligned";
-}
-
-PairQuality ParsePairQuality(const std::string& text) {
-  for (int q = 0; q < kNumPairQualities; ++q) {
-    if (text == PairQualityName(static_cast<PairQuality>(q))) return static_cast<PairQuality>(q);
-  }
-  throw Error("'" + text + "' is not a pair quality (precise, coarse or misaligned)");
-}
-
 void QualityGuessOptions::Check() const {
   RIVAGE_CHECK(precise_min_consistency >= 0 && precise_min_consistency <= 1,
                "quality guess: precise_min_consistency must be in [0, 1]");

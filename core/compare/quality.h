@@ -4,17 +4,14 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include "core/project/records.h"
+
 namespace rivage::compare {
 
-// The paper's three labels for a registered pair (§6.4): precise (almost the whole image
-// aligned), coarse (same scene, some objects aligned), misaligned (different scenes).
-enum class PairQuality { kPrecise = 0, kCoarse = 1, kMisaligned = 2 };
-inline constexpr int kNumPairQualities = 3;
-
-// "precise", "coarse", "misaligned": the names stored in the project and printed as JSON.
-const char* PairQualityName(PairQuality quality);
-// Throws rivage::Error naming `text` when it is none of the three names.
-PairQuality ParsePairQuality(const std::string& text);
+// The paper's three labels for a registered pair (§6.4), the project's vocabulary (names:
+// project::QualityName): precise (almost the whole image aligned), coarse (same scene, some
+// objects aligned), misaligned (different scenes).
+using PairQuality = project::Quality;
 
 // The automatic guess from what the registration itself measures: a pair is precise when its
 // forward-backward consistency is high and its energy low, misaligned when its consistency is

@@ -21,17 +21,6 @@
 namespace rivage::compare {
 namespace {
 
-TEST(PairQuality, NamesRoundTrip) {
-  for (PairQuality q : {PairQuality::kPrecise, PairQuality::kCoarse, PairQuality::kMisaligned})
-    EXPECT_EQ(ParsePairQuality(PairQualityName(q)), q);
-  try {
-    ParsePairQuality("good");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "'good' is not a pair quality (precise, coarse or misaligned)");
-  }
-}
-
 TEST(PairQuality, GuessFollowsTheThresholds) {
   QualityGuessOptions o;
   o.precise_min_consistency = 0.3;
