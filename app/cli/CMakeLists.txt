@@ -19,6 +19,7 @@ rivage_add_executable(rivage-cli
   SOURCES
     main.cc
     align_command.cc
+    compare_command.cc
     info_command.cc
     project_command.cc
     register_command.cc
@@ -30,7 +31,7 @@ rivage_add_executable(rivage-cli
     changes_command.cc
     export_command.cc
   LINK rivage_cli_lib rivage_cli_align rivage_project_export rivage_survey rivage_sim rivage_flow
-       rivage_cover rivage_project
+       rivage_cover rivage_project rivage_compare rivage_engine
        rivage_image_io ${CMAKE_DL_LIBS})
 
 rivage_add_executable(rivage-cli-slam

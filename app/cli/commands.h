@@ -6,6 +6,7 @@ namespace rivage::cli {
 
 int RunAlign(int argc, char** argv);
 int RunAlignEval(int argc, char** argv);
+int RunCompare(int argc, char** argv);
 int RunInfo(int argc, char** argv);
 int RunProject(int argc, char** argv);
 int RunRegister(int argc, char** argv);

@@ -36,6 +36,8 @@ struct Command {
 };
 
 constexpr Command kCommands[] = {
+    {"compare", "compare two surveys of a project: align, view set, register each pair, store",
+     rivage::cli::RunCompare},
     {"info", "import a survey and summarise it (frames, images, flags, problems)",
      rivage::cli::RunInfo},
     {"project", "create a project file from survey folders, or summarise one (create, info)",

@@ -1,0 +1,134 @@
+#include "core/compare/compare_surveys.h"
+
+#include <atomic>
+#include <filesystem>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "core/engine/engine.h"
+#include "core/project/project.h"
+#include "core/project/survey_import.h"
+#include "core/sim/simulator.h"
+#include "core/util/error.h"
+#include "core/util/feedback.h"
+#include "tests/support/temp_dir.h"
+
+namespace rivage::compare {
+namespace {
+
+// Two small simulated surveys three weeks apart (24 m of shore, 1 frame/s, 176 x 120: shorter
+// than align_test_util.h's 40 m, so the three comparisons of a test stay quick), made
+// once per test binary; GPS alignment (no SLAM here: core tests do not run Ceres).
+class CompareSurveysTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new testing::TempDir();
+    sim::SimulateOptions o;
+    o.preset = "tiny";
+    o.seed = 7;
+    o.tiny_length = 24.0;
+    o.fps = 1.0;
+    o.scale = 0.25;
+    sim::Simulate(dir_->path() + "/surveys", o, nullptr);
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  static project::Project NewProject(const std::string& name) {
+    project::Project p = project::Project::Create(*dir_ / name);
+    const project::ImportOutcome out = project::ImportSurveys(&p, {*dir_ / "surveys"});
+    EXPECT_EQ(out.imported.size(), 2u);
+    return p;
+  }
+  static CompareOptions Options() {
+    CompareOptions o;
+    o.align.method = align::AlignMethod::kGps;
+    o.align.use_cache = false;
+    o.registration.local_search.flow.pyramid_levels = 3;
+    o.registration.flow.pyramid_levels = 3;
+    o.jobs = 2;
+    return o;
+  }
+  static testing::TempDir* dir_;
+};
+testing::TempDir* CompareSurveysTest::dir_ = nullptr;
+
+TEST_F(CompareSurveysTest, StoresEveryPairAndARerunReusesThem) {
+  project::Project p = NewProject("a.rivage");
+  engine::Engine engine;
+  const CompareSummary s = CompareSurveys(p, engine, "140616", "140707", Options());
+  EXPECT_EQ(s.method, "gps");
+  EXPECT_GE(s.selected, 2);
+  EXPECT_LT(s.selected, s.candidates);
+  EXPECT_EQ(s.registered, s.selected);
+  EXPECT_EQ(s.reused, 0);
+  EXPECT_TRUE(s.failures.empty());
+  EXPECT_EQ(s.quality.total(), s.registered);
+  const std::vector<project::PairRecord> pairs = p.Pairs(s.comparison);
+  ASSERT_EQ(static_cast<int>(pairs.size()), s.selected);
+  for (const project::PairRecord& r : pairs) {
+    EXPECT_TRUE(std::filesystem::exists(p.CachePath(r.flow))) << r.flow;
+    EXPECT_TRUE(std::filesystem::exists(p.CachePath(r.warp))) << r.warp;
+  }
+  EXPECT_EQ(p.FindComparison(s.comparison)->status, project::ComparisonStatus::kDone);
+  // Same options again: the same comparison, nothing redone.
+  const CompareSummary again = CompareSurveys(p, engine, "140616", "140707", Options());
+  EXPECT_EQ(again.comparison, s.comparison);
+  EXPECT_EQ(again.reused, s.selected);
+  EXPECT_EQ(again.registered, s.registered);
+  EXPECT_EQ(again.quality.precise, s.quality.precise);
+}
+
+TEST_F(CompareSurveysTest, CancelledMidRunThenResumedEndsWithTheSameResult) {
+  project::Project full = NewProject("full.rivage");
+  engine::Engine engine;
+  const CompareSummary reference = CompareSurveys(full, engine, "140616", "140707", Options());
+
+  project::Project p = NewProject("cut.rivage");
+  Feedback feedback;
+  std::atomic<bool> stop{false};
+  // Cancel as soon as a first pair is stored, as Ctrl-C would.
+  std::thread watcher([&] {
+    while (!stop && p.Counts().pairs < 1) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    feedback.Cancel();
+  });
+  EXPECT_THROW(CompareSurveys(p, engine, "140616", "140707", Options(), &feedback), Cancelled);
+  stop = true;
+  watcher.join();
+  const int stored = p.Counts().pairs;
+  EXPECT_GE(stored, 1);
+  EXPECT_LT(stored, reference.selected);
+  const std::vector<project::ComparisonRecord> cs = p.Comparisons("140616", "140707");
+  ASSERT_EQ(cs.size(), 1u);
+  EXPECT_EQ(cs[0].status, project::ComparisonStatus::kCancelled);
+
+  const CompareSummary resumed = CompareSurveys(p, engine, "140616", "140707", Options());
+  EXPECT_EQ(resumed.reused, stored);
+  EXPECT_EQ(resumed.registered, reference.registered);
+  const std::vector<project::PairRecord> a = full.Pairs(reference.comparison);
+  const std::vector<project::PairRecord> b = p.Pairs(resumed.comparison);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].a_seq, b[k].a_seq);
+    EXPECT_EQ(a[k].b_seq, b[k].b_seq);
+    EXPECT_EQ(a[k].quality, b[k].quality);
+    EXPECT_DOUBLE_EQ(a[k].energy, b[k].energy);
+  }
+}
+
+TEST_F(CompareSurveysTest, UnknownSurveyIsNamed) {
+  project::Project p = NewProject("u.rivage");
+  engine::Engine engine;
+  try {
+    CompareSurveys(p, engine, "140616", "991231", Options());
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              p.path() + ": no survey 991231 in the project (rivage-cli project create/add)");
+  }
+}
+
+}  // namespace
+}  // namespace rivage::compare
