@@ -1,5 +1,7 @@
 // rivage-cli compare: the whole comparison of two surveys of a project (paper §5–6), stored in
 // the project (docs/compare.md).
+#include <unistd.h>
+
 #include <cstdio>
 #include <string>
 #include <utility>
@@ -97,6 +99,11 @@ int RunCompare(int argc, char** argv) {
   engine_options.threads = options.jobs;
   engine::Engine engine(engine_options);
 
+  // While comparing, stdout goes to stderr: the SLAM children share this process's streams,
+  // and with --json only the summary may reach stdout.
+  std::fflush(stdout);
+  const int saved_stdout = args.Flag("json") ? dup(STDOUT_FILENO) : -1;
+  if (saved_stdout >= 0) dup2(STDERR_FILENO, STDOUT_FILENO);
   const bool quiet = args.Flag("quiet");
   std::vector<compare::CompareSummary> summaries;
   bool problems = false;
@@ -122,6 +129,9 @@ int RunCompare(int argc, char** argv) {
     }
   }
   if (args.Flag("json")) {
+    std::fflush(stdout);
+    dup2(saved_stdout, STDOUT_FILENO);
+    close(saved_stdout);
     JsonWriter json;
     if (many) json.BeginArray();
     for (const compare::CompareSummary& s : summaries) WriteSummary(json, s);
