@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # README's first command: install, build, make the demo project if it is missing (simulated
-# surveys of a lake across a year, with ground truth, each with its SLAM map), and open the
-# workstation on it.
+# surveys of a lake across a year, with ground truth, each with its SLAM map, and a project
+# file with the comparisons of consecutive surveys), and open the workstation on it.
 # Without a display it says so and writes a screenshot instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,6 +18,17 @@ if [ ! -f "$demo/.complete" ]; then
   done
   touch "$demo/.complete"
 fi
+# The project file with the comparisons of consecutive surveys; an interrupted run resumes
+# (compare reuses every pair already stored).
+project=$demo/demo.rivage
+if [ ! -f "$demo/.compared" ]; then
+  [ -f "$project" ] || "$cli" project create "$project" "$demo"
+  echo "demo: comparing consecutive surveys into $project (once)"
+  # Exit code 1: done, some pair could not be registered (listed); the rest is stored.
+  "$cli" compare "$project" --consecutive || [ $? -eq 1 ]
+  touch "$demo/.compared"
+fi
+demo=$project
 if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
   exec build/bin/rivage "$demo" "$@"
 fi
