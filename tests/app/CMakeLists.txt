@@ -40,3 +40,8 @@ rivage_add_test(cli_labels_test
   SOURCES cli_labels_test.cc
   LINK rivage_label_store)
 add_dependencies(cli_labels_test rivage-cli)
+
+rivage_add_test(cli_compare_test
+  SOURCES cli_compare_test.cc
+  LINK rivage_util)
+add_dependencies(cli_compare_test rivage-cli)
