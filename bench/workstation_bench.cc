@@ -66,14 +66,15 @@ int main(int argc, char** argv) {
   }
   wait_shown();
   const int pairs = std::min(c->pairCount(), max_pairs);
-  Stats cold, warm;
+  Stats cold, warm, cold_set, warm_set;
   QElapsedTimer t;
   for (int k = 1; k < pairs; ++k) {
     c->cache()->clear();
     t.start();
     c->next();
     wait_shown();
-    QApplication::processEvents();  // the repaint
+    cold_set.ms.push_back(t.nsecsElapsed() / 1e6);
+    QApplication::processEvents();  // the repaint of the window (map, plots, viewers)
     cold.ms.push_back(t.nsecsElapsed() / 1e6);
   }
   // Fill the cache: every pair decoded once (all fit in the cache's 256 MiB), then step back.
@@ -89,14 +90,17 @@ int main(int argc, char** argv) {
     t.start();
     c->previous();
     wait_shown();
+    warm_set.ms.push_back(t.nsecsElapsed() / 1e6);
     QApplication::processEvents();
     warm.ms.push_back(t.nsecsElapsed() / 1e6);
   }
   std::printf("open: %.0f ms, %d pairs stepped\n\n", open_ms, pairs);
   std::printf("| %-28s | %5s | %8s | %8s | %8s |\n", "next pair", "steps", "median", "p90", "max");
   std::printf("|------------------------------|-------|----------|----------|----------|\n");
-  cold.Print("not cached (ms)");
-  warm.Print("cached (ms)");
+  cold_set.Print("not cached, in the viewers");
+  cold.Print("not cached, window repainted");
+  warm_set.Print("cached, in the viewers");
+  warm.Print("cached, window repainted");
   std::printf("\npeak RSS: %.0f MiB\n", PeakRssMiB());
   return 0;
 }

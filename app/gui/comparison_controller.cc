@@ -41,14 +41,16 @@ ComparisonController::ComparisonController(SurveyModel* model, TimeCursor* curso
     connect(source, SIGNAL(nextRequested()), this, SLOT(next()));
     connect(source, SIGNAL(previousRequested()), this, SLOT(previous()));
   }
-  connect(views_.matrix, &CostMatrixView::cellClicked, this, [this](int a_frame, int) {
+  connect(views_.matrix, &CostMatrixView::cellClicked, this, [this](int row, int) {
     // The pair of the view set nearest to that frame of A.
-    if (pairs_.empty() || current() == nullptr) return;
+    if (pairs_.empty() || current() == nullptr || row >= static_cast<int>(matrix_a_seqs_.size()))
+      return;
     const int a = surveyIndex(QString::fromStdString(current()->a));
+    const int frame = frameOfSeq(a, matrix_a_seqs_[row]);
     int best = 0;
     for (int k = 0; k < static_cast<int>(pairs_.size()); ++k)
-      if (std::abs(frameOfSeq(a, pairs_[k].a_seq) - a_frame) <
-          std::abs(frameOfSeq(a, pairs_[best].a_seq) - a_frame))
+      if (std::abs(frameOfSeq(a, pairs_[k].a_seq) - frame) <
+          std::abs(frameOfSeq(a, pairs_[best].a_seq) - frame))
         best = k;
     showPair(current()->id, best);
   });
@@ -66,6 +68,7 @@ ComparisonController::~ComparisonController() = default;
 
 void ComparisonController::setProject(std::shared_ptr<project::Project> project) {
   project_ = std::move(project);
+  matrix_from_file_ = false;
   frame_of_seq_.clear();
   current_ = -1;
   pairs_.clear();
@@ -234,9 +237,12 @@ void ComparisonController::present() {
   }
   views_.side->setPair(a, b.isNull() ? second_image : b, flow, paths.a_label, paths.b_label);
   views_.side->setMessage(problems.join(QLatin1Char('\n')));
-  views_.matrix->setCurrent(
-      frameOfSeq(surveyIndex(QString::fromStdString(current()->a)), pair.a_seq),
-      frameOfSeq(surveyIndex(QString::fromStdString(current()->b)), pair.b_seq));
+  const auto index_of = [](const std::vector<seq_t>& seqs, seq_t seq) {
+    const auto it = std::find(seqs.begin(), seqs.end(), seq);
+    return it == seqs.end() ? -1 : static_cast<int>(it - seqs.begin());
+  };
+  views_.matrix->setCurrent(index_of(matrix_a_seqs_, pair.a_seq),
+                            index_of(matrix_b_seqs_, pair.b_seq));
   shown_ = true;
   emit pairShownChanged(true);
   prefetchAround();
@@ -318,15 +324,29 @@ void ComparisonController::refreshQuality() {
   views_.quality->setComparisons(points);
 }
 
+void ComparisonController::setCostMatrix(const CostMatrix& matrix, std::vector<seq_t> a_seqs,
+                                         std::vector<seq_t> b_seqs, const QString& a_name,
+                                         const QString& b_name) {
+  matrix_from_file_ = true;
+  matrix_a_seqs_ = std::move(a_seqs);
+  matrix_b_seqs_ = std::move(b_seqs);
+  views_.matrix->setMatrix(matrix, a_name, b_name);
+}
+
 void ComparisonController::refreshMatrix() {
   // The coarse alignment's matches over A's and B's frames; costs are known on the path.
   CostMatrix m;
   const project::ComparisonRecord* c = current();
+  if (matrix_from_file_) return;  // the user's matrix.csv stays until another is opened
+  matrix_a_seqs_.clear();
+  matrix_b_seqs_.clear();
   if (c == nullptr) return views_.matrix->setMatrix(m, {}, {});
   const int a = surveyIndex(QString::fromStdString(c->a)),
             b = surveyIndex(QString::fromStdString(c->b));
   m.a_frames = static_cast<int>(model_->survey(a).frames.size());
   m.b_frames = static_cast<int>(model_->survey(b).frames.size());
+  for (const Frame& f : model_->survey(a).frames) matrix_a_seqs_.push_back(f.seq);
+  for (const Frame& f : model_->survey(b).frames) matrix_b_seqs_.push_back(f.seq);
   m.cost.assign(static_cast<size_t>(m.a_frames) * m.b_frames,
                 std::numeric_limits<float>::quiet_NaN());
   if (c->alignment != 0) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/project/records.h"
+#include "widgets/plots/cost_matrix_view.h"
 
 namespace rivage {
 
@@ -57,6 +58,11 @@ class ComparisonController : public QObject {
   // The current comparison, or null.
   const project::ComparisonRecord* current() const;
   int pairCount() const;
+  // Shows a coarse alignment's cost matrix (matrix.csv and path.csv of `rivage-cli align --out
+  // DIR`, read by the caller) instead of the current comparison's path; rows are frames of the
+  // reference, columns of the target, by seq.
+  void setCostMatrix(const CostMatrix& matrix, std::vector<seq_t> a_seqs, std::vector<seq_t> b_seqs,
+                     const QString& a_name, const QString& b_name);
   // Time-lapse: the flicker blinks the reference frame and every registered target of it, from
   // all the comparisons of the same reference that hold a pair of that frame (by date).
   void setTimeLapse(bool on);
@@ -99,7 +105,11 @@ class ComparisonController : public QObject {
   mutable std::map<int, std::map<seq_t, int>> frame_of_seq_;
   bool shown_ = false;
   bool syncing_timeline_ = false;
-  bool time_lapse_ = false;  // showPair() moving the timeline's picks itself
+  bool time_lapse_ = false;
+  // The matrix panel's rows and columns as frame seqs of the reference and the target.
+  std::vector<seq_t> matrix_a_seqs_;
+  std::vector<seq_t> matrix_b_seqs_;
+  bool matrix_from_file_ = false;  // showPair() moving the timeline's picks itself
 };
 
 }  // namespace rivage

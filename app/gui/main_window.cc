@@ -15,6 +15,7 @@
 #include "widgets/common/time_cursor.h"
 #include "widgets/map/trajectory_map_view.h"
 #include "widgets/plots/cost_matrix_view.h"
+#include "widgets/plots/plot_export.h"
 #include "widgets/plots/quality_plot.h"
 #include "widgets/plots/slam_plot.h"
 #include "widgets/plots/survey_plot.h"
@@ -63,6 +64,9 @@ MainWindow::MainWindow(QWidget* parent)
   plots_->addTab(quality_, tr("Quality vs weeks apart"));
   plots_->addTab(plot_, tr("Heading"));
   plot_->setMinimumHeight(200);
+  // Every plot exports as PNG, SVG or PDF from its context menu.
+  for (QCustomPlot* p : {slam_plot_->surveysPlot(), slam_plot_->framesPlot(), plot_->plot()})
+    AddExportMenu(p);
   auto* timeline_box = new QWidget;
   auto* timeline_layout = new QVBoxLayout(timeline_box);
   timeline_layout->setContentsMargins(2, 2, 2, 2);

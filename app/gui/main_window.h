@@ -8,6 +8,7 @@
 class QDockWidget;
 class QListWidget;
 class QMenu;
+class QCustomPlot;
 class QTabWidget;
 
 namespace rivage {
@@ -74,6 +75,10 @@ class MainWindow : public QMainWindow {
   // Shows and raises a panel; false for an unknown name.
   bool showPanel(const QString& name);
 
+  // Shows the cost matrix of a `rivage-cli align --out DIR` folder (matrix.csv, path.csv) in
+  // the matrix panel, read in the background; costMatrixOpened() tells the outcome.
+  void openCostMatrix(const QString& dir);
+
   // Compares the target picked on the timeline onto the reference, in the background (engine
   // tasks in the jobs panel); comparisonFinished() tells the outcome.
   void startComparison();
@@ -82,6 +87,7 @@ class MainWindow : public QMainWindow {
 
  signals:
   void surveysOpened(bool ok);
+  void costMatrixOpened(bool ok, const QString& error);
   void comparisonFinished(bool ok, bool cancelled, const QString& error);
 
  protected:

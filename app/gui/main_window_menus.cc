@@ -46,6 +46,11 @@ void MainWindow::buildMenus() {
       addShortcutAction(file, QStringLiteral("open_folder"), tr("&Open survey folder…"),
                         QStringLiteral("open"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
   connect(open, &QAction::triggered, this, &MainWindow::openDialog);
+  file->addAction(tr("Open a &cost matrix (rivage-cli align --out DIR)…"), this, [this] {
+    const QString dir =
+        QFileDialog::getExistingDirectory(this, tr("Open the folder of an alignment"));
+    if (!dir.isEmpty()) openCostMatrix(dir);
+  });
   recent_menu_ = file->addMenu(tr("&Recent"));
   rebuildRecentMenu();
   file->addSeparator();

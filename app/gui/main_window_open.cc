@@ -9,13 +9,16 @@
 
 #include "app/gui/comparison_controller.h"
 #include "app/gui/main_window.h"
+#include "core/align/cost_matrix.h"
 #include "core/project/project.h"
 #include "core/survey/survey_loader.h"
 #include "core/survey/survey_set.h"
 #include "core/util/error.h"
 #include "core/util/feedback.h"
+#include "core/util/file.h"
 #include "widgets/common/survey_model.h"
 #include "widgets/common/time_cursor.h"
+#include "widgets/plots/cost_matrix_view.h"
 #include "widgets/tasks/task_manager.h"
 
 namespace rivage {
@@ -105,7 +108,61 @@ class OpenTask : public Task {
   std::shared_ptr<project::Project> project_;
 };
 
+// Reads an alignment's matrix.csv and path.csv (core/align) on a worker thread.
+class OpenMatrixTask : public Task {
+ public:
+  using Done = std::function<void(bool ok, const QString& error, const CostMatrix& matrix,
+                                  std::vector<seq_t> a_seqs, std::vector<seq_t> b_seqs)>;
+  OpenMatrixTask(QString dir, Done done) : dir_(std::move(dir)), done_(std::move(done)) {}
+  QString description() const override {
+    return MainWindow::tr("Reading the cost matrix %1").arg(dir_);
+  }
+  void run(Feedback& feedback) override {
+    const std::string dir = dir_.toStdString();
+    const align::CostMatrix read = align::ReadCostMatrixCsv(JoinPath(dir, "matrix.csv"));
+    feedback.SetProgress(0.7);
+    const std::string path_csv = JoinPath(dir, "path.csv");
+    std::vector<align::PathCell> path;
+    if (FileExists(path_csv)) path = align::ReadPathCsv(path_csv, read);
+    matrix_.a_frames = static_cast<int>(read.rows());
+    matrix_.b_frames = static_cast<int>(read.cols());
+    matrix_.cost = read.values;
+    for (const align::PathCell& cell : path) matrix_.path.emplace_back(cell.i, cell.j);
+    a_seqs_ = read.a_seqs;
+    b_seqs_ = read.b_seqs;
+  }
+  void finished(bool ok, bool, const QString& error) override {
+    done_(ok, error, matrix_, std::move(a_seqs_), std::move(b_seqs_));
+  }
+
+ private:
+  QString dir_;
+  Done done_;
+  CostMatrix matrix_;
+  std::vector<seq_t> a_seqs_;
+  std::vector<seq_t> b_seqs_;
+};
+
 }  // namespace
+
+void MainWindow::openCostMatrix(const QString& dir) {
+  tasks_->addTask(std::make_unique<OpenMatrixTask>(
+      dir, [this, dir](bool ok, const QString& error, const CostMatrix& matrix,
+                       std::vector<seq_t> a_seqs, std::vector<seq_t> b_seqs) {
+        if (ok) {
+          const project::ComparisonRecord* c = comparisons_->current();
+          comparisons_->setCostMatrix(matrix, std::move(a_seqs), std::move(b_seqs),
+                                      c ? QString::fromStdString(c->a) : tr("A"),
+                                      c ? QString::fromStdString(c->b) : tr("B"));
+          showPanel(QStringLiteral("matrix"));
+          statusBar()->showMessage(tr("Cost matrix of %1").arg(dir));
+        } else {
+          problems_->addItem(error);
+          statusBar()->showMessage(tr("Cannot read the cost matrix of %1").arg(dir));
+        }
+        emit costMatrixOpened(ok, error);
+      }));
+}
 
 void MainWindow::openPath(const QString& path) {
   problems_->clear();

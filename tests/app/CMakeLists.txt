@@ -27,7 +27,7 @@ if(RIVAGE_BUILD_GUI)
     XVFB)
   rivage_add_test(workstation_test
     SOURCES workstation_test.cc
-    LINK rivage_gui rivage_flow
+    LINK rivage_gui rivage_flow QCustomPlotQt6::QCustomPlotQt6
     XVFB)
 endif()
 

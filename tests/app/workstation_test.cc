@@ -2,6 +2,7 @@
 // flicker, flip, next pair, zoom with the lock, the linked crosshair, the map click.
 #include <gtest/gtest.h>
 
+#include <qcustomplot.h>
 #include <QAction>
 #include <QApplication>
 #include <QDir>
@@ -18,6 +19,7 @@
 #include "app/gui/comparison_controller.h"
 #include "app/gui/main_window.h"
 #include "app/gui/shortcuts.h"
+#include "core/align/cost_matrix.h"
 #include "core/flow/flo_io.h"
 #include "core/project/project.h"
 #include "tests/support/qt_app.h"
@@ -25,6 +27,7 @@
 #include "widgets/common/survey_model.h"
 #include "widgets/common/time_cursor.h"
 #include "widgets/map/trajectory_map_view.h"
+#include "widgets/plots/cost_matrix_view.h"
 #include "widgets/tasks/jobs_panel.h"
 #include "widgets/tasks/task_manager.h"
 #include "widgets/timeline/project_timeline.h"
@@ -262,6 +265,49 @@ TEST_F(WorkstationTest, TimelinePicksAndTheMapClickMovesTheCursor) {
   // The frame picked lies where the click was (the boat moves ~0.1 m per frame).
   EXPECT_LT(std::hypot(picked.x - target.x, picked.y - target.y), 0.5);
   EXPECT_NE(window.cursor()->frame(), 0);
+}
+
+TEST_F(WorkstationTest, ShowsAnAlignmentsCostMatrixAndOpensTheClickedPair) {
+  MainWindow window;
+  Open(window);
+  ASSERT_EQ(window.comparisons()->showComparison("140106", "140120", 0), QString());
+  // The files `rivage-cli align --out DIR` writes: 4 x 4 frames, a diagonal path.
+  align::CostMatrix m;
+  m.a_seqs = {5783, 5784, 5785, 5786};
+  m.b_seqs = {5784, 5785, 5786, 5787};
+  m.Resize(4, 4);
+  for (size_t i = 0; i < 4; ++i)
+    for (size_t j = 0; j < 4; ++j) m.at(i, j) = std::abs(static_cast<float>(i) - j);
+  std::vector<align::PathCell> path;
+  for (int i = 0; i < 4; ++i) path.push_back({i, i});
+  std::filesystem::create_directories(dir_ / "align");
+  align::WriteCostMatrixCsv(dir_ / "align/matrix.csv", m);
+  align::WritePathCsv(dir_ / "align/path.csv", m, path);
+  bool opened = false;
+  QString error;
+  QObject::connect(&window, &MainWindow::costMatrixOpened, [&](bool ok, const QString& why) {
+    opened = ok;
+    error = why;
+  });
+  window.openCostMatrix(QString::fromStdString(dir_ / "align"));
+  ASSERT_TRUE(WaitFor([&] { return opened; })) << error.toStdString();
+  QCustomPlot* plot = window.costMatrix()->plot();
+  plot->replot();
+  // Row 2 is frame 5785 of the reference: pair 2 of the view set.
+  const QPointF at(plot->xAxis->coordToPixel(2), plot->yAxis->coordToPixel(2));
+  QMouseEvent press(QEvent::MouseButtonPress, at, plot->mapToGlobal(at), Qt::LeftButton,
+                    Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(plot, &press);
+  QMouseEvent release(QEvent::MouseButtonRelease, at, plot->mapToGlobal(at), Qt::LeftButton,
+                      Qt::NoButton, Qt::NoModifier);
+  QApplication::sendEvent(plot, &release);
+  EXPECT_EQ(window.cursor()->pair(), 2);
+  // A folder without matrix.csv is reported, not shown.
+  opened = true;
+  window.openCostMatrix(QString::fromStdString(dir_.path()));
+  ASSERT_TRUE(window.tasks()->waitForIdle(10000));
+  EXPECT_FALSE(opened);
+  EXPECT_TRUE(error.contains("matrix.csv")) << error.toStdString();
 }
 
 TEST_F(WorkstationTest, StartsCancelsAndRestartsAComparisonWithoutBlocking) {

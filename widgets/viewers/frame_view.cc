@@ -16,7 +16,17 @@ FrameView::FrameView(SurveyModel* model, TimeCursor* cursor, QWidget* parent)
   load();
 }
 
+void FrameView::showEvent(QShowEvent*) {
+  if (stale_) load();
+}
+
 void FrameView::load() {
+  // Hidden (a tab behind the flicker viewer): decode when shown, not on every cursor move.
+  if (!isVisible() && testAttribute(Qt::WA_WState_Created)) {
+    stale_ = true;
+    return;
+  }
+  stale_ = false;
   image_ = QImage();
   const int s = cursor_->survey(), f = cursor_->frame();
   if (s < 0 || s >= model_->count() || f < 0 ||

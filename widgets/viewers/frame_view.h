@@ -20,6 +20,7 @@ class FrameView : public QWidget {
 
  protected:
   void paintEvent(QPaintEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private slots:
   void load();
@@ -29,6 +30,7 @@ class FrameView : public QWidget {
   TimeCursor* cursor_;
   QImage image_;
   QString status_;
+  bool stale_ = false;  // the cursor moved while hidden
 };
 
 }  // namespace rivage
