@@ -4,7 +4,7 @@
 <context>
     <name>rivage::ComparisonController</name>
     <message numerus="yes">
-        <location filename="../app/gui/comparison_controller.cc" line="+125"/>
+        <location filename="../app/gui/comparison_controller.cc" line="+128"/>
         <source>comparison %1 has no pair %2 (it has %n pair(s), from 0)</source>
         <translation type="unfinished">
             <numerusform></numerusform>
@@ -15,7 +15,7 @@
 <context>
     <name>rivage::MainWindow</name>
     <message numerus="yes">
-        <location filename="../app/gui/main_window_open.cc" line="+148"/>
+        <location filename="../app/gui/main_window_open.cc" line="+205"/>
         <source>%1: %n survey(s)</source>
         <translation>
             <numerusform>%1: %n survey</numerusform>

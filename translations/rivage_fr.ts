@@ -33,7 +33,7 @@
 <context>
     <name>rivage::ComparisonController</name>
     <message>
-        <location filename="../app/gui/comparison_controller.cc" line="+110"/>
+        <location filename="../app/gui/comparison_controller.cc" line="+113"/>
         <source>unknown survey &apos;%1&apos; (not in the project)</source>
         <translation>relevé « %1 » inconnu (absent du projet)</translation>
     </message>
@@ -87,7 +87,7 @@
         <translation>, recalée</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+40"/>
         <source>%1 registered onto %2 · image %3</source>
         <translation>%1 recalé sur %2 · image %3</translation>
     </message>
@@ -236,7 +236,7 @@
 <context>
     <name>rivage::FrameView</name>
     <message>
-        <location filename="../widgets/viewers/frame_view.cc" line="+24"/>
+        <location filename="../widgets/viewers/frame_view.cc" line="+34"/>
         <source>No frame selected</source>
         <translation>Aucune image sélectionnée</translation>
     </message>
@@ -421,7 +421,7 @@
 <context>
     <name>rivage::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cc" line="+44"/>
+        <location filename="../app/gui/main_window.cc" line="+45"/>
         <source>Rivage — lakeshore survey inspection</source>
         <translation>Rivage — inspection des relevés de rive</translation>
     </message>
@@ -441,7 +441,7 @@
         <translation>Cap</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+12"/>
         <source>Flicker</source>
         <translation>Clignotement</translation>
     </message>
@@ -499,6 +499,16 @@
         <location line="+4"/>
         <source>&amp;Open survey folder…</source>
         <translation>&amp;Ouvrir un dossier de relevé…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Open a &amp;cost matrix (rivage-cli align --out DIR)…</source>
+        <translation>Ouvrir une matrice de &amp;coût (rivage-cli align --out DIR)…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open the folder of an alignment</source>
+        <translation>Ouvrir le dossier d’un alignement</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -641,12 +651,37 @@
         <translation>Projets Rivage (*.rivage)</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window_open.cc" line="+32"/>
+        <location filename="../app/gui/main_window_open.cc" line="+35"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location line="+80"/>
+        <location line="+83"/>
+        <source>Reading the cost matrix %1</source>
+        <translation>Lecture de la matrice de coût %1</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>A</source>
+        <translation>A</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>B</source>
+        <translation>B</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cost matrix of %1</source>
+        <translation>Matrice de coût de %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Cannot read the cost matrix of %1</source>
+        <translation>Impossible de lire la matrice de coût de %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Opening %1…</source>
         <translation>Ouverture de %1…</translation>
     </message>
@@ -799,7 +834,7 @@
         <translation>Raccourci</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+56"/>
         <source>In the flicker and side-by-side viewers</source>
         <translation>Dans les visionneuses clignotante et côte à côte</translation>
     </message>

@@ -48,7 +48,7 @@ ShortcutsDialog::ShortcutsDialog(const QList<QAction*>& actions, QWidget* parent
   table_->setHorizontalHeaderLabels({tr("Action"), tr("Shortcut")});
   table_->setRowCount(actions_.size());
   for (int row = 0; row < actions_.size(); ++row) {
-    auto* name = new QTableWidgetItem(actions_[row]->icon(), PlainText(actions_[row]));
+    auto* name = new QTableWidgetItem(PlainText(actions_[row]));
     name->setFlags(Qt::ItemIsEnabled);
     table_->setItem(row, 0, name);
     table_->setCellWidget(row, 1, new QKeySequenceEdit(actions_[row]->shortcut(), table_));
@@ -73,17 +73,22 @@ ShortcutsDialog::ShortcutsDialog(const QList<QAction*>& actions, QWidget* parent
   resize(520, 560);
 }
 
-void ShortcutsDialog::save() {
+void SaveShortcuts(const QList<QAction*>& actions, const QList<QKeySequence>& keys) {
   QSettings settings;
-  for (int row = 0; row < actions_.size(); ++row) {
-    const QKeySequence key =
-        static_cast<QKeySequenceEdit*>(table_->cellWidget(row, 1))->keySequence();
-    if (key == DefaultShortcut(actions_[row]))
-      settings.remove(SettingsKey(actions_[row]));
+  for (int i = 0; i < actions.size() && i < keys.size(); ++i) {
+    if (keys[i] == DefaultShortcut(actions[i]))
+      settings.remove(SettingsKey(actions[i]));
     else
-      settings.setValue(SettingsKey(actions_[row]), key.toString(QKeySequence::PortableText));
-    actions_[row]->setShortcut(key);
+      settings.setValue(SettingsKey(actions[i]), keys[i].toString(QKeySequence::PortableText));
+    actions[i]->setShortcut(keys[i]);
   }
+}
+
+void ShortcutsDialog::save() {
+  QList<QKeySequence> keys;
+  for (int row = 0; row < actions_.size(); ++row)
+    keys << static_cast<QKeySequenceEdit*>(table_->cellWidget(row, 1))->keySequence();
+  SaveShortcuts(actions_, keys);
 }
 
 QString ShortcutsHelp(const QList<QAction*>& actions) {

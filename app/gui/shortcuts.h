@@ -16,6 +16,9 @@ void SetDefaultShortcut(QAction* action, const QKeySequence& key);
 QKeySequence DefaultShortcut(const QAction* action);
 // Applies the saved shortcuts (or the defaults) to the actions.
 void LoadShortcuts(const QList<QAction*>& actions);
+// Saves `keys[i]` as the shortcut of `actions[i]` (a default is stored as no choice) and
+// applies it.
+void SaveShortcuts(const QList<QAction*>& actions, const QList<QKeySequence>& keys);
 
 // Edits the shortcuts of the actions; saves them on OK.
 class ShortcutsDialog : public QDialog {
