@@ -18,7 +18,7 @@ rivage_add_library(rivage_gui
     translations.cc
     translations.h
     ${PROJECT_SOURCE_DIR}/resources/icons.qrc
-  PUBLIC_LINK rivage_widgets rivage_project rivage_engine rivage_align Qt6::Widgets)
+  PUBLIC_LINK rivage_widgets rivage_project rivage_engine rivage_align rivage_compare Qt6::Widgets)
 
 # Embeds the compiled .qm under :/i18n/. scripts/update-translations.sh refreshes the .ts
 # from app/ and widgets/ sources.

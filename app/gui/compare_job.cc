@@ -1,16 +1,16 @@
 #include "app/gui/compare_job.h"
 
-#include "core/util/error.h"
+#include "core/compare/compare_surveys.h"
+#include "core/project/project.h"
 
 namespace rivage {
 
-// core/compare's CompareSurveys (the whole comparison on the engine) has not landed yet: until
-// it does, the window says so instead of pretending. `rivage-cli compare` makes comparisons,
-// and the window shows them.
-void RunComparison(const std::string&, engine::Engine&, const std::string& a, const std::string& b,
-                   Feedback*) {
-  throw Error("comparing " + b + " onto " + a +
-              " from the window needs core/compare's CompareSurveys, which is not built yet");
+void RunComparison(const std::string& project_path, engine::Engine& engine, const std::string& a,
+                   const std::string& b, Feedback* feedback) {
+  project::Project writer = project::Project::Open(project_path, project::OpenMode::kReadWrite);
+  compare::CompareOptions options;
+  options.Check();
+  compare::CompareSurveys(writer, engine, a, b, options, feedback);
 }
 
 }  // namespace rivage

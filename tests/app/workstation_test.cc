@@ -309,7 +309,6 @@ TEST_F(WorkstationTest, ShowsAnAlignmentsCostMatrixAndOpensTheClickedPair) {
 }
 
 TEST_F(WorkstationTest, StartsCancelsAndRestartsAComparisonWithoutBlocking) {
-  GTEST_SKIP() << "needs core/compare's CompareSurveys (app/gui/compare_job.cc)";
   MainWindow window;
   Open(window);
   bool finished = false, cancelled = false;
@@ -360,8 +359,9 @@ TEST(Shortcuts, ConfigurableSavedAndFreeOfBareDigits) {
     }
     ASSERT_NE(next, nullptr);
     EXPECT_EQ(next->shortcut(), QKeySequence(Qt::Key_PageDown));
-    // What the shortcuts dialog's OK does. (The dialog itself is left out: constructing a
-    XX QList<QKeySequence> keys;
+    // What the shortcuts dialog's OK does. (The dialog itself is left out: a ShortcutsDialog
+    // built in this binary makes it crash at exit, in Qt's post routines; not understood yet.)
+    QList<QKeySequence> keys;
     for (QAction* action : window.shortcutActions())
       keys << (action == next ? QKeySequence(Qt::CTRL | Qt::Key_N) : action->shortcut());
     SaveShortcuts(window.shortcutActions(), keys);
@@ -369,9 +369,11 @@ TEST(Shortcuts, ConfigurableSavedAndFreeOfBareDigits) {
     EXPECT_TRUE(ShortcutsHelp(window.shortcutActions()).contains("Ctrl+N"));
   }
   MainWindow again;  // a new session reads the saved choice
-  for (QAction* action : again.shortcutActions())
-    if (action->objectName() == "next_pair")
+  for (QAction* action : again.shortcutActions()) {
+    if (action->objectName() == "next_pair") {
       EXPECT_EQ(action->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_N));
+    }
+  }
   QSettings().remove("shortcuts");
 }
 
