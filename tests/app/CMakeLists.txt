@@ -2,6 +2,7 @@ rivage_add_test(cli_test
   SOURCES
     cli_info_test.cc
     cli_project_test.cc
+    interrupt_test.cc
     arg_parser_test.cc
   LINK rivage_cli_lib rivage_util)
 add_dependencies(cli_test rivage-cli)
