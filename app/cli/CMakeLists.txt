@@ -2,9 +2,10 @@ rivage_add_library(rivage_cli_lib
   SOURCES
     arg_parser.cc
     child_program.cc
+    engine_progress.cc
     interrupt.cc
     progress_bar.cc
-  PUBLIC_LINK rivage_util)
+  PUBLIC_LINK rivage_engine rivage_util)
 
 # What `align` and `align-eval` share: options, the SLAM child process, the outputs.
 rivage_add_library(rivage_cli_align

@@ -308,6 +308,39 @@ std::vector<TaskStatus> Engine::Statuses() const {
   return out;
 }
 
+EngineSummary Engine::Summary() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  EngineSummary summary;
+  double sum = 0.0;
+  for (const auto& [id, t] : tasks_) {
+    switch (t->state) {
+      case TaskState::kQueued:
+        ++summary.queued;
+        break;
+      case TaskState::kRunning:
+        ++summary.running;
+        sum += t->feedback->Progress();
+        if (const std::string m = t->feedback->Message(); !m.empty()) summary.message = m;
+        break;
+      case TaskState::kDone:
+        ++summary.done;
+        summary.skipped += t->skipped ? 1 : 0;
+        sum += 1.0;
+        break;
+      case TaskState::kFailed:
+        ++summary.failed;
+        sum += 1.0;
+        break;
+      case TaskState::kCancelled:
+        ++summary.cancelled;
+        sum += 1.0;
+        break;
+    }
+  }
+  summary.progress = tasks_.empty() ? 0.0 : sum / static_cast<double>(tasks_.size());
+  return summary;
+}
+
 void Engine::Rethrow(const Task& t) const {
   if (t.state == TaskState::kFailed && t.exception) std::rethrow_exception(t.exception);
   if (t.state == TaskState::kCancelled) throw Cancelled();

@@ -58,6 +58,20 @@ struct TaskStatus {
   }
 };
 
+// Every task at one moment, for a progress bar or a jobs panel.
+struct EngineSummary {
+  int queued = 0;
+  int running = 0;
+  int done = 0;  // skipped ones included
+  int skipped = 0;
+  int failed = 0;
+  int cancelled = 0;
+  // Over all tasks: finished ones count 1, running ones their progress, queued ones 0.
+  double progress = 0.0;
+  std::string message;  // the latest progress message of a running task
+  int total() const { return queued + running + done + failed + cancelled; }
+};
+
 struct EngineOptions {
   int threads = 0;  // worker threads; 0: one per core
   // A task's progress reaches the observers at most this often (state changes always do).
@@ -89,6 +103,7 @@ class Engine {
 
   TaskStatus Status(task_t id) const;        // throws rivage::Error on an unknown id
   std::vector<TaskStatus> Statuses() const;  // every task, by id
+  EngineSummary Summary() const;
   int threads() const { return static_cast<int>(workers_.size()); }
 
   // Blocks until the task has finished. Rethrows the task's own exception when it failed,

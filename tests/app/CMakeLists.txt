@@ -2,9 +2,10 @@ rivage_add_test(cli_test
   SOURCES
     cli_info_test.cc
     cli_project_test.cc
+    engine_progress_test.cc
     interrupt_test.cc
     arg_parser_test.cc
-  LINK rivage_cli_lib rivage_util)
+  LINK rivage_cli_lib rivage_engine rivage_util)
 add_dependencies(cli_test rivage-cli)
 
 rivage_add_test(cli_align_test

@@ -125,12 +125,19 @@ TEST(Engine, CancelAllStopsRunningAndQueuedTasks) {
   engine.Add({"spin", [&](Feedback& f) { Spin(f, &started); }});
   for (int i = 0; i < 5; ++i) engine.Add({"queued", [&](Feedback&) { ++ran; }});
   WaitUntil(started);
+  EngineSummary summary = engine.Summary();
+  EXPECT_EQ(summary.running, 1);
+  EXPECT_EQ(summary.queued, 5);
+  EXPECT_DOUBLE_EQ(summary.progress, 0.0);
   const auto t0 = std::chrono::steady_clock::now();
   engine.CancelAll();
   EXPECT_THROW(engine.WaitAll(), Cancelled);
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(1));
   EXPECT_EQ(ran.load(), 0);
   for (const TaskStatus& s : engine.Statuses()) EXPECT_EQ(s.state, TaskState::kCancelled) << s.id;
+  summary = engine.Summary();
+  EXPECT_EQ(summary.cancelled, 6);
+  EXPECT_DOUBLE_EQ(summary.progress, 1.0);
 }
 
 TEST(Engine, SkipsWorkAlreadyDone) {
@@ -157,6 +164,11 @@ TEST(Engine, SkipsWorkAlreadyDone) {
   engine.WaitAll();
   EXPECT_EQ(ran.load(), 3);
   EXPECT_EQ(stored.size(), 5u);
+  const EngineSummary summary = engine.Summary();
+  EXPECT_EQ(summary.done, 5);
+  EXPECT_EQ(summary.skipped, 2);
+  EXPECT_EQ(summary.total(), 5);
+  EXPECT_DOUBLE_EQ(summary.progress, 1.0);
   for (int k = 0; k < 5; ++k) {
     const TaskStatus s = engine.Status(ids[k]);
     EXPECT_EQ(s.state, TaskState::kDone);
