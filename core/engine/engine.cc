@@ -49,7 +49,9 @@ struct Engine::Task {
   std::string error;
   std::exception_ptr exception;
   std::unique_ptr<Feedback> feedback;
-  int waiting_for = 0;  // dependencies not yet done
+  int waiting_for = 0;     // dependencies not yet done
+  bool announced = false;  // its "queued" status was delivered: it may start
+  bool delivered = false;  // its final status was delivered: Wait() may return
   std::vector<task_t> dependants;
   Clock::time_point start{};
   Clock::time_point end{};
@@ -147,7 +149,7 @@ task_t Engine::Add(TaskSpec spec) {
     t->feedback = std::make_unique<Feedback>(
         [this, t](double fraction, const std::string&) { OnProgress(t, fraction); });
     tasks_.emplace(id, std::move(task));
-    ++unfinished_;
+    ++undelivered_;
     changed.push_back(StatusLocked(*t));
     const Task* blocker = nullptr;
     for (task_t dep : t->spec.dependencies) {
@@ -164,13 +166,16 @@ task_t Engine::Add(TaskSpec spec) {
       FinishLocked(t, blocker->state, NotRunReason(*blocker), &changed);
     } else if (stopping_) {
       FinishLocked(t, TaskState::kCancelled, "cancelled", &changed);
-    } else if (t->waiting_for == 0) {
-      ready_.push_back(id);
-      std::push_heap(ready_.begin(), ready_.end(), std::greater<>());
     }
   }
-  work_cv_.notify_one();
-  Notify(changed);
+  // Observers hear "queued" before the task can start (and report "running").
+  Deliver(changed);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Task* t = tasks_.at(id).get();
+    t->announced = true;
+    if (t->state == TaskState::kQueued && t->waiting_for == 0) MakeReadyLocked(id);
+  }
   return id;
 }
 
@@ -181,22 +186,34 @@ std::string Engine::NotRunReason(const Task& task) {
          (task.state == TaskState::kFailed ? "failed: " + task.error : "was cancelled");
 }
 
+void Engine::MakeReadyLocked(task_t id) {
+  ready_.push_back(id);
+  std::push_heap(ready_.begin(), ready_.end(), std::greater<>());
+  work_cv_.notify_one();
+}
+
+void Engine::Deliver(const std::vector<TaskStatus>& changed) {
+  Notify(changed);
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const TaskStatus& status : changed) {
+    if (!status.finished()) continue;
+    tasks_.at(status.id)->delivered = true;
+    --undelivered_;
+  }
+  done_cv_.notify_all();
+}
+
 void Engine::FinishLocked(Task* task, TaskState state, const std::string& error,
                           std::vector<TaskStatus>* changed) {
   task->state = state;
   task->error = error;
   task->end = Clock::now();
-  --unfinished_;
   changed->push_back(StatusLocked(*task));
   for (task_t id : task->dependants) {
     Task& d = *tasks_.at(id);
     if (d.state != TaskState::kQueued) continue;
     if (state == TaskState::kDone) {
-      if (--d.waiting_for == 0) {
-        ready_.push_back(id);
-        std::push_heap(ready_.begin(), ready_.end(), std::greater<>());
-        work_cv_.notify_one();
-      }
+      if (--d.waiting_for == 0 && d.announced) MakeReadyLocked(id);
       continue;
     }
     FinishLocked(&d, state, NotRunReason(*task), changed);
@@ -261,7 +278,7 @@ void Engine::RunTask(Task* task) {
     task->exception = exception;
     FinishLocked(task, state, error, &changed);
   }
-  Notify(changed);
+  Deliver(changed);
 }
 
 void Engine::Cancel(task_t id) {
@@ -277,7 +294,7 @@ void Engine::Cancel(task_t id) {
       t->feedback->Cancel();
     }
   }
-  Notify(changed);
+  Deliver(changed);
 }
 
 void Engine::CancelAll() {
@@ -292,7 +309,7 @@ void Engine::CancelAll() {
       }
     }
   }
-  Notify(changed);
+  Deliver(changed);
 }
 
 TaskStatus Engine::Status(task_t id) const {
@@ -350,17 +367,14 @@ void Engine::Rethrow(const Task& t) const {
 void Engine::Wait(task_t id) {
   std::unique_lock<std::mutex> lock(mutex_);
   const Task& t = Find(id);
-  done_cv_.wait(lock, [&] {
-    return t.state == TaskState::kDone || t.state == TaskState::kFailed ||
-           t.state == TaskState::kCancelled;
-  });
+  done_cv_.wait(lock, [&] { return t.delivered; });
   if (t.state == TaskState::kDone) return;
   Rethrow(t);
 }
 
 void Engine::WaitAll() {
   std::unique_lock<std::mutex> lock(mutex_);
-  done_cv_.wait(lock, [&] { return unfinished_ == 0; });
+  done_cv_.wait(lock, [&] { return undelivered_ == 0; });
   const Task* cancelled = nullptr;
   for (const auto& [id, t] : tasks_) {
     // A task that failed on its own (not one that was not run because of it).
@@ -372,7 +386,7 @@ void Engine::WaitAll() {
 
 bool Engine::WaitIdle(double timeout_s) {
   std::unique_lock<std::mutex> lock(mutex_);
-  const auto idle = [&] { return unfinished_ == 0; };
+  const auto idle = [&] { return undelivered_ == 0; };
   if (timeout_s < 0) {
     done_cv_.wait(lock, idle);
     return true;

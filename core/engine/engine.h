@@ -111,7 +111,8 @@ class Engine {
   // the status's error) when a dependency failed. Do not call it from a task (it could wait
   // for itself).
   void Wait(task_t id);
-  // Blocks until every task has finished (tasks added meanwhile included), then throws as
+  // Blocks until every task has finished (tasks added meanwhile included) and the observers
+  // were told, then throws as
   // Wait() for the first failed task by id, else rivage::Cancelled if one was cancelled.
   void WaitAll();
   // Blocks until every task has finished or `timeout_s` passed (< 0: no limit); never throws.
@@ -135,6 +136,10 @@ class Engine {
   static std::string NotRunReason(const Task& task);
   Task& Find(task_t id) const;
   void Notify(const std::vector<TaskStatus>& changed);
+  // Notify(), then lets Wait() return for the tasks that finished: whoever waits sees every
+  // observer told first (a progress bar's last line, a GUI's final status).
+  void Deliver(const std::vector<TaskStatus>& changed);
+  void MakeReadyLocked(task_t id);
   void OnProgress(Task* task, double fraction);
   [[noreturn]] void Rethrow(const Task& task) const;
 
@@ -145,7 +150,7 @@ class Engine {
   std::map<task_t, std::unique_ptr<Task>> tasks_;
   std::vector<task_t> ready_;  // a min-heap of ids: first added, first run
   task_t next_id_ = 1;
-  int unfinished_ = 0;
+  int undelivered_ = 0;  // tasks whose final status the observers have not been given yet
   bool stopping_ = false;
   std::mutex observer_mutex_;
   std::map<int, Observer> observers_;

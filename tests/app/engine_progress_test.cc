@@ -23,9 +23,11 @@ TEST(EngineProgressBar, ShowsOverallProgressOfEveryTask) {
     engine.WaitAll();
   }
   const std::string out = ::testing::internal::GetCapturedStderr();
-  // stderr is not a terminal here: one line per tenth.
+  // stderr is not a terminal here: a line per tenth reached. How far the bar got before each
+  // task was added depends on the worker, but the end does not: every task done, the last
+  // message kept.
   EXPECT_NE(out.find("compare: 100% 4/4 pair 3"), std::string::npos) << out;
-  EXPECT_NE(out.find("compare:  50% 2/4"), std::string::npos) << out;
+  EXPECT_EQ(out.find("compare:   0% 0/1"), 0u) << out;
 }
 
 }  // namespace
