@@ -122,6 +122,13 @@ int RunRegister(int argc, char** argv) {
                  "1e-3");
   args.AddOption("patience", "K", "for K iterations in a row; 0 = every iteration, as the original",
                  "3");
+  args.AddFlag("multigrid",
+               "start each level's BP from its 2x2-grouped problem (the release's hierarchy), "
+               "not from zero messages: finds large displacements");
+  args.AddFlag("release-model",
+               "the original release's model: its descriptor, pyramid, window seeding, outside "
+               "cost, and --multigrid");
+  args.AddOption("grid-iterations", "N", "BP iterations of each grouped problem", "2");
   args.AddFlag("no-consistency", "skip the backward flow and the forward-backward check");
   args.AddFlag("bench",
                "also time OpenCV's DIS, Farneback and DeepFlow on the pair and print a table");
@@ -174,6 +181,9 @@ int RunRegister(int argc, char** argv) {
   options.tolerance = args.GetDouble("tolerance");
   options.patience = args.GetInt("patience");
   if (args.Flag("no-consistency")) options.consistency_threshold = 0;
+  if (args.Flag("multigrid")) options.multigrid = true;
+  if (args.Flag("release-model")) options.UseReleaseModel();
+  options.grid_iterations = args.GetInt("grid-iterations");
   options.Check();
   const std::string out = args.Get("out");
   CreateDirectories(out);

@@ -2,6 +2,7 @@ find_package(OpenMP REQUIRED)
 
 rivage_add_library(rivage_flow
   SOURCES
+    bicubic.cc
     bp_kernels_avx2.cc
     bp_kernels_avx512.cc
     bp_kernels_sse2.cc

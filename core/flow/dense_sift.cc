@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/flow/bicubic.h"
 #include "core/flow/bp_kernels.h"
 #include "core/flow/parallel.h"
 #include "core/util/error.h"
@@ -15,6 +16,116 @@ namespace {
 
 constexpr int kBins = 8;
 constexpr int kCells = 4;
+
+// The release's descriptor (SiftDescriptor::kRelease): the gradient of the colour channel with
+// the largest magnitude (5-tap derivative (1, −8, 0, 8, −1) / 12 on the image scaled to
+// [0, 1]), 8 orientation bands max(0, cos(θ − θ_k))⁹ · magnitude, pooled by the release's
+// cell filter (taps 0.25 at −cell and 1 at −cell+2 … +1 along each axis), sampled at offsets
+// −cell, 0, cell, 2·cell, then v / (‖v‖₂ + 0.01) · 255 truncated to bytes. Computed in double,
+// in the release's order of operations.
+SiftImage ReleaseDenseSift(const cv::Mat& image, const DenseSiftOptions& options, int threads) {
+  cv::Mat src = image;
+  if (options.blur_sigma > 0) {
+    // The demo's imfilter on uint8: in double, rounded half away from zero.
+    const cv::Mat k = cv::getGaussianKernel(options.blur_size, options.blur_sigma, CV_64F);
+    cv::Mat f;
+    image.convertTo(f, CV_64F);
+    cv::sepFilter2D(f, f, CV_64F, k, k, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+    src.create(image.size(), image.type());
+    const double* in = f.ptr<double>();
+    uint8_t* out = src.ptr<uint8_t>();
+    for (size_t i = 0; i < f.total() * f.channels(); ++i) {
+      out[i] = static_cast<uint8_t>(std::min(255.0, std::floor(in[i] + 0.5)));
+    }
+  }
+  const int w = src.cols, h = src.rows, nc = src.channels();
+  const size_t pixels = static_cast<size_t>(w) * h;
+  // Orientation bands, pixel-interleaved (8 per pixel).
+  std::vector<double> band(pixels * kBins);
+  const double tap[5] = {1.0 / 12, -8.0 / 12, 0.0 / 12, 8.0 / 12, -1.0 / 12};
+  double cosk[kBins], sink[kBins];
+  for (int k = 0; k < kBins; ++k) {
+    cosk[k] = std::cos(2 * CV_PI / kBins * k);
+    sink[k] = std::sin(2 * CV_PI / kBins * k);
+  }
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (int y = 0; y < h; ++y) {
+    const uint8_t* rows[5];
+    for (int t = 0; t < 5; ++t) rows[t] = src.ptr<uint8_t>(std::clamp(y + t - 2, 0, h - 1));
+    for (int x = 0; x < w; ++x) {
+      double best = 0, gx = 0, gy = 0;
+      // Channels in RGB order (the release reads RGB; OpenCV gives BGR): ties keep the first.
+      for (int ci = 0; ci < nc; ++ci) {
+        const int c = nc == 3 ? 2 - ci : ci;
+        double dx = 0, dy = 0;
+        for (int t = 0; t < 5; ++t) {
+          dx += rows[2][std::clamp(x + t - 2, 0, w - 1) * nc + c] / 255.0 * tap[t];
+        }
+        for (int t = 0; t < 5; ++t) dy += rows[t][x * nc + c] / 255.0 * tap[t];
+        const double mag = std::sqrt(dx * dx + dy * dy);
+        if (ci == 0 ? mag != 0 : mag > best) {
+          gx = dx / mag;
+          gy = dy / mag;
+        }
+        if (ci == 0 || mag > best) best = mag;
+      }
+      double* b = band.data() + (static_cast<size_t>(y) * w + x) * kBins;
+      for (int k = 0; k < kBins; ++k) {
+        b[k] = std::pow(std::max(gx * cosk[k] + gy * sink[k], 0.0), 9) * best;
+      }
+    }
+  }
+  // The cell filter along x, then along y.
+  const int cs = options.cell_size;
+  std::vector<std::pair<int, double>> cell = {{-cs, 0.25}};
+  for (int o = 2 - cs; o <= 1; ++o) cell.emplace_back(o, 1.0);
+  std::vector<double> pooled_x(band.size()), pooled(band.size());
+  auto pool = [&](const std::vector<double>& in, std::vector<double>* out, bool along_y) {
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        double acc[kBins] = {};
+        for (const auto& [o, weight] : cell) {
+          const int sx = along_y ? x : std::clamp(x + o, 0, w - 1);
+          const int sy = along_y ? std::clamp(y + o, 0, h - 1) : y;
+          const double* s = in.data() + (static_cast<size_t>(sy) * w + sx) * kBins;
+          for (int k = 0; k < kBins; ++k) acc[k] += s[k] * weight;
+        }
+        std::copy(acc, acc + kBins, out->data() + (static_cast<size_t>(y) * w + x) * kBins);
+      }
+    }
+  };
+  pool(band, &pooled_x, false);
+  pool(pooled_x, &pooled, true);
+
+  SiftImage sift;
+  sift.width = w;
+  sift.height = h;
+  sift.data.resize(pixels * SiftImage::kDims);
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (int y = 0; y < h; ++y) {
+    double v[SiftImage::kDims];
+    for (int x = 0; x < w; ++x) {
+      int k = 0;
+      for (int j = -1; j <= 2; ++j) {
+        const int cy = std::clamp(y + j * cs, 0, h - 1);
+        for (int i = -1; i <= 2; ++i) {
+          const int cx = std::clamp(x + i * cs, 0, w - 1);
+          const double* s = pooled.data() + (static_cast<size_t>(cy) * w + cx) * kBins;
+          for (int b = 0; b < kBins; ++b) v[k++] = s[b];
+        }
+      }
+      double norm2 = 0;
+      for (double e : v) norm2 += e * e;
+      const double scale = std::sqrt(norm2) + 0.01;
+      uint8_t* out = sift.at(x, y);
+      for (int d = 0; d < SiftImage::kDims; ++d) {
+        out[d] = static_cast<uint8_t>(std::min(v[d] / scale * 255, 255.0));
+      }
+    }
+  }
+  return sift;
+}
 
 }  // namespace
 
@@ -32,6 +143,8 @@ SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options
   RIVAGE_CHECK(image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3),
                "dense SIFT: expects an 8-bit gray or BGR image");
   const int threads = flow_internal::ResolveThreads(num_threads);
+  if (options.descriptor == SiftDescriptor::kRelease)
+    return ReleaseDenseSift(image, options, threads);
   cv::Mat gray;
   if (image.channels() == 3) {
     cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
@@ -159,6 +272,46 @@ SiftImage DownsampleSift(const SiftImage& in, int num_threads) {
 #pragma omp for schedule(static)
     for (int y = 0; y < out.height; ++y) DownsampleRow(in, k, y, col.data(), &out);
   }
+  return out;
+}
+
+// One pyramid step of the release (PyramidModel::kRelease): the 5×5 Gaussian (σ = 0.67,
+// replicated borders) on the byte descriptors, rounded to bytes, then imresize(·, 0.5,
+// 'bicubic') (bicubic.h): ceil(w/2) × ceil(h/2), sample o centred at input 2o + 0.5.
+SiftImage DownsampleSiftRelease(const SiftImage& in, int num_threads) {
+  RIVAGE_CHECK(!in.empty(), "SIFT pyramid: empty descriptor image");
+  const int threads = flow_internal::ResolveThreads(num_threads);
+  constexpr int kD = SiftImage::kDims;
+  double g[5], sum = 0;
+  for (int i = -2; i <= 2; ++i) sum += (g[i + 2] = std::exp(-(i * i) / (2 * 0.67 * 0.67)));
+  for (double& v : g) v /= sum;
+  const int w = in.width, h = in.height;
+  std::vector<uint8_t> smooth(in.data.size());
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    std::vector<double> col(static_cast<size_t>(w) * kD);
+#pragma omp for schedule(static)
+    for (int y = 0; y < h; ++y) {
+      std::fill(col.begin(), col.end(), 0.0);
+      for (int t = 0; t < 5; ++t) {
+        const uint8_t* s = in.at(0, std::clamp(y + t - 2, 0, h - 1));
+        for (size_t i = 0; i < col.size(); ++i) col[i] += g[t] * s[i];
+      }
+      uint8_t* o = smooth.data() + static_cast<size_t>(y) * w * kD;
+      for (int x = 0; x < w; ++x) {
+        for (int d = 0; d < kD; ++d) {
+          double acc = 0;
+          for (int t = 0; t < 5; ++t) acc += g[t] * col[std::clamp(x + t - 2, 0, w - 1) * kD + d];
+          o[x * kD + d] = static_cast<uint8_t>(std::min(255.0, std::floor(acc + 0.5)));
+        }
+      }
+    }
+  }
+  SiftImage out;
+  out.width = (w + 1) / 2;
+  out.height = (h + 1) / 2;
+  out.data.resize(static_cast<size_t>(out.width) * out.height * kD);
+  BicubicResize(smooth.data(), w, h, kD, out.width, out.height, 0.5, 0.5, out.data.data(), threads);
   return out;
 }
 

@@ -13,17 +13,29 @@
 
 namespace rivage {
 
+// Which dense SIFT (DenseSiftOptions::descriptor).
+enum class SiftDescriptor {
+  // The original release's (Liu et al.'s mexDenseSIFT), byte for byte: colour gradients (the
+  // channel of largest magnitude), cos⁹ orientation bands, its cell filter, v / (‖v‖ + 0.01).
+  kRelease,
+  // Rivage's first descriptor (until 2026-12-15): gray, central differences, linear orientation
+  // binning, triangular cells, Lowe's clipping at 0.2 with a contrast floor (norm_floor).
+  kLowe,
+};
+
 // Dense SIFT as in the SIFT Flow demo: one 128-D descriptor (4×4 cells × 8 orientations)
 // at every pixel, grid spacing 1.
 struct DenseSiftOptions {
+  SiftDescriptor descriptor = SiftDescriptor::kLowe;
   int cell_size = 3;  // pixels per cell side (the demo's value); a descriptor spans 4 cells
-  // Pre-blur before gradients (the demo: 7×7 Gaussian, σ = 1). It changes the energy scale
-  // a lot, so the energy defaults assume it. 0 disables.
+  // Pre-blur before gradients (the demo: 7×7 Gaussian, σ = 1; kRelease blurs the 8-bit image
+  // per channel and rounds, as the demo's imfilter). It changes the energy scale a lot, so the
+  // energy defaults assume it. 0 disables.
   double blur_sigma = 1.0;
   int blur_size = 7;
-  // Descriptors are L2-normalised, clipped at 0.2 and renormalised (Lowe's scheme), then
-  // scaled by 255 into bytes. Patches whose gradient norm is below this floor (flat water,
-  // sky) are divided by the floor instead, so noise is not blown up to full contrast.
+  // kLowe only: descriptors are L2-normalised, clipped at 0.2 and renormalised (Lowe's scheme),
+  // then scaled by 255 into bytes. Patches whose gradient norm is below this floor (flat
+  // water, sky) are divided by the floor instead, so noise is not blown up to full contrast.
   float norm_floor = 0.05f;
   void Check() const;
 };
@@ -48,8 +60,12 @@ SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options
                            int num_threads = 0);
 
 // One pyramid step on descriptors (as the original builds its pyramid on SIFT images):
-// a 5×5 Gaussian (σ = 0.67) then ×0.5 decimation; size becomes ceil(w/2) × ceil(h/2).
+// a 5×5 Gaussian (σ = 0.67) then ×0.5 decimation (coarse pixel x at fine 2x); size becomes
+// ceil(w/2) × ceil(h/2).
 SiftImage DownsampleSift(const SiftImage& sift, int num_threads = 0);
+// The release's step, byte for byte: the same Gaussian rounded to bytes, then MATLAB's
+// imresize(·, 0.5, 'bicubic') (bicubic.h): coarse pixel x centred at fine 2x + 0.5.
+SiftImage DownsampleSiftRelease(const SiftImage& sift, int num_threads = 0);
 
 // L1 distance between two descriptors: eight SSE2 SADs (x86-64 baseline), inline because the
 // data term calls it n² times per pixel.

@@ -66,6 +66,30 @@ class DualLayerSolver {
     ws_->bands.resize(threads_);
   }
 
+  // Starts from the messages of the 2×2-grouped problem (BpProblem::grids), solved in
+  // `coarse`: each pixel takes its group's messages; messages from beyond the image stay 0.
+  void StartFrom(const BpWorkspace& coarse, int cw) {
+    for (int layer = 0; layer < 2; ++layer) {
+      for (int d = 0; d < 4; ++d) {
+        const float* src = coarse.buffers[layer * 4 + d].data();
+        float* dst = msg_[layer][d]->data();
+        const size_t cp = static_cast<size_t>(cw) * ((h_ + 1) / 2);
+        for (int l = 0; l < n_; ++l) {
+          for (int y = 0; y < h_; ++y) {
+            const float* s = src + l * cp + static_cast<size_t>(y / 2) * cw;
+            float* o = dst + l * p_ + static_cast<size_t>(y) * w_;
+            for (int x = 0; x < w_; ++x) o[x] = s[x / 2];
+            if (d == kFromLeft) o[0] = 0.0f;
+            if (d == kFromRight) o[w_ - 1] = 0.0f;
+            if ((d == kFromUp && y == 0) || (d == kFromDown && y == h_ - 1)) {
+              std::fill_n(o, w_, 0.0f);
+            }
+          }
+        }
+      }
+    }
+  }
+
   BpSolution Solve(Feedback* stage, double begin, double end) {
     BpSolution best;
     best.energy = std::numeric_limits<double>::infinity();
@@ -261,6 +285,68 @@ class DualLayerSolver {
   std::vector<int> centre_t_[2];  // transposed, for the horizontal sweep
 };
 
+// The problem on 2×2 groups of pixels (BpProblem::grids) and the memory it points to.
+struct GroupedProblem {
+  BpProblem pb;
+  std::vector<uint16_t, HugePageAllocator<uint16_t>> cost;
+  std::vector<float> weight;
+  std::vector<int> centre_u, centre_v;
+};
+
+void GroupProblem(const BpProblem& f, GroupedProblem* g) {
+  const int w = (f.width + 1) / 2, h = (f.height + 1) / 2, n = f.num_labels();
+  const size_t plane = static_cast<size_t>(w) * h;
+  g->weight.assign(plane, 0.0f);
+  g->centre_u.assign(plane, 0);
+  g->centre_v.assign(plane, 0);
+  // children[p]: the fine pixels of group p (2, 3 or 4 of them at odd edges), -1 = none.
+  std::vector<long> children(plane * 4, -1);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const size_t p = static_cast<size_t>(y) * w + x;
+      int count = 0, su = 0, sv = 0;
+      for (int i = 0; i < 2; ++i) {
+        for (int j = 0; j < 2; ++j) {
+          const int fy = 2 * y + i, fx = 2 * x + j;
+          if (fy >= f.height || fx >= f.width) continue;
+          const size_t q = static_cast<size_t>(fy) * f.width + fx;
+          children[p * 4 + count] = static_cast<long>(q);
+          g->weight[p] += f.data_weight != nullptr ? f.data_weight[q] : 1.0f;
+          su += f.centre_u != nullptr ? f.centre_u[q] : 0;
+          sv += f.centre_v != nullptr ? f.centre_v[q] : 0;
+          ++count;
+        }
+      }
+      g->centre_u[p] = su / count;
+      g->centre_v[p] = sv / count;
+    }
+  }
+  const int nn = n * n;
+  g->cost.resize(plane * nn);
+  for (int k = 0; k < nn; ++k) {
+    uint16_t* out = g->cost.data() + static_cast<size_t>(k) * plane;
+    for (size_t p = 0; p < plane; ++p) {
+      float sum = 0.0f;
+      for (int c = 0; c < 4 && children[p * 4 + c] >= 0; ++c) {
+        sum += f.DataCost(static_cast<size_t>(children[p * 4 + c]), k);
+      }
+      out[p] = static_cast<uint16_t>(std::min(65535.0f, std::floor(sum / g->weight[p] + 0.5f)));
+    }
+  }
+  BpProblem& c = g->pb;
+  c = f;
+  c.width = w;
+  c.height = h;
+  c.data_cost = g->cost.data();
+  c.data_weight = g->weight.data();
+  c.data_cap = 0.0f;
+  c.centre_u = g->centre_u.data();
+  c.centre_v = g->centre_v.data();
+  c.eta = f.eta / 2;
+  c.iterations = f.grid_iterations;
+  c.grids = f.grids - 1;
+}
+
 }  // namespace
 
 BpSolution SolveDualLayerBp(const BpProblem& pb, Feedback* stage, double begin,
@@ -272,7 +358,17 @@ BpSolution SolveDualLayerBp(const BpProblem& pb, Feedback* stage, double begin,
   RIVAGE_CHECK(pb.alpha >= 0 && pb.truncation >= 0 && pb.eta >= 0,
                "dual-layer BP: alpha, d and eta must be >= 0");
   RIVAGE_CHECK(pb.data_cap >= 0, "dual-layer BP: the data cap must be >= 0");
+  RIVAGE_CHECK(pb.grids >= 0 && pb.grid_iterations >= 0,
+               "dual-layer BP: grids and grid_iterations must be >= 0");
   DualLayerSolver solver(pb, ws);
+  if (pb.grids > 0 && pb.width > 1 && pb.height > 1) {
+    GroupedProblem grouped;
+    GroupProblem(pb, &grouped);
+    BpWorkspace coarse;
+    // Cancellation only: the grouped solve's share of the time is small.
+    SolveDualLayerBp(grouped.pb, stage, begin, begin, &coarse);
+    solver.StartFrom(coarse, grouped.pb.width);
+  }
   return solver.Solve(stage, begin, end);
 }
 

@@ -43,6 +43,15 @@ struct BpProblem {
   // tolerance * |best|. patience <= 0 runs every iteration (the original's behaviour).
   double tolerance = 0.0;
   int patience = 0;
+  // Multigrid start (the release's "hierarchy", Liu et al. §3.2): when grids > 0, the same
+  // problem on 2×2-grouped pixels is solved first, for grid_iterations (itself started the same
+  // way from grids − 1 coarser grids), and its last messages, copied to the four pixels of each
+  // group, start this one. Without it BP settles near its zero start on large displacements.
+  // The grouped problem: D = the group's summed D (stored as its total data weight × the mean
+  // rounded to 16 bits), centre = the children's mean centre (truncated toward zero, as
+  // the release's integer division), η / 2, the same α and d.
+  int grids = 0;
+  int grid_iterations = 2;
   int num_threads = 0;  // 0 = all cores
   // Inner loops (bp_kernels.h): null picks AVX2 where the CPU has it, else SSE2. Both give
   // the same bits; tests set it to compare them.

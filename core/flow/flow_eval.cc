@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "core/util/error.h"
@@ -73,6 +74,31 @@ FlowErrorStats EvaluateAgainstFlow(const cv::Mat& flow, const cv::Mat& truth,
     }
   }
   return Summarise(&errors);
+}
+
+cv::Mat HomographyFlow(const cv::Matx33d& h, int width, int height, double scale_x,
+                       double scale_y) {
+  RIVAGE_CHECK(width > 0 && height > 0 && scale_x > 0 && scale_y > 0,
+               "homography flow: size and scales must be > 0");
+  const float unknown = std::numeric_limits<float>::quiet_NaN();
+  const double ow = width * scale_x, oh = height * scale_y;
+  cv::Mat flow(height, width, CV_32FC2);
+  for (int y = 0; y < height; ++y) {
+    cv::Vec2f* f = flow.ptr<cv::Vec2f>(y);
+    for (int x = 0; x < width; ++x) {
+      const double X = (x + 0.5) * scale_x - 0.5, Y = (y + 0.5) * scale_y - 0.5;
+      const double z = h(2, 0) * X + h(2, 1) * Y + h(2, 2);
+      const double X2 = (h(0, 0) * X + h(0, 1) * Y + h(0, 2)) / z;
+      const double Y2 = (h(1, 0) * X + h(1, 1) * Y + h(1, 2)) / z;
+      if (!(z > 0 && X2 >= 0 && X2 < ow && Y2 >= 0 && Y2 < oh)) {
+        f[x] = cv::Vec2f(unknown, unknown);
+        continue;
+      }
+      f[x] = cv::Vec2f(static_cast<float>((X2 + 0.5) / scale_x - 0.5 - x),
+                       static_cast<float>((Y2 + 0.5) / scale_y - 0.5 - y));
+    }
+  }
+  return flow;
 }
 
 }  // namespace rivage

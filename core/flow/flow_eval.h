@@ -1,6 +1,7 @@
 #pragma once
 
 #include <opencv2/core/mat.hpp>
+#include <opencv2/core/matx.hpp>
 
 namespace rivage {
 
@@ -21,5 +22,12 @@ FlowErrorStats EvaluateAgainstDisparity(const cv::Mat& flow, const cv::Mat& disp
 // CV_8U) restricts the scored pixels, e.g. to the shore.
 FlowErrorStats EvaluateAgainstFlow(const cv::Mat& flow, const cv::Mat& truth,
                                    const cv::Mat& valid = cv::Mat());
+
+// The true flow of a planar scene: h maps image-1 pixels to image-2 pixels at a resolution
+// `scale_x`, `scale_y` times the flow's (pixel centres aligned, as shared/checks/flow_eval.py
+// --homography scores graffiti's H1to3p.xml); CV_32FC2 of width × height, NaN (unknown) where
+// the match leaves image 2, which has the flow's size.
+cv::Mat HomographyFlow(const cv::Matx33d& h, int width, int height, double scale_x = 1.0,
+                       double scale_y = 1.0);
 
 }  // namespace rivage

@@ -20,6 +20,7 @@ SiftFlowOptions FlowOptions(const SceneMatchOptions& o) {
   f.alpha = o.alpha;
   f.truncation = o.truncation;
   f.eta = o.eta;
+  f.multigrid = o.multigrid;
   f.consistency_threshold = 0;
   f.num_threads = 1;
   return f;

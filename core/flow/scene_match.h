@@ -28,6 +28,9 @@ struct SceneMatchOptions {
   float alpha = 2.0f * 255.0f;
   float truncation = 40.0f * 255.0f;
   float eta = 0.005f * 255.0f;
+  // SIFT Flow's multigrid start (SiftFlowOptions::multigrid). Off: the score the coarse
+  // alignment was calibrated on.
+  bool multigrid = false;
   void Check() const;
 };
 

@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/flow/bicubic.h"
 #include "core/flow/bp_kernels.h"
 #include "core/flow/dual_layer_bp.h"
 #include "core/flow/flow_tools.h"
@@ -31,12 +32,46 @@ cv::Mat MaskWeights(const cv::Mat& mask, int width, int height, float mask_weigh
   return w;
 }
 
+// The cost of a match outside image 2, by the release's rule (its data term's histogram): 20,000
+// bins of width (max − min) / 20,000 over every in-image cost, a cost c in bin c / width (not
+// (c − min) / width); the first bin i where the cumulative share reaches 1/2 gives
+// max(i, 1) · width + min, truncated: about the median plus the minimum.
+uint16_t OutsideCost(const uint16_t* cost, size_t count) {
+  constexpr uint16_t kOutside = 0xffff;
+  std::vector<uint32_t> per_value(65536, 0);
+  for (size_t i = 0; i < count; ++i) ++per_value[cost[i]];
+  per_value[kOutside] = 0;
+  double total = 0;
+  int lo = -1, hi = 0;
+  for (int v = 0; v < kOutside; ++v) {
+    if (per_value[v] == 0) continue;
+    total += per_value[v];
+    if (lo < 0) lo = v;
+    hi = v;
+  }
+  if (lo < 0) return 0;
+  constexpr int kBins = 20000;
+  const double width = static_cast<double>(hi - lo) / kBins;
+  std::vector<double> bins(kBins, 0.0);
+  for (int v = lo; v <= hi; ++v) {
+    if (per_value[v] == 0) continue;
+    const int bin = width > 0 ? static_cast<int>(std::min(v / width, kBins - 1.0)) : kBins - 1;
+    bins[bin] += per_value[v];
+  }
+  double share = 0;
+  for (int i = 0; i < kBins; ++i) {
+    share += bins[i] / total;
+    if (share >= 0.5) return static_cast<uint16_t>(std::max(i, 1) * width + lo);
+  }
+  return static_cast<uint16_t>(hi);
+}
+
 // The integer part of D_p(l_u, l_v) = weight_p · min(‖a(p) − b(p + c_p + l − r)‖₁, cap), one
 // plane of pixels per label pair (dual_layer_bp.h); the weights and the cap are applied by
 // the solver. A match outside b costs the median in-image cost (the release's rule), so
 // borders neither attract nor repel.
 void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int>& cu,
-                   const std::vector<int>& cv, int radius, int threads,
+                   const std::vector<int>& cv, int radius, int threads, bool release_rule,
                    std::vector<uint16_t, HugePageAllocator<uint16_t>>* cost) {
   constexpr uint16_t kOutside = 0xffff;  // above any distance (128 · 255)
   const int w = a.width, h = a.height, n = 2 * radius + 1, nn = n * n;
@@ -70,19 +105,23 @@ void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int
       }
     }
   }
-  // Median of in-image costs from a regular sample (8k values estimate it well), taken in
-  // pixel-major order (pixel, then label pair).
-  std::vector<uint16_t> sample;
-  const size_t total = cost->size(), step = std::max<size_t>(1, total / 8192);
-  sample.reserve(total / step + 1);
-  for (size_t i = 0; i < total; i += step) {
-    const uint16_t c = out[(i % nn) * plane + i / nn];
-    if (c != kOutside) sample.push_back(c);
-  }
   uint16_t median = 0;
-  if (!sample.empty()) {
-    std::nth_element(sample.begin(), sample.begin() + sample.size() / 2, sample.end());
-    median = sample[sample.size() / 2];
+  if (release_rule) {
+    median = OutsideCost(out, cost->size());
+  } else {
+    // Median of in-image costs from a regular sample (8k values estimate it well), taken in
+    // pixel-major order (pixel, then label pair).
+    std::vector<uint16_t> sample;
+    const size_t total = cost->size(), step = std::max<size_t>(1, total / 8192);
+    sample.reserve(total / step + 1);
+    for (size_t i = 0; i < total; i += step) {
+      const uint16_t c = out[(i % nn) * plane + i / nn];
+      if (c != kOutside) sample.push_back(c);
+    }
+    if (!sample.empty()) {
+      std::nth_element(sample.begin(), sample.begin() + sample.size() / 2, sample.end());
+      median = sample[sample.size() / 2];
+    }
   }
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (int y = 0; y < h; ++y) {
@@ -121,6 +160,23 @@ void UpsampleCentres(const std::vector<int>& fu, const std::vector<int>& fv, int
       (*cu)[y * w + x] = static_cast<int>(std::lround(2.0f * lerp(fu)));
       (*cv)[y * w + x] = static_cast<int>(std::lround(2.0f * lerp(fv)));
     }
+  }
+}
+
+// Window centres at level k from the flow of level k+1 (PyramidModel::kRelease): twice the
+// coarser flow resized by imresize(·, [h w], 'bicubic'), rounded half away from zero.
+void UpsampleCentresRelease(const std::vector<int>& fu, const std::vector<int>& fv, int cw, int ch,
+                            int w, int h, std::vector<int>* cu, std::vector<int>* cv) {
+  const size_t n = static_cast<size_t>(w) * h;
+  std::vector<double> in(static_cast<size_t>(cw) * ch), out(n);
+  for (int layer = 0; layer < 2; ++layer) {
+    const std::vector<int>& f = layer == 0 ? fu : fv;
+    std::vector<int>* c = layer == 0 ? cu : cv;
+    std::copy(f.begin(), f.end(), in.begin());
+    BicubicResize(in.data(), cw, ch, w, h, static_cast<double>(w) / cw, static_cast<double>(h) / ch,
+                  out.data());
+    c->resize(n);
+    for (size_t p = 0; p < n; ++p) (*c)[p] = static_cast<int>(std::round(2 * out[p]));
   }
 }
 
@@ -188,6 +244,8 @@ void SiftFlowOptions::Check() const {
                "SIFT Flow: search radii must be in [0, 40]");
   RIVAGE_CHECK(top_iterations >= 0 && lower_iterations >= 0, "SIFT Flow: iterations must be >= 0");
   RIVAGE_CHECK(tolerance >= 0, "SIFT Flow: tolerance must be >= 0");
+  RIVAGE_CHECK(top_grids >= 0 && top_grids <= 8 && grid_iterations >= 0,
+               "SIFT Flow: top_grids must be in [0, 8] and grid_iterations >= 0");
   RIVAGE_CHECK(mask_weight > 0, "SIFT Flow: mask_weight must be > 0");
   RIVAGE_CHECK(consistency_threshold >= 0, "SIFT Flow: consistency_threshold must be >= 0");
 }
@@ -201,14 +259,16 @@ SiftPyramid BuildSiftPyramid(const cv::Mat& image, const SiftFlowOptions& option
     RIVAGE_CHECK(prev.width >= 4 && prev.height >= 4, "SIFT Flow: image too small for " +
                                                           std::to_string(options.pyramid_levels) +
                                                           " pyramid levels");
-    pyr.levels.push_back(DownsampleSift(prev, options.num_threads));
+    pyr.levels.push_back(options.pyramid == SiftPyramidModel::kRelease
+                             ? DownsampleSiftRelease(prev, options.num_threads)
+                             : DownsampleSift(prev, options.num_threads));
   }
   return pyr;
 }
 
 SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, const cv::Mat& mask,
-                                  const SiftFlowOptions& options, int first_level,
-                                  Feedback* stage, BpWorkspace* caller_workspace) {
+                                  const SiftFlowOptions& options, int first_level, Feedback* stage,
+                                  BpWorkspace* caller_workspace) {
   options.Check();
   const int levels = static_cast<int>(a.levels.size());
   RIVAGE_CHECK(levels >= 1 && b.levels.size() == a.levels.size(),
@@ -250,12 +310,14 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
     if (k == levels - 1) {
       cu.assign(static_cast<size_t>(w) * h, 0);
       cv.assign(static_cast<size_t>(w) * h, 0);
+    } else if (options.pyramid == SiftPyramidModel::kRelease) {
+      UpsampleCentresRelease(fu, fv, fw, fh, w, h, &cu, &cv);
     } else {
       UpsampleCentres(fu, fv, fw, fh, w, h, &cu, &cv);
     }
     const int radius = options.RadiusAt(k, levels);
     weights = MaskWeights(mask, w, h, options.mask_weight);
-    BuildDataCost(sa, sb, cu, cv, radius, threads, &cost);
+    BuildDataCost(sa, sb, cu, cv, radius, threads, options.release_outside_cost, &cost);
     if (stage != nullptr) stage->ThrowIfCancelled();
 
     pb = LevelProblem(options, w, h, radius, cost.data(), weights, cu.data(), cv.data(),
@@ -263,6 +325,8 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
     pb.iterations = k == levels - 1 ? options.top_iterations : options.lower_iterations;
     pb.tolerance = options.tolerance;
     pb.patience = options.patience;
+    pb.grids = options.GridsAt(k, levels);
+    pb.grid_iterations = options.grid_iterations;
     pb.num_threads = options.num_threads;
     const double level_work = std::pow(4.0, levels - 1 - k);
     const BpSolution sol = SolveDualLayerBp(pb, stage, work_done / work_total,
@@ -379,7 +443,8 @@ double SiftFlowEnergyOf(const SiftImage& a, const SiftImage& b, const cv::Mat& f
   const int r = options.RadiusAt(0, options.pyramid_levels);
   std::vector<uint16_t, HugePageAllocator<uint16_t>> cost;
   const cv::Mat weights = MaskWeights(mask, w, h, options.mask_weight);
-  BuildDataCost(a, b, cu, cv, r, flow_internal::ResolveThreads(options.num_threads), &cost);
+  BuildDataCost(a, b, cu, cv, r, flow_internal::ResolveThreads(options.num_threads),
+                options.release_outside_cost, &cost);
   std::fill(zero.begin(), zero.end(), r);
   const BpProblem pb =
       LevelProblem(options, w, h, r, cost.data(), weights, cu.data(), cv.data(), options.eta);

@@ -16,8 +16,22 @@ struct BpWorkspace;
 // SIFT Flow (Liu, Yuen & Torralba, TPAMI 2011) as tailored in the paper (§6.2, §6.3).
 // Defaults are those of the original release's demo; see docs/benchmarks.md for what they
 // cost and how accurate they are.
+// How the coarse-to-fine pyramid is made and how a level seeds the next one's windows.
+enum class SiftPyramidModel {
+  // The release's: DownsampleSiftRelease, and windows centred on round(2 · bicubic-resized
+  // coarser flow) (imresize, pixel centres aligned).
+  kRelease,
+  // Rivage's first (until 2026-12-15): DownsampleSift (Gaussian, decimation), windows centred
+  // on round(2 · bilinear flow at x / 2).
+  kDecimate,
+};
+
 struct SiftFlowOptions {
   DenseSiftOptions sift;
+  SiftPyramidModel pyramid = SiftPyramidModel::kDecimate;
+  // The cost of a match outside image 2: the release's exact rule (its data-term histogram,
+  // about the median plus the minimum in-image cost) instead of a sampled median.
+  bool release_outside_cost = false;
   int pyramid_levels = 4;             // coarse-to-fine levels, built on the descriptor images
   float alpha = 2.0f * 255.0f;        // smoothness slope α, per pixel of flow difference
   float truncation = 40.0f * 255.0f;  // smoothness cap d
@@ -34,6 +48,16 @@ struct SiftFlowOptions {
   // on the aloe pair these defaults cost +0.2 % energy, the same EPE, 40 % less time.
   double tolerance = 1e-3;
   int patience = 3;
+  // Multigrid start of each level's BP (the release's "hierarchy", BpProblem::grids): the
+  // level's problem on 2×2-grouped pixels is solved first and starts it, from top_grids
+  // nested groupings at the top level and levels − 1 − k at finer level k (1, 2, 3 for 4
+  // levels), each for grid_iterations. Without it BP misses large displacements (graffiti
+  // graf1 -> graf3: 38.5 % of the pixels within 3 px, with it 72.8 %, the release 62.2 %;
+  // docs/benchmarks.md). Off by default only so that energies calibrated on the previous
+  // default (compare's quality guess) hold until they are recalibrated: turn it on.
+  bool multigrid = false;
+  int top_grids = 2;
+  int grid_iterations = 2;
   // §6.2 shore bias: the data term at mask pixels is multiplied by this.
   float mask_weight = 1.5f;
   // Forward–backward check: a second flow from image 2 to image 1; a pixel is consistent when
@@ -41,10 +65,23 @@ struct SiftFlowOptions {
   float consistency_threshold = 1.0f;
   int num_threads = 0;  // 0 = all cores
 
+  // Everything above as the original release defines it: its descriptor, pyramid, window
+  // seeding, outside cost and multigrid start (docs/benchmarks.md measures each).
+  void UseReleaseModel() {
+    sift.descriptor = SiftDescriptor::kRelease;
+    pyramid = SiftPyramidModel::kRelease;
+    release_outside_cost = true;
+    multigrid = true;
+  }
   void Check() const;
   // Window radius at level k (0 = finest) of a `levels`-level pyramid.
   int RadiusAt(int level, int levels) const {
     return level == levels - 1 ? top_radius : lower_radius + level;
+  }
+  // Number of nested 2×2 groupings that start level k's BP (0 without multigrid).
+  int GridsAt(int level, int levels) const {
+    if (!multigrid) return 0;
+    return level == levels - 1 ? top_grids : levels - 1 - level;
   }
 };
 
@@ -87,8 +124,8 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
 // level's size. No consistency check here. workspace (optional): solver memory kept by the
 // caller across calls (loops over many pairs), one per thread.
 SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, const cv::Mat& mask,
-                                  const SiftFlowOptions& options, int first_level,
-                                  Feedback* stage, BpWorkspace* workspace = nullptr);
+                                  const SiftFlowOptions& options, int first_level, Feedback* stage,
+                                  BpWorkspace* workspace = nullptr);
 
 // The SIFT Flow energy of any integer flow (e.g. another method's, rounded) between two
 // descriptor images, with the options' parameters at level 0: lets baselines be compared on

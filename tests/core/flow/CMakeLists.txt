@@ -1,5 +1,6 @@
 rivage_add_test(rivage_flow_tests
   SOURCES
+    bicubic_test.cc
     dense_sift_test.cc
     dual_layer_bp_test.cc
     flicker_gif_test.cc
@@ -12,7 +13,7 @@ rivage_add_test(rivage_flow_tests
   LABELS flow)
 
 rivage_add_test(rivage_flow_aloe_test
-  SOURCES aloe_test.cc
+  SOURCES aloe_test.cc hard_pairs_test.cc release_model_test.cc
   LINK rivage_flow opencv_imgcodecs
   LABELS flow)
 

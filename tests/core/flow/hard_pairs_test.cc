@@ -1,0 +1,80 @@
+// Hard pairs with known truth: a planar scene under a large change of viewpoint (graffiti, from
+// Debian's opencv-doc) and photos warped by homographies (rotation, scale, perspective) under
+// other light. Floors: at least the original release's within-3-px on each pair (measured with
+// ../shared/reference/siftflow-original, docs/benchmarks.md).
+#include <gtest/gtest.h>
+#include <opencv2/core/persistence.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/flow/flow_eval.h"
+#include "core/flow/flow_tools.h"
+#include "core/flow/sift_flow.h"
+#include "core/util/file.h"
+#include "tests/core/flow/test_images.h"
+
+namespace rivage {
+namespace {
+
+const std::string kData = "/usr/share/doc/opencv-doc/examples/data/";
+
+FlowErrorStats Register(const cv::Mat& a, const cv::Mat& b, const cv::Mat& truth,
+                        const SiftFlowOptions& options) {
+  const SiftFlowResult r = ComputeSiftFlow(a, b, cv::Mat(), options);
+  return EvaluateAgainstFlow(r.flow, truth);
+}
+
+// With the multigrid start (SiftFlowOptions::multigrid), as the release runs.
+SiftFlowOptions ForwardOnly() {
+  SiftFlowOptions options;
+  options.consistency_threshold = 0;
+  options.multigrid = true;
+  return options;
+}
+
+TEST(HardPairs, GraffitiAsTheOriginalRelease) {
+  ASSERT_TRUE(FileExists(kData + "H1to3p.xml")) << "run scripts/install-deps.sh (opencv-doc)";
+  const cv::Mat a = ResizeArea(cv::imread(kData + "graf1.png"), 320, 240);
+  const cv::Mat b = ResizeArea(cv::imread(kData + "graf3.png"), 320, 240);
+  cv::Mat h;
+  cv::FileStorage(kData + "H1to3p.xml", cv::FileStorage::READ)["H13"] >> h;
+  ASSERT_FALSE(a.empty() || b.empty() || h.empty());
+  // H maps 800x640 pixels; the pair is registered at 320x240.
+  const cv::Mat truth = HomographyFlow(cv::Matx33d(h), 320, 240, 800.0 / 320, 640.0 / 240);
+  const FlowErrorStats s = Register(a, b, truth, ForwardOnly());
+  EXPECT_GT(s.pixels, 70000);
+  // The original release: median 2.26 px, 62.2 % within 3 px.
+  EXPECT_GE(s.within_3px, 0.70);
+  EXPECT_LE(s.median_epe, 2.0);
+  // Why: without the multigrid start, BP settles near its zero start (38 % before it came).
+  SiftFlowOptions plain = ForwardOnly();
+  plain.multigrid = false;
+  EXPECT_LT(Register(a, b, truth, plain).within_3px, 0.5);
+}
+
+struct WarpCase {
+  const char* image;
+  double degrees, scale, px, py, tx, gain, gamma, offset;
+  double original_within_3px;  // the release on the same pair
+};
+
+TEST(HardPairs, WarpedPhotosAsTheOriginalRelease) {
+  const WarpCase cases[] = {
+      {"building.jpg", -15, 0.85, 0, 6e-4, 0, 1.2, 0.8, -10, 0.657},
+      {"home.jpg", 20, 1.0, -5e-4, 0, 0, 0.7, 1.0, 30, 0.759},
+      {"aero1.jpg", 5, 1.3, 0, -5e-4, 10, 1.1, 1.3, 0, 0.949},
+  };
+  for (const WarpCase& c : cases) {
+    SCOPED_TRACE(c.image);
+    const cv::Mat a = ResizeArea(cv::imread(kData + c.image), 320, 240);
+    ASSERT_FALSE(a.empty());
+    const testing::WarpedPair pair =
+        testing::WarpPair(a, testing::ViewChange(160, 120, c.degrees, c.scale, c.px, c.py, c.tx),
+                          c.gain, c.gamma, c.offset);
+    const FlowErrorStats s = Register(pair.a, pair.b, pair.truth, ForwardOnly());
+    EXPECT_GT(s.pixels, 40000);
+    EXPECT_GE(s.within_3px, c.original_within_3px);
+  }
+}
+
+}  // namespace
+}  // namespace rivage
