@@ -115,7 +115,7 @@ int Main(int argc, char** argv) {
     p.points = points_by_seq[pa.seq];
     ShoreMaskOptions mask_options;
     mask_options.disc_radius_px = 28.0 * camera.width / 704.0;
-    mask_options.water_z = ta.water_level_z;
+    mask_options.landmarks.water_below_z = ta.water_level_z;
     p.mask = ShoreMaskFromLandmarks(p.points, {}, p.world_from_camera, camera, mask_options);
     const SiftFlowResult flow = ComputeSiftFlow(p.reference, target, p.mask, flow_options);
     p.warped = WarpByFlow(target, flow.flow);

@@ -51,7 +51,7 @@ SlamMap Banks(int landmarks, double shore_radius, uint32_t seed) {
   SlamMap m;
   for (int i = 0; i < landmarks; ++i) {
     const double phi = angle(rng), r = shore_radius + back(rng);
-    m.landmarks.push_back({i, {r * std::cos(phi), r * std::sin(phi), 1.0}, "shore"});
+    m.landmarks.push_back({i, {r * std::cos(phi), r * std::sin(phi), 1.0}, LandmarkClass::kShore});
   }
   return m;
 }

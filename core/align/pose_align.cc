@@ -35,7 +35,7 @@ std::vector<PoseFrame> SlamFrames(const Survey& survey, double step_s, const Ali
   const SlamMap map = ReadSlamMap(dir);
   std::unordered_map<int64_t, Eigen::Vector2d> shore;
   for (const SlamLandmarkRow& l : map.landmarks)
-    if (l.cls == "shore") shore[l.id] = l.point.head<2>();
+    if (l.cls == LandmarkClass::kShore) shore[l.id] = l.point.head<2>();
   std::map<seq_t, std::vector<int64_t>> seen;
   if (FileExists(JoinPath(dir, "tracks.csv"))) seen = ReadSlamObservations(dir);
   std::unordered_map<seq_t, size_t> index;

@@ -44,8 +44,8 @@ std::string RegistrationText(const PairRegistrationOptions& o) {
   std::string s = "offsets:";
   for (double t : o.local_search.offsets_s) s += G(t);
   s += "search:" + SiftFlowText(o.local_search.flow) + "flow:" + SiftFlowText(o.flow);
-  s += "mask:" + G(o.use_mask) + G(o.mask.disc_radius_px) + G(o.mask.water_z) +
-       G(o.mask.max_distance_m) + G(o.max_time_gap_s);
+  s += "mask:" + G(o.use_mask) + G(o.mask.disc_radius_px) + G(o.mask.landmarks.water_below_z) +
+       G(o.mask.landmarks.sky_distance_m) + G(o.mask.landmarks.sky_above_z) + G(o.max_time_gap_s);
   s += "quality:" + G(o.quality.precise_min_consistency) + G(o.quality.precise_max_energy) +
        G(o.quality.misaligned_max_consistency);
   return s;

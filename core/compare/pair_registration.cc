@@ -29,13 +29,6 @@ int FrameIndexOfSeq(const Survey& survey, seq_t seq) {
 
 bool Usable(const Frame& f) { return f.has_image() && (f.flags & kFlagCameraMoving) == 0; }
 
-LandmarkClass ClassOf(const std::string& name) {
-  if (name == "water") return LandmarkClass::kWater;
-  if (name == "sky") return LandmarkClass::kSky;
-  if (name == "shore") return LandmarkClass::kShore;
-  return LandmarkClass::kUnknown;
-}
-
 // SLAM frames farther apart than this in time are not interpolated between (a gap in the map).
 constexpr double kMaxSlamInterpolationGapS = 10.0;
 
@@ -142,7 +135,7 @@ cv::Mat ShoreMaskOfFrame(const Survey& survey, const Frame& frame, const SlamMap
   classes.reserve(slam->landmarks.size());
   for (const SlamLandmarkRow& l : slam->landmarks) {
     points.push_back(l.point);
-    classes.push_back(ClassOf(l.cls));
+    classes.push_back(l.cls);
   }
   return ShoreMaskFromLandmarks(points, classes, WorldFromCameraBySlam(survey, frame, slam),
                                 survey.camera, options);

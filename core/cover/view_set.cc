@@ -113,7 +113,7 @@ void RasteriseShore(const SurveyViews& views, const SlamMap* slam, const ViewSet
   int ix, iy;
   if (slam != nullptr) {
     for (const SlamLandmarkRow& l : slam->landmarks) {
-      if (l.cls != "shore") continue;
+      if (l.cls != LandmarkClass::kShore) continue;
       if (grid.Index(l.point.head<2>(), &ix, &iy)) ++(*count)[iy * grid.width() + ix];
     }
     return;

@@ -69,7 +69,7 @@ std::optional<SlamMap> LoadSlam(const Survey& survey, std::vector<Eigen::Vector3
   if (!HasSlamMap(dir)) return std::nullopt;
   SlamMap map = ReadSlamMap(dir);
   for (const SlamLandmarkRow& l : map.landmarks) {
-    if (l.cls == "shore") shore->push_back(l.point);
+    if (l.cls == LandmarkClass::kShore) shore->push_back(l.point);
   }
   return map;
 }

@@ -10,7 +10,7 @@ namespace rivage {
 
 void ShoreMaskOptions::Check() const {
   RIVAGE_CHECK(disc_radius_px > 0, "shore mask: disc_radius_px must be > 0");
-  RIVAGE_CHECK(max_distance_m > 0, "shore mask: max_distance_m must be > 0");
+  landmarks.Check();
 }
 
 cv::Mat ShoreMaskFromLandmarks(const std::vector<Eigen::Vector3d>& points_in_world,
@@ -26,13 +26,15 @@ cv::Mat ShoreMaskFromLandmarks(const std::vector<Eigen::Vector3d>& points_in_wor
   const Rigid3d camera_from_world = world_from_camera.Inverse();
   const int radius = static_cast<int>(std::lround(options.disc_radius_px));
   for (size_t i = 0; i < points_in_world.size(); ++i) {
-    if (!classes.empty() &&
-        (classes[i] == LandmarkClass::kWater || classes[i] == LandmarkClass::kSky))
-      continue;
     const Eigen::Vector3d& point_in_world = points_in_world[i];
-    if (point_in_world.z() < options.water_z) continue;
     const Eigen::Vector3d point_in_camera = camera_from_world * point_in_world;
-    if (point_in_camera.norm() > options.max_distance_m) continue;
+    // A class SLAM gave wins, but the rule also holds from this camera: a shore point
+    // farther than sky_distance_m from it is background here.
+    const LandmarkClass cls = classes.empty() ? LandmarkClass::kUnknown : classes[i];
+    if (cls != LandmarkClass::kUnknown && cls != LandmarkClass::kShore) continue;
+    if (ClassifyLandmark(point_in_world, point_in_camera.norm(), options.landmarks) !=
+        LandmarkClass::kShore)
+      continue;
     Eigen::Vector2d pixel;
     if (!camera.Project(point_in_camera, &pixel)) continue;
     if (!camera.InImage(pixel, -options.disc_radius_px)) continue;  // a disc may still overlap

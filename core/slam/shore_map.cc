@@ -14,14 +14,8 @@ int ClassifyLandmarks(const SlamOptions& options, SlamGraph* graph) {
       const BoatState& s = graph->states[obs.frame];
       nearest = std::min(nearest, (l.point - Eigen::Vector3d(s.pose[0], s.pose[1], s.pose[2])).norm());
     }
-    if (l.point.z() < -options.water_margin_m) {
-      l.cls = LandmarkClass::kWater;
-    } else if (nearest > options.sky_distance_m || l.point.z() > options.sky_height_m) {
-      l.cls = LandmarkClass::kSky;
-    } else {
-      l.cls = LandmarkClass::kShore;
-      ++shore;
-    }
+    l.cls = ClassifyLandmark(l.point, nearest, options.landmarks);
+    shore += l.cls == LandmarkClass::kShore;
   }
   return shore;
 }

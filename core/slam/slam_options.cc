@@ -44,7 +44,7 @@ void SlamOptions::Check() const {
                "slam: window_overlap must be in [0, window_frames)");
   RIVAGE_CHECK(window_iterations > 0 && global_iterations > 0, "slam: iteration counts must be positive");
   RIVAGE_CHECK(num_threads > 0, "slam: num_threads must be positive");
-  RIVAGE_CHECK(sky_distance_m > 0 && sky_height_m > 0 && water_margin_m >= 0, "slam: bad shore map thresholds");
+  landmarks.Check();
 }
 
 }  // namespace rivage

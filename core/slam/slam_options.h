@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "core/geometry/landmark_class.h"
+
 namespace rivage {
 
 // The visual front end of paper §5.1: Harris corners from a roughly uniform grid, tracked
@@ -123,11 +125,8 @@ struct SlamOptions {
   int global_iterations = 30;
   int num_threads = 2;
 
-  // Shore map (paper §6.2): below the water plane by more than this (m) is a reflection,
-  // farther than sky_distance_m from the camera or higher than sky_height_m is sky.
-  double water_margin_m = 0.3;
-  double sky_distance_m = 150.0;
-  double sky_height_m = 30.0;
+  // Shore map (paper §6.2): the landmark classes, by the rule the shore mask uses too.
+  LandmarkRule landmarks;
 
   void Check() const;
 };

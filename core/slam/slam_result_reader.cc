@@ -103,9 +103,12 @@ SlamMap ReadSlamMap(const std::string& slam_dir) {
     const auto it = c.find("class");
     if (it == c.end() || it->second >= static_cast<int>(f.size()))
       throw Error(landmarks + ":" + std::to_string(line) + ": missing 'class'");
-    l.cls = std::string(f[it->second]);
-    if (l.cls != "shore" && l.cls != "water" && l.cls != "sky")
-      throw Error(landmarks + ":" + std::to_string(line) + ": unknown class '" + l.cls + "'");
+    const std::string_view name = f[it->second];
+    const auto cls = LandmarkClassFromName(name);
+    if (!cls || *cls == LandmarkClass::kUnknown)
+      throw Error(landmarks + ":" + std::to_string(line) + ": unknown class '" + std::string(name) +
+                  "'");
+    l.cls = *cls;
     map.landmarks.push_back(std::move(l));
   });
   return map;

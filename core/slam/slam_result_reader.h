@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "core/geometry/landmark_class.h"
 #include "core/survey/frame.h"
 
 namespace rivage {
@@ -28,7 +29,7 @@ struct SlamPoseRow {
 struct SlamLandmarkRow {
   int64_t id = 0;
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
-  std::string cls;  // "shore", "water" or "sky"
+  LandmarkClass cls = LandmarkClass::kUnknown;  // shore, water or sky (SLAM's rule)
 };
 
 struct SlamMap {

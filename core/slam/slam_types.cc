@@ -28,13 +28,4 @@ const char* LandmarkStatusName(LandmarkStatus status) {
   return "unknown";
 }
 
-const char* LandmarkClassName(LandmarkClass cls) {
-  switch (cls) {
-    case LandmarkClass::kShore: return "shore";
-    case LandmarkClass::kWater: return "water";
-    case LandmarkClass::kSky: return "sky";
-  }
-  return "unknown";
-}
-
 }  // namespace rivage

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "core/geometry/landmark_class.h"
 #include "core/geometry/rigid3.h"
 #include "core/survey/frame.h"
 
@@ -67,8 +68,6 @@ enum class LandmarkStatus {
 };
 const char* LandmarkStatusName(LandmarkStatus status);
 
-enum class LandmarkClass { kShore = 0, kWater, kSky };
-const char* LandmarkClassName(LandmarkClass cls);
 
 struct Landmark {
   track_t id = 0;

@@ -43,9 +43,9 @@ vtkSmartPointer<vtkActor> LandmarkActor(const SlamMap& slam) {
   for (const SlamLandmarkRow& l : slam.landmarks) {
     const vtkIdType id = pts->InsertNextPoint(l.point.x(), l.point.y(), 0.05);
     verts->InsertNextCell(1, &id);
-    const unsigned char* c = l.cls == "shore"   ? kShoreColour
-                             : l.cls == "water" ? kWaterColour
-                                                : kSkyColour;
+    const unsigned char* c = l.cls == LandmarkClass::kShore   ? kShoreColour
+                             : l.cls == LandmarkClass::kWater ? kWaterColour
+                                                              : kSkyColour;
     colours->InsertNextTypedTuple(c);
   }
   vtkNew<vtkPolyData> poly;

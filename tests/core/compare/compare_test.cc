@@ -168,8 +168,8 @@ TEST(ShoreMask, SlamPoseInterpolatedAndMaskDrawn) {
   // Boat yaw 0 (east), camera to starboard: it looks south. A shore point 20 m south of the
   // camera is drawn; a water point beside it is not.
   SlamLandmarkRow shore, water;
-  shore.point = {1, -20, 0.5}, shore.cls = "shore";
-  water.point = {1, -20, 0.5}, water.cls = "water";
+  shore.point = {1, -20, 0.5}, shore.cls = LandmarkClass::kShore;
+  water.point = {1, -20, 0.5}, water.cls = LandmarkClass::kWater;
   map.landmarks = {water};
   EXPECT_EQ(cv::countNonZero(ShoreMaskOfFrame(s, f, &map, {})), 0);
   map.landmarks = {shore, water};

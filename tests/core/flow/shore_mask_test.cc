@@ -65,5 +65,26 @@ TEST(ShoreMask, ChecksItsInput) {
   EXPECT_EQ(cv::countNonZero(mask), 0);
 }
 
+TEST(ShoreMask, AppliesTheOneLandmarkRuleFromThisCamera) {
+  const Rig rig;  // the camera at z = 1
+  // SLAM's rule: the bank just above z = -0.3 is shore, below it water; from this camera a
+  // shore point beyond 150 m is background, whatever SLAM said.
+  const auto drawn = [&](const Eigen::Vector3d& p, LandmarkClass cls) {
+    return cv::countNonZero(ShoreMaskFromLandmarks({p}, {cls}, rig.world_from_camera, rig.camera,
+                                                   ShoreMaskOptions())) > 0;
+  };
+  EXPECT_TRUE(drawn({30, 0, -0.2}, LandmarkClass::kUnknown));
+  EXPECT_FALSE(drawn({30, 0, -0.4}, LandmarkClass::kUnknown));
+  EXPECT_FALSE(drawn({30, 0, -0.4}, LandmarkClass::kShore));
+  EXPECT_TRUE(drawn({140, 0, 1}, LandmarkClass::kShore));
+  EXPECT_FALSE(drawn({160, 0, 1}, LandmarkClass::kShore));
+  EXPECT_FALSE(drawn({30, 0, 1}, LandmarkClass::kSky));
+  ShoreMaskOptions level;
+  level.landmarks.water_below_z = -0.9;  // the simulator's true water level
+  EXPECT_GT(cv::countNonZero(ShoreMaskFromLandmarks({{30, 0, -0.4}}, {}, rig.world_from_camera,
+                                                    rig.camera, level)),
+            0);
+}
+
 }  // namespace
 }  // namespace rivage

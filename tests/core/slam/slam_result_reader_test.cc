@@ -43,7 +43,7 @@ TEST(SlamResultReader, ReadsPosesAndLandmarks) {
   EXPECT_DOUBLE_EQ(map.poses[1].yaw, 1.5);
   ASSERT_EQ(map.landmarks.size(), 3u);
   EXPECT_EQ(map.landmarks[1].id, 7);
-  EXPECT_EQ(map.landmarks[1].cls, "water");
+  EXPECT_EQ(map.landmarks[1].cls, LandmarkClass::kWater);
   EXPECT_TRUE(std::isnan(map.poses[2].reproj_after_px));  // a frame seeing no landmark
   // Means over observations: (30*20 + 10*12) / 40 and (30*1 + 10*3) / 40.
   EXPECT_DOUBLE_EQ(map.MeanReprojectionBefore(), 18.0);
