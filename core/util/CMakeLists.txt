@@ -1,5 +1,6 @@
 rivage_add_library(rivage_util
   SOURCES
+    atomic_output.cc
     diagnostics.cc
     feedback.cc
     file.cc

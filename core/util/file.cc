@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/util/atomic_output.h"
 #include "core/util/error.h"
 
 namespace rivage {
@@ -21,17 +22,7 @@ std::string ReadTextFile(const std::string& path) {
 }
 
 void WriteTextFile(const std::string& path, const std::string& contents) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path + ": cannot write: " + std::strerror(errno));
-    out << contents;
-    out.flush();
-    if (!out) throw Error(path + ": write error");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw Error(path + ": cannot replace: " + ec.message());
+  WriteFileAtomically(path, contents);
 }
 
 bool FileExists(const std::string& path) {

@@ -1,5 +1,6 @@
 rivage_add_test(util_test
   SOURCES
+    atomic_output_test.cc
     feedback_test.cc
     json_writer_test.cc
     staged_dir_test.cc

@@ -1,0 +1,247 @@
+#include "core/util/atomic_output.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#include "core/util/error.h"
+#include "core/util/file.h"
+
+namespace rivage {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::atomic<int> temp_counter{0};
+
+std::string ErrnoText() { return std::strerror(errno); }
+
+// "a/b/c" -> {"a/b", "c"}; "c" -> {".", "c"}. Trailing slashes are ignored.
+void SplitPath(std::string path, std::string* dir, std::string* name) {
+  while (path.size() > 1 && path.back() == '/') path.pop_back();
+  const size_t slash = path.rfind('/');
+  if (slash == std::string::npos) {
+    *dir = ".";
+    *name = path;
+  } else {
+    *dir = slash == 0 ? "/" : path.substr(0, slash);
+    *name = path.substr(slash + 1);
+  }
+}
+
+// A name in the same folder (so the rename is atomic), hidden, unique in this process and
+// across processes, ending with the final name (so writers that go by the extension work).
+std::string TempSibling(const std::string& path, const char* kind) {
+  std::string dir, name;
+  SplitPath(path, &dir, &name);
+  return JoinPath(dir, "." + std::string(kind) + "-" + std::to_string(::getpid()) + "-" +
+                           std::to_string(temp_counter++) + "-" + name);
+}
+
+void SyncPath(const std::string& path, bool directory) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | (directory ? O_DIRECTORY : 0));
+  if (fd < 0) throw Error(path + ": cannot open to sync: " + ErrnoText());
+  const int rc = ::fsync(fd);
+  const int saved = errno;
+  ::close(fd);
+  // Some file systems cannot sync a folder (EINVAL); the data itself was synced.
+  if (rc != 0 && !(directory && saved == EINVAL)) {
+    errno = saved;
+    throw Error(path + ": cannot sync: " + ErrnoText());
+  }
+}
+
+std::string ParentOf(const std::string& path) {
+  std::string dir, name;
+  SplitPath(path, &dir, &name);
+  return dir;
+}
+
+bool IsProcessAlive(long pid) { return pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM); }
+
+}  // namespace
+
+void WriteFileAtomically(const std::string& path, std::string_view contents) {
+  const std::string temp = TempSibling(path, "tmp");
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error(path + ": cannot write: " + ErrnoText());
+  auto fail = [&](const std::string& what) {
+    const std::string message = path + ": " + what + ": " + ErrnoText();
+    ::close(fd);
+    ::unlink(temp.c_str());
+    throw Error(message);
+  };
+  size_t done = 0;
+  while (done < contents.size()) {
+    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) fail("write error");
+    done += static_cast<size_t>(n);
+  }
+  if (::fsync(fd) != 0) fail("cannot sync");
+  if (::close(fd) != 0) {
+    const std::string message = path + ": write error: " + ErrnoText();
+    ::unlink(temp.c_str());
+    throw Error(message);
+  }
+  if (::rename(temp.c_str(), path.c_str()) != 0) {
+    const std::string message = path + ": cannot replace: " + ErrnoText();
+    ::unlink(temp.c_str());
+    throw Error(message);
+  }
+  SyncPath(ParentOf(path), true);
+}
+
+AtomicFile::AtomicFile(std::string path)
+    : path_(std::move(path)), temp_path_(TempSibling(path_, "tmp")) {}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) ::unlink(temp_path_.c_str());
+}
+
+void AtomicFile::Commit() {
+  if (!FileExists(temp_path_)) throw Error(path_ + ": was not written");
+  SyncPath(temp_path_, false);
+  if (::rename(temp_path_.c_str(), path_.c_str()) != 0)
+    throw Error(path_ + ": cannot replace: " + ErrnoText());
+  committed_ = true;
+  SyncPath(ParentOf(path_), true);
+}
+
+std::string OutputFolderCreator(const std::string& dir) {
+  const std::string marker = JoinPath(dir, kOutputCompleteMarker);
+  if (!FileExists(marker)) return {};
+  std::string text;
+  try {
+    text = ReadTextFile(marker);
+  } catch (const Error&) {
+    return {};
+  }
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  return text;
+}
+
+OutputFolder::OutputFolder(std::string path, std::string command, bool replace)
+    : command_(std::move(command)) {
+  std::string parent, name;
+  SplitPath(path, &parent, &name);
+  if (name.empty() || name == "." || name == ".." || name == "/")
+    throw Error("output folder '" + path + "': give a folder name, not '" + name + "'");
+  path_ = JoinPath(parent, name);
+
+  struct stat st;
+  if (::lstat(path_.c_str(), &st) == 0) {
+    if (!S_ISDIR(st.st_mode)) throw Error(path_ + ": exists and is not a folder");
+    std::error_code ec;
+    const bool empty = fs::is_empty(path_, ec);
+    if (ec) throw Error(path_ + ": cannot read: " + ec.message());
+    if (!empty && !replace && OutputFolderCreator(path_) != command_) {
+      throw Error(path_ + ": holds files that " + command_ +
+                  " did not write; not replacing them (--force replaces the whole folder)");
+    }
+  } else if (errno != ENOENT) {
+    throw Error(path_ + ": " + ErrnoText());
+  }
+
+  // Create the missing parents, remembering them so that a failure removes them again.
+  std::vector<std::string> missing;
+  for (std::string p = parent; !p.empty() && p != "/" && p != ".";) {
+    if (::lstat(p.c_str(), &st) == 0) {
+      if (!S_ISDIR(st.st_mode)) throw Error(p + ": exists and is not a folder");
+      break;
+    }
+    missing.push_back(p);
+    const std::string up = ParentOf(p);
+    if (up == p) break;
+    p = up;
+  }
+  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    if (::mkdir(it->c_str(), 0755) != 0 && errno != EEXIST) {
+      const std::string message = *it + ": cannot create folder: " + ErrnoText();
+      Abort();
+      throw Error(message);
+    }
+    created_parents_.insert(created_parents_.begin(), *it);
+  }
+
+  // Staging folders of processes that died (kill -9, power cut) are garbage.
+  const std::string prefix = "." + name + ".partial-";
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(parent, ec)) {
+    const std::string entry_name = entry.path().filename().string();
+    if (entry_name.compare(0, prefix.size(), prefix) != 0) continue;
+    const long pid = std::atol(entry_name.c_str() + prefix.size());
+    if (!IsProcessAlive(pid)) fs::remove_all(entry.path(), ec);
+  }
+
+  staging_ =
+      JoinPath(parent, prefix + std::to_string(::getpid()) + "-" + std::to_string(temp_counter++));
+  if (::mkdir(staging_.c_str(), 0755) != 0) {
+    const std::string message = path_ + ": cannot create a folder beside it: " + ErrnoText();
+    staging_.clear();
+    Abort();
+    throw Error(message);
+  }
+}
+
+OutputFolder::~OutputFolder() {
+  if (!committed_) Abort();
+}
+
+std::string OutputFolder::File(const std::string& name) const { return JoinPath(staging_, name); }
+
+void OutputFolder::Commit() {
+  if (committed_) throw Error(path_ + ": committed twice");
+  WriteFileAtomically(File(kOutputCompleteMarker), command_ + "\n");
+  // One syncfs for every file written below staging (hundreds of images for a survey).
+  const int fd = ::open(staging_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0 || ::syncfs(fd) != 0) {
+    const std::string message = path_ + ": cannot sync the outputs: " + ErrnoText();
+    if (fd >= 0) ::close(fd);
+    throw Error(message);
+  }
+  ::close(fd);
+
+  struct stat st;
+  if (::lstat(path_.c_str(), &st) == 0) {
+    // Swap both names in one step: a reader sees the old output or the new, never neither.
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, path_.c_str(), RENAME_EXCHANGE) != 0) {
+      if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP)
+        throw Error(path_ + ": cannot replace: " + ErrnoText());
+      // A file system without the exchange: move the old one aside first.
+      const std::string old = staging_ + ".old";
+      if (::rename(path_.c_str(), old.c_str()) != 0)
+        throw Error(path_ + ": cannot replace: " + ErrnoText());
+      if (::rename(staging_.c_str(), path_.c_str()) != 0) {
+        const std::string message = path_ + ": cannot replace: " + ErrnoText();
+        ::rename(old.c_str(), path_.c_str());
+        throw Error(message);
+      }
+      std::error_code ec;
+      fs::remove_all(old, ec);
+    }
+    committed_ = true;
+    std::error_code ec;
+    fs::remove_all(staging_, ec);  // now the previous output
+  } else {
+    if (::rename(staging_.c_str(), path_.c_str()) != 0)
+      throw Error(path_ + ": cannot create: " + ErrnoText());
+    committed_ = true;
+  }
+  SyncPath(ParentOf(path_), true);
+}
+
+void OutputFolder::Abort() noexcept {
+  std::error_code ec;
+  if (!staging_.empty()) fs::remove_all(staging_, ec);
+  for (const std::string& p : created_parents_) ::rmdir(p.c_str());  // only when empty
+}
+
+}  // namespace rivage
