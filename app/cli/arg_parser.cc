@@ -1,7 +1,10 @@
 #include "app/cli/arg_parser.h"
 
+#include <cmath>
 #include <cstdio>
 #include <exception>
+
+#include "app/cli/interrupt.h"
 
 #include "core/util/error.h"
 #include "core/util/text.h"
@@ -114,18 +117,38 @@ std::string ArgParser::Get(const std::string& name) const {
   return {};
 }
 
-double ArgParser::GetDouble(const std::string& name) const {
+double ArgParser::GetDouble(const std::string& name, double min, double max) const {
   const std::string text = Get(name);
   const auto v = ParseDouble(text);
-  if (!v) throw Error("option --" + name + ": '" + text + "' is not a number");
+  if (!v || !std::isfinite(*v))
+    throw UsageError("option --" + name + ": '" + text + "' is not a number");
+  if (*v < min || *v > max) {
+    throw UsageError(StringPrintf("option --%s: %s is out of range [%g, %g]", name.c_str(),
+                                  text.c_str(), min, max));
+  }
   return *v;
 }
 
-int ArgParser::GetInt(const std::string& name) const {
+long long ArgParser::GetInt64(const std::string& name, long long min, long long max) const {
   const std::string text = Get(name);
   const auto v = ParseInteger(text);
-  if (!v) throw Error("option --" + name + ": '" + text + "' is not an integer");
-  return static_cast<int>(*v);
+  if (!v) {
+    // from_chars refuses values beyond 64 bits too: say so rather than "not an integer".
+    const auto d = ParseDouble(text);
+    const bool integral = d && std::isfinite(*d) && std::floor(*d) == *d;
+    throw UsageError("option --" + name + ": '" + text + "' is " +
+                     (integral ? StringPrintf("out of range [%lld, %lld]", min, max)
+                               : std::string("not an integer")));
+  }
+  if (*v < min || *v > max) {
+    throw UsageError(StringPrintf("option --%s: %s is out of range [%lld, %lld]", name.c_str(),
+                                  text.c_str(), min, max));
+  }
+  return *v;
+}
+
+int ArgParser::GetInt(const std::string& name, int min, int max) const {
+  return static_cast<int>(GetInt64(name, min, max));
 }
 
 int HandleParse(ArgParser& parser, int argc, char** argv) {
@@ -139,8 +162,12 @@ int HandleParse(ArgParser& parser, int argc, char** argv) {
 }
 
 int RunGuarded(const char* name, int (*run)(int, char**), int argc, char** argv) {
+  InstallInterruptHandlers();
   try {
     return run(argc, argv);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "rivage-cli %s: %s (see rivage-cli %s --help)\n", name, e.what(), name);
+    return kExitUsage;
   } catch (const Cancelled&) {
     std::fprintf(stderr, "rivage-cli %s: cancelled\n", name);
     return kExitCancelled;

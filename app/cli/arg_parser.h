@@ -1,10 +1,19 @@
 #pragma once
 
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "core/util/error.h"
+
 namespace rivage::cli {
+
+// A bad value on the command line (exit code kExitUsage, not kExitFailure).
+class UsageError : public Error {
+ public:
+  explicit UsageError(const std::string& message) : Error(message) {}
+};
 
 // A small declarative command-line parser: declare flags and options, then Parse().
 // Unknown options and missing values are usage errors (exit code kExitUsage).
@@ -29,9 +38,13 @@ class ArgParser {
   bool Flag(const std::string& name) const;
   bool Has(const std::string& name) const;
   std::string Get(const std::string& name) const;
-  // Parses the option as a number; a malformed value throws rivage::Error naming the option.
-  double GetDouble(const std::string& name) const;
-  int GetInt(const std::string& name) const;
+  // Parse the option as a number in [min, max]: a malformed, non-finite or out-of-range value
+  // throws UsageError naming the option and the range (never a silent wrap modulo 2^32).
+  double GetDouble(const std::string& name, double min = std::numeric_limits<double>::lowest(),
+                   double max = std::numeric_limits<double>::max()) const;
+  int GetInt(const std::string& name, int min = std::numeric_limits<int>::min(),
+             int max = std::numeric_limits<int>::max()) const;
+  long long GetInt64(const std::string& name, long long min, long long max) const;
   const std::vector<std::string>& positional() const { return positional_values_; }
 
  private:
@@ -65,11 +78,24 @@ inline constexpr int kExitUsage = 2;          // bad command line
 inline constexpr int kExitFailure = 3;        // could not do the work (unreadable input, ...)
 inline constexpr int kExitCancelled = 4;
 
+// Checks options filled from the command line: their Check()'s rivage::Error is a usage error.
+template <typename Options>
+void CheckOptions(const Options& options) {
+  try {
+    options.Check();
+  } catch (const UsageError&) {
+    throw;
+  } catch (const Error& e) {
+    throw UsageError(e.what());
+  }
+}
+
 // Standard handling of Parse(): prints help or the usage error; returns -1 to continue.
 int HandleParse(ArgParser& parser, int argc, char** argv);
 
 // Runs one subcommand, turning its exceptions into a message on stderr and an exit code
-// (Cancelled: kExitCancelled, any other: kExitFailure).
+// (Cancelled: kExitCancelled, UsageError: kExitUsage, any other: kExitFailure). Installs the
+// SIGINT/SIGTERM handlers first (app/cli/interrupt.h).
 int RunGuarded(const char* name, int (*run)(int, char**), int argc, char** argv);
 
 }  // namespace rivage::cli

@@ -23,7 +23,22 @@ void OnSignal(int) {
   (void)!write(g_pipe[1], &byte, 1);
 }
 
+void ExitCancelled(int) {
+  static const char kMessage[] = "\nrivage-cli: cancelled\n";
+  (void)!write(STDERR_FILENO, kMessage, sizeof(kMessage) - 1);
+  _exit(kExitCancelled);
+}
+
 }  // namespace
+
+void InstallInterruptHandlers() {
+  struct sigaction action = {};
+  action.sa_handler = ExitCancelled;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  signal(SIGXFSZ, SIG_IGN);
+}
 
 InterruptGuard::InterruptGuard(std::function<void()> on_interrupt)
     : on_interrupt_(std::move(on_interrupt)) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "app/cli/arg_parser.h"
 #include "app/cli/child_program.h"
@@ -17,22 +18,23 @@ namespace {
 // place (as git runs its subcommands): Ceres, OpenCV's video module (slam), Qt and QCustomPlot
 // (align-eval's plots) and their dependencies then load only for them instead of at every
 // start of rivage-cli, where they cost a registration ~15 ms.
-int RunSiblingProgram(int argc, char** argv) {
-  // argv[-1] is the subcommand ("slam"): the program is rivage-cli-slam, and that becomes
-  // its name.
-  std::string program = rivage::cli::SiblingProgram(std::string("rivage-cli-") + argv[-1]);
-  argv[-1] = program.data();
-  execv(program.c_str(), argv - 1);
+int RunSiblingProgram(const char* command, int argc, char** argv) {
+  // A fresh argument vector: the program's name, then the arguments after the subcommand.
+  std::string program = rivage::cli::SiblingProgram(std::string("rivage-cli-") + command);
+  std::vector<char*> args;
+  args.push_back(program.data());
+  for (int i = 0; i < argc; ++i) args.push_back(argv[i]);
+  args.push_back(nullptr);
+  execv(program.c_str(), args.data());
   std::fprintf(stderr, "rivage-cli: error: cannot run %s: %s\n", program.c_str(),
                std::strerror(errno));
-  (void)argc;
   return rivage::cli::kExitFailure;
 }
 
 struct Command {
   const char* name;
   const char* summary;
-  int (*run)(int, char**);
+  int (*run)(int, char**);  // null: the program rivage-cli-NAME beside this one
 };
 
 constexpr Command kCommands[] = {
@@ -49,11 +51,11 @@ constexpr Command kCommands[] = {
     {"truth-flow", "write the true dense correspondence between two simulated frames (.flo)",
      rivage::cli::RunTruthFlow},
     {"slam", "visual SLAM over a survey: optimised poses, landmarks, shore map, report",
-     RunSiblingProgram},
+     nullptr},  // rivage-cli-slam
     {"align", "coarse alignment of two surveys: the frame of B for each frame of A",
      rivage::cli::RunAlign},
     {"align-eval", "run the alignment methods against a reference; Fig. 9-12 plots and tables",
-     RunSiblingProgram},
+     nullptr},  // rivage-cli-align-eval
     {"viewset", "select the minimum view set of two aligned surveys (pairs covering the shore)",
      rivage::cli::RunViewSet},
     {"label", "store alignment-quality labels read from stdin, each committed on its own",
@@ -73,7 +75,7 @@ void PrintHelp() {
       "commands:\n");
   for (const Command& c : kCommands) std::printf("  %-12s %s\n", c.name, c.summary);
   std::printf(
-      "\n`rivage-cli COMMAND --help` describes a command.\n"
+      "\n`rivage-cli COMMAND --help` describes a command; `rivage-cli --version` the version.\n"
       "exit codes: 0 ok, 1 done but some input was rejected, 2 usage error,\n"
       "            3 failure (unreadable input, ...), 4 cancelled\n");
 }
@@ -81,6 +83,10 @@ void PrintHelp() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && (!std::strcmp(argv[1], "--version") || !std::strcmp(argv[1], "-V"))) {
+    std::printf("rivage-cli %s\n", RIVAGE_VERSION);
+    return rivage::cli::kExitOk;
+  }
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
       !std::strcmp(argv[1], "help")) {
     PrintHelp();
@@ -88,6 +94,7 @@ int main(int argc, char** argv) {
   }
   for (const Command& c : kCommands) {
     if (std::strcmp(argv[1], c.name) != 0) continue;
+    if (c.run == nullptr) return RunSiblingProgram(c.name, argc - 2, argv + 2);
     return rivage::cli::RunGuarded(c.name, c.run, argc - 2, argv + 2);
   }
   std::fprintf(stderr, "rivage-cli: unknown command '%s'\n\n", argv[1]);

@@ -55,6 +55,52 @@ TEST(ArgParser, UsageErrorsSayWhat) {
   EXPECT_THROW(p4.GetInt("step"), Error);
 }
 
+TEST(ArgParser, NumbersAreRangeCheckedNeverWrapped) {
+  ArgParser p = MakeParser();
+  p.AddOption("seed", "N", "seed", "1");
+  p.AddOption("fps", "F", "fps", "1");
+  ASSERT_TRUE(
+      Parse(p, {"dir", "--step", "4294967297", "--seed", "99999999999999999999", "--fps", "nan"}));
+  auto message = [&](auto&& get) {
+    try {
+      get();
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no UsageError");
+  };
+  // 2^32 + 1 once became 1 through a cast to int.
+  EXPECT_EQ(message([&] { p.GetInt("step"); }),
+            "option --step: 4294967297 is out of range [-2147483648, 2147483647]");
+  EXPECT_EQ(message([&] { p.GetInt("step", 0, 100); }),
+            "option --step: 4294967297 is out of range [0, 100]");
+  EXPECT_EQ(message([&] { p.GetInt64("seed", 0, 4294967295LL); }),
+            "option --seed: '99999999999999999999' is out of range [0, 4294967295]");
+  EXPECT_EQ(message([&] { p.GetDouble("fps"); }), "option --fps: 'nan' is not a number");
+  ArgParser q = MakeParser();
+  ASSERT_TRUE(Parse(q, {"dir", "--step", "1e-18"}));
+  EXPECT_EQ(message([&] { q.GetDouble("step", 1e-3, 10); }),
+            "option --step: 1e-18 is out of range [0.001, 10]");
+  EXPECT_EQ(message([&] { q.GetInt("step"); }), "option --step: '1e-18' is not an integer");
+  ArgParser r = MakeParser();
+  ASSERT_TRUE(Parse(r, {"dir", "--step", "-3"}));
+  EXPECT_EQ(r.GetInt("step", -5, 5), -3);
+  EXPECT_DOUBLE_EQ(r.GetDouble("step", -5, 5), -3.0);
+}
+
+TEST(ArgParser, GuardedCommandsMapErrorsToExitCodes) {
+  auto usage = [](int, char**) -> int { throw UsageError("option --x: bad"); };
+  auto failure = [](int, char**) -> int { throw Error("x.csv: cannot open"); };
+  auto cancelled = [](int, char**) -> int { throw Cancelled(); };
+  EXPECT_EQ(RunGuarded("t", usage, 0, nullptr), kExitUsage);
+  EXPECT_EQ(RunGuarded("t", failure, 0, nullptr), kExitFailure);
+  EXPECT_EQ(RunGuarded("t", cancelled, 0, nullptr), kExitCancelled);
+  struct Opts {
+    void Check() const { throw Error("SIFT Flow: pyramid_levels must be in [1, 8]"); }
+  };
+  EXPECT_THROW(CheckOptions(Opts()), UsageError);
+}
+
 TEST(ArgParser, HelpIsNotAnError) {
   ArgParser p = MakeParser();
   EXPECT_FALSE(Parse(p, {"--help"}));
