@@ -15,12 +15,14 @@
 
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
+#include "app/cli/interrupt.h"
 #include "app/cli/progress_bar.h"
 #include "core/flow/flicker_gif.h"
 #include "core/flow/flo_io.h"
 #include "core/flow/flow_eval.h"
 #include "core/flow/flow_tools.h"
 #include "core/flow/sift_flow.h"
+#include "core/util/atomic_output.h"
 #include "core/util/error.h"
 #include "core/util/feedback.h"
 #include "core/util/file.h"
@@ -42,7 +44,7 @@ void ParseSize(const std::string& text, int* w, int* h) {
   const auto pw = x == std::string::npos ? std::nullopt : ParseInteger(text.substr(0, x));
   const auto ph = x == std::string::npos ? std::nullopt : ParseInteger(text.substr(x + 1));
   if (!pw || !ph || *pw < 16 || *ph < 16 || *pw > 8192 || *ph > 8192) {
-    throw Error("option --size: '" + text + "' is not WxH (e.g. 320x240, each 16..8192)");
+    throw UsageError("option --size: '" + text + "' is not WxH (e.g. 320x240, each 16..8192)");
   }
   *w = static_cast<int>(*pw);
   *h = static_cast<int>(*ph);
@@ -112,7 +114,10 @@ int RunRegister(int argc, char** argv) {
       "consistency.png, flicker.gif and report.json into DIR.");
   args.AddPositional("A", "reference image");
   args.AddPositional("B", "image registered onto A");
-  args.AddOption("out", "DIR", "output folder (created)");
+  args.AddOption("out", "DIR",
+                 "output folder: created whole at the end, or replaced whole if an earlier "
+                 "register made it");
+  args.AddFlag("force", "replace DIR even if it holds other files (they are deleted)");
   args.AddOption("mask", "M.png",
                  "shore mask in A's frame: 8-bit, nonzero = shore (data term x1.5)");
   args.AddOption("size", "WxH", "resize both images to exactly WxH first (area interpolation)");
@@ -176,44 +181,44 @@ int RunRegister(int argc, char** argv) {
     }
   }
   SiftFlowOptions options;
-  options.pyramid_levels = args.GetInt("levels");
-  options.num_threads = args.GetInt("threads");
-  options.tolerance = args.GetDouble("tolerance");
-  options.patience = args.GetInt("patience");
+  options.pyramid_levels = args.GetInt("levels", 1, 8);
+  options.num_threads = args.GetInt("threads", 0, 1024);
+  options.tolerance = args.GetDouble("tolerance", 0.0, 1.0);
+  options.patience = args.GetInt("patience", 0, 1000);
   if (args.Flag("no-consistency")) options.consistency_threshold = 0;
   if (args.Flag("multigrid")) options.multigrid = true;
   if (args.Flag("release-model")) options.UseReleaseModel();
-  options.grid_iterations = args.GetInt("grid-iterations");
-  options.Check();
-  const std::string out = args.Get("out");
-  CreateDirectories(out);
+  options.grid_iterations = args.GetInt("grid-iterations", 0, 1000);
+  CheckOptions(options);
+  // The outputs are written into a staging folder that replaces DIR whole at the end: a kill
+  // leaves DIR as it was (one earlier run's outputs) or this run's, never a mix.
+  OutputFolder out(args.Get("out"), "register", args.Flag("force"));
 
-  SiftFlowResult result;
-  {
-    const bool quiet = args.Flag("quiet") || args.Flag("bench");
-    ProgressBar bar("register");
-    Feedback feedback([&](double f, const std::string& m) {
-      if (!quiet) bar.Update(f, m);
-    });
-    result = ComputeSiftFlow(a, b, mask, options, &feedback);
-    if (!quiet) bar.Finish();
-  }
+  const bool quiet = args.Flag("quiet") || args.Flag("bench");
+  ProgressBar bar("register");
+  Feedback feedback([&](double f, const std::string& m) {
+    if (!quiet) bar.Update(f, m);
+  });
+  const InterruptGuard interrupt(&feedback);
+  const SiftFlowResult result = ComputeSiftFlow(a, b, mask, options, &feedback);
+  if (!quiet) bar.Finish();
   // The outputs, on two threads: the warp and what shows it, then the rest.
   cv::Mat warped;
   std::future<void> writing = std::async(std::launch::async, [&] {
     warped = WarpByFlow(b, result.flow);
-    WriteImage(JoinPath(out, "warped.png"), warped);
-    WriteFlickerGif(JoinPath(out, "flicker.gif"), {a, warped}, 50);
+    WriteImage(out.File("warped.png"), warped);
+    WriteFlickerGif(out.File("flicker.gif"), {a, warped}, 50);
   });
-  WriteFlo(JoinPath(out, "flow.flo"), result.flow);
+  WriteFlo(out.File("flow.flo"), result.flow);
   // Full scale 4000: a poor match of two unit-norm 128-D descriptors scaled by 255.
-  WriteImage(JoinPath(out, "cost.png"), CostToImage(result.cost, 4000.0f));
-  if (!result.consistency.empty()) WriteImage(JoinPath(out, "consistency.png"), result.consistency);
+  WriteImage(out.File("cost.png"), CostToImage(result.cost, 4000.0f));
+  if (!result.consistency.empty()) WriteImage(out.File("consistency.png"), result.consistency);
   writing.get();
+  feedback.ThrowIfCancelled();
 
   std::vector<BenchRow> rows;
   if (args.Flag("bench")) {
-    const int runs = std::max(1, args.GetInt("runs"));
+    const int runs = args.GetInt("runs", 1, 1000);
     cv::Mat truth_disp, truth_flo;
     if (args.Has("truth-disparity"))
       truth_disp = ReadInput(args.Get("truth-disparity"), ImageMode::kGray);
@@ -336,7 +341,9 @@ int RunRegister(int argc, char** argv) {
     json.EndArray();
   }
   json.EndObject();
-  WriteTextFile(JoinPath(out, "report.json"), json.str() + "\n");
+  WriteTextFile(out.File("report.json"), json.str() + "\n");
+  feedback.ThrowIfCancelled();
+  out.Commit();
   if (!args.Flag("bench")) {
     std::printf("registered %s onto %s (%dx%d): energy %.6g, consistency %s, %.3f s\n",
                 path_b.c_str(), path_a.c_str(), a.cols, a.rows, result.energy,

@@ -1,7 +1,9 @@
+#include <cmath>
 #include <cstdio>
 
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
+#include "app/cli/interrupt.h"
 #include "app/cli/progress_bar.h"
 #include "core/sim/simulator.h"
 #include "core/util/error.h"
@@ -22,14 +24,17 @@ std::vector<Date> ParseDates(const std::string& list) {
     if (ok) {
       const auto y = ParseInteger(s.substr(0, 4)), m = ParseInteger(s.substr(5, 2)),
                  day = ParseInteger(s.substr(8, 2));
-      ok = y && m && day && *y >= 2000 && *y <= 2099;
+      ok = y && m && day && *y >= 2000 && *y <= 2099 && *m >= 1 && *m <= 12 && *day >= 1 &&
+           *day <= 31;
       if (ok) {
         d = Date{static_cast<int>(*y), static_cast<int>(*m), static_cast<int>(*day)};
         ok = DateFromSurveyId(StringPrintf("%02d%02d%02d", d.year % 100, d.month, d.day))
                  .has_value();
       }
     }
-    if (!ok) throw Error("--dates: '" + s + "' is not a date YYYY-MM-DD between 2000 and 2099");
+    if (!ok)
+      throw UsageError("option --dates: '" + s +
+                       "' is not a date YYYY-MM-DD between 2000 and 2099");
     dates.push_back(d);
   }
   return dates;
@@ -51,6 +56,8 @@ int RunSimulate(int argc, char** argv) {
   args.AddOption("fps", "F", "frames per second, 10/F whole (default: tiny 1, demo 1/3)");
   args.AddOption("size", "full|half", "704x480 or 352x240 (default: half)");
   args.AddOption("threads", "N", "render threads (the output does not depend on it)", "2");
+  args.AddFlag("force",
+               "replace survey folders that hold data simulate did not write (deleting it)");
   args.AddFlag("sensors-only",
                "rewrite only the sensor readings (image_auxilliary.csv) of surveys simulated "
                "before with the same arguments: images and truth do not depend on them");
@@ -62,10 +69,9 @@ int RunSimulate(int argc, char** argv) {
   sim::SimulateOptions options;
   options.preset = args.Get("preset");
   if (args.Has("dates")) options.dates = ParseDates(args.Get("dates"));
-  const int seed = args.GetInt("seed");
-  if (seed < 0) throw Error("--seed must be >= 0");
-  options.seed = static_cast<uint64_t>(seed);
-  if (args.Has("fps")) options.fps = args.GetDouble("fps");
+  // 32 bits: what the seed always was (a larger value once wrapped silently).
+  options.seed = static_cast<uint64_t>(args.GetInt64("seed", 0, 4294967295LL));
+  if (args.Has("fps")) options.fps = args.GetDouble("fps", sim::kMinFps, 10.0);
   if (args.Has("size")) {
     const std::string size = args.Get("size");
     if (size == "full")
@@ -73,20 +79,28 @@ int RunSimulate(int argc, char** argv) {
     else if (size == "half")
       options.scale = 0.5;
     else
-      throw Error("--size must be full or half, not '" + size + "'");
+      throw UsageError("option --size: must be full or half, not '" + size + "'");
   }
-  options.render.threads = args.GetInt("threads");
+  if (options.preset != "tiny" && options.preset != "demo")
+    throw UsageError("option --preset: must be tiny or demo, not '" + options.preset + "'");
+  options.render.threads = args.GetInt("threads", 1, 256);
   options.sensors_only = args.Flag("sensors-only");
+  options.force = args.Flag("force");
   options.ApplyPreset();
   if (args.Has("fps")) {
     // Accept 0.33 for one frame every 3 s: snap to the nearest 10 / n.
     const double n = std::round(10.0 / options.fps);
     if (n >= 1 && std::abs(10.0 / options.fps - n) < 0.05 * n) options.fps = 10.0 / n;
+    if (std::abs(10.0 / options.fps - n) > 1e-6)
+      throw UsageError("option --fps: 10 / " + args.Get("fps") +
+                       " is not a whole number of the recorder's 10 Hz images (10, 5, 3.33, 2.5, "
+                       "2, 1, 0.5, 0.33, ...)");
   }
 
   ProgressBar bar("simulate");
   Feedback feedback(
       [&](double fraction, const std::string& message) { bar.Update(fraction, message); });
+  const InterruptGuard interrupt(&feedback);
   const sim::SimulateResult result = sim::Simulate(args.Get("out"), options, &feedback);
   bar.Finish();
   if (options.sensors_only) {

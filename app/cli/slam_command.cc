@@ -4,11 +4,13 @@
 
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
+#include "app/cli/interrupt.h"
 #include "app/cli/progress_bar.h"
 #include "core/sim/truth_io.h"
 #include "core/slam/slam_io.h"
 #include "core/slam/survey_slam.h"
 #include "core/survey/survey_loader.h"
+#include "core/util/atomic_output.h"
 #include "core/util/file.h"
 #include "core/util/text.h"
 #include "core/util/timer.h"
@@ -33,7 +35,10 @@ int RunSlam(int argc, char** argv) {
       "poses.csv, landmarks.csv, tracks.csv, reprojection.csv and report.json.");
   args.AddPositional("SURVEY_DIR",
                      "a Symphony Lake survey folder (YYMMDD) or a generic survey folder");
-  args.AddOption("out", "DIR", "output folder (created)");
+  args.AddOption("out", "DIR",
+                 "output folder: created whole at the end, or replaced whole if an earlier slam "
+                 "made it");
+  args.AddFlag("force", "replace DIR even if it holds other files (they are deleted)");
   args.AddOption("step", "N", "use every N-th row (0: automatic, >= 0.5 s between used frames)",
                  "0");
   args.AddOption("threads", "N", "solver threads", "2");
@@ -50,21 +55,24 @@ int RunSlam(int argc, char** argv) {
   const std::string out_dir = args.Get("out");
 
   SlamOptions options;
-  options.frame_step = args.GetInt("step");
-  options.num_threads = args.GetInt("threads");
-  options.window_frames = args.GetInt("window");
+  options.frame_step = args.GetInt("step", 0, 1000000);
+  options.num_threads = args.GetInt("threads", 1, 1024);
+  options.window_frames = args.GetInt("window", 10, 1000000);
   options.estimate_compass_turn_gain = !args.Flag("no-turn-gain");
   options.window_overlap = std::min(options.window_overlap, options.window_frames / 4);
-  options.Check();
+  CheckOptions(options);
 
   ImportReport import;
   const Survey survey = LoadSurvey(survey_dir, &import);
   const FrameSelection selection = SelectSlamFrames(survey, options);
-  CreateDirectories(out_dir);
+  // Written into a staging folder that replaces DIR whole at the end (--reuse-tracks reads
+  // the tracks of the DIR there was).
+  OutputFolder out(out_dir, "slam", args.Flag("force"));
 
   ProgressBar bar("slam " + survey.id);
   Feedback feedback(
       [&bar](double fraction, const std::string& message) { bar.Update(fraction, message); });
+  const InterruptGuard interrupt(&feedback);
 
   SlamReportContext context;
   context.survey_dir = survey_dir;
@@ -75,8 +83,11 @@ int RunSlam(int argc, char** argv) {
 
   std::vector<FeatureTrack> tracks;
   const std::string tracks_path = JoinPath(out_dir, kSlamTracksFile);
+  std::vector<std::string> unreadable;
   if (args.Flag("reuse-tracks") && FileExists(tracks_path)) {
-    tracks = ParseTracksCsv(ReadTextFile(tracks_path), tracks_path, selection.frames);
+    const std::string text = ReadTextFile(tracks_path);
+    tracks = ParseTracksCsv(text, tracks_path, selection.frames);
+    WriteTextFile(out.File(kSlamTracksFile), text);
     context.tracks_reused = true;
   } else {
     TrackingStats stats;
@@ -85,11 +96,12 @@ int RunSlam(int argc, char** argv) {
     context.images_tracked = stats.images_tracked;
     context.images_unreadable = stats.images_unreadable;
     context.tracking_s = stats.tracking_s;
-    WriteTextFile(tracks_path, FormatTracksCsv(selection.frames, tracks));
+    unreadable = stats.unreadable_messages;
+    WriteTextFile(out.File(kSlamTracksFile), FormatTracksCsv(selection.frames, tracks));
   }
 
   // The back end reports into the second half of the bar.
-  Feedback back_end = feedback.Sub(0.5, 1.0);
+  Feedback back_end = feedback.Sub(0.5, 1.0);  // cancelled with `feedback`
   const SlamResult result =
       OptimiseSlam(survey.camera, selection.frames, std::move(tracks), options, &back_end);
   bar.Finish();
@@ -106,10 +118,13 @@ int RunSlam(int argc, char** argv) {
   context.time_s = timer.ElapsedSeconds();
   context.peak_rss_kb = PeakRssKb();
 
-  WriteTextFile(JoinPath(out_dir, kSlamPosesFile), FormatPosesCsv(result));
-  WriteTextFile(JoinPath(out_dir, kSlamLandmarksFile), FormatLandmarksCsv(result));
-  WriteTextFile(JoinPath(out_dir, kSlamReprojectionFile), FormatReprojectionCsv(result));
-  WriteTextFile(JoinPath(out_dir, kSlamReportFile), FormatSlamReport(result, context));
+  WriteTextFile(out.File(kSlamPosesFile), FormatPosesCsv(result));
+  WriteTextFile(out.File(kSlamLandmarksFile), FormatLandmarksCsv(result));
+  WriteTextFile(out.File(kSlamReprojectionFile), FormatReprojectionCsv(result));
+  WriteTextFile(out.File(kSlamReportFile), FormatSlamReport(result, context));
+  feedback.ThrowIfCancelled();
+  back_end.ThrowIfCancelled();
+  out.Commit();
 
   std::printf("survey %s: %zu of %zu rows used (step %d, %d segment(s)), %d images tracked\n",
               survey.id.c_str(), result.graph.frames.size(), survey.frames.size(), selection.step,
@@ -140,7 +155,15 @@ int RunSlam(int argc, char** argv) {
               context.peak_rss_kb / 1024.0, out_dir.c_str());
   for (const Diagnostic& d : import.diagnostics.errors())
     std::fprintf(stderr, "%s\n", d.ToString().c_str());
-  return import.diagnostics.HasErrors() ? kExitInputProblems : kExitOk;
+  // Skipped images and an empty result are input problems (exit 1), named, not a success.
+  for (const std::string& message : unreadable)
+    std::fprintf(stderr, "warning: skipped unreadable image: %s\n", message.c_str());
+  const bool used_nothing = result.graph.frames.empty() || result.landmarks_valid == 0;
+  if (used_nothing)
+    std::fprintf(stderr, "warning: slam used no %s of %s\n",
+                 result.graph.frames.empty() ? "frame" : "landmark", survey_dir.c_str());
+  return import.diagnostics.HasErrors() || !unreadable.empty() || used_nothing ? kExitInputProblems
+                                                                               : kExitOk;
 }
 
 }  // namespace rivage::cli

@@ -3,8 +3,10 @@
 
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
+#include "app/cli/interrupt.h"
 #include "core/flow/flo_io.h"
 #include "core/sim/truth_flow.h"
+#include "core/util/atomic_output.h"
 #include "core/util/error.h"
 #include "core/util/text.h"
 
@@ -30,12 +32,20 @@ int RunTruthFlow(int argc, char** argv) {
   const auto& pos = args.positional();
   auto seq = [&](size_t i, const char* name) {
     const auto v = ParseInteger(pos[i]);
-    if (!v || *v < 0) throw Error(std::string(name) + ": '" + pos[i] + "' is not an image number");
+    if (!v || *v < 0)
+      throw UsageError(std::string(name) + ": '" + pos[i] + "' is not an image number");
     return static_cast<seq_t>(*v);
   };
-  const cv::Mat flow = sim::TrueFlowBetweenSurveys(pos[0], seq(1, "SEQ_A"), pos[2], seq(3, "SEQ_B"),
-                                                   args.GetInt("threads"));
-  WriteFlo(args.Get("out"), flow);
+  const seq_t seq_a = seq(1, "SEQ_A"), seq_b = seq(3, "SEQ_B");
+  const int threads = args.GetInt("threads", 1, 1024);
+  Feedback feedback;  // the computation is short: a signal is honoured before the output moves
+  const InterruptGuard interrupt(&feedback);
+  const cv::Mat flow = sim::TrueFlowBetweenSurveys(pos[0], seq_a, pos[2], seq_b, threads);
+  // Whole or nothing: written beside the final name, then renamed.
+  AtomicFile out(args.Get("out"));
+  WriteFlo(out.temp_path(), flow);
+  feedback.ThrowIfCancelled();
+  out.Commit();
   size_t known = 0;
   for (int y = 0; y < flow.rows; ++y)
     for (int x = 0; x < flow.cols; ++x) known += !std::isnan(flow.at<cv::Vec2f>(y, x)[0]);

@@ -27,7 +27,8 @@ void WriteFlo(const std::string& path, const cv::Mat& flow) {
   out.write(reinterpret_cast<const char*>(&h), 4);
   for (int y = 0; y < h; ++y)
     out.write(reinterpret_cast<const char*>(flow.ptr<float>(y)), 8 * static_cast<size_t>(w));
-  RIVAGE_CHECK(out.good(), path + ": write failed");
+  out.close();  // a full disk shows at the last flush
+  RIVAGE_CHECK(!out.fail(), path + ": write failed");
 }
 
 cv::Mat ReadFlo(const std::string& path) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "core/geometry/symphony_pose.h"
 #include "core/sim/random.h"
@@ -9,6 +10,7 @@
 #include "core/sim/truth_io.h"
 #include "core/sim/world.h"
 #include "core/survey/symphony_importer.h"
+#include "core/util/atomic_output.h"
 #include "core/util/error.h"
 #include "core/util/file.h"
 #include "core/util/image_io.h"
@@ -83,7 +85,9 @@ void SimulateOptions::ApplyPreset() {
 void SimulateOptions::Check() const {
   RIVAGE_CHECK(preset == "tiny" || preset == "demo", "SimulateOptions.preset must be tiny or demo");
   RIVAGE_CHECK(!dates.empty(), "SimulateOptions.dates: no survey dates");
-  RIVAGE_CHECK(fps > 0 && fps <= 10, "SimulateOptions.fps must be in (0, 10]");
+  // The lower bound keeps 10 / fps a sane image step (1e-18 once overflowed lround).
+  RIVAGE_CHECK(fps >= kMinFps && fps <= 10,
+               StringPrintf("SimulateOptions.fps must be in [%g, 10]", kMinFps));
   const double step = 10.0 / fps;
   RIVAGE_CHECK(
       std::abs(step - std::round(step)) < 1e-6,
@@ -156,15 +160,36 @@ SimulateResult Simulate(const std::string& out_dir, SimulateOptions options, Fee
     plans.push_back(std::move(plan));
   }
 
-  CreateDirectories(out_dir);
+  // Each survey is written into a staging folder and all are moved into place at the end, so
+  // a failure or a cancellation leaves nothing, and a folder that holds data simulate did not
+  // write (a real survey) is refused before any rendering. Sensors only rewrites one file of
+  // each (atomically) in place.
+  std::vector<std::unique_ptr<OutputFolder>> outputs;
+  struct AbortInReverse {  // the last folder first, so parents they created empty out in turn
+    std::vector<std::unique_ptr<OutputFolder>>* outputs;
+    ~AbortInReverse() {
+      while (!outputs->empty()) outputs->pop_back();
+    }
+  } abort_in_reverse{&outputs};
+  auto survey_id = [](const Date& d) {
+    return StringPrintf("%02d%02d%02d", d.year % 100, d.month, d.day);
+  };
+  if (!options.sensors_only) {
+    for (const Plan& plan : plans) {
+      const std::string dir = JoinPath(out_dir, survey_id(plan.date));
+      // A survey simulated before (it has truth) is replaced, as is anything with --force.
+      outputs.push_back(
+          std::make_unique<OutputFolder>(dir, "simulate", options.force || HasSurveyTruth(dir)));
+    }
+  }
   SimulateResult result;
   size_t done = 0;
   Feedback render(feedback, 0.02, 1.0);
-  for (const Plan& plan : plans) {
-    const std::string id =
-        StringPrintf("%02d%02d%02d", plan.date.year % 100, plan.date.month, plan.date.day);
-    const std::string dir = JoinPath(out_dir, id);
-    CreateDirectories(dir);
+  for (size_t plan_index = 0; plan_index < plans.size(); ++plan_index) {
+    const Plan& plan = plans[plan_index];
+    const std::string id = survey_id(plan.date);
+    const std::string final_dir = JoinPath(out_dir, id);
+    const std::string dir = options.sensors_only ? final_dir : outputs[plan_index]->staging();
     const Appearance app = MakeAppearance(options.seed, plan.day, plan.hour, plan.overcast);
     Rng rng(HashCombine(plan.seed, 0x5E9));
     const seq_t seq0 = 1000 + rng.UniformInt(0, 4000);
@@ -267,9 +292,11 @@ SimulateResult Simulate(const std::string& out_dir, SimulateOptions options, Fee
       WriteSurveyTruth(dir, truth);
       WriteTruthPoints(dir, points);
     }
-    result.survey_dirs.push_back(dir);
+    result.survey_dirs.push_back(final_dir);
     result.frames += static_cast<int>(survey.frames.size());
   }
+  render.ThrowIfCancelled();
+  for (auto& output : outputs) output->Commit();
   result.seconds = timer.ElapsedSeconds();
   return result;
 }

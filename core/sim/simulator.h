@@ -14,6 +14,9 @@ namespace rivage::sim {
 
 // Writes simulated surveys of the lake in the Symphony Lake layout, with ground truth under
 // <survey>/truth/ (docs/simulator.md, docs/data-formats.md).
+// The fewest frames per second: one image every 1000 s (an image step of 10,000).
+inline constexpr double kMinFps = 1e-3;
+
 struct SimulateOptions {
   // "tiny": two summer surveys three weeks apart of a ~100 m stretch of the north shore,
   // at 1 frame/s, half size (tests and checks). "demo": six surveys over 2014 around the
@@ -22,7 +25,7 @@ struct SimulateOptions {
   std::vector<Date> dates;  // empty: the preset's dates
   uint64_t seed = 1;        // the world, the routes and the noise
   // Frames per second; 10 / fps must be a whole number of the recorder's 10 Hz images
-  // (10, 5, 2, 1, 0.5, 1/3, ...). 0: the preset's.
+  // (10, 5, 2, 1, 0.5, 1/3, ...), at least kMinFps. 0: the preset's.
   double fps = 0.0;
   // Image size: 1 = 704 x 480, 0.5 = 352 x 240. 0: the preset's.
   double scale = 0.0;
@@ -41,6 +44,9 @@ struct SimulateOptions {
   // rendered from the true states alone, so a new noise model needs no re-rendering. The
   // folders' truth/poses.csv must match the planned states (else rivage::Error).
   bool sensors_only = false;
+  // Replace survey folders that hold data simulate did not write (a real survey): without it,
+  // such a folder is refused (rivage::Error) before anything is rendered.
+  bool force = false;
 
   // Fills the zeros and the empty dates from the preset. Throws rivage::Error when unknown.
   void ApplyPreset();
@@ -54,7 +60,9 @@ struct SimulateResult {
 };
 
 // Writes one folder per date, named YYMMDD, under out_dir. Deterministic: the same options
-// give the same bytes.
+// give the same bytes. Whole or nothing: the surveys appear, each with its completion marker
+// (core/util/atomic_output.h), only when all are rendered; on an error or cancellation
+// (rivage::Cancelled) nothing of this run is left.
 SimulateResult Simulate(const std::string& out_dir, SimulateOptions options, Feedback* feedback);
 
 // The start hour (local solar time) and the overcast of a survey, drawn from seed and day.

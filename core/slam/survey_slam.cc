@@ -182,6 +182,13 @@ SlamResult OptimiseSlam(const CameraModel& camera, std::vector<SlamFrame> frames
   return result;
 }
 
+namespace {
+struct LoadedImage {
+  cv::Mat image;
+  std::string error;
+};
+}  // namespace
+
 std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey, const std::vector<SlamFrame>& frames,
                                               const TrackerOptions& options, Feedback* feedback,
                                               TrackingStats* stats) {
@@ -194,15 +201,18 @@ std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey, const std::v
   // Decode the next image on a second thread while this one is tracked.
   auto load = [&](size_t i) {
     return std::async(std::launch::async, [&survey, &frames, i]() {
-      // An unreadable image comes back empty and is counted as such by the tracker loop.
+      // An unreadable image comes back empty, with why, and is counted by the tracker loop.
+      LoadedImage loaded;
       try {
-        return ReadImage(survey.ImagePath(survey.frames[frames[i].frame_index]), ImageMode::kGray);
-      } catch (const Error&) {
-        return cv::Mat();
+        loaded.image =
+            ReadImage(survey.ImagePath(survey.frames[frames[i].frame_index]), ImageMode::kGray);
+      } catch (const Error& e) {
+        loaded.error = e.what();
       }
+      return loaded;
     });
   };
-  std::future<cv::Mat> next;
+  std::future<LoadedImage> next;
   if (!frames.empty()) next = load(0);
   for (size_t i = 0; i < frames.size(); ++i) {
     progress.ThrowIfCancelled();
@@ -211,10 +221,13 @@ std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey, const std::v
                            StringPrintf("tracking %zu/%zu", i + 1, frames.size()));
     }
     const Frame& frame = survey.frames[frames[i].frame_index];
-    cv::Mat gray = next.get();
+    LoadedImage loaded = next.get();
+    const cv::Mat gray = loaded.image;
     if (i + 1 < frames.size()) next = load(i + 1);
     if (gray.empty()) {
       ++local.images_unreadable;
+      local.unreadable_messages.push_back(
+          loaded.error.empty() ? survey.ImagePath(frame) + ": empty image" : loaded.error);
       break_next = true;
       continue;
     }

@@ -47,6 +47,8 @@ SlamResult OptimiseSlam(const CameraModel& camera, std::vector<SlamFrame> frames
 struct TrackingStats {
   int images_tracked = 0;
   int images_unreadable = 0;
+  // Why each unreadable image was skipped: the reader's message, which names the file.
+  std::vector<std::string> unreadable_messages;
   double tracking_s = 0.0;
 };
 

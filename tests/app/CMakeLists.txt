@@ -4,6 +4,7 @@ rivage_add_test(cli_test
     cli_project_test.cc
     engine_progress_test.cc
     interrupt_test.cc
+    cli_hardening_test.cc
     arg_parser_test.cc
   LINK rivage_cli_lib rivage_engine rivage_util)
 add_dependencies(cli_test rivage-cli)

@@ -73,7 +73,7 @@ TEST(RegisterCli, ClearErrors) {
   EXPECT_EQ(r.code, 3);
   EXPECT_NE(r.output.find("--size"), std::string::npos) << r.output;
   r = Cli(dir + "_a.png " + dir + "_a.png --size 12 --out " + dir);
-  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.code, 2);  // a bad option value is a usage error
   EXPECT_NE(r.output.find("WxH"), std::string::npos) << r.output;
   r = Cli(dir + "_a.png " + dir + "_a.png --mask " + dir + "_small.png --out " + dir);
   EXPECT_EQ(r.code, 3);

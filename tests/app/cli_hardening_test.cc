@@ -1,0 +1,160 @@
+// rivage-cli against bad options, interruptions and existing data (docs/robustness.md).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tests/support/run_process.h"
+#include "tests/support/spawn.h"
+#include "tests/support/temp_dir.h"
+
+namespace rivage {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::BinaryPath;
+using testing::RunProcess;
+using testing::TempDir;
+
+std::string Cli() { return BinaryPath("rivage-cli"); }
+std::string Sample() { return testing::SymphonySample(); }
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+size_t CountFiles(const std::string& dir) {
+  size_t n = 0;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
+       it.increment(ec))
+    n += it->is_regular_file();
+  return n;
+}
+
+TEST(CliOptions, BadNumbersAreUsageErrorsNamingTheOption) {
+  TempDir dir;
+  const std::string sim = Cli() + " simulate --out " + (dir / "s") + " --dates 2014-01-06 ";
+  struct Case {
+    std::string args, message;
+  } cases[] = {
+      // 1e-18 once died of SIGFPE in lround(10 / fps); 0 once meant the preset's default.
+      {"--fps 1e-18", "option --fps: 1e-18 is out of range [0.001, 10]"},
+      {"--fps 0", "option --fps: 0 is out of range [0.001, 10]"},
+      {"--fps 7", "option --fps: 10 / 7 is not a whole number"},
+      {"--fps x", "option --fps: 'x' is not a number"},
+      // 2^32 + 2 once simulated seed 2.
+      {"--seed 4294967298", "option --seed: 4294967298 is out of range [0, 4294967295]"},
+      {"--seed -1", "option --seed: -1 is out of range"},
+      {"--threads 0", "option --threads: 0 is out of range [1, 256]"},
+      {"--size big", "option --size: must be full or half"},
+      {"--preset huge", "option --preset: must be tiny or demo"},
+      {"--dates 2014-13-01", "option --dates: '2014-13-01' is not a date"},
+  };
+  for (const Case& c : cases) {
+    const auto r = RunProcess(sim + c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << ": " << r.output;
+    EXPECT_EQ(r.output.find("SimulateOptions"), std::string::npos) << "internal name shown";
+  }
+  EXPECT_FALSE(fs::exists(dir / "s")) << "a refused command creates nothing";
+  const std::string a = Sample() + "/0005/0783.jpg", b = Sample() + "/0005/0784.jpg";
+  for (const std::string args :
+       {"--size 0x0", "--levels 9", "--threads -1", "--tolerance inf", "--patience 4294967297"}) {
+    const auto r =
+        RunProcess(Cli() + " register " + a + " " + b + " --out " + (dir / "r") + " " + args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
+  }
+  const auto r =
+      RunProcess(Cli() + " slam " + Sample() + " --out " + (dir / "m") + " --step 4294967297");
+  EXPECT_EQ(r.exit_code, 2) << r.output;  // once silently 1
+  EXPECT_FALSE(fs::exists(dir / "r"));
+  EXPECT_FALSE(fs::exists(dir / "m"));
+}
+
+TEST(CliOutputs, SimulateRefusesToReplaceARealSurvey) {
+  TempDir dir;
+  fs::copy(Sample(), dir / "140106", fs::copy_options::recursive);
+  const std::string csv = dir / "140106/image_auxilliary.csv", before = Slurp(csv);
+  const auto r = RunProcess(Cli() + " simulate --out " + dir.path() +
+                            " --fps 0.1 --dates 2014-01-06 --seed 3");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("140106: holds files that simulate did not write"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(Slurp(csv), before);
+  EXPECT_EQ(CountFiles(dir.path()), CountFiles(Sample()));
+}
+
+TEST(CliOutputs, SimulateReplacesItsOwnSurveyWholeWithMarker) {
+  TempDir dir;
+  const std::string sim =
+      Cli() + " simulate --out " + dir.path() + " --dates 2014-06-16 --fps 0.02 --seed 4";
+  ASSERT_EQ(RunProcess(sim + " --size full").exit_code, 0);
+  const size_t full = CountFiles(dir.path());
+  ASSERT_EQ(RunProcess(sim + " --size half").exit_code, 0);
+  EXPECT_EQ(Slurp(dir / "140616/.rivage-complete"), "simulate\n");
+  // One run's images only: no survey mixing two sizes, no staging folder left.
+  EXPECT_EQ(CountFiles(dir.path()), full);
+  EXPECT_NE(Slurp(dir / "140616/truth/scene.txt").find("image_scale 0.5"), std::string::npos);
+  size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(dir.path())) entries += !e.path().empty();
+  EXPECT_EQ(entries, 1u);
+}
+
+TEST(CliInterrupt, SigintCancelsSimulateWithinASecondAndRemovesItsOutput) {
+  TempDir dir;
+  const pid_t pid = testing::Spawn({Cli(), "simulate", "--out", dir / "int", "--preset", "tiny"});
+  ASSERT_GT(pid, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ::kill(pid, SIGINT);
+  double waited = 0;
+  EXPECT_EQ(testing::WaitExit(pid, std::chrono::seconds(10), &waited), 4);
+  EXPECT_LT(waited, 1.0);
+  EXPECT_EQ(CountFiles(dir.path()), 0u);
+  EXPECT_FALSE(fs::exists(dir / "int"));
+}
+
+TEST(CliInterrupt, SigtermCancelsRegisterAndKeepsTheEarlierResult) {
+  TempDir dir;
+  const std::string a = Sample() + "/0005/0783.jpg", b = Sample() + "/0005/0784.jpg";
+  const std::string out = dir / "reg";
+  ASSERT_EQ(RunProcess(Cli() + " register " + a + " " + b + " --size 64x48 --out " + out).exit_code,
+            0);
+  const std::string flow = Slurp(out + "/flow.flo");
+  const pid_t pid = testing::Spawn({Cli(), "register", a, b, "--out", out});
+  ASSERT_GT(pid, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  ::kill(pid, SIGTERM);
+  EXPECT_EQ(testing::WaitExit(pid, std::chrono::seconds(10)), 4);
+  EXPECT_EQ(Slurp(out + "/flow.flo"), flow);
+  size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(dir.path())) entries += !e.path().empty();
+  EXPECT_EQ(entries, 1u) << "the staging folder is removed";
+}
+
+TEST(CliOutputs, RegisterRefusesAForeignFolderAndFailuresLeaveNothing) {
+  TempDir dir;
+  const std::string a = Sample() + "/0005/0783.jpg", b = Sample() + "/0005/0784.jpg";
+  dir.Write("mine/notes.txt", "keep me");
+  auto r = RunProcess(Cli() + " register " + a + " " + b + " --size 64x48 --out " + (dir / "mine"));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_EQ(Slurp(dir / "mine/notes.txt"), "keep me");
+  r = RunProcess(Cli() + " register " + a + " " + b + " --size 64x48 --force --out " +
+                 (dir / "mine"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "mine/notes.txt"));
+  // A failure (unreadable B) leaves no folder behind.
+  r = RunProcess(Cli() + " register " + a + " " + (dir / "none.jpg") + " --out " + (dir / "new/x"));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "new"));
+}
+
+TEST(Cli, VersionIsPrinted) {
+  const auto r = RunProcess(Cli() + " --version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.output.rfind("rivage-cli 0.", 0), 0u) << r.output;
+}
+
+}  // namespace
+}  // namespace rivage
