@@ -2,6 +2,7 @@ rivage_add_library(rivage_survey
   SOURCES
     frame_image.cc
     generic_importer.cc
+    import_checks.cc
     import_report.cc
     survey.cc
     survey_loader.cc

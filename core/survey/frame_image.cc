@@ -2,8 +2,12 @@
 
 #include <cstdio>
 
+#include <cmath>
+
+#include "core/survey/import_checks.h"
 #include "core/util/error.h"
 #include "core/util/image_io.h"
+#include "core/util/text.h"
 
 namespace rivage {
 namespace {
@@ -44,15 +48,54 @@ int VerifyFrameImages(Survey* survey, ImportReport* report, Feedback* feedback) 
     }
     if (!f.has_image()) continue;
     const std::string path = survey->ImagePath(f);
-    const std::string problem = JpegProblem(path);
+    const std::string where =
+        " (frame of " + report->source + " line " + std::to_string(f.source_line) + ")";
+    std::string problem = JpegProblem(path);
+    if (problem.empty()) {
+      // The camera model (its pixels) must describe the image: a resized image keeps the
+      // aspect ratio and is used at scale (with a warning); another one is unusable.
+      const CameraModel& c = survey->camera;
+      cv::Size size;
+      try {
+        size = ReadImageSize(path);
+      } catch (const Error& e) {
+        problem = e.what();
+      }
+      if (problem.empty() && (size.width != c.width || size.height != c.height)) {
+        const double aspect = static_cast<double>(size.width) / size.height,
+                     camera_aspect = static_cast<double>(c.width) / c.height;
+        const std::string sizes = StringPrintf("image is %dx%d but the camera is %dx%d", size.width,
+                                               size.height, c.width, c.height);
+        if (std::abs(aspect / camera_aspect - 1) <= 0.01) {
+          report->diagnostics.Warn(path, 0, sizes + ": used at scale" + where);
+          continue;
+        }
+        problem = sizes + ", another aspect ratio";
+      }
+    }
     if (problem.empty()) continue;
     ++bad;
-    report->diagnostics.Warn(
-        path, 0,
-        problem + " (frame of " + report->source + " line " + std::to_string(f.source_line) + ")");
+    report->diagnostics.Warn(path, 0, problem + where);
     f.flags |= kFlagImageMissing;
   }
-  if (bad > 0) CountFrames(survey->frames, report);
+  if (bad > 0) {
+    CountFrames(survey->frames, report);
+    // The importer's summary counted only the missing files: restate it with these.
+    Diagnostics updated;
+    for (const Diagnostic& d : report->diagnostics.warnings()) {
+      if (IsMissingImagesMessage(d))
+        updated.Warn(d.file, d.line, MissingImagesMessage(report->images_missing, n));
+      else
+        updated.Warn(d.file, d.line, d.message);
+    }
+    bool restated = false;
+    for (const Diagnostic& d : report->diagnostics.warnings())
+      restated |= IsMissingImagesMessage(d);
+    if (!restated) updated.Warn(survey->root, 0, MissingImagesMessage(report->images_missing, n));
+    for (const Diagnostic& d : report->diagnostics.errors())
+      updated.Fail(d.file, d.line, d.message);
+    report->diagnostics = updated;
+  }
   if (feedback != nullptr) feedback->SetProgress(1.0, "verifying images");
   return bad;
 }

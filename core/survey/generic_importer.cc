@@ -3,17 +3,20 @@
 #include <cmath>
 #include <map>
 
+#include "core/survey/import_checks.h"
 #include "core/survey/utm.h"
 #include "core/util/error.h"
 #include "core/util/file.h"
 #include "core/util/text.h"
+#include "core/util/text_file.h"
 
 namespace rivage {
 namespace {
 
 // Reads camera.txt: one `key = value` per line, '#' comments.
 void ReadCamera(const std::string& path, CameraModel* camera, ImportReport* report) {
-  const std::string text = ReadTextFile(path);
+  const std::string text = ReadTextTable(path);
+  double width = camera->width, height = camera->height;
   std::map<std::string, double*> keys = {
       {"width", nullptr},  {"height", nullptr}, {"fx", &camera->fx}, {"fy", &camera->fy},
       {"cx", &camera->cx}, {"cy", &camera->cy}, {"k1", &camera->k1}, {"k2", &camera->k2},
@@ -31,13 +34,24 @@ void ReadCamera(const std::string& path, CameraModel* camera, ImportReport* repo
     } else if (!value.has_value() || !std::isfinite(value.value_or(0.0))) {
       report->diagnostics.Fail(path, line_number, "camera key '" + key + "' needs a finite number");
     } else if (key == "width") {
-      camera->width = static_cast<int>(*value);
+      width = *value;
     } else if (key == "height") {
-      camera->height = static_cast<int>(*value);
+      height = *value;
     } else {
       *it->second = *value;
     }
   });
+  const std::string problem =
+      CameraProblem(width, height, camera->fx, camera->fy, camera->cx, camera->cy);
+  if (!problem.empty()) {
+    report->diagnostics.Warn(
+        path, 0,
+        "implausible camera intrinsics (" + problem + "); using the Axis P5512-E defaults");
+    *camera = CameraModel::SymphonyAxis();
+    return;
+  }
+  camera->width = static_cast<int>(width);
+  camera->height = static_cast<int>(height);
 }
 
 }  // namespace
@@ -58,8 +72,10 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
   else
     report->diagnostics.Warn(camera_path, 0, "no camera.txt: assuming the Axis P5512-E intrinsics");
 
-  const std::string text = ReadTextFile(csv);
+  const std::string text = ReadTextTable(csv);
   report->source = csv;
+  DuplicateSeqs seqs;
+  std::map<std::string, int> image_lines;
   std::vector<std::string_view> fields;
   std::map<std::string, int> column;
   bool have_header = false, latlon = false;
@@ -115,9 +131,22 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
     f.source_line = line_number;
     f.t = number("t", 0.0, &ok);
     f.seq = report->rows - 1;
-    if (const int c = col("seq"); c >= 0) f.seq = static_cast<seq_t>(number("seq", 0.0, &ok));
+    if (const int c = col("seq"); c >= 0) {
+      const double seq = number("seq", 0.0, &ok);
+      if (ok && (seq < 0 || seq > 1e9 || seq != std::floor(seq))) {
+        report->diagnostics.Fail(csv, line_number,
+                                 StringPrintf("column 'seq' is not an image number: %g", seq));
+        ok = false;
+      }
+      if (ok) f.seq = static_cast<seq_t>(seq);
+    }
     if (latlon) {
       const double lat = number("lat", 0.0, &ok), lon = number("lon", 0.0, &ok);
+      if (ok && (std::abs(lat) > 90 || std::abs(lon) > 180)) {
+        report->diagnostics.Fail(csv, line_number,
+                                 StringPrintf("lat, lon %g, %g is not a place on Earth", lat, lon));
+        ok = false;
+      }
       if (ok) {
         double e = 0, n = 0;
         const int zone = LatLonToUtm(lat, lon, origin_set ? survey.origin.utm_zone : 0, &e, &n);
@@ -132,6 +161,12 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
     } else {
       f.x = number("x", 0.0, &ok);
       f.y = number("y", 0.0, &ok);
+      if (ok && (std::abs(f.x) > kMaxCoordinateM || std::abs(f.y) > kMaxCoordinateM)) {
+        report->diagnostics.Fail(
+            csv, line_number,
+            StringPrintf("position %g, %g is beyond %g m", f.x, f.y, kMaxCoordinateM));
+        ok = false;
+      }
     }
     const double to_rad = M_PI / 180.0;
     f.theta = yaw_degrees ? number("yaw_deg", 0.0, &ok) * to_rad : number("yaw", 0.0, &ok);
@@ -148,6 +183,19 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
     if (!ok) {
       ++report->rejected;
       ++report->rejected_counts["bad_value"];
+      return;
+    }
+    // Two rows naming one image (or one seq) would make SLAM use that image twice.
+    const auto [image_it, new_image] = image_lines.emplace(f.image, line_number);
+    const int seq_line = col("seq") >= 0 ? seqs.FirstLine(f.seq, line_number) : 0;
+    if (!new_image || seq_line != 0) {
+      report->diagnostics.Fail(csv, line_number,
+                               !new_image ? StringPrintf("duplicate image %s (also on line %d)",
+                                                         f.image.c_str(), image_it->second)
+                                          : StringPrintf("duplicate seq %lld (also on line %d)",
+                                                         static_cast<long long>(f.seq), seq_line));
+      ++report->rejected;
+      ++report->rejected_counts["duplicate"];
       return;
     }
     if (previous != nullptr) {

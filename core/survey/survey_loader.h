@@ -12,4 +12,8 @@ namespace rivage {
 // Throws rivage::Error naming the folder when it is neither.
 Survey LoadSurvey(const std::string& survey_dir, ImportReport* report);
 
+// Empty when `path` is a folder, else why not, for a message: "no such folder", "a file, not
+// a folder", "a FIFO, not a folder", "a loop of symbolic links", ...
+std::string NotAFolderReason(const std::string& path);
+
 }  // namespace rivage

@@ -5,9 +5,12 @@
 #include <cmath>
 #include <unordered_set>
 
+#include "core/survey/import_checks.h"
+#include "core/survey/survey_loader.h"
 #include "core/util/error.h"
 #include "core/util/file.h"
 #include "core/util/text.h"
+#include "core/util/text_file.h"
 
 namespace rivage {
 namespace {
@@ -70,12 +73,13 @@ void ParseSymphonyCsv(const std::string& text, const std::string& file_name,
   fields.reserve(kMaxColumns + 2);
   bool have_camera = false;
   const Frame* previous = nullptr;
+  DuplicateSeqs seqs;
   auto reject = [&](int line, const std::string& reason, const std::string& message) {
     ++report->rejected;
     ++report->rejected_counts[reason];
     report->diagnostics.Fail(file_name, line, message);
   };
-  ForEachLine(text, [&](std::string_view line, int line_number) {
+  ForEachLine(StripUtf8Bom(text), [&](std::string_view line, int line_number) {
     if (Trim(line).empty() || line.front() == '%') return;
     ++report->rows;
 
@@ -112,6 +116,18 @@ void ParseSymphonyCsv(const std::string& text, const std::string& file_name,
              StringPrintf("column 2 (seq) is not an image number: %g", seq_value));
       return;
     }
+    if (std::abs(values[2]) > kMaxCoordinateM || std::abs(values[3]) > kMaxCoordinateM) {
+      reject(line_number, "implausible_position",
+             StringPrintf("position %g, %g is beyond %g m: not a UTM position", values[2],
+                          values[3], kMaxCoordinateM));
+      return;
+    }
+    if (const int first = seqs.FirstLine(static_cast<seq_t>(seq_value), line_number)) {
+      reject(line_number, "duplicate_seq",
+             StringPrintf("duplicate seq %.0f (also on line %d): two rows for one image", seq_value,
+                          first));
+      return;
+    }
 
     Frame f;
     f.t = values[0];
@@ -132,12 +148,16 @@ void ParseSymphonyCsv(const std::string& text, const std::string& file_name,
       c.fy = values[8];
       c.cx = values[9];
       c.cy = values[10];
-      c.width = static_cast<int>(values[11]);
-      c.height = static_cast<int>(values[12]);
       have_camera = true;
-      if (c.fx <= 0 || c.fy <= 0 || c.width <= 0 || c.height <= 0) {
-        report->diagnostics.Warn(file_name, line_number,
-                                 "implausible camera intrinsics; using the Axis P5512-E defaults");
+      const std::string problem =
+          CameraProblem(values[11], values[12], values[7], values[8], values[9], values[10]);
+      if (problem.empty()) {
+        c.width = static_cast<int>(values[11]);
+        c.height = static_cast<int>(values[12]);
+      } else {
+        report->diagnostics.Warn(
+            file_name, line_number,
+            "implausible camera intrinsics (" + problem + "); using the Axis P5512-E defaults");
         survey->camera = CameraModel::SymphonyAxis();
       }
     }
@@ -162,8 +182,8 @@ void ParseSymphonyCsv(const std::string& text, const std::string& file_name,
 
 Survey ImportSymphonySurvey(const std::string& survey_dir, const SymphonyImportOptions& options,
                             ImportReport* report) {
-  if (!IsDirectory(survey_dir))
-    throw Error(survey_dir + ": not a survey folder (no such directory)");
+  if (const std::string why = NotAFolderReason(survey_dir); !why.empty())
+    throw Error(survey_dir + ": " + why + " (a survey is a folder)");
   const std::string csv = FindSymphonyCsv(survey_dir);
   if (csv.empty())
     throw Error(survey_dir + ": no image_auxilliary.csv (nor image_auxiliary.csv) in this folder");
@@ -176,7 +196,7 @@ Survey ImportSymphonySurvey(const std::string& survey_dir, const SymphonyImportO
   survey.origin = options.origin;
   if (!survey.date)
     report->diagnostics.Warn(survey_dir, 0, "folder name is not a YYMMDD date; survey has no date");
-  ParseSymphonyCsv(ReadTextFile(csv), csv, options, &survey, report);
+  ParseSymphonyCsv(ReadTextTable(csv), csv, options, &survey, report);
   survey.frames.shrink_to_fit();
 
   if (options.check_images) {
@@ -187,9 +207,8 @@ Survey ImportSymphonySurvey(const std::string& survey_dir, const SymphonyImportO
   }
   CountFrames(survey.frames, report);
   if (report->images_missing > 0 && options.check_images)
-    report->diagnostics.Warn(
-        root, 0,
-        StringPrintf("%d of %zu images are missing", report->images_missing, survey.frames.size()));
+    report->diagnostics.Warn(root, 0,
+                             MissingImagesMessage(report->images_missing, survey.frames.size()));
   return survey;
 }
 

@@ -7,6 +7,7 @@ rivage_add_library(rivage_util
     json_writer.cc
     staged_dir.cc
     text.cc
+    text_file.cc
   PUBLIC_LINK Threads::Threads)
 
 # JPEG/PNG input and output without OpenCV's imgcodecs (see image_io.h).

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace rivage::testing {
@@ -35,6 +36,12 @@ class TempDir {
  private:
   std::string path_;
 };
+
+// The bytes of a file (empty when it cannot be read).
+inline std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
 
 // The real Symphony excerpt shipped with the project (resources/data).
 inline std::string SymphonySample() {

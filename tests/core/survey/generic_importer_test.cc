@@ -6,6 +6,7 @@
 
 #include "core/survey/survey_loader.h"
 #include "core/util/error.h"
+#include "tests/support/diagnostics.h"
 #include "tests/support/temp_dir.h"
 
 namespace rivage {
@@ -80,6 +81,51 @@ TEST(GenericImporter, MissingColumnsAreAnError) {
     EXPECT_NE(message.find("survey.csv:1"), std::string::npos) << message;
     EXPECT_NE(message.find(" t"), std::string::npos) << message;
   }
+}
+
+bool Has(const std::vector<Diagnostic>& list, int line, const std::string& fragment) {
+  return testing::HasDiagnostic(list, line, fragment);
+}
+
+TEST(GenericImporter, WithoutCameraTxtUsesTheAxisAndSaysSo) {
+  TempDir dir;
+  dir.Write("boat/survey.csv", "t,image,x,y,yaw,pan,tilt\n0,a.jpg,1,2,0,1.57,0.2\n");
+  ImportReport report;
+  const Survey survey = LoadSurvey(dir / "boat", &report);
+  EXPECT_EQ(survey.camera.width, CameraModel::SymphonyAxis().width);
+  EXPECT_DOUBLE_EQ(survey.camera.fx, CameraModel::SymphonyAxis().fx);
+  ASSERT_EQ(report.diagnostics.warnings().size(), 1u);
+  EXPECT_EQ(
+      report.diagnostics.warnings()[0].ToString(),
+      dir / "boat/camera.txt" + ": warning: no camera.txt: assuming the Axis P5512-E intrinsics");
+}
+
+TEST(GenericImporter, DuplicatesBomAndImplausibleValuesAreReported) {
+  TempDir dir;
+  dir.Write("boat/camera.txt", "\xEF\xBB\xBFwidth = 1e30\nheight = 480\n");
+  dir.Write("boat/survey.csv",
+            "\xEF\xBB\xBFt,image,seq,x,y,yaw,pan,tilt\n"
+            "0,a.jpg,1,1,2,0,1.57,0.2\n"
+            "1,a.jpg,2,1,2,0,1.57,0.2\n"  // the same image again
+            "2,b.jpg,1,1,2,0,1.57,0.2\n"  // the same seq again
+            "3,c.jpg,3,1e300,2,0,1.57,0.2\n"
+            "4,d.jpg,1e300,1,2,0,1.57,0.2\n");
+  ImportReport report;
+  const Survey survey = LoadSurvey(dir / "boat", &report);
+  EXPECT_EQ(survey.frames.size(), 1u);
+  EXPECT_EQ(report.rows, 5) << "the BOM once made the header unreadable";
+  const auto& errors = report.diagnostics.errors();
+  EXPECT_TRUE(Has(errors, 3, "duplicate image a.jpg (also on line 2)"));
+  EXPECT_TRUE(Has(errors, 4, "duplicate seq 1 (also on line 2)"));
+  EXPECT_TRUE(Has(errors, 5, "position 1e+300, 2 is beyond"));
+  EXPECT_TRUE(Has(errors, 6, "column 'seq' is not an image number"));
+  EXPECT_TRUE(Has(report.diagnostics.warnings(), 0, "implausible camera intrinsics"));
+  EXPECT_EQ(survey.camera.width, 704);
+
+  dir.Write("geo/survey.csv", "t,image,lat,lon,yaw,pan,tilt\n0,a.jpg,91,6.1,0,1.57,0.2\n");
+  ImportReport geo;
+  EXPECT_TRUE(LoadSurvey(dir / "geo", &geo).frames.empty());
+  EXPECT_TRUE(Has(geo.diagnostics.errors(), 2, "lat, lon 91, 6.1 is not a place on Earth"));
 }
 
 TEST(SurveyLoader, RejectsFoldersOfNeitherFormat) {

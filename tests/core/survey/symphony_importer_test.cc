@@ -3,12 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
 #include <opencv2/core.hpp>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "core/util/error.h"
+#include "tests/support/diagnostics.h"
 #include "tests/support/temp_dir.h"
 
 namespace rivage {
@@ -28,11 +33,7 @@ std::string Row(double t, int seq, double x = 296869.3, double y = 5442697.5,
   return buf;
 }
 
-bool HasDiagnostic(const std::vector<Diagnostic>& list, int line, const std::string& fragment) {
-  for (const Diagnostic& d : list)
-    if (d.line == line && d.message.find(fragment) != std::string::npos) return true;
-  return false;
-}
+using testing::HasDiagnostic;
 
 TEST(SymphonyImporter, ReadsTheRealExcerpt) {
   ImportReport report;
@@ -143,6 +144,84 @@ TEST(SymphonyImporter, TruncatedFileKeepsEveryCompleteRow) {
   EXPECT_TRUE(HasDiagnostic(report.diagnostics.errors(), 4, "expected 14 to 16"));
 }
 
+TEST(SymphonyImporter, DuplicateSeqIsRejectedNamingBothLines) {
+  const std::string text = std::string(kHeader) + Row(1.0, 5) + Row(2.0, 6) + Row(3.0, 5);
+  Survey survey;
+  ImportReport report;
+  ParseSymphonyCsv(text, "d.csv", SymphonyImportOptions(), &survey, &report);
+  EXPECT_EQ(survey.frames.size(), 2u);  // once 3: one image used twice by SLAM
+  EXPECT_EQ(report.rejected_counts["duplicate_seq"], 1);
+  EXPECT_TRUE(HasDiagnostic(report.diagnostics.errors(), 4,
+                            "duplicate seq 5 (also on line 2): two rows for one image"));
+}
+
+TEST(SymphonyImporter, ByteOrderMarkBeforeTheHeaderIsIgnored) {
+  TempDir dir;
+  dir.Write("140101/image_auxilliary.csv", "\xEF\xBB\xBF" + std::string(kHeader) + Row(1.0, 1));
+  ImportReport report;
+  const Survey survey = ImportSymphonySurvey(dir / "140101", SymphonyImportOptions(), &report);
+  EXPECT_EQ(report.rows, 1);  // the header was once a bad data row
+  EXPECT_FALSE(report.diagnostics.HasErrors());
+  Survey direct;
+  ImportReport direct_report;
+  ParseSymphonyCsv("\xEF\xBB\xBF" + std::string(kHeader) + Row(1.0, 1), "b.csv",
+                   SymphonyImportOptions(), &direct, &direct_report);
+  EXPECT_EQ(direct.frames.size(), 1u);
+  EXPECT_FALSE(direct_report.diagnostics.HasErrors());
+}
+
+TEST(SymphonyImporter, ImplausibleCameraAndPositionAreNotAccepted) {
+  std::string text = std::string(kHeader) +
+                     "1.0,1.000000,296869.3,5442697.5,-1.9,1.569978,0.199948,759.3,690.4,370.9,"
+                     "250.9,1e9,1e9,0.01,15.6,1.0\n" +
+                     "2.0,2.000000,1e308,5442697.5,-1.9,1.569978,0.199948,759.3,690.4,370.9,"
+                     "250.9,704,480,0.01,15.6,1.0\n" +
+                     Row(3.0, 3);
+  Survey survey;
+  ImportReport report;
+  ParseSymphonyCsv(text, "c.csv", SymphonyImportOptions(), &survey, &report);
+  EXPECT_EQ(survey.camera.width, 704) << "1e9 replaced by the Axis defaults";
+  EXPECT_TRUE(HasDiagnostic(report.diagnostics.warnings(), 2,
+                            "implausible camera intrinsics (image size 1e+09x1e+09 is not whole "
+                            "pixels in [1, 16384])"));
+  EXPECT_EQ(survey.frames.size(), 2u);
+  EXPECT_EQ(report.rejected_counts["implausible_position"], 1);
+  EXPECT_TRUE(HasDiagnostic(report.diagnostics.errors(), 3, "position 1e+308, 5.4427e+06"));
+}
+
+TEST(SymphonyImporter, RunawayLineIsRefusedAfterReadingLittle) {
+  TempDir dir;
+  dir.Write("140101/image_auxilliary.csv", std::string(kHeader) + std::string(1 << 20, 'x'));
+  ImportReport report;
+  try {
+    ImportSymphonySurvey(dir / "140101", SymphonyImportOptions(), &report);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), dir / "140101/image_auxilliary.csv" +
+                                         ":2: line longer than 65536 bytes: not a text table");
+  }
+}
+
+TEST(SymphonyImporter, FolderThatIsNotAFolderSaysWhatItIs) {
+  TempDir dir;
+  dir.Write("file", "x");
+  ::mkfifo((dir / "fifo").c_str(), 0644);
+  ::symlink((dir / "loop").c_str(), (dir / "loop").c_str());
+  const std::pair<std::string, std::string> cases[] = {{"file", "a file, not a folder"},
+                                                       {"fifo", "a FIFO, not a folder"},
+                                                       {"loop", "a loop of symbolic links"},
+                                                       {"none", "no such folder"}};
+  for (const auto& [name, why] : cases) {
+    ImportReport report;
+    try {
+      ImportSymphonySurvey(dir / name, SymphonyImportOptions(), &report);
+      ADD_FAILURE() << name;
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()), dir / name + ": " + why + " (a survey is a folder)");
+    }
+  }
+}
+
 TEST(SymphonyImporter, FormatRoundTrip) {
   ImportReport report;
   const Survey survey =
@@ -163,6 +242,7 @@ TEST(SymphonyImporter, FormatRoundTrip) {
 }  // namespace rivage
 
 #include "core/survey/frame_image.h"
+#include "core/util/image_io.h"
 
 namespace rivage {
 namespace {
@@ -204,6 +284,31 @@ TEST(FrameImages, CorruptAndTruncatedJpegsAreNamedAndFlagged) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("0001.jpg"), std::string::npos);
   }
+}
+
+TEST(FrameImages, ImagesOfAnotherAspectThanTheCameraAreUnusable) {
+  TempDir dir;
+  std::string csv = kHeader;
+  for (int i = 0; i < 3; ++i) csv += Row(1.0 + i, i, 10 + i, 20);  // camera 704 x 480
+  dir.Write("140101/image_auxilliary.csv", csv);
+  std::filesystem::create_directories(dir / "140101/0000");
+  cv::Mat grey(240, 352, CV_8UC1, cv::Scalar(90));
+  WriteImage(dir / "140101/0000/0000.jpg", grey);  // half size: at scale
+  WriteImage(dir / "140101/0000/0001.jpg", cv::Mat(100, 100, CV_8UC1, cv::Scalar(9)));  // square
+  ImportReport report;
+  Survey survey = ImportSymphonySurvey(dir / "140101", SymphonyImportOptions(), &report);
+  EXPECT_EQ(VerifyFrameImages(&survey, &report), 1);
+  EXPECT_TRUE(survey.frames[0].has_image());
+  EXPECT_FALSE(survey.frames[1].has_image());
+  EXPECT_TRUE(HasDiagnostic(report.diagnostics.warnings(), 0,
+                            "image is 352x240 but the camera is 704x480: used at scale"));
+  EXPECT_TRUE(HasDiagnostic(report.diagnostics.warnings(), 0,
+                            "image is 100x100 but the camera is 704x480, another aspect ratio"));
+  // One summary, with the verified count.
+  int summaries = 0;
+  for (const Diagnostic& d : report.diagnostics.warnings())
+    summaries += d.message == "2 of 3 images are missing or unreadable";
+  EXPECT_EQ(summaries, 1);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@ rivage_add_test(util_test
     json_writer_test.cc
     staged_dir_test.cc
     text_test.cc
+    text_file_test.cc
   LINK rivage_util)
 
 # Compares against OpenCV's own codecs, so this test (only) links imgcodecs.
