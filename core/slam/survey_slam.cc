@@ -231,6 +231,18 @@ std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey, const std::v
       break_next = true;
       continue;
     }
+    // Resized images are used at scale (below); another aspect ratio is another camera.
+    const double aspect = static_cast<double>(gray.cols) / gray.rows,
+                 camera_aspect = static_cast<double>(survey.camera.width) / survey.camera.height;
+    if (std::abs(aspect / camera_aspect - 1) > 0.01) {
+      ++local.images_unreadable;
+      local.unreadable_messages.push_back(
+          StringPrintf("%s: image is %dx%d but the camera is %dx%d, another aspect ratio",
+                       survey.ImagePath(frame).c_str(), gray.cols, gray.rows, survey.camera.width,
+                       survey.camera.height));
+      break_next = true;
+      continue;
+    }
     if (image_size.empty()) image_size = gray.size();
     RIVAGE_CHECK(gray.size() == image_size, StringPrintf("slam: %s is %dx%d, earlier images %dx%d",
                                                          survey.ImagePath(frame).c_str(), gray.cols, gray.rows,

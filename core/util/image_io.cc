@@ -8,6 +8,7 @@
 
 // clang-format off
 #include <jpeglib.h>  // needs <cstdio> first
+#include <jerror.h>
 // clang-format on
 #include <png.h>
 
@@ -39,13 +40,23 @@ void JpegErrorExit(j_common_ptr cinfo) {
 
 void JpegSilent(j_common_ptr, int) {}
 
-// No C++ object with a destructor may live across the setjmp below.
-bool DecodeJpeg(FILE* file, ImageMode mode, cv::Mat* out, std::string* why) {
+// Decoding: libjpeg only warns at a premature end of file and fills the rest grey; such an
+// image is refused (a truncated copy once went into registration and SLAM unnoticed). Other
+// warnings (extraneous bytes before a marker, as some cameras write) are harmless.
+void JpegWarnTruncation(j_common_ptr cinfo, int level) {
+  if (level < 0 && cinfo->err->msg_code == JWRN_JPEG_EOF) JpegErrorExit(cinfo);
+}
+
+// More pixels than any camera gives: a corrupt or hostile header, refused before allocating.
+constexpr double kMaxImagePixels = 1 << 28;
+// With `header_size`, only the header is read and its size returned there. No C++ object
+// with a destructor may live across the setjmp below.
+bool DecodeJpeg(FILE* file, ImageMode mode, cv::Mat* out, cv::Size* header_size, std::string* why) {
   jpeg_decompress_struct cinfo;
   JpegError err;
   cinfo.err = jpeg_std_error(&err.mgr);
   err.mgr.error_exit = JpegErrorExit;
-  err.mgr.emit_message = JpegSilent;
+  err.mgr.emit_message = JpegWarnTruncation;
   if (setjmp(err.jump)) {
     *why = err.message;
     jpeg_destroy_decompress(&cinfo);
@@ -54,6 +65,17 @@ bool DecodeJpeg(FILE* file, ImageMode mode, cv::Mat* out, std::string* why) {
   jpeg_create_decompress(&cinfo);
   jpeg_stdio_src(&cinfo, file);
   jpeg_read_header(&cinfo, TRUE);
+  if (header_size != nullptr) {
+    *header_size =
+        cv::Size(static_cast<int>(cinfo.image_width), static_cast<int>(cinfo.image_height));
+    jpeg_destroy_decompress(&cinfo);
+    return true;
+  }
+  if (static_cast<double>(cinfo.image_width) * cinfo.image_height > kMaxImagePixels) {
+    std::snprintf(err.message, sizeof(err.message), "%ux%u pixels is more than an image may have",
+                  cinfo.image_width, cinfo.image_height);
+    std::longjmp(err.jump, 1);
+  }
   const bool gray = mode == ImageMode::kGray;
   cinfo.out_color_space = gray ? JCS_GRAYSCALE : JCS_EXT_BGR;
   jpeg_start_decompress(&cinfo);
@@ -104,6 +126,12 @@ bool DecodePng(const std::string& path, ImageMode mode, cv::Mat* out, std::strin
   img.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_file(&img, path.c_str())) {
     *why = img.message;
+    return false;
+  }
+  if (static_cast<double>(img.width) * img.height > kMaxImagePixels) {
+    *why = std::to_string(img.width) + "x" + std::to_string(img.height) +
+           " pixels is more than an image may have";
+    png_image_free(&img);
     return false;
   }
   const bool colour_file = (img.format & PNG_FORMAT_FLAG_COLOR) != 0;
@@ -162,7 +190,7 @@ cv::Mat ReadImage(const std::string& path, ImageMode mode) {
   std::string why;
   bool ok = false;
   if (got >= 3 && sig[0] == 0xFF && sig[1] == 0xD8 && sig[2] == 0xFF) {
-    ok = DecodeJpeg(file.get(), mode, &image, &why);
+    ok = DecodeJpeg(file.get(), mode, &image, nullptr, &why);
   } else if (got == 8 && png_sig_cmp(sig, 0, 8) == 0) {
     file.reset();
     ok = DecodePng(path, mode, &image, &why);
@@ -173,6 +201,29 @@ cv::Mat ReadImage(const std::string& path, ImageMode mode) {
     throw Error(path + ": cannot read image (" + (why.empty() ? "corrupt file" : why) + ")");
   }
   return image;
+}
+
+cv::Size ReadImageSize(const std::string& path) {
+  File file(std::fopen(path.c_str(), "rb"));
+  if (!file) throw Error(path + ": cannot open the image");
+  unsigned char sig[8] = {};
+  const size_t got = std::fread(sig, 1, sizeof(sig), file.get());
+  std::rewind(file.get());
+  cv::Size size;
+  std::string why = "unknown format (JPEG and PNG are supported)";
+  bool ok = false;
+  if (got >= 3 && sig[0] == 0xFF && sig[1] == 0xD8 && sig[2] == 0xFF) {
+    ok = DecodeJpeg(file.get(), ImageMode::kGray, nullptr, &size, &why);
+  } else if (got == 8 && png_sig_cmp(sig, 0, 8) == 0) {
+    png_image img{};
+    img.version = PNG_IMAGE_VERSION;
+    ok = png_image_begin_read_from_file(&img, path.c_str()) != 0;
+    why = img.message;
+    size = cv::Size(static_cast<int>(img.width), static_cast<int>(img.height));
+    png_image_free(&img);
+  }
+  if (!ok) throw Error(path + ": cannot read the image header (" + why + ")");
+  return size;
 }
 
 void WriteImage(const std::string& path, const cv::Mat& image, int jpeg_quality) {

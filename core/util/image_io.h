@@ -21,6 +21,10 @@ enum class ImageMode {
 // with the path when the file is missing, of another format or corrupt.
 cv::Mat ReadImage(const std::string& path, ImageMode mode = ImageMode::kColor);
 
+// The width and height from a JPEG or PNG header, without decoding the pixels. Throws
+// rivage::Error with the path when the header cannot be read.
+cv::Size ReadImageSize(const std::string& path);
+
 // Writes an 8-bit 1-, 3- (BGR) or 4-channel (BGRA) image; the format follows the extension:
 // .jpg/.jpeg (baseline, 4:2:0, `jpeg_quality` 0–100, not optimised: byte-for-byte
 // deterministic) or .png. Throws rivage::Error on failure.

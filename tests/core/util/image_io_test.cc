@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/util/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace rivage {
 namespace {
@@ -88,6 +89,49 @@ TEST(ImageIo, BadFilesThrowNamingThePath) {
   }
   EXPECT_THROW(ReadImage(TempPath("missing.png")), Error);
   EXPECT_THROW(WriteImage(TempPath("x.tif"), Pattern(CV_8UC1)), Error);
+  std::remove(path.c_str());
+}
+
+void Spit(const std::string& path, const std::string& bytes) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  std::fwrite(bytes.data(), 1, bytes.size(), f);
+  std::fclose(f);
+}
+
+std::string ReadError(const std::string& path) {
+  try {
+    ReadImage(path);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ImageIo, TruncatedJpegIsRefusedNotFilledGrey) {
+  const std::string jpeg = testing::ReadBytes(
+      std::string(RIVAGE_SOURCE_DIR) + "/resources/data/symphony-sample/140106/0005/0784.jpg");
+  ASSERT_GT(jpeg.size(), 20000u);
+  const std::string path = TempPath("trunc.jpg");
+  Spit(path, jpeg.substr(0, 20000));  // libjpeg alone warns and decodes the rest as grey
+  EXPECT_EQ(ReadError(path), path + ": cannot read image (Premature end of JPEG file)");
+  EXPECT_THROW(ReadImage(path, ImageMode::kGray), Error);
+  Spit(path, jpeg);
+  EXPECT_EQ(ReadImage(path).cols, 704);
+  EXPECT_EQ(ReadImageSize(path), cv::Size(704, 480));
+  std::remove(path.c_str());
+}
+
+TEST(ImageIo, HugeDimensionsAreRefusedBeforeAllocating) {
+  std::string jpeg = testing::ReadBytes(std::string(RIVAGE_SOURCE_DIR) +
+                                        "/resources/data/symphony-sample/140106/0005/0784.jpg");
+  size_t sof = jpeg.find("\xFF\xC0");
+  ASSERT_NE(sof, std::string::npos);
+  for (size_t k : {sof + 5, sof + 7}) jpeg[k] = jpeg[k + 1] = '\xFD';  // 65021 x 65021
+  const std::string path = TempPath("huge.jpg");
+  Spit(path, jpeg);
+  EXPECT_EQ(ReadError(path),
+            path + ": cannot read image (65021x65021 pixels is more than an image may have)");
+  EXPECT_EQ(ReadImageSize(path), cv::Size(65021, 65021));  // the header alone is fine
   std::remove(path.c_str());
 }
 
