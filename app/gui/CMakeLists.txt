@@ -30,3 +30,4 @@ qt_add_translations(rivage_gui
 rivage_add_executable(rivage
   SOURCES main.cc
   LINK rivage_gui)
+target_compile_definitions(rivage PRIVATE RIVAGE_VERSION="${PROJECT_VERSION}")

@@ -7,6 +7,9 @@
 #include <QLocale>
 #include <QTimer>
 #include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string_view>
 
 #include "app/gui/comparison_controller.h"
 #include "app/gui/main_window.h"
@@ -24,14 +27,47 @@ int Usage(const QString& message) {
   return 2;
 }
 
+bool AsksForHelpOrVersion(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (a == "--help" || a == "-h" || a == "--help-all" || a == "--version" || a == "-v")
+      return true;
+  }
+  return false;
+}
+
+// Qt aborts inside QApplication when there is no display; say it in our words instead.
+bool HasDisplay() {
+  for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"}) {
+    const char* value = std::getenv(name);
+    if (value != nullptr && *value != '\0') return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  rivage::VtkOpenGLWidget::SetDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  QApplication::setApplicationName(QStringLiteral("Rivage"));
-  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
-  QApplication::setOrganizationName(QStringLiteral("Rivage"));
+  // --help and --version need no display: they are answered by a QCoreApplication.
+  const bool text_only = AsksForHelpOrVersion(argc, argv);
+  if (!text_only && !HasDisplay()) {
+    std::fprintf(stderr,
+                 "rivage: no display (DISPLAY and WAYLAND_DISPLAY are not set); run it on a "
+                 "desktop, or headless with scripts/run-headless.sh rivage ... --screenshot "
+                 "FILE\n");
+    return 3;
+  }
+  std::unique_ptr<QCoreApplication> core;
+  if (text_only) {
+    core = std::make_unique<QCoreApplication>(argc, argv);
+  } else {
+    rivage::VtkOpenGLWidget::SetDefaultSurfaceFormat();
+    core = std::make_unique<QApplication>(argc, argv);
+  }
+  QCoreApplication& app = *core;
+  QCoreApplication::setApplicationName(QStringLiteral("Rivage"));
+  QCoreApplication::setApplicationVersion(QStringLiteral(RIVAGE_VERSION));
+  QCoreApplication::setOrganizationName(QStringLiteral("Rivage"));
 
   QCommandLineParser parser;
   parser.setApplicationDescription(
@@ -67,6 +103,10 @@ int main(int argc, char** argv) {
   for (const QCommandLineOption& o : {screenshot, view, compare, pair, phase, lang})
     parser.addOption(o);
   parser.process(app);
+  if (text_only) {  // process() answered and exited already, unless the flag came after "--"
+    std::fputs(qPrintable(parser.helpText()), stdout);
+    return 0;
+  }
 
   // --compare A B: B arrives as the second positional argument.
   QStringList paths = parser.positionalArguments();

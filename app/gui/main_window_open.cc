@@ -196,7 +196,9 @@ void MainWindow::showOpened(const QString& path, SurveySet set,
   }
   for (const std::string& failure : set.failures)
     problems_->addItem(QString::fromStdString(failure));
+  // A SLAM result that cannot be read is an error of the opening, counted as one.
   for (const QString& problem : slam_problems) problems_->addItem(problem);
+  errors += static_cast<int>(slam_problems.size());
   const int count = static_cast<int>(set.surveys.size());
   model_->setSurveys(std::move(set), path, std::move(slam));
   comparisons_->setProject(std::move(project));

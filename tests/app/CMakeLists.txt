@@ -8,6 +8,9 @@ rivage_add_test(cli_test
     arg_parser_test.cc
   LINK rivage_cli_lib rivage_engine rivage_util)
 add_dependencies(cli_test rivage-cli)
+if(RIVAGE_BUILD_GUI)
+  add_dependencies(cli_test rivage)  # rivage --help without a display
+endif()
 
 rivage_add_test(cli_align_test
   SOURCES cli_align_test.cc

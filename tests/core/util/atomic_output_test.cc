@@ -1,6 +1,8 @@
 #include "core/util/atomic_output.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -35,23 +37,68 @@ TEST(WriteFileAtomically, ReplacesWholeAndLeavesNoTemporary) {
   EXPECT_EQ(Names(dir.path()), std::vector<std::string>{"a.txt"});
 }
 
-TEST(WriteFileAtomically, FailureNamesTheFileAndKeepsTheOld) {
+// Runs `fn` in a child process (to change limits or the user there) and returns what it
+// printed on the pipe: the child reports the error message it saw.
+template <typename Fn>
+std::string InChild(Fn&& fn) {
+  int fds[2];
+  if (::pipe(fds) != 0) return "no pipe";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(fds[0]);
+    const std::string message = fn();
+    [[maybe_unused]] const ssize_t n = ::write(fds[1], message.data(), message.size());
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string out;
+  char buffer[512];
+  ssize_t n;
+  while ((n = ::read(fds[0], buffer, sizeof(buffer))) > 0) out.append(buffer, n);
+  ::close(fds[0]);
+  ::waitpid(pid, nullptr, 0);
+  return out;
+}
+
+std::string ErrorOfWrite(const std::string& path, const std::string& contents) {
+  try {
+    WriteFileAtomically(path, contents);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(WriteFileAtomically, DiskFullKeepsTheOldFileAndLeavesNoTemporary) {
   TempDir dir;
   const std::string path = dir / "a.txt";
   WriteFileAtomically(path, "old");
-  ::chmod(dir.path().c_str(), 0555);  // read-only folder: no temporary can be made
-  if (::geteuid() != 0) {
-    try {
-      WriteFileAtomically(path, "new");
-      ADD_FAILURE() << "no error";
-    } catch (const Error& e) {
-      EXPECT_EQ(std::string(e.what()).rfind(path + ": cannot write: Permission denied", 0), 0u)
-          << e.what();
-    }
-    EXPECT_EQ(ReadTextFile(path), "old");
-  }
+  // A file size limit fails the write as a full disk does (EFBIG instead of ENOSPC).
+  const std::string error = InChild([&] {
+    ::signal(SIGXFSZ, SIG_IGN);
+    rlimit limit{1000, 1000};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    return ErrorOfWrite(path, std::string(100000, 'x'));
+  });
+  EXPECT_EQ(error, path + ": write error: File too large");
+  EXPECT_EQ(ReadTextFile(path), "old");
+  EXPECT_EQ(Names(dir.path()), std::vector<std::string>{"a.txt"});
+}
+
+TEST(WriteFileAtomically, ReadOnlyFolderNamesTheFileAndKeepsTheOld) {
+  TempDir dir;
+  const std::string path = dir / "a.txt";
+  WriteFileAtomically(path, "old");
+  ::chmod(dir.path().c_str(), 0555);
+  const std::string error = InChild([&] {
+    if (::geteuid() == 0 && ::setuid(65534) != 0) return std::string("cannot drop root");
+    return ErrorOfWrite(path, "new");
+  });
   ::chmod(dir.path().c_str(), 0755);
-  EXPECT_THROW(WriteFileAtomically(dir / "missing/a.txt", "x"), Error);
+  EXPECT_EQ(error, path + ": cannot write: Permission denied");
+  EXPECT_EQ(ReadTextFile(path), "old");
+  EXPECT_EQ(ErrorOfWrite(dir / "missing/a.txt", "x"),
+            dir / "missing/a.txt" + ": cannot write: No such file or directory");
 }
 
 TEST(AtomicFile, InvisibleUntilCommitKeepsTheExtension) {
