@@ -2,6 +2,9 @@
 # warnings, include root and output folders.
 
 set(RIVAGE_WARNINGS -Wall -Wextra)
+if(RIVAGE_WERROR)
+  list(APPEND RIVAGE_WARNINGS -Werror)
+endif()
 
 # rivage_add_library(NAME SOURCES ... [PUBLIC_LINK ...] [PRIVATE_LINK ...])
 function(rivage_add_library name)

@@ -9,6 +9,7 @@ packages=(
   libvtk9-dev libqcustomplot-dev libceres-dev libopencv-dev libopencv-contrib-dev
   libeigen3-dev libsqlite3-dev libjpeg-dev libpng-dev libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libproj-dev proj-data libgif-dev
+  clang libclang-rt-14-dev libomp-dev clang-format
   xvfb xauth
 )
 
