@@ -190,16 +190,15 @@ int RunRegister(int argc, char** argv) {
   if (args.Flag("release-model")) options.UseReleaseModel();
   options.grid_iterations = args.GetInt("grid-iterations", 0, 1000);
   CheckOptions(options);
-  // The outputs are written into a staging folder that replaces DIR whole at the end: a kill
-  // leaves DIR as it was (one earlier run's outputs) or this run's, never a mix.
-  OutputFolder out(args.Get("out"), "register", args.Flag("force"));
-
   const bool quiet = args.Flag("quiet") || args.Flag("bench");
   ProgressBar bar("register");
   Feedback feedback([&](double f, const std::string& m) {
     if (!quiet) bar.Update(f, m);
   });
-  const InterruptGuard interrupt(&feedback);
+  const InterruptGuard interrupt(&feedback);  // before the outputs, so a signal cleans them up
+  // The outputs are written into a staging folder that replaces DIR whole at the end: a kill
+  // leaves DIR as it was (one earlier run's outputs) or this run's, never a mix.
+  OutputFolder out(args.Get("out"), "register", args.Flag("force"));
   const SiftFlowResult result = ComputeSiftFlow(a, b, mask, options, &feedback);
   if (!quiet) bar.Finish();
   // The outputs, on two threads: the warp and what shows it, then the rest.

@@ -65,14 +65,13 @@ int RunSlam(int argc, char** argv) {
   ImportReport import;
   const Survey survey = LoadSurvey(survey_dir, &import);
   const FrameSelection selection = SelectSlamFrames(survey, options);
-  // Written into a staging folder that replaces DIR whole at the end (--reuse-tracks reads
-  // the tracks of the DIR there was).
-  OutputFolder out(out_dir, "slam", args.Flag("force"));
-
   ProgressBar bar("slam " + survey.id);
   Feedback feedback(
       [&bar](double fraction, const std::string& message) { bar.Update(fraction, message); });
-  const InterruptGuard interrupt(&feedback);
+  const InterruptGuard interrupt(&feedback);  // before the outputs, so a signal cleans them up
+  // Written into a staging folder that replaces DIR whole at the end (--reuse-tracks reads
+  // the tracks of the DIR there was).
+  OutputFolder out(out_dir, "slam", args.Flag("force"));
 
   SlamReportContext context;
   context.survey_dir = survey_dir;

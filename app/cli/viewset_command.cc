@@ -3,6 +3,7 @@
 
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
+#include "app/cli/interrupt.h"
 #include "app/cli/progress_bar.h"
 #include "core/align/alignment.h"
 #include "core/cover/view_set.h"
@@ -67,7 +68,7 @@ int RunViewSet(int argc, char** argv) {
   options.max_yaw_rate = args.GetDouble("max-yaw-rate");
   options.max_position_distance_m = args.GetDouble("max-position-distance");
   options.max_axis_distance_m = args.GetDouble("max-axis-distance");
-  options.Check();
+  CheckOptions(options);  // values from the command line: a refusal is a usage error
 
   const std::string a_dir = args.positional()[0], b_dir = args.positional()[1];
   ImportReport report_a, report_b;
@@ -80,9 +81,10 @@ int RunViewSet(int argc, char** argv) {
   if (IsDirectory(alignment_path)) alignment_path = JoinPath(alignment_path, "alignment.csv");
   const align::Alignment alignment = align::ReadAlignmentCsv(alignment_path);
 
-  StagedDirectory out(args.Get("out"));
   ProgressBar bar("viewset");
   Feedback feedback([&bar](double f, const std::string& m) { bar.Update(f, m); });
+  const InterruptGuard interrupt(&feedback);  // Ctrl-C: exit 4, the staging folder removed
+  StagedDirectory out(args.Get("out"));
   const cover::ViewSet vs =
       cover::SelectViewSet(a, slam_a.get(), b, slam_b.get(), alignment, options, &feedback);
   bar.Finish();
@@ -90,6 +92,7 @@ int RunViewSet(int argc, char** argv) {
   cover::WriteViewSetCsv(out.File("viewset.csv"), vs);
   cover::WriteShoreCellsCsv(out.File("shore.csv"), vs);
   WriteTextFile(out.File("report.json"), json);
+  feedback.ThrowIfCancelled();
   out.Commit();
 
   if (args.Flag("json")) std::fputs(json.c_str(), stdout);

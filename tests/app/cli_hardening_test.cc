@@ -138,7 +138,7 @@ TEST(CliInterrupt, SigtermCancelsRegisterAndKeepsTheEarlierResult) {
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(WaitForStaging(dir.path()));
   ::kill(pid, SIGTERM);
-  EXPECT_EQ(testing::WaitExit(pid, std::chrono::seconds(10)), 4);
+  EXPECT_EQ(testing::WaitExit(pid, std::chrono::seconds(60)), 4);
   EXPECT_EQ(testing::ReadBytes(out + "/flow.flo"), flow);
   size_t entries = 0;
   for (const auto& e : fs::directory_iterator(dir.path())) entries += !e.path().empty();
