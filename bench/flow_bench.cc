@@ -26,7 +26,7 @@ namespace {
 
 const std::string kAloe = "/usr/share/doc/opencv-doc/examples/data/";
 const std::string kSymphony =
-    std::string(RIVAGE_SOURCE_DIR) + "/../shared/data/symphony-sample/140106/0005/";
+    std::string(RIVAGE_SOURCE_DIR) + "/resources/data/symphony-sample/140106/0005/";
 
 struct Pair {
   cv::Mat a, b;

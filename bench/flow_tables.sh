@@ -5,7 +5,7 @@ set -euo pipefail
 BUILD=${RIVAGE_BUILD:-build}
 CLI=$BUILD/bin/rivage-cli
 DATA=/usr/share/doc/opencv-doc/examples/data
-SYM=${SYMPHONY:-../shared/data/symphony-sample/140106/0005}
+SYM=${SYMPHONY:-resources/data/symphony-sample/140106/0005}  # the same frames ship here
 OUT=$(mktemp -d /tmp/rivage-flow-tables.XXXXXX)
 trap 'rm -rf "$OUT"' EXIT
 echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), load $(cut -d' ' -f1-3 /proc/loadavg)"
@@ -28,7 +28,10 @@ echo "## aloe 320x240, mask = lower two thirds"
   --bench --runs 3 --truth-disparity "$DATA/aloeGT.png"
 echo "## aloe 320x240, original schedule (every iteration)"
 "$CLI" register "$DATA/aloeL.jpg" "$DATA/aloeR.jpg" --size 320x240 --patience 0 --out "$OUT/p" --quiet
-python3 "${SHARED:-../shared}/checks/flow_eval.py" "$OUT/p/flow.flo" --disparity "$DATA/aloeGT.png"
+# The acceptance checks' evaluator, when the shared folder is there (not in a clean clone).
+if [ -f "${SHARED:-../shared}/checks/flow_eval.py" ]; then
+  python3 "${SHARED:-../shared}/checks/flow_eval.py" "$OUT/p/flow.flo" --disparity "$DATA/aloeGT.png"
+fi
 python3 -c "import json; d=json.load(open('$OUT/p/report.json')); print('energy', d['energy'], 'iterations', [l['iterations'] for l in d['levels']])"
 echo "## symphony 704x480, frames 0783 -> 0784"
 "$CLI" register "$SYM/0783.jpg" "$SYM/0784.jpg" --out "$OUT/s" --bench --runs 1

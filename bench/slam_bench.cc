@@ -43,8 +43,10 @@ void BM_OptimiseSlam(benchmark::State& state) {
   state.counters["position_rmse_m"] = truth.position_rmse_m;
   state.counters["gps_rmse_m"] = truth.gps_rmse_m;
   state.counters["heading_rmse_deg"] = truth.heading_rmse_deg;
-  state.counters["ms_per_frame"] =
-      benchmark::Counter(scene.frames, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  // frames / 1000 per second, inverted: milliseconds per frame (it once counted seconds).
+  state.counters["ms_per_frame"] = benchmark::Counter(
+      scene.frames * 1e-3,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_OptimiseSlam)->Arg(150)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
