@@ -29,13 +29,16 @@ void BM_OptimiseSlam(benchmark::State& state) {
   }
   const TruthMetrics truth = EvaluateAgainstTruth(result, survey.truth);
   for (const SlamResult::Solve& solve : result.solves) {
-    std::fprintf(stderr, "  solve frames [%d, %d): %d iterations, %d landmarks, %d observations, %.2f s\n",
-                 solve.first_frame, solve.last_frame, solve.iterations, solve.landmarks, solve.observations,
-                 solve.seconds);
+    std::fprintf(stderr,
+                 "  solve frames [%d, %d): %d iterations, %d landmarks, %d observations, %.2f s\n",
+                 solve.first_frame, solve.last_frame, solve.iterations, solve.landmarks,
+                 solve.observations, solve.seconds);
   }
-  std::fprintf(stderr, "  reprojection %.2f -> %.3f px, position RMSE %.3f m (GPS %.3f m), heading RMSE %.3f deg\n",
-               result.reproj_before_px, result.reproj_after_px, truth.position_rmse_m, truth.gps_rmse_m,
-               truth.heading_rmse_deg);
+  std::fprintf(
+      stderr,
+      "  reprojection %.2f -> %.3f px, position RMSE %.3f m (GPS %.3f m), heading RMSE %.3f deg\n",
+      result.reproj_before_px, result.reproj_after_px, truth.position_rmse_m, truth.gps_rmse_m,
+      truth.heading_rmse_deg);
   state.counters["frames"] = scene.frames;
   state.counters["observations"] = result.observations;
   state.counters["windows"] = result.windows;
@@ -44,11 +47,18 @@ void BM_OptimiseSlam(benchmark::State& state) {
   state.counters["gps_rmse_m"] = truth.gps_rmse_m;
   state.counters["heading_rmse_deg"] = truth.heading_rmse_deg;
   // frames / 1000 per second, inverted: milliseconds per frame (it once counted seconds).
-  state.counters["ms_per_frame"] = benchmark::Counter(
-      scene.frames * 1e-3,
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ms_per_frame"] =
+      benchmark::Counter(scene.frames * 1e-3, benchmark::Counter::kIsIterationInvariantRate |
+                                                  benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_OptimiseSlam)->Arg(150)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_OptimiseSlam)
+    ->Arg(150)
+    ->Arg(250)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 // The front end per image: Harris detection in empty cells plus forward-backward KLT, on
 // full-size 704x480 views sliding over a blurred random texture (3 px per frame).
@@ -60,7 +70,8 @@ void BM_TrackFeatures(benchmark::State& state) {
   cv::Mat texture;
   cv::GaussianBlur(noise, texture, cv::Size(0, 0), 2.0);
   std::vector<cv::Mat> views;
-  for (int i = 0; i < frames; ++i) views.push_back(texture(cv::Rect(3 * (frames - i), 30, 704, 480)).clone());
+  for (int i = 0; i < frames; ++i)
+    views.push_back(texture(cv::Rect(3 * (frames - i), 30, 704, 480)).clone());
   size_t tracks = 0;
   for (auto _ : state) {
     FeatureTracker tracker{TrackerOptions()};
@@ -68,8 +79,8 @@ void BM_TrackFeatures(benchmark::State& state) {
     tracks = tracker.Finish().size();
   }
   state.counters["tracks"] = static_cast<double>(tracks);
-  state.counters["ms_per_image"] = benchmark::Counter(frames / 1000.0, benchmark::Counter::kIsIterationInvariantRate |
-                                                                           benchmark::Counter::kInvert);
+  state.counters["ms_per_image"] = benchmark::Counter(
+      frames / 1000.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_TrackFeatures)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -81,8 +81,8 @@ std::string ArgParser::Usage() const {
   // The positionals are listed from their declarations, so only the command's name is kept.
   // A command of two words ("project info") keeps both: the name ends where its first
   // positional starts.
-  const size_t end = positionals_.empty() ? std::string::npos
-                                          : command_.find(" " + positionals_.front().name);
+  const size_t end =
+      positionals_.empty() ? std::string::npos : command_.find(" " + positionals_.front().name);
   std::string out = "usage: rivage-cli " +
                     command_.substr(0, end != std::string::npos ? end : command_.find(' '));
   for (const auto& p : positionals_) {

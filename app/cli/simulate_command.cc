@@ -104,11 +104,12 @@ int RunSimulate(int argc, char** argv) {
   const sim::SimulateResult result = sim::Simulate(args.Get("out"), options, &feedback);
   bar.Finish();
   if (options.sensors_only) {
-    std::printf("rewrote the sensor readings of %zu surveys, %d frames, in %.1f s\n", result.survey_dirs.size(),
-                result.frames, result.seconds);
+    std::printf("rewrote the sensor readings of %zu surveys, %d frames, in %.1f s\n",
+                result.survey_dirs.size(), result.frames, result.seconds);
   } else {
-    std::printf("wrote %zu surveys, %d frames in %.1f s (%.1f frames/s)\n", result.survey_dirs.size(),
-                result.frames, result.seconds, result.frames / std::max(1e-9, result.seconds));
+    std::printf("wrote %zu surveys, %d frames in %.1f s (%.1f frames/s)\n",
+                result.survey_dirs.size(), result.frames, result.seconds,
+                result.frames / std::max(1e-9, result.seconds));
   }
   for (const std::string& dir : result.survey_dirs) std::printf("  %s\n", dir.c_str());
   return kExitOk;

@@ -349,8 +349,8 @@ void GroupProblem(const BpProblem& f, GroupedProblem* g) {
 
 }  // namespace
 
-BpSolution SolveDualLayerBp(const BpProblem& pb, Feedback* stage, double begin,
-                            double end, BpWorkspace* ws) {
+BpSolution SolveDualLayerBp(const BpProblem& pb, Feedback* stage, double begin, double end,
+                            BpWorkspace* ws) {
   RIVAGE_CHECK(pb.width > 0 && pb.height > 0, "dual-layer BP: empty problem");
   RIVAGE_CHECK(pb.radius >= 0 && pb.num_labels() <= kMaxLabels,
                "dual-layer BP: search radius must be in [0, 80]");

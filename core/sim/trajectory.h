@@ -64,8 +64,8 @@ struct SensorNoiseOptions {
   double compass_turn_gain_s = 1.5;
   double compass_turn_lag_s = 3.0;
   double compass_max_deg = 10.0;
-  double imu_bias_deg_s = 0.5;       // constant yaw-rate bias (random sign per survey)
-  double imu_noise_deg_s = 1.0;      // white noise per reading
+  double imu_bias_deg_s = 0.5;   // constant yaw-rate bias (random sign per survey)
+  double imu_noise_deg_s = 1.0;  // white noise per reading
   void Check() const;
 };
 

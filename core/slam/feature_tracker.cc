@@ -45,17 +45,19 @@ void FeatureTracker::Impl::Track(int frame, const cv::Mat& gray) {
   const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01);
   std::vector<uchar> status_forward, status_backward;
   std::vector<float> errors;
-  cv::calcOpticalFlowPyrLK(previous_pyramid, current_pyramid, from, to, status_forward, errors, window,
-                           options.klt_levels, criteria);
+  cv::calcOpticalFlowPyrLK(previous_pyramid, current_pyramid, from, to, status_forward, errors,
+                           window, options.klt_levels, criteria);
   back = from;  // the starting guess for tracking back
-  cv::calcOpticalFlowPyrLK(current_pyramid, previous_pyramid, to, back, status_backward, errors, window,
-                           options.klt_levels, criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
+  cv::calcOpticalFlowPyrLK(current_pyramid, previous_pyramid, to, back, status_backward, errors,
+                           window, options.klt_levels, criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
   const float border = static_cast<float>(options.border_px);
   auto good = [&](size_t i) {
     const cv::Point2f& p = to[i];
-    const bool inside = p.x >= border && p.y >= border && p.x < gray.cols - 1 - border && p.y < gray.rows - 1 - border;
+    const bool inside = p.x >= border && p.y >= border && p.x < gray.cols - 1 - border &&
+                        p.y < gray.rows - 1 - border;
     const double fb = std::hypot(back[i].x - from[i].x, back[i].y - from[i].y);
-    return status_forward[i] && status_backward[i] && inside && fb <= options.max_forward_backward_px;
+    return status_forward[i] && status_backward[i] && inside &&
+           fb <= options.max_forward_backward_px;
   };
   std::vector<char> ok(live.size());
   std::vector<float> shifts;
@@ -66,7 +68,8 @@ void FeatureTracker::Impl::Track(int frame, const cv::Mat& gray) {
   // Far steps (seconds between frames, a sideways camera): near features move farther than
   // KLT's pyramid reaches from a zero start. Those that failed are tried again starting at
   // larger horizontal shifts, in the direction the tracked ones moved.
-  if (options.retry_shift_factors.size() > 0 && shifts.size() >= 10 && shifts.size() < live.size()) {
+  if (options.retry_shift_factors.size() > 0 && shifts.size() >= 10 &&
+      shifts.size() < live.size()) {
     std::sort(shifts.begin(), shifts.end());
     const float median = shifts[shifts.size() / 2];
     const float extreme = median >= 0 ? shifts[shifts.size() * 9 / 10] : shifts[shifts.size() / 10];
@@ -81,11 +84,11 @@ void FeatureTracker::Impl::Track(int frame, const cv::Mat& gray) {
       }
       if (failed.empty()) break;
       std::vector<uchar> f2, b2;
-      cv::calcOpticalFlowPyrLK(previous_pyramid, current_pyramid, from2, to2, f2, errors, window, options.klt_levels,
-                               criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
+      cv::calcOpticalFlowPyrLK(previous_pyramid, current_pyramid, from2, to2, f2, errors, window,
+                               options.klt_levels, criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
       back2 = from2;
-      cv::calcOpticalFlowPyrLK(current_pyramid, previous_pyramid, to2, back2, b2, errors, window, options.klt_levels,
-                               criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
+      cv::calcOpticalFlowPyrLK(current_pyramid, previous_pyramid, to2, back2, b2, errors, window,
+                               options.klt_levels, criteria, cv::OPTFLOW_USE_INITIAL_FLOW);
       for (size_t k = 0; k < failed.size(); ++k) {
         const size_t i = failed[k];
         to[i] = to2[k];
@@ -151,13 +154,15 @@ void FeatureTracker::Impl::Detect(int frame, const cv::Mat& gray) {
       }
     }
   }
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& c) { return a.score > c.score; });
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Candidate& a, const Candidate& c) { return a.score > c.score; });
 
   // Fill empty cells with their strongest corners, a few per cell so the features stay
   // spread, keeping min_distance from each other and from live tracks; when that leaves the
   // budget unspent (flat sky and water give no corners), textured cells take more, up to
   // max_per_cell.
-  const int per_cell = std::max(1, static_cast<int>(std::ceil(static_cast<double>(options.max_features) / (rows * cols))));
+  const int per_cell = std::max(
+      1, static_cast<int>(std::ceil(static_cast<double>(options.max_features) / (rows * cols))));
   std::vector<int> added(rows * cols, 0);
   std::vector<cv::Point2f> taken;
   for (const FeatureTrack& track : live) {
@@ -201,7 +206,8 @@ FeatureTracker::FeatureTracker(const TrackerOptions& options) : impl_(std::make_
 FeatureTracker::~FeatureTracker() = default;
 
 void FeatureTracker::AddImage(int frame, const cv::Mat& gray, bool new_segment) {
-  RIVAGE_CHECK(!gray.empty() && gray.type() == CV_8UC1, "feature tracker: expects an 8-bit grayscale image");
+  RIVAGE_CHECK(!gray.empty() && gray.type() == CV_8UC1,
+               "feature tracker: expects an 8-bit grayscale image");
   const cv::Size window(impl_->options.klt_window, impl_->options.klt_window);
   cv::buildOpticalFlowPyramid(gray, impl_->current_pyramid, window, impl_->options.klt_levels);
   if (new_segment || impl_->previous.empty() || impl_->previous.size() != gray.size()) {
@@ -223,7 +229,8 @@ std::vector<FeatureTrack> FeatureTracker::Finish() {
   impl_->previous.release();
   impl_->previous_pyramid.clear();
   impl_->current_pyramid.clear();
-  std::sort(out.begin(), out.end(), [](const FeatureTrack& a, const FeatureTrack& b) { return a.id < b.id; });
+  std::sort(out.begin(), out.end(),
+            [](const FeatureTrack& a, const FeatureTrack& b) { return a.id < b.id; });
   return out;
 }
 

@@ -37,13 +37,14 @@ FrameSelection SelectSlamFrames(const Survey& survey, const SlamOptions& options
   bool camera_moved = false;  // a panning frame since the last used frame
   for (size_t i = 0; i < survey.frames.size(); ++i) {
     const Frame& f = survey.frames[i];
-    const uint32_t blocking = f.flags & (kFlagImageMissing | kFlagCameraMoving | kFlagTiltUnset | kFlagTimeNotMonotonic);
+    const uint32_t blocking =
+        f.flags & (kFlagImageMissing | kFlagCameraMoving | kFlagTiltUnset | kFlagTimeNotMonotonic);
     if (blocking) {
       // One reason per row, the most fundamental first.
-      const char* reason = (f.flags & kFlagImageMissing)     ? "image_missing"
-                           : (f.flags & kFlagCameraMoving)   ? "camera_moving"
-                           : (f.flags & kFlagTiltUnset)      ? "tilt_unset"
-                                                             : "time_not_monotonic";
+      const char* reason = (f.flags & kFlagImageMissing)   ? "image_missing"
+                           : (f.flags & kFlagCameraMoving) ? "camera_moving"
+                           : (f.flags & kFlagTiltUnset)    ? "tilt_unset"
+                                                           : "time_not_monotonic";
       ++out.skipped[reason];
       if (f.flags & (kFlagCameraMoving | kFlagTiltUnset)) camera_moved = true;
       continue;
@@ -68,7 +69,8 @@ FrameSelection SelectSlamFrames(const Survey& survey, const SlamOptions& options
       out.segments = 1;
     } else {
       const SlamFrame& prev = out.frames.back();
-      const bool pan_changed = std::abs(s.pan - prev.pan) > 0.01 || std::abs(s.tilt - prev.tilt) > 0.01;
+      const bool pan_changed =
+          std::abs(s.pan - prev.pan) > 0.01 || std::abs(s.tilt - prev.tilt) > 0.01;
       const bool gap = s.t - prev.t > options.max_gap_s;
       s.segment = prev.segment + ((camera_moved || pan_changed || gap) ? 1 : 0);
       if (s.segment != prev.segment) ++out.segments;

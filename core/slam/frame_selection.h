@@ -12,7 +12,7 @@ namespace rivage {
 
 struct FrameSelection {
   std::vector<SlamFrame> frames;
-  int step = 1;                       // rows per used frame
+  int step = 1;  // rows per used frame
   int segments = 0;
   std::map<std::string, int> skipped;  // reason -> rows not used
 };

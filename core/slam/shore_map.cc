@@ -12,7 +12,8 @@ int ClassifyLandmarks(const SlamOptions& options, SlamGraph* graph) {
     double nearest = std::numeric_limits<double>::infinity();
     for (const TrackObservation& obs : graph->tracks[j].observations) {
       const BoatState& s = graph->states[obs.frame];
-      nearest = std::min(nearest, (l.point - Eigen::Vector3d(s.pose[0], s.pose[1], s.pose[2])).norm());
+      nearest =
+          std::min(nearest, (l.point - Eigen::Vector3d(s.pose[0], s.pose[1], s.pose[2])).norm());
     }
     l.cls = ClassifyLandmark(l.point, nearest, options.landmarks);
     shore += l.cls == LandmarkClass::kShore;

@@ -13,7 +13,7 @@ namespace rivage {
 struct SlamGraph {
   CameraModel camera;
   std::vector<SlamFrame> frames;
-  std::vector<BoatState> states;    // parallel to frames
+  std::vector<BoatState> states;  // parallel to frames
   std::vector<FeatureTrack> tracks;
   std::vector<Landmark> landmarks;  // parallel to tracks
   double imu_bias = 0.0;            // rad/s, gyro reading minus true yaw rate
@@ -37,6 +37,7 @@ void InitialiseStatesFromSensors(SlamGraph* graph, double velocity_window_s = 5.
 // Builds the Ceres problem over frames [first, last) and the valid landmarks with at least
 // two inlier observations there (only those observations), and solves it with the landmarks
 // eliminated first (Schur complement). States, landmarks and bias are updated in place.
-SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int max_iterations, SlamGraph* graph);
+SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int max_iterations,
+                          SlamGraph* graph);
 
 }  // namespace rivage

@@ -17,12 +17,14 @@ namespace {
 
 }  // namespace
 
-std::string FormatTracksCsv(const std::vector<SlamFrame>& frames, const std::vector<FeatureTrack>& tracks) {
+std::string FormatTracksCsv(const std::vector<SlamFrame>& frames,
+                            const std::vector<FeatureTrack>& tracks) {
   std::string out = "track_id,seq,u,v\n";
   for (const FeatureTrack& track : tracks) {
     for (const TrackObservation& obs : track.observations) {
-      out += StringPrintf("%lld,%lld,%.3f,%.3f\n", static_cast<long long>(track.id),
-                          static_cast<long long>(frames[obs.frame].seq), obs.pixel.x(), obs.pixel.y());
+      out +=
+          StringPrintf("%lld,%lld,%.3f,%.3f\n", static_cast<long long>(track.id),
+                       static_cast<long long>(frames[obs.frame].seq), obs.pixel.x(), obs.pixel.y());
     }
   }
   return out;
@@ -44,7 +46,8 @@ std::vector<FeatureTrack> ParseTracksCsv(const std::string& text, const std::str
     if (trimmed.empty() || trimmed[0] == '#' || StartsWith(trimmed, "track_id")) continue;
     SplitFields(trimmed, ',', &fields);
     auto fail = [&](const std::string& why) { FailAt(file_name, line_number, why); };
-    if (fields.size() != 4) fail(StringPrintf("expected 4 fields (track_id,seq,u,v), found %zu", fields.size()));
+    if (fields.size() != 4)
+      fail(StringPrintf("expected 4 fields (track_id,seq,u,v), found %zu", fields.size()));
     const auto id = ParseInteger(fields[0]);
     const auto seq = ParseInteger(fields[1]);
     const auto u = ParseDouble(fields[2]);
@@ -52,9 +55,11 @@ std::vector<FeatureTrack> ParseTracksCsv(const std::string& text, const std::str
     if (!id) FailAt(file_name, line_number, "track_id is not an integer");
     if (!seq) FailAt(file_name, line_number, "seq is not an integer");
     if (!u || !v) FailAt(file_name, line_number, "u and v must be numbers");
-    if (!std::isfinite(*u) || !std::isfinite(*v)) FailAt(file_name, line_number, "u and v must be finite");
+    if (!std::isfinite(*u) || !std::isfinite(*v))
+      FailAt(file_name, line_number, "u and v must be finite");
     const auto frame = frame_of.find(*seq);
-    if (frame == frame_of.end()) fail(StringPrintf("seq %lld is not a frame this run uses (other --step?)", *seq));
+    if (frame == frame_of.end())
+      fail(StringPrintf("seq %lld is not a frame this run uses (other --step?)", *seq));
     auto [it, inserted] = index_of.emplace(*id, tracks.size());
     if (inserted) {
       tracks.emplace_back();
@@ -78,11 +83,13 @@ std::string FormatPosesCsv(const SlamResult& result) {
     const SlamFrame& f = g.frames[i];
     const BoatState& s = g.states[i];
     const Eigen::Quaterniond q = WorldFromCamera(s, f.pan, f.tilt).rotation;
-    out += StringPrintf("%lld,%.6f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.9f,%.4f,%.4f,%.6f,%d,%.3f,%.3f,%.4f,%.4f,%.5f,%.5f\n",
-                        static_cast<long long>(f.seq), f.t, s.pose[0], s.pose[1], s.pose[2], s.pose[3], s.pose[4],
-                        WrapAngle(s.pose[5]), f.pan, f.tilt, q.w(), q.x(), q.y(), q.z(), f.gps_x, f.gps_y,
-                        f.compass_yaw, result.frame_observations[i], result.frame_error_before[i],
-                        result.frame_error_after[i], s.velocity[0], s.velocity[1], s.velocity[5], f.imu_yaw_rate);
+    out += StringPrintf(
+        "%lld,%.6f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.9f,%.4f,%.4f,%.6f,%d,%."
+        "3f,%.3f,%.4f,%.4f,%.5f,%.5f\n",
+        static_cast<long long>(f.seq), f.t, s.pose[0], s.pose[1], s.pose[2], s.pose[3], s.pose[4],
+        WrapAngle(s.pose[5]), f.pan, f.tilt, q.w(), q.x(), q.y(), q.z(), f.gps_x, f.gps_y,
+        f.compass_yaw, result.frame_observations[i], result.frame_error_before[i],
+        result.frame_error_after[i], s.velocity[0], s.velocity[1], s.velocity[5], f.imu_yaw_rate);
   }
   return out;
 }
@@ -91,8 +98,8 @@ std::string FormatLandmarksCsv(const SlamResult& result) {
   std::string out = "id,x,y,z,class\n";
   for (const Landmark& l : result.graph.landmarks) {
     if (l.status != LandmarkStatus::kValid) continue;
-    out += StringPrintf("%lld,%.4f,%.4f,%.4f,%s\n", static_cast<long long>(l.id), l.point.x(), l.point.y(),
-                        l.point.z(), LandmarkClassName(l.cls));
+    out += StringPrintf("%lld,%.4f,%.4f,%.4f,%s\n", static_cast<long long>(l.id), l.point.x(),
+                        l.point.y(), l.point.z(), LandmarkClassName(l.cls));
   }
   return out;
 }
@@ -101,8 +108,9 @@ std::string FormatReprojectionCsv(const SlamResult& result) {
   std::string out = "seq,t,observations,before_px,after_px\n";
   const SlamGraph& g = result.graph;
   for (size_t i = 0; i < g.frames.size(); ++i) {
-    out += StringPrintf("%lld,%.6f,%d,%.3f,%.3f\n", static_cast<long long>(g.frames[i].seq), g.frames[i].t,
-                        result.frame_observations[i], result.frame_error_before[i], result.frame_error_after[i]);
+    out += StringPrintf("%lld,%.6f,%d,%.3f,%.3f\n", static_cast<long long>(g.frames[i].seq),
+                        g.frames[i].t, result.frame_observations[i], result.frame_error_before[i],
+                        result.frame_error_after[i]);
   }
   return out;
 }

@@ -17,7 +17,8 @@ inline constexpr char kSlamReportFile[] = "report.json";
 
 // tracks.csv: one row per observation "track_id,seq,u,v", so the map and the shore mask can
 // be rebuilt without tracking again.
-std::string FormatTracksCsv(const std::vector<SlamFrame>& frames, const std::vector<FeatureTrack>& tracks);
+std::string FormatTracksCsv(const std::vector<SlamFrame>& frames,
+                            const std::vector<FeatureTrack>& tracks);
 // Reads tracks.csv back against the used frames (matched by seq). Throws rivage::Error naming
 // the file and line for malformed rows or a seq that is not a used frame.
 std::vector<FeatureTrack> ParseTracksCsv(const std::string& text, const std::string& file_name,
@@ -30,7 +31,7 @@ std::string FormatReprojectionCsv(const SlamResult& result);
 // What else goes into report.json besides the result.
 struct SlamReportContext {
   std::string survey_dir;
-  int rows = 0;          // survey rows
+  int rows = 0;  // survey rows
   int step = 1;
   int segments = 0;
   std::map<std::string, int> skipped_rows;

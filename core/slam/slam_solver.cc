@@ -43,7 +43,8 @@ void InitialiseStatesFromSensors(SlamGraph* graph, double velocity_window_s) {
     s.pose[1] = y;
     // Compass, unwrapped so the yaw is continuous along the survey.
     s.pose[5] = i == 0 ? frames[0].compass_yaw
-                       : graph->states[i - 1].pose[5] + WrapAngle(frames[i].compass_yaw - frames[i - 1].compass_yaw);
+                       : graph->states[i - 1].pose[5] +
+                             WrapAngle(frames[i].compass_yaw - frames[i - 1].compass_yaw);
   }
   // Velocity: GPS displacement over a window, expressed in the boat frame.
   for (int i = 0; i < n; ++i) {
@@ -62,12 +63,14 @@ void InitialiseStatesFromSensors(SlamGraph* graph, double velocity_window_s) {
     // Yaw rate from the compass over the same window: a gyro spike (a sharp turn between two
     // frames) would otherwise start the motion model off by whole turns.
     if (b > a && frames[b].t > frames[a].t) {
-      s.velocity[5] = (graph->states[b].pose[5] - graph->states[a].pose[5]) / (frames[b].t - frames[a].t);
+      s.velocity[5] =
+          (graph->states[b].pose[5] - graph->states[a].pose[5]) / (frames[b].t - frames[a].t);
     }
   }
 }
 
-SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int max_iterations, SlamGraph* graph) {
+SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int max_iterations,
+                          SlamGraph* graph) {
   SolveStats stats;
   first = std::max(first, 0);
   last = std::min<int>(last, static_cast<int>(graph->frames.size()));
@@ -88,8 +91,9 @@ SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int m
     ordering->AddElementToGroup(s.velocity, 1);
     // p_t
     if (f.has_gps) {
-      problem.AddResidualBlock(slam_cost::GpsPriorCost::Create(f.gps_x, f.gps_y, options.gps_sigma_m),
-                               new ceres::HuberLoss(huber), s.pose);
+      problem.AddResidualBlock(
+          slam_cost::GpsPriorCost::Create(f.gps_x, f.gps_y, options.gps_sigma_m),
+          new ceres::HuberLoss(huber), s.pose);
     }
     {
       // Low-pass weights over this and earlier frames in the window (exponential, lag tau).
@@ -105,39 +109,46 @@ SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int m
         total += weights.back();
       }
       for (double& w : weights) w /= total;
-      problem.AddResidualBlock(slam_cost::CompassPriorCost::Create(f.compass_yaw, options.compass_sigma_rad,
-                                                                   options.compass_max_deviation_rad, weights),
-                               new ceres::HuberLoss(huber), blocks);
+      problem.AddResidualBlock(
+          slam_cost::CompassPriorCost::Create(f.compass_yaw, options.compass_sigma_rad,
+                                              options.compass_max_deviation_rad, weights),
+          new ceres::HuberLoss(huber), blocks);
     }
-    problem.AddResidualBlock(slam_cost::FloatingPriorCost::Create(options.height_sigma_m, options.level_sigma_rad),
-                             nullptr, s.pose);
-    // q_t
     problem.AddResidualBlock(
-        slam_cost::ImuRateCost::Create(f.imu_yaw_rate, options.imu_rate_sigma, options.level_rate_sigma),
-        new ceres::CauchyLoss(options.motion_huber), s.velocity, &graph->imu_bias);
+        slam_cost::FloatingPriorCost::Create(options.height_sigma_m, options.level_sigma_rad),
+        nullptr, s.pose);
+    // q_t
+    problem.AddResidualBlock(slam_cost::ImuRateCost::Create(f.imu_yaw_rate, options.imu_rate_sigma,
+                                                            options.level_rate_sigma),
+                             new ceres::CauchyLoss(options.motion_huber), s.velocity,
+                             &graph->imu_bias);
     if (i == first) continue;
     const double dt = f.t - graph->frames[i - 1].t;
     if (!(dt > 0.0 && dt <= options.max_gap_s)) continue;
     BoatState& prev = graph->states[i - 1];
     // r_t
-    problem.AddResidualBlock(slam_cost::ConstantSpeedCost::Create(dt, options.accel_sigma, options.angular_accel_sigma,
-                                                                  options.vertical_speed_sigma, options.sideslip_sigma),
-                             new ceres::HuberLoss(options.constant_speed_huber), prev.velocity, s.velocity);
-    // u_t
     problem.AddResidualBlock(
-        slam_cost::MotionModelCost::Create(dt, options.motion_position_sigma, options.motion_angle_sigma),
-        new ceres::HuberLoss(options.motion_huber), prev.pose, prev.velocity, s.pose);
+        slam_cost::ConstantSpeedCost::Create(dt, options.accel_sigma, options.angular_accel_sigma,
+                                             options.vertical_speed_sigma, options.sideslip_sigma),
+        new ceres::HuberLoss(options.constant_speed_huber), prev.velocity, s.velocity);
+    // u_t
+    problem.AddResidualBlock(slam_cost::MotionModelCost::Create(dt, options.motion_position_sigma,
+                                                                options.motion_angle_sigma),
+                             new ceres::HuberLoss(options.motion_huber), prev.pose, prev.velocity,
+                             s.pose);
   }
   ordering->AddElementToGroup(&graph->imu_bias, 1);
   ordering->AddElementToGroup(&graph->compass_turn_gain, 1);
-  problem.AddResidualBlock(slam_cost::ScalarPriorCost::Create(options.compass_turn_gain_sigma_s), nullptr,
-                           &graph->compass_turn_gain);
-  if (!options.estimate_compass_turn_gain) problem.SetParameterBlockConstant(&graph->compass_turn_gain);
+  problem.AddResidualBlock(slam_cost::ScalarPriorCost::Create(options.compass_turn_gain_sigma_s),
+                           nullptr, &graph->compass_turn_gain);
+  if (!options.estimate_compass_turn_gain)
+    problem.SetParameterBlockConstant(&graph->compass_turn_gain);
 
   // m_t^j, landmarks first in the elimination order.
   std::vector<Eigen::Matrix3d> camera_from_boat(last - first);
   for (int i = first; i < last; ++i) {
-    camera_from_boat[i - first] = BoatFromCameraRotation(graph->frames[i].pan, graph->frames[i].tilt).transpose();
+    camera_from_boat[i - first] =
+        BoatFromCameraRotation(graph->frames[i].pan, graph->frames[i].tilt).transpose();
   }
   for (size_t j = 0; j < graph->tracks.size(); ++j) {
     Landmark& landmark = graph->landmarks[j];
@@ -153,17 +164,19 @@ SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int m
     for (size_t k = 0; k < track.observations.size(); ++k) {
       const TrackObservation& obs = track.observations[k];
       if (!landmark.inlier[k] || obs.frame < first || obs.frame >= last) continue;
-      problem.AddResidualBlock(slam_cost::ReprojectionCost::Create(graph->camera, camera_from_boat[obs.frame - first],
-                                                                   obs.pixel, options.pixel_sigma),
-                               new ceres::CauchyLoss(options.reprojection_loss_px / options.pixel_sigma),
-                               graph->states[obs.frame].pose, landmark.point.data());
+      problem.AddResidualBlock(
+          slam_cost::ReprojectionCost::Create(graph->camera, camera_from_boat[obs.frame - first],
+                                              obs.pixel, options.pixel_sigma),
+          new ceres::CauchyLoss(options.reprojection_loss_px / options.pixel_sigma),
+          graph->states[obs.frame].pose, landmark.point.data());
       ++stats.observations;
     }
     ordering->AddElementToGroup(landmark.point.data(), 0);
   }
 
   ceres::Solver::Options solver;
-  solver.linear_solver_type = stats.landmarks > 0 ? ceres::SPARSE_SCHUR : ceres::SPARSE_NORMAL_CHOLESKY;
+  solver.linear_solver_type =
+      stats.landmarks > 0 ? ceres::SPARSE_SCHUR : ceres::SPARSE_NORMAL_CHOLESKY;
   if (stats.landmarks > 0) {
     solver.linear_solver_ordering.reset(ordering);
   } else {

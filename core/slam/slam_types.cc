@@ -19,11 +19,16 @@ Rigid3d WorldFromCamera(const BoatState& s, double pan, double tilt) {
 
 const char* LandmarkStatusName(LandmarkStatus status) {
   switch (status) {
-    case LandmarkStatus::kValid: return "valid";
-    case LandmarkStatus::kShortTrack: return "short_track";
-    case LandmarkStatus::kLowParallax: return "low_parallax";
-    case LandmarkStatus::kBehindCamera: return "behind_camera";
-    case LandmarkStatus::kLargeError: return "large_error";
+    case LandmarkStatus::kValid:
+      return "valid";
+    case LandmarkStatus::kShortTrack:
+      return "short_track";
+    case LandmarkStatus::kLowParallax:
+      return "low_parallax";
+    case LandmarkStatus::kBehindCamera:
+      return "behind_camera";
+    case LandmarkStatus::kLargeError:
+      return "large_error";
   }
   return "unknown";
 }

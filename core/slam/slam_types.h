@@ -21,9 +21,9 @@ struct SlamFrame {
   double t = 0.0;
   double gps_x = 0.0;  // local metres
   double gps_y = 0.0;
-  bool has_gps = true;  // false when the GPS reading repeats the previous one (stale)
-  double compass_yaw = 0.0;    // ENU radians
-  double imu_yaw_rate = 0.0;   // rad/s
+  bool has_gps = true;        // false when the GPS reading repeats the previous one (stale)
+  double compass_yaw = 0.0;   // ENU radians
+  double imu_yaw_rate = 0.0;  // rad/s
   double pan = 0.0;
   double tilt = 0.0;
   int segment = 0;  // tracks never cross segments (pan changes, gaps)
@@ -61,13 +61,12 @@ struct FeatureTrack {
 // Why a landmark was left out of the map.
 enum class LandmarkStatus {
   kValid = 0,
-  kShortTrack,       // fewer than min_track_length observations
-  kLowParallax,      // rays nearly parallel: depth undetermined (often the sky)
-  kBehindCamera,     // or closer than min_depth_m / farther than max_depth_m
-  kLargeError,       // mean reprojection error above the threshold
+  kShortTrack,    // fewer than min_track_length observations
+  kLowParallax,   // rays nearly parallel: depth undetermined (often the sky)
+  kBehindCamera,  // or closer than min_depth_m / farther than max_depth_m
+  kLargeError,    // mean reprojection error above the threshold
 };
 const char* LandmarkStatusName(LandmarkStatus status);
-
 
 struct Landmark {
   track_t id = 0;

@@ -26,8 +26,8 @@ std::vector<Rigid3d> CamerasOf(const SlamGraph& graph, const std::vector<BoatSta
 }
 
 // Inlier observations of landmark j: the cameras and pixels.
-void InlierViews(const SlamGraph& graph, const std::vector<Rigid3d>& cameras, size_t j, std::vector<Rigid3d>* views,
-                 std::vector<Eigen::Vector2d>* pixels) {
+void InlierViews(const SlamGraph& graph, const std::vector<Rigid3d>& cameras, size_t j,
+                 std::vector<Rigid3d>* views, std::vector<Eigen::Vector2d>* pixels) {
   views->clear();
   pixels->clear();
   const FeatureTrack& track = graph.tracks[j];
@@ -54,14 +54,16 @@ void CheckLandmarks(const SlamOptions& options, SlamGraph* graph) {
                     options.max_observation_error_px;
     }
     InlierViews(*graph, cameras, j, &views, &pixels);
-    l.status = CheckLandmark(graph->camera, views, pixels, options, options.max_landmark_error_px, l.point);
+    l.status = CheckLandmark(graph->camera, views, pixels, options, options.max_landmark_error_px,
+                             l.point);
   }
 }
 
 }  // namespace
 
-SlamResult OptimiseSlam(const CameraModel& camera, std::vector<SlamFrame> frames, std::vector<FeatureTrack> tracks,
-                        const SlamOptions& options, Feedback* feedback) {
+SlamResult OptimiseSlam(const CameraModel& camera, std::vector<SlamFrame> frames,
+                        std::vector<FeatureTrack> tracks, const SlamOptions& options,
+                        Feedback* feedback) {
   options.Check();
   const Timer timer;
   Feedback progress(feedback, 0.0, 1.0);
@@ -74,7 +76,8 @@ SlamResult OptimiseSlam(const CameraModel& camera, std::vector<SlamFrame> frames
   for (const FeatureTrack& track : graph.tracks) {
     for (const TrackObservation& obs : track.observations) {
       RIVAGE_CHECK(obs.frame >= 0 && obs.frame < n,
-                   StringPrintf("slam: track %lld observes frame %d of %d", static_cast<long long>(track.id), obs.frame, n));
+                   StringPrintf("slam: track %lld observes frame %d of %d",
+                                static_cast<long long>(track.id), obs.frame, n));
     }
   }
   InitialiseStatesFromSensors(&graph);
@@ -90,13 +93,15 @@ SlamResult OptimiseSlam(const CameraModel& camera, std::vector<SlamFrame> frames
     l.id = graph.tracks[j].id;
     l.inlier.assign(graph.tracks[j].observations.size(), true);
     InlierViews(graph, initial_cameras, j, &views, &pixels);
-    l.status = TriangulateLandmark(camera, views, pixels, options, options.max_initial_error_px, &l.point);
+    l.status =
+        TriangulateLandmark(camera, views, pixels, options, options.max_initial_error_px, &l.point);
   }
   progress.ThrowIfCancelled();
 
   // Overlapping windows, then the whole survey, then once more without the outliers.
   const int stride = options.window_frames - options.window_overlap;
-  const int window_count = n > options.window_frames ? 1 + (n - options.window_frames + stride - 1) / stride : 0;
+  const int window_count =
+      n > options.window_frames ? 1 + (n - options.window_frames + stride - 1) / stride : 0;
   const int total_steps = window_count + 2;
   int step = 0;
   for (int w = 0; w < window_count; ++w) {
@@ -105,19 +110,23 @@ SlamResult OptimiseSlam(const CameraModel& camera, std::vector<SlamFrame> frames
     progress.SetProgress(static_cast<double>(step++) / total_steps,
                          StringPrintf("optimising window %d/%d", w + 1, window_count));
     const Timer solve_timer;
-    const SolveStats stats = SolveSlamGraph(options, first, last, options.window_iterations, &graph);
-    result.solves.push_back({first, last, stats.iterations, stats.landmarks, stats.observations, solve_timer.ElapsedSeconds()});
+    const SolveStats stats =
+        SolveSlamGraph(options, first, last, options.window_iterations, &graph);
+    result.solves.push_back({first, last, stats.iterations, stats.landmarks, stats.observations,
+                             solve_timer.ElapsedSeconds()});
     result.solver_iterations += stats.iterations;
     progress.ThrowIfCancelled();
   }
   result.windows = window_count;
   for (int round = 0; round < 2; ++round) {
-    progress.SetProgress(static_cast<double>(step++) / total_steps,
-                         round == 0 ? "optimising the whole survey" : "dropping outliers and re-optimising");
+    progress.SetProgress(
+        static_cast<double>(step++) / total_steps,
+        round == 0 ? "optimising the whole survey" : "dropping outliers and re-optimising");
     if (round > 0) CheckLandmarks(options, &graph);
     const Timer solve_timer;
     const SolveStats stats = SolveSlamGraph(options, 0, n, options.global_iterations, &graph);
-    result.solves.push_back({0, n, stats.iterations, stats.landmarks, stats.observations, solve_timer.ElapsedSeconds()});
+    result.solves.push_back({0, n, stats.iterations, stats.landmarks, stats.observations,
+                             solve_timer.ElapsedSeconds()});
     result.solver_iterations += stats.iterations;
     progress.ThrowIfCancelled();
   }
@@ -141,7 +150,8 @@ SlamResult OptimiseSlam(const CameraModel& camera, std::vector<SlamFrame> frames
     ++result.landmarks_valid;
     InlierViews(graph, initial_cameras, j, &views, &pixels);
     Eigen::Vector3d before = l.point;
-    TriangulateLandmark(camera, views, pixels, lenient, std::numeric_limits<double>::infinity(), &before);
+    TriangulateLandmark(camera, views, pixels, lenient, std::numeric_limits<double>::infinity(),
+                        &before);
     const FeatureTrack& track = graph.tracks[j];
     for (size_t k = 0; k < track.observations.size(); ++k) {
       if (!l.inlier[k]) {
@@ -153,7 +163,8 @@ SlamResult OptimiseSlam(const CameraModel& camera, std::vector<SlamFrame> frames
       // A point behind a sensor camera has no reprojection: count it at the initial
       // rejection threshold rather than leave it out.
       if (!std::isfinite(e_before)) e_before = options.max_initial_error_px;
-      const double e_after = ReprojectionErrorPx(camera, final_cameras[obs.frame], l.point, obs.pixel);
+      const double e_after =
+          ReprojectionErrorPx(camera, final_cameras[obs.frame], l.point, obs.pixel);
       sum_before[obs.frame] += e_before;
       sum_after[obs.frame] += e_after;
       ++result.frame_observations[obs.frame];
@@ -189,7 +200,8 @@ struct LoadedImage {
 };
 }  // namespace
 
-std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey, const std::vector<SlamFrame>& frames,
+std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey,
+                                              const std::vector<SlamFrame>& frames,
                                               const TrackerOptions& options, Feedback* feedback,
                                               TrackingStats* stats) {
   const Timer timer;
@@ -244,9 +256,10 @@ std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey, const std::v
       continue;
     }
     if (image_size.empty()) image_size = gray.size();
-    RIVAGE_CHECK(gray.size() == image_size, StringPrintf("slam: %s is %dx%d, earlier images %dx%d",
-                                                         survey.ImagePath(frame).c_str(), gray.cols, gray.rows,
-                                                         image_size.width, image_size.height));
+    RIVAGE_CHECK(
+        gray.size() == image_size,
+        StringPrintf("slam: %s is %dx%d, earlier images %dx%d", survey.ImagePath(frame).c_str(),
+                     gray.cols, gray.rows, image_size.width, image_size.height));
     const bool new_segment = break_next || i == 0 || frames[i].segment != frames[i - 1].segment;
     tracker.AddImage(static_cast<int>(i), gray, new_segment);
     break_next = false;
@@ -257,7 +270,8 @@ std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey, const std::v
   progress.SetProgress(1.0, "tracked");
   std::vector<FeatureTrack> tracks = tracker.Finish();
   // Observations are in the calibrated camera's pixels even if the images were resized.
-  if (!image_size.empty() && (image_size.width != survey.camera.width || image_size.height != survey.camera.height)) {
+  if (!image_size.empty() &&
+      (image_size.width != survey.camera.width || image_size.height != survey.camera.height)) {
     const double sx = static_cast<double>(survey.camera.width) / image_size.width;
     const double sy = static_cast<double>(survey.camera.height) / image_size.height;
     for (FeatureTrack& track : tracks) {

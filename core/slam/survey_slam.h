@@ -12,8 +12,8 @@ namespace rivage {
 
 // Everything SLAM produces for one survey.
 struct SlamResult {
-  SlamGraph graph;                         // optimised states and landmarks (with classes)
-  std::vector<BoatState> initial_states;   // from the sensors, as the optimisation started
+  SlamGraph graph;                        // optimised states and landmarks (with classes)
+  std::vector<BoatState> initial_states;  // from the sensors, as the optimisation started
   // Per used frame: inlier observations of valid landmarks and their mean reprojection
   // error (px) before and after optimisation (NaN where a frame has none): Fig. 7.
   std::vector<int> frame_observations;
@@ -41,8 +41,9 @@ struct SlamResult {
 // The back end: the factor graph over given frames and tracks, initialised from the sensors,
 // solved in overlapping windows (when longer than options.window_frames) and then globally,
 // with degenerate landmarks and outlier observations dropped between rounds.
-SlamResult OptimiseSlam(const CameraModel& camera, std::vector<SlamFrame> frames, std::vector<FeatureTrack> tracks,
-                        const SlamOptions& options, Feedback* feedback);
+SlamResult OptimiseSlam(const CameraModel& camera, std::vector<SlamFrame> frames,
+                        std::vector<FeatureTrack> tracks, const SlamOptions& options,
+                        Feedback* feedback);
 
 struct TrackingStats {
   int images_tracked = 0;
@@ -53,7 +54,8 @@ struct TrackingStats {
 };
 
 // The front end over a survey's images (8-bit grayscale, full resolution), frame by frame.
-std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey, const std::vector<SlamFrame>& frames,
+std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey,
+                                              const std::vector<SlamFrame>& frames,
                                               const TrackerOptions& options, Feedback* feedback,
                                               TrackingStats* stats);
 

@@ -93,7 +93,8 @@ SyntheticSurvey MakeSyntheticSurvey(const SyntheticSurveyOptions& o) {
     for (int i = 0; i < o.frames; ++i) {
       const Rigid3d world_from_camera = WorldFromCamera(s.truth_states[i], pan, tilt);
       Eigen::Vector2d pixel;
-      const bool seen = s.camera.Project(world_from_camera.Inverse() * p, &pixel) && s.camera.InImage(pixel, 10.0);
+      const bool seen = s.camera.Project(world_from_camera.Inverse() * p, &pixel) &&
+                        s.camera.InImage(pixel, 10.0);
       if (!seen) {
         flush();
         continue;

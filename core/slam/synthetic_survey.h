@@ -8,11 +8,11 @@
 
 namespace rivage::synthetic {
 
-// A synthetic survey with known truth, without images, for tests and benchmarks: the boat runs 10 m off a shore
-// of random 3D points (trunks, bushes, a few buildings farther back) looking starboard, and
-// the tracks are the points' projections with pixel noise, cut into pieces as KLT would.
-// The sensors get the paper's noise: GPS correlated over seconds (sigma 1 m) with one biased
-// stretch, compass sigma 1.5 deg with one 8 deg deviation, gyro bias 0.5 deg/s + 1 deg/s.
+// A synthetic survey with known truth, without images, for tests and benchmarks: the boat runs 10 m
+// off a shore of random 3D points (trunks, bushes, a few buildings farther back) looking starboard,
+// and the tracks are the points' projections with pixel noise, cut into pieces as KLT would. The
+// sensors get the paper's noise: GPS correlated over seconds (sigma 1 m) with one biased stretch,
+// compass sigma 1.5 deg with one 8 deg deviation, gyro bias 0.5 deg/s + 1 deg/s.
 struct SyntheticSurveyOptions {
   int frames = 150;
   double dt = 1.0;

@@ -23,7 +23,8 @@ namespace {
 // counts more than a near one's. The pixels are what was measured, so the best-fitting point
 // minimises their error (as GTSAM's smart factors triangulate).
 void RefineByReprojection(const CameraModel& camera, const std::vector<Rigid3d>& world_from_cameras,
-                          const std::vector<Eigen::Vector2d>& pixels, int iterations, Eigen::Vector3d* point) {
+                          const std::vector<Eigen::Vector2d>& pixels, int iterations,
+                          Eigen::Vector3d* point) {
   const int n = static_cast<int>(pixels.size());
   std::vector<Rigid3d> camera_from_world(n);
   for (int i = 0; i < n; ++i) camera_from_world[i] = world_from_cameras[i].Inverse();
@@ -74,10 +75,12 @@ void RefineByReprojection(const CameraModel& camera, const std::vector<Rigid3d>&
 
 }  // namespace
 
-LandmarkStatus CheckLandmark(const CameraModel& camera, const std::vector<Rigid3d>& world_from_cameras,
+LandmarkStatus CheckLandmark(const CameraModel& camera,
+                             const std::vector<Rigid3d>& world_from_cameras,
                              const std::vector<Eigen::Vector2d>& pixels, const SlamOptions& options,
                              double max_error_px, const Eigen::Vector3d& point) {
-  if (static_cast<int>(pixels.size()) < options.min_track_length) return LandmarkStatus::kShortTrack;
+  if (static_cast<int>(pixels.size()) < options.min_track_length)
+    return LandmarkStatus::kShortTrack;
   // Parallax: the widest angle between the rays to the point.
   double min_cos = 1.0;
   std::vector<Eigen::Vector3d> rays;
@@ -102,15 +105,19 @@ LandmarkStatus CheckLandmark(const CameraModel& camera, const std::vector<Rigid3
   return LandmarkStatus::kValid;
 }
 
-LandmarkStatus TriangulateLandmark(const CameraModel& camera, const std::vector<Rigid3d>& world_from_cameras,
-                                   const std::vector<Eigen::Vector2d>& pixels, const SlamOptions& options,
-                                   double max_error_px, Eigen::Vector3d* point) {
-  if (static_cast<int>(pixels.size()) < options.min_track_length) return LandmarkStatus::kShortTrack;
+LandmarkStatus TriangulateLandmark(const CameraModel& camera,
+                                   const std::vector<Rigid3d>& world_from_cameras,
+                                   const std::vector<Eigen::Vector2d>& pixels,
+                                   const SlamOptions& options, double max_error_px,
+                                   Eigen::Vector3d* point) {
+  if (static_cast<int>(pixels.size()) < options.min_track_length)
+    return LandmarkStatus::kShortTrack;
   // Minimises sum_i |(I - d_i d_i^T)(X - c_i)|^2 over X: the point nearest to every ray.
   Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
   for (size_t i = 0; i < pixels.size(); ++i) {
-    const Eigen::Vector3d d = (world_from_cameras[i].rotation * camera.Unproject(pixels[i])).normalized();
+    const Eigen::Vector3d d =
+        (world_from_cameras[i].rotation * camera.Unproject(pixels[i])).normalized();
     const Eigen::Matrix3d p = Eigen::Matrix3d::Identity() - d * d.transpose();
     a += p;
     b += p * world_from_cameras[i].translation;

@@ -23,12 +23,15 @@ double ReprojectionErrorPx(const CameraModel& camera, const Rigid3d& world_from_
 // at least min_parallax_deg between two rays, in front of every camera between min_depth_m
 // and max_depth_m, and a mean reprojection error at most max_error_px. `point` is set
 // whenever the rays are not all parallel.
-LandmarkStatus TriangulateLandmark(const CameraModel& camera, const std::vector<Rigid3d>& world_from_cameras,
-                                   const std::vector<Eigen::Vector2d>& pixels, const SlamOptions& options,
-                                   double max_error_px, Eigen::Vector3d* point);
+LandmarkStatus TriangulateLandmark(const CameraModel& camera,
+                                   const std::vector<Rigid3d>& world_from_cameras,
+                                   const std::vector<Eigen::Vector2d>& pixels,
+                                   const SlamOptions& options, double max_error_px,
+                                   Eigen::Vector3d* point);
 
 // The same checks for a landmark whose position is already estimated (after optimisation).
-LandmarkStatus CheckLandmark(const CameraModel& camera, const std::vector<Rigid3d>& world_from_cameras,
+LandmarkStatus CheckLandmark(const CameraModel& camera,
+                             const std::vector<Rigid3d>& world_from_cameras,
                              const std::vector<Eigen::Vector2d>& pixels, const SlamOptions& options,
                              double max_error_px, const Eigen::Vector3d& point);
 

@@ -5,7 +5,8 @@
 
 namespace rivage {
 
-TruthMetrics EvaluateAgainstTruth(const SlamResult& result, const std::vector<TruthBoatPose>& truth) {
+TruthMetrics EvaluateAgainstTruth(const SlamResult& result,
+                                  const std::vector<TruthBoatPose>& truth) {
   std::unordered_map<seq_t, const TruthBoatPose*> by_seq;
   for (const TruthBoatPose& t : truth) by_seq[t.seq] = &t;
   TruthMetrics m;

@@ -27,6 +27,7 @@ struct TruthMetrics {
   double heading_max_deg = 0.0;
 };
 
-TruthMetrics EvaluateAgainstTruth(const SlamResult& result, const std::vector<TruthBoatPose>& truth);
+TruthMetrics EvaluateAgainstTruth(const SlamResult& result,
+                                  const std::vector<TruthBoatPose>& truth);
 
 }  // namespace rivage

@@ -16,7 +16,8 @@ namespace rivage::slam_cost {
 // so the heading follows the track):
 //   r6 = vz_t / sigma_vz,  r7 = vy_t / sigma_vy
 struct ConstantSpeedCost {
-  ConstantSpeedCost(double dt, double sigma_accel, double sigma_angular_accel, double sigma_vz, double sigma_vy)
+  ConstantSpeedCost(double dt, double sigma_accel, double sigma_angular_accel, double sigma_vz,
+                    double sigma_vy)
       : inv_linear_(1.0 / (sigma_accel * std::sqrt(dt))),
         inv_angular_(1.0 / (sigma_angular_accel * std::sqrt(dt))),
         inv_vz_(1.0 / sigma_vz),
@@ -29,8 +30,8 @@ struct ConstantSpeedCost {
     residual[7] = v[1] * inv_vy_;
     return true;
   }
-  static ceres::CostFunction* Create(double dt, double sigma_accel, double sigma_angular_accel, double sigma_vz,
-                                     double sigma_vy) {
+  static ceres::CostFunction* Create(double dt, double sigma_accel, double sigma_angular_accel,
+                                     double sigma_vz, double sigma_vy) {
     return new ceres::AutoDiffCostFunction<ConstantSpeedCost, 8, 6, 6>(
         new ConstantSpeedCost(dt, sigma_accel, sigma_angular_accel, sigma_vz, sigma_vy));
   }

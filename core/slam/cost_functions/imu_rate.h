@@ -22,7 +22,8 @@ struct ImuRateCost {
     return true;
   }
   static ceres::CostFunction* Create(double omega, double sigma, double sigma_level_rate) {
-    return new ceres::AutoDiffCostFunction<ImuRateCost, 3, 6, 1>(new ImuRateCost(omega, sigma, sigma_level_rate));
+    return new ceres::AutoDiffCostFunction<ImuRateCost, 3, 6, 1>(
+        new ImuRateCost(omega, sigma, sigma_level_rate));
   }
   double omega_, inv_sigma_, inv_level_;
 };

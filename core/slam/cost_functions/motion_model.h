@@ -18,7 +18,9 @@ namespace rivage::slam_cost {
 //   r3..5  = log(R_pred^T R_t) / (sigma_r sqrt(dt))
 struct MotionModelCost {
   MotionModelCost(double dt, double sigma_position, double sigma_angle)
-      : dt_(dt), inv_p_(1.0 / (sigma_position * std::sqrt(dt))), inv_r_(1.0 / (sigma_angle * std::sqrt(dt))) {}
+      : dt_(dt),
+        inv_p_(1.0 / (sigma_position * std::sqrt(dt))),
+        inv_r_(1.0 / (sigma_angle * std::sqrt(dt))) {}
 
   template <typename T>
   bool operator()(const T* pose_prev, const T* v_prev, const T* pose, T* residual) const {

@@ -14,7 +14,8 @@ namespace rivage::slam_cost {
 
 // GPS position:   r = ((x - x_gps) / sigma_gps, (y - y_gps) / sigma_gps)
 struct GpsPriorCost {
-  GpsPriorCost(double gps_x, double gps_y, double sigma) : x_(gps_x), y_(gps_y), inv_sigma_(1.0 / sigma) {}
+  GpsPriorCost(double gps_x, double gps_y, double sigma)
+      : x_(gps_x), y_(gps_y), inv_sigma_(1.0 / sigma) {}
   template <typename T>
   bool operator()(const T* pose, T* residual) const {
     residual[0] = (pose[0] - T(x_)) * inv_sigma_;
@@ -22,7 +23,8 @@ struct GpsPriorCost {
     return true;
   }
   static ceres::CostFunction* Create(double gps_x, double gps_y, double sigma) {
-    return new ceres::AutoDiffCostFunction<GpsPriorCost, 2, 6>(new GpsPriorCost(gps_x, gps_y, sigma));
+    return new ceres::AutoDiffCostFunction<GpsPriorCost, 2, 6>(
+        new GpsPriorCost(gps_x, gps_y, sigma));
   }
   double x_, y_, inv_sigma_;
 };
@@ -37,7 +39,10 @@ struct GpsPriorCost {
 // Parameter blocks: x_t, kappa, then v_t, v_{t-1}, ... (one per weight).
 struct CompassPriorCost {
   CompassPriorCost(double yaw, double sigma, double max_deviation, std::vector<double> weights)
-      : yaw_(yaw), inv_sigma_(1.0 / sigma), max_deviation_(max_deviation), weights_(std::move(weights)) {}
+      : yaw_(yaw),
+        inv_sigma_(1.0 / sigma),
+        max_deviation_(max_deviation),
+        weights_(std::move(weights)) {}
   template <typename T>
   bool operator()(T const* const* blocks, T* residual) const {
     T rate(0.0);
@@ -79,7 +84,8 @@ struct ScalarPriorCost {
 // The boat floats: the camera stays at the water's height and level up to waves,
 //   r = (z / sigma_z, roll / sigma_level, pitch / sigma_level)
 struct FloatingPriorCost {
-  FloatingPriorCost(double sigma_z, double sigma_level) : inv_z_(1.0 / sigma_z), inv_level_(1.0 / sigma_level) {}
+  FloatingPriorCost(double sigma_z, double sigma_level)
+      : inv_z_(1.0 / sigma_z), inv_level_(1.0 / sigma_level) {}
   template <typename T>
   bool operator()(const T* pose, T* residual) const {
     residual[0] = pose[2] * inv_z_;
@@ -88,7 +94,8 @@ struct FloatingPriorCost {
     return true;
   }
   static ceres::CostFunction* Create(double sigma_z, double sigma_level) {
-    return new ceres::AutoDiffCostFunction<FloatingPriorCost, 3, 6>(new FloatingPriorCost(sigma_z, sigma_level));
+    return new ceres::AutoDiffCostFunction<FloatingPriorCost, 3, 6>(
+        new FloatingPriorCost(sigma_z, sigma_level));
   }
   double inv_z_, inv_level_;
 };

@@ -3,8 +3,8 @@
 // m_t^j: reprojection of landmark l_j into the camera of x_t. Include only from .cc files
 // (Ceres).
 
-#include <Eigen/Core>
 #include <ceres/ceres.h>
+#include <Eigen/Core>
 
 #include "core/geometry/camera_model.h"
 #include "core/slam/cost_functions/rotation.h"
@@ -20,8 +20,8 @@ namespace rivage::slam_cost {
 //   r = (pi(l) - z) / sigma_px                         (z: the tracked pixel)
 // A robust loss is set where the residual is added (KLT slips on occluding branches).
 struct ReprojectionCost {
-  ReprojectionCost(const CameraModel& camera, const Eigen::Matrix3d& camera_from_boat, const Eigen::Vector2d& pixel,
-                   double sigma)
+  ReprojectionCost(const CameraModel& camera, const Eigen::Matrix3d& camera_from_boat,
+                   const Eigen::Vector2d& pixel, double sigma)
       : camera_(camera), pixel_(pixel), inv_sigma_(1.0 / sigma) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) c_[3 * i + j] = camera_from_boat(i, j);
@@ -35,7 +35,8 @@ struct ReprojectionCost {
     T in_boat[3], in_camera[3];
     MatTransposeVec(r, d, in_boat);
     for (int i = 0; i < 3; ++i)
-      in_camera[i] = T(c_[3 * i]) * in_boat[0] + T(c_[3 * i + 1]) * in_boat[1] + T(c_[3 * i + 2]) * in_boat[2];
+      in_camera[i] =
+          T(c_[3 * i]) * in_boat[0] + T(c_[3 * i + 1]) * in_boat[1] + T(c_[3 * i + 2]) * in_boat[2];
     if (in_camera[2] < T(1e-3)) return false;  // behind the camera: no projection
     const T x = in_camera[0] / in_camera[2];
     const T y = in_camera[1] / in_camera[2];
@@ -48,7 +49,8 @@ struct ReprojectionCost {
     return true;
   }
 
-  static ceres::CostFunction* Create(const CameraModel& camera, const Eigen::Matrix3d& camera_from_boat,
+  static ceres::CostFunction* Create(const CameraModel& camera,
+                                     const Eigen::Matrix3d& camera_from_boat,
                                      const Eigen::Vector2d& pixel, double sigma) {
     return new ceres::AutoDiffCostFunction<ReprojectionCost, 2, 6, 3>(
         new ReprojectionCost(camera, camera_from_boat, pixel, sigma));

@@ -15,22 +15,30 @@ void EulerToRotation(const T* rpy, T* r) {
   const T cr = cos(rpy[0]), sr = sin(rpy[0]);
   const T cp = cos(rpy[1]), sp = sin(rpy[1]);
   const T cy = cos(rpy[2]), sy = sin(rpy[2]);
-  r[0] = cy * cp;  r[1] = cy * sp * sr - sy * cr;  r[2] = cy * sp * cr + sy * sr;
-  r[3] = sy * cp;  r[4] = sy * sp * sr + cy * cr;  r[5] = sy * sp * cr - cy * sr;
-  r[6] = -sp;      r[7] = cp * sr;                 r[8] = cp * cr;
+  r[0] = cy * cp;
+  r[1] = cy * sp * sr - sy * cr;
+  r[2] = cy * sp * cr + sy * sr;
+  r[3] = sy * cp;
+  r[4] = sy * sp * sr + cy * cr;
+  r[5] = sy * sp * cr - cy * sr;
+  r[6] = -sp;
+  r[7] = cp * sr;
+  r[8] = cp * cr;
 }
 
 template <typename T>
 void MatMul(const T* a, const T* b, T* c) {
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) c[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
+    for (int j = 0; j < 3; ++j)
+      c[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
 }
 
 // c = a^T b
 template <typename T>
 void MatTransposeMul(const T* a, const T* b, T* c) {
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) c[3 * i + j] = a[i] * b[j] + a[3 + i] * b[3 + j] + a[6 + i] * b[6 + j];
+    for (int j = 0; j < 3; ++j)
+      c[3 * i + j] = a[i] * b[j] + a[3 + i] * b[3 + j] + a[6 + i] * b[6 + j];
 }
 
 template <typename T>

@@ -60,7 +60,8 @@ align::Alignment SameIndex(const Survey& a, const Survey& b) {
 SlamMap ShoreLine(double y_shore, double x0, double x1) {
   SlamMap m;
   int64_t id = 0;
-  for (double x = x0; x <= x1; x += 0.25) m.landmarks.push_back({id++, {x, y_shore, 1.0}, LandmarkClass::kShore});
+  for (double x = x0; x <= x1; x += 0.25)
+    m.landmarks.push_back({id++, {x, y_shore, 1.0}, LandmarkClass::kShore});
   m.landmarks.push_back({id++, {0.0, y_shore + 0.5, -2.0}, LandmarkClass::kWater});  // never shore
   return m;
 }

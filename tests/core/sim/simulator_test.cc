@@ -174,8 +174,8 @@ TEST(Simulator, CompassDeviatesWithTheTurnsItIsSteeredThrough) {
     const size_t i = static_cast<size_t>(std::lround(t / kStateStep));
     return WrapAngle(readings[i].theta - states[i].yaw) * 180 / M_PI;
   };
-  EXPECT_NEAR(deviation_deg(39.0), 0.0, 1e-9);    // the wobble draws no motor current
-  EXPECT_NEAR(deviation_deg(59.0), 10.0, 1e-9);   // peak current: clipped at 10 deg
+  EXPECT_NEAR(deviation_deg(39.0), 0.0, 1e-9);   // the wobble draws no motor current
+  EXPECT_NEAR(deviation_deg(59.0), 10.0, 1e-9);  // peak current: clipped at 10 deg
   EXPECT_NEAR(deviation_deg(119.0), 1.5, 0.05);  // 1.5 s x 1 deg/s
 }
 
@@ -187,7 +187,8 @@ TEST(Simulator, SensorNoiseAsDocumented) {
   const std::vector<Measurement> readings = SimulateSensors(states, SensorNoiseOptions(), 11);
   ASSERT_EQ(states.size(), readings.size());
   EXPECT_NEAR(states.back().t, 600.0 / 0.4, 1.0);
-  double ex = 0, ey = 0, exx = 0, eyy = 0, max_gps = 0, max_compass = 0, compass_sq = 0, bias = 0, white = 0;
+  double ex = 0, ey = 0, exx = 0, eyy = 0, max_gps = 0, max_compass = 0, compass_sq = 0, bias = 0,
+         white = 0;
   for (size_t i = 0; i < states.size(); ++i) {
     const double dx = readings[i].x - states[i].x, dy = readings[i].y - states[i].y;
     ex += dx;

@@ -18,7 +18,8 @@ constexpr double kDeg = M_PI / 180.0;
 
 // Evaluates a cost function at the given parameter blocks; fills residuals and, when asked,
 // checks the analytic (autodiff) Jacobians against central differences.
-std::vector<double> Evaluate(ceres::CostFunction* cost, std::vector<double*> blocks, bool check_jacobians = true) {
+std::vector<double> Evaluate(ceres::CostFunction* cost, std::vector<double*> blocks,
+                             bool check_jacobians = true) {
   std::vector<double> residuals(cost->num_residuals());
   EXPECT_TRUE(cost->Evaluate(blocks.data(), residuals.data(), nullptr));
   if (check_jacobians) {
@@ -63,8 +64,9 @@ TEST(CompassPrior, WrapsTheHeadingDifference) {
   double kappa = 0.0;
   double velocity[6] = {0.4, 0, 0, 0, 0, 0.0};
   // The compass reads -179 deg: the boat is 2 deg off, not 358.
-  const auto r = Evaluate(slam_cost::CompassPriorCost::Create(-M_PI + 1 * kDeg, 2 * kDeg, 10 * kDeg, {1.0}),
-                          {pose, &kappa, velocity});
+  const auto r =
+      Evaluate(slam_cost::CompassPriorCost::Create(-M_PI + 1 * kDeg, 2 * kDeg, 10 * kDeg, {1.0}),
+               {pose, &kappa, velocity});
   EXPECT_NEAR(r[0], -1.0, 1e-9);
 }
 
@@ -76,13 +78,15 @@ TEST(CompassPrior, ModelsTheTurnDeviation) {
   double v_now[6] = {0.4, 0, 0, 0, 0, 4 * kDeg};
   double v_before[6] = {0.4, 0, 0, 0, 0, 2 * kDeg};
   // Saturating at D = 1 rad: the deviation is tanh(10.5 deg).
-  auto r = Evaluate(slam_cost::CompassPriorCost::Create(0.5 + std::tanh(10.5 * kDeg), 1.5 * kDeg, 1.0, {0.75, 0.25}),
+  auto r = Evaluate(slam_cost::CompassPriorCost::Create(0.5 + std::tanh(10.5 * kDeg), 1.5 * kDeg,
+                                                        1.0, {0.75, 0.25}),
                     {pose, &kappa, v_now, v_before});
   EXPECT_NEAR(r[0], 0.0, 1e-9);
   // A sharp turn (2 rad/s) saturates at D = 10 deg instead of predicting 6 rad.
   v_now[5] = v_before[5] = 2.0;
-  r = Evaluate(slam_cost::CompassPriorCost::Create(0.5 + 10 * kDeg, 1.5 * kDeg, 10 * kDeg, {0.75, 0.25}),
-               {pose, &kappa, v_now, v_before});
+  r = Evaluate(
+      slam_cost::CompassPriorCost::Create(0.5 + 10 * kDeg, 1.5 * kDeg, 10 * kDeg, {0.75, 0.25}),
+      {pose, &kappa, v_now, v_before});
   EXPECT_NEAR(r[0], 0.0, 1e-6);
 }
 
@@ -110,7 +114,8 @@ TEST(ConstantSpeed, ScalesVelocityChangeWithTheInterval) {
   double v0[6] = {0.4, 0, 0, 0, 0, 0.01};
   double v1[6] = {0.5, 0.01, 0.02, 0, 0, 0.03};
   // dt = 4 s: sqrt(dt) = 2, so a 0.1 m/s change at sigma 0.05 is one sigma.
-  const auto r = Evaluate(slam_cost::ConstantSpeedCost::Create(4.0, 0.05, 0.01, 0.02, 0.05), {v0, v1});
+  const auto r =
+      Evaluate(slam_cost::ConstantSpeedCost::Create(4.0, 0.05, 0.01, 0.02, 0.05), {v0, v1});
   EXPECT_NEAR(r[0], 1.0, 1e-12);
   EXPECT_NEAR(r[2], 0.2, 1e-12);
   EXPECT_NEAR(r[5], 1.0, 1e-12);
@@ -125,7 +130,8 @@ TEST(MotionModel, ExactForConstantBodyVelocity) {
   double pose0[6] = {1.0, 2.0, 0, 0, 0, yaw0};
   double vel0[6] = {v, 0, 0, 0, 0, w};
   const double mid = yaw0 + 0.5 * w * dt;
-  double pose1[6] = {1.0 + v * dt * std::cos(mid), 2.0 + v * dt * std::sin(mid), 0, 0, 0, yaw0 + w * dt};
+  double pose1[6] = {
+      1.0 + v * dt * std::cos(mid), 2.0 + v * dt * std::sin(mid), 0, 0, 0, yaw0 + w * dt};
   auto r = Evaluate(slam_cost::MotionModelCost::Create(dt, 0.05, 0.005), {pose0, vel0, pose1});
   for (double x : r) EXPECT_NEAR(x, 0.0, 1e-9);
   // 0.1 m too far east at sigma 0.05 sqrt(2) and 1 deg too much yaw.
@@ -149,10 +155,12 @@ TEST(Reprojection, MatchesTheCameraModel) {
   Eigen::Vector3d point = world_from_camera * Eigen::Vector3d(-3.0, 1.5, 12.0);
   Eigen::Vector2d expected;
   ASSERT_TRUE(camera.Project(world_from_camera.Inverse() * point, &expected));
-  const Eigen::Matrix3d camera_from_boat = BoatFromCameraRotation(kSymphonyPanStarboard, kSymphonyTilt).transpose();
+  const Eigen::Matrix3d camera_from_boat =
+      BoatFromCameraRotation(kSymphonyPanStarboard, kSymphonyTilt).transpose();
   const Eigen::Vector2d observed = expected + Eigen::Vector2d(1.5, -2.0);
-  const auto r = Evaluate(slam_cost::ReprojectionCost::Create(camera, camera_from_boat, observed, 0.5),
-                          {state.pose, point.data()});
+  const auto r =
+      Evaluate(slam_cost::ReprojectionCost::Create(camera, camera_from_boat, observed, 0.5),
+               {state.pose, point.data()});
   EXPECT_NEAR(r[0], -3.0, 1e-6);
   EXPECT_NEAR(r[1], 4.0, 1e-6);
 }
@@ -162,8 +170,10 @@ TEST(Reprojection, RefusesPointsBehindTheCamera) {
   BoatState state;
   const Rigid3d world_from_camera = WorldFromCamera(state, kSymphonyPanStarboard, kSymphonyTilt);
   Eigen::Vector3d point = world_from_camera * Eigen::Vector3d(0.0, 0.0, -5.0);
-  const Eigen::Matrix3d camera_from_boat = BoatFromCameraRotation(kSymphonyPanStarboard, kSymphonyTilt).transpose();
-  ceres::CostFunction* cost = slam_cost::ReprojectionCost::Create(camera, camera_from_boat, {300, 200}, 1.0);
+  const Eigen::Matrix3d camera_from_boat =
+      BoatFromCameraRotation(kSymphonyPanStarboard, kSymphonyTilt).transpose();
+  ceres::CostFunction* cost =
+      slam_cost::ReprojectionCost::Create(camera, camera_from_boat, {300, 200}, 1.0);
   double residuals[2];
   const double* blocks[] = {state.pose, point.data()};
   EXPECT_FALSE(cost->Evaluate(blocks, residuals, nullptr));

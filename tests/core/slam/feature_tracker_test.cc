@@ -35,12 +35,14 @@ TEST(FeatureTracker, FollowsAShiftingImage) {
   for (const FeatureTrack& track : tracks) {
     if (track.observations.size() < 6) continue;
     ++full;
-    const Eigen::Vector2d motion = track.observations.back().pixel - track.observations.front().pixel;
+    const Eigen::Vector2d motion =
+        track.observations.back().pixel - track.observations.front().pixel;
     EXPECT_NEAR(motion.x(), 15.0, 0.3);
     EXPECT_NEAR(motion.y(), 5.0, 0.3);
   }
   EXPECT_GT(full, 100);
-  EXPECT_LE(static_cast<int>(tracks.size()), options.max_features + 300);  // re-detection stays bounded
+  EXPECT_LE(static_cast<int>(tracks.size()),
+            options.max_features + 300);  // re-detection stays bounded
 }
 
 TEST(FeatureTracker, SpreadsCornersOverTheGridAndCapsThem) {
@@ -52,7 +54,8 @@ TEST(FeatureTracker, SpreadsCornersOverTheGridAndCapsThem) {
   const std::vector<FeatureTrack> tracks = tracker.Finish();
   // Every column band of the grid gets corners.
   std::vector<int> per_band(options.grid_cols, 0);
-  for (const FeatureTrack& t : tracks) ++per_band[static_cast<int>(t.observations[0].pixel.x() / (704.0 / options.grid_cols))];
+  for (const FeatureTrack& t : tracks)
+    ++per_band[static_cast<int>(t.observations[0].pixel.x() / (704.0 / options.grid_cols))];
   for (int count : per_band) EXPECT_GT(count, 0);
 }
 

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "core/slam/shore_map.h"
+#include "core/slam/synthetic_survey.h"
 #include "core/slam/truth_metrics.h"
 #include "core/util/error.h"
-#include "core/slam/synthetic_survey.h"
 
 namespace rivage {
 namespace {
@@ -13,14 +13,18 @@ namespace {
 TEST(OptimiseSlam, SyntheticSurveyBeatsTheSensors) {
   const synthetic::SyntheticSurvey survey = synthetic::MakeSyntheticSurvey({});
   SlamOptions options;
-  const SlamResult result = OptimiseSlam(survey.camera, survey.frames, survey.tracks, options, nullptr);
+  const SlamResult result =
+      OptimiseSlam(survey.camera, survey.frames, survey.tracks, options, nullptr);
   const TruthMetrics truth = EvaluateAgainstTruth(result, survey.truth);
-  std::printf("before %.2f px after %.2f px, position %.3f m (gps %.3f m), heading %.3f deg (compass %.3f), "
-              "landmarks %d, obs %d, outliers %d, bias %.4f, %.2f s\n",
-              result.reproj_before_px, result.reproj_after_px, truth.position_rmse_m, truth.gps_rmse_m,
-              truth.heading_rmse_deg, truth.compass_rmse_deg, result.landmarks_valid, result.observations,
-              result.outlier_observations, result.graph.imu_bias, result.optimisation_s);
-  for (const auto& [k, v] : result.landmarks_dropped) std::printf("  dropped %s: %d\n", k.c_str(), v);
+  std::printf(
+      "before %.2f px after %.2f px, position %.3f m (gps %.3f m), heading %.3f deg (compass "
+      "%.3f), "
+      "landmarks %d, obs %d, outliers %d, bias %.4f, %.2f s\n",
+      result.reproj_before_px, result.reproj_after_px, truth.position_rmse_m, truth.gps_rmse_m,
+      truth.heading_rmse_deg, truth.compass_rmse_deg, result.landmarks_valid, result.observations,
+      result.outlier_observations, result.graph.imu_bias, result.optimisation_s);
+  for (const auto& [k, v] : result.landmarks_dropped)
+    std::printf("  dropped %s: %d\n", k.c_str(), v);
   EXPECT_EQ(truth.frames, 150);
   EXPECT_GT(result.reproj_before_px, 4.0);
   EXPECT_LT(result.reproj_after_px, 1.0);
@@ -45,7 +49,8 @@ TEST(OptimiseSlam, WindowedSolveMatchesTheSensorBeatingResult) {
   SlamOptions options;
   options.window_frames = 40;
   options.window_overlap = 10;
-  const SlamResult result = OptimiseSlam(survey.camera, survey.frames, survey.tracks, options, nullptr);
+  const SlamResult result =
+      OptimiseSlam(survey.camera, survey.frames, survey.tracks, options, nullptr);
   const TruthMetrics truth = EvaluateAgainstTruth(result, survey.truth);
   EXPECT_EQ(result.windows, 4);
   EXPECT_LT(result.reproj_after_px, 1.0);
@@ -66,7 +71,8 @@ TEST(OptimiseSlam, CancelsThroughFeedback) {
   const synthetic::SyntheticSurvey survey = synthetic::MakeSyntheticSurvey(scene);
   Feedback feedback;
   feedback.Cancel();
-  EXPECT_THROW(OptimiseSlam(survey.camera, survey.frames, survey.tracks, SlamOptions(), &feedback), Cancelled);
+  EXPECT_THROW(OptimiseSlam(survey.camera, survey.frames, survey.tracks, SlamOptions(), &feedback),
+               Cancelled);
 }
 
 TEST(ShoreMap, ClassifiesWaterSkyAndShore) {

@@ -12,7 +12,8 @@ namespace {
 std::vector<Rigid3d> CamerasAlongX(int n, double spacing) {
   std::vector<Rigid3d> cameras;
   for (int i = 0; i < n; ++i) {
-    cameras.push_back(SymphonyWorldFromCamera(i * spacing, 0.0, 0.0, kSymphonyPanStarboard, kSymphonyTilt));
+    cameras.push_back(
+        SymphonyWorldFromCamera(i * spacing, 0.0, 0.0, kSymphonyPanStarboard, kSymphonyTilt));
   }
   return cameras;
 }
@@ -33,7 +34,8 @@ TEST(Triangulation, RecoversAPointFromExactViews) {
   const auto cameras = CamerasAlongX(6, 0.4);
   const Eigen::Vector3d truth(1.5, -11.0, 1.2);  // starboard of a boat heading east
   Eigen::Vector3d point;
-  EXPECT_EQ(TriangulateLandmark(camera, cameras, Project(camera, cameras, truth), SlamOptions(), 1.0, &point),
+  EXPECT_EQ(TriangulateLandmark(camera, cameras, Project(camera, cameras, truth), SlamOptions(),
+                                1.0, &point),
             LandmarkStatus::kValid);
   EXPECT_LT((point - truth).norm(), 1e-6);
 }
@@ -41,7 +43,8 @@ TEST(Triangulation, RecoversAPointFromExactViews) {
 double RmsErrorPx(const CameraModel& camera, const std::vector<Rigid3d>& cameras,
                   const std::vector<Eigen::Vector2d>& pixels, const Eigen::Vector3d& point) {
   double sum = 0.0;
-  for (size_t i = 0; i < cameras.size(); ++i) sum += std::pow(ReprojectionErrorPx(camera, cameras[i], point, pixels[i]), 2);
+  for (size_t i = 0; i < cameras.size(); ++i)
+    sum += std::pow(ReprojectionErrorPx(camera, cameras[i], point, pixels[i]), 2);
   return std::sqrt(sum / cameras.size());
 }
 
@@ -52,8 +55,9 @@ TEST(Triangulation, RefinesTheMidpointByReprojectionError) {
   std::vector<Rigid3d> cameras;
   const double yaw_error_deg[] = {0.0, 2.0, -1.5, 1.0, -2.0, 0.5};
   for (int i = 0; i < 6; ++i) {
-    cameras.push_back(SymphonyWorldFromCamera(i * 1.2 + 0.2 * (i % 2), 0.3 * (i % 3), yaw_error_deg[i] * M_PI / 180,
-                                              kSymphonyPanStarboard, kSymphonyTilt));
+    cameras.push_back(SymphonyWorldFromCamera(i * 1.2 + 0.2 * (i % 2), 0.3 * (i % 3),
+                                              yaw_error_deg[i] * M_PI / 180, kSymphonyPanStarboard,
+                                              kSymphonyTilt));
   }
   const auto exact = CamerasAlongX(6, 1.2);
   const auto pixels = Project(camera, exact, {3.0, -14.0, 2.0});
@@ -69,7 +73,8 @@ TEST(Triangulation, RefinesTheMidpointByReprojectionError) {
   // The refined point is a minimum: small moves only raise the squared error.
   auto squared = [&](const Eigen::Vector3d& x) {
     double sum = 0.0;
-    for (size_t i = 0; i < cameras.size(); ++i) sum += std::pow(ReprojectionErrorPx(camera, cameras[i], x, pixels[i]), 2);
+    for (size_t i = 0; i < cameras.size(); ++i)
+      sum += std::pow(ReprojectionErrorPx(camera, cameras[i], x, pixels[i]), 2);
     return sum;
   };
   for (int k = 0; k < 3; ++k) {
@@ -86,19 +91,23 @@ TEST(Triangulation, FlagsDegenerateLandmarks) {
   Eigen::Vector3d point;
   // Too short a track.
   auto cameras = CamerasAlongX(2, 0.4);
-  EXPECT_EQ(TriangulateLandmark(camera, cameras, Project(camera, cameras, {0.4, -10, 1}), options, 5, &point),
+  EXPECT_EQ(TriangulateLandmark(camera, cameras, Project(camera, cameras, {0.4, -10, 1}), options,
+                                5, &point),
             LandmarkStatus::kShortTrack);
   // A far point seen over 1.2 m: well under a degree of parallax.
   cameras = CamerasAlongX(4, 0.4);
-  EXPECT_EQ(TriangulateLandmark(camera, cameras, Project(camera, cameras, {0.6, -400, 30}), options, 5, &point),
+  EXPECT_EQ(TriangulateLandmark(camera, cameras, Project(camera, cameras, {0.6, -400, 30}), options,
+                                5, &point),
             LandmarkStatus::kLowParallax);
   // Pixels that do not belong together: a large error.
   auto pixels = Project(camera, cameras, {0.6, -10, 1});
   pixels[1].x() += 40;
   pixels[2].y() -= 40;
-  EXPECT_EQ(TriangulateLandmark(camera, cameras, pixels, options, 5, &point), LandmarkStatus::kLargeError);
+  EXPECT_EQ(TriangulateLandmark(camera, cameras, pixels, options, 5, &point),
+            LandmarkStatus::kLargeError);
   // A landmark estimate behind the cameras.
-  EXPECT_EQ(CheckLandmark(camera, cameras, Project(camera, cameras, {0.6, -10, 1}), options, 5, {0.6, 10, 1}),
+  EXPECT_EQ(CheckLandmark(camera, cameras, Project(camera, cameras, {0.6, -10, 1}), options, 5,
+                          {0.6, 10, 1}),
             LandmarkStatus::kBehindCamera);
 }
 

@@ -43,7 +43,8 @@ namespace {
 
 TEST(ForEachLine, NumbersLinesAndStripsLineEnds) {
   std::vector<std::pair<int, std::string>> seen;
-  ForEachLine("a\r\n\nb\nlast", [&](std::string_view line, int n) { seen.emplace_back(n, std::string(line)); });
+  ForEachLine("a\r\n\nb\nlast",
+              [&](std::string_view line, int n) { seen.emplace_back(n, std::string(line)); });
   ASSERT_EQ(seen.size(), 4u);
   EXPECT_EQ(seen[0], std::make_pair(1, std::string("a")));
   EXPECT_EQ(seen[1], std::make_pair(2, std::string("")));
