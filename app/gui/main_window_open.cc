@@ -203,6 +203,8 @@ void MainWindow::showOpened(const QString& path, SurveySet set,
   model_->setSurveys(std::move(set), path, std::move(slam));
   comparisons_->setProject(std::move(project));
   cursor_->setCurrent(0, 0);
+  // Survey folders (or a project without comparisons) have nothing to flicker: show the frames.
+  if (comparisons_->current() == nullptr) showPanel(QStringLiteral("frame"));
   rememberRecent(path);
   statusBar()->showMessage(tr("%1: %n survey(s)", nullptr, count).arg(path) + QStringLiteral(", ") +
                            tr("%n frame(s)", nullptr, frames) + QStringLiteral(", ") +

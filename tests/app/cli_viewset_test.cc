@@ -113,8 +113,9 @@ TEST_F(CliViewSet, FailuresLeaveNothingUnderTheOutputFolder) {
             std::string::npos)
       << out;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "vs"));
+  // A bad option value is a usage error (exit 2), as for every command.
   out = Run("--alignment " + dir_ / "al" + " --out " + dir_ / "vs" + " --cell 0", &code);
-  EXPECT_EQ(code, 3) << out;
+  EXPECT_EQ(code, 2) << out;
   EXPECT_NE(out.find("view set: cell_size_m must be > 0"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "vs"));
   // An alignment of other surveys.

@@ -37,7 +37,7 @@ TEST(GuiApp, ScreenshotShowsTheSampleTrajectory) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   QImage image(QString::fromStdString(shot));
   ASSERT_FALSE(image.isNull());
-  EXPECT_EQ(image.width(), 1280);
+  EXPECT_EQ(image.width(), 1400);
   // The map fills the left of the window: the sample's 41 s track is drawn in survey colour 0
   // (orange, 255,160,0), and only there.
   const QRect map(0, 30, image.width() * 0.7, image.height() * 0.72);

@@ -1,22 +1,24 @@
 #pragma once
 
 #include <QApplication>
-#include <memory>
 
 #include "widgets/vtk/vtk_opengl_widget.h"
 
 namespace rivage::testing {
 
 // One QApplication for the whole test binary, created with the surface format VTK needs.
+// It is never destroyed: the test binary's static destructors (gtest's, Qt's global statics,
+// QCustomPlot's) run in no defined order against ~QApplication's post routines, and
+// workstation_test crashed there after every test had passed. The process exit frees it.
 inline QApplication* App() {
-  static std::unique_ptr<QApplication> app = [] {
+  static QApplication* app = [] {
     VtkOpenGLWidget::SetDefaultSurfaceFormat();
     static int argc = 1;
     static char name[] = "rivage_test";
     static char* argv[] = {name, nullptr};
-    return std::make_unique<QApplication>(argc, argv);
+    return new QApplication(argc, argv);
   }();
-  return app.get();
+  return app;
 }
 
 }  // namespace rivage::testing
