@@ -45,10 +45,10 @@ constexpr const char* kNoMask = "no shore mask (the changes command's default)";
 
 struct Row {
   std::string name;
-  ChangeCandidateOptions options;
+  rivage::changes::ChangeCandidateOptions options;
 };
 
-bool Hits(const ChangeCandidate& c, const cv::Vec3d& disc) {
+bool Hits(const rivage::changes::ChangeCandidate& c, const cv::Vec3d& disc) {
   const double pad = disc[2] + 8.0;
   const cv::Rect r = c.bbox;
   const double dx = std::max({r.x - disc[0], 0.0, disc[0] - (r.x + r.width)});
@@ -84,7 +84,7 @@ int Main(int argc, char** argv) {
   std::vector<EvalPair> pairs;
   std::map<int, int> projected;  // change id -> pairs whose A image it projects into
   Timer timer;
-  SiftFlowOptions flow_options;
+  rivage::flow::SiftFlowOptions flow_options;
   for (size_t i = 0; i < ta.poses.size(); i += step) {
     const TruthPose& pa = ta.poses[i];
     const Eigen::Vector3d axis_a = pa.world_from_camera.rotation * Eigen::Vector3d::UnitZ();
@@ -113,12 +113,14 @@ int Main(int argc, char** argv) {
     const cv::Mat target = ReadImage(b.ImagePath(*fb));
     p.world_from_camera = pa.world_from_camera;
     p.points = points_by_seq[pa.seq];
-    ShoreMaskOptions mask_options;
+    rivage::flow::ShoreMaskOptions mask_options;
     mask_options.disc_radius_px = 28.0 * camera.width / 704.0;
     mask_options.landmarks.water_below_z = ta.water_level_z;
-    p.mask = ShoreMaskFromLandmarks(p.points, {}, p.world_from_camera, camera, mask_options);
-    const SiftFlowResult flow = ComputeSiftFlow(p.reference, target, p.mask, flow_options);
-    p.warped = WarpByFlow(target, flow.flow);
+    p.mask = rivage::flow::ShoreMaskFromLandmarks(p.points, {}, p.world_from_camera, camera,
+                                                  mask_options);
+    const rivage::flow::SiftFlowResult flow =
+        rivage::flow::ComputeSiftFlow(p.reference, target, p.mask, flow_options);
+    p.warped = rivage::flow::WarpByFlow(target, flow.flow);
     p.consistency = flow.consistency;
     const Rigid3d camera_from_world = p.world_from_camera.Inverse();
     for (const TruthChange& c : differing) {
@@ -161,42 +163,45 @@ int Main(int argc, char** argv) {
 
   // Each row changes one option of the defaults.
   auto variant = [](const char* name, auto&& edit) {
-    Row row{name, ChangeCandidateOptions()};
+    Row row{name, rivage::changes::ChangeCandidateOptions()};
     edit(row.options);
     return row;
   };
   const std::vector<Row> rows = {
-      variant("shore mask gate (SuggestChanges defaults)", [](ChangeCandidateOptions&) {}),
+      variant("shore mask gate (SuggestChanges defaults)",
+              [](rivage::changes::ChangeCandidateOptions&) {}),
       variant("no consistency gate",
-              [](ChangeCandidateOptions& o) { o.min_consistent_fraction = 0; }),
-      variant("colour only", [](ChangeCandidateOptions& o) { o.structure_weight = 0; }),
-      variant("8 px cells", [](ChangeCandidateOptions& o) { o.cell_px = 8; }),
-      variant("32 px cells", [](ChangeCandidateOptions& o) { o.cell_px = 32; }),
-      variant("z > 5", [](ChangeCandidateOptions& o) { o.z_threshold = 5; }),
-      variant(kNoMask, [](ChangeCandidateOptions&) {})};
+              [](rivage::changes::ChangeCandidateOptions& o) { o.min_consistent_fraction = 0; }),
+      variant("colour only",
+              [](rivage::changes::ChangeCandidateOptions& o) { o.structure_weight = 0; }),
+      variant("8 px cells", [](rivage::changes::ChangeCandidateOptions& o) { o.cell_px = 8; }),
+      variant("32 px cells", [](rivage::changes::ChangeCandidateOptions& o) { o.cell_px = 32; }),
+      variant("z > 5", [](rivage::changes::ChangeCandidateOptions& o) { o.z_threshold = 5; }),
+      variant(kNoMask, [](rivage::changes::ChangeCandidateOptions&) {})};
 
   std::printf(
       "| options | candidates | recall of in-view changes in top %d | precision of top %d |\n", top,
       top);
   std::printf("| --- | --- | --- | --- |\n");
   for (const Row& row : rows) {
-    std::vector<ChangeCandidate> all;
+    std::vector<rivage::changes::ChangeCandidate> all;
     for (size_t k = 0; k < pairs.size(); ++k) {
       const EvalPair& p = pairs[k];
       const bool use_mask = row.name != kNoMask;
-      for (ChangeCandidate c : SuggestChanges(p.reference, p.warped, p.consistency,
-                                              use_mask ? p.mask : cv::Mat(), row.options)) {
+      for (rivage::changes::ChangeCandidate c : rivage::changes::SuggestChanges(
+               p.reference, p.warped, p.consistency, use_mask ? p.mask : cv::Mat(), row.options)) {
         c.pair = static_cast<int>(k);
         const Eigen::Vector2d centre(c.bbox.x + c.bbox.width / 2.0, c.bbox.y + c.bbox.height / 2.0);
-        c.place = PlaceOfPixel(centre, p.world_from_camera, camera, p.points);
+        c.place = rivage::changes::PlaceOfPixel(centre, p.world_from_camera, camera, p.points);
         all.push_back(c);
       }
     }
     const size_t total = all.size();
-    const std::vector<ChangeCandidate> ranked = RankCandidates(all, 3.0, top);
+    const std::vector<rivage::changes::ChangeCandidate> ranked =
+        rivage::changes::RankCandidates(all, 3.0, top);
     std::map<int, bool> found;
     int hits = 0;
-    for (const ChangeCandidate& c : ranked) {
+    for (const rivage::changes::ChangeCandidate& c : ranked) {
       bool hit = false;
       for (const auto& [id, disc] : pairs[c.pair].changes) {
         if (Hits(c, disc)) hit = found[id] = true;

@@ -75,9 +75,9 @@ int main(int argc, char** argv) {
       const rivage::Survey sa = rivage::LoadSurvey(dir_a, &ra), sb = rivage::LoadSurvey(dir_b, &rb);
       const sim::SimulatedSurvey ta = sim::LoadSimulatedSurvey(dir_a);
       const sim::SimulatedSurvey tb = sim::LoadSimulatedSurvey(dir_b);
-      rivage::SlamMap slam_a;
-      const bool has_slam = rivage::HasSlamMap(rivage::SlamDirOf(dir_a));
-      if (has_slam) slam_a = rivage::ReadSlamMap(rivage::SlamDirOf(dir_a));
+      rivage::slam::SlamMap slam_a;
+      const bool has_slam = rivage::slam::HasSlamMap(rivage::slam::SlamDirOf(dir_a));
+      if (has_slam) slam_a = rivage::slam::ReadSlamMap(rivage::slam::SlamDirOf(dir_a));
       const sim::World world(ta.world_options);
       const long days =
           sa.date && sb.date ? sb.date->DaysSinceEpoch() - sa.date->DaysSinceEpoch() : 0;

@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
         const cv::Mat truth = sim::TrueCorrespondence(
             world, ta.camera, ta.appearance, ta.truth.poses[ia].world_from_camera, tb.appearance,
             tb.truth.poses[ib].world_from_camera, 2);
-        const cv::Mat flow = rivage::ReadFlo(p.CachePath(pair.flow));
+        const cv::Mat flow = rivage::flow::ReadFlo(p.CachePath(pair.flow));
         const int t = static_cast<int>(compare::TruthQualityOf(flow, truth).quality);
         const int g = static_cast<int>(pair.quality);
         ++counts[t];

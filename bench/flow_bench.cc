@@ -48,8 +48,10 @@ const Pair& GetPair(int which, int w, int h) {
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
   Pair p;
-  p.a = rivage::ResizeArea(Load(which == 0 ? kAloe + "aloeL.jpg" : kSymphony + "0783.jpg"), w, h);
-  p.b = rivage::ResizeArea(Load(which == 0 ? kAloe + "aloeR.jpg" : kSymphony + "0784.jpg"), w, h);
+  p.a = rivage::flow::ResizeArea(Load(which == 0 ? kAloe + "aloeL.jpg" : kSymphony + "0783.jpg"), w,
+                                 h);
+  p.b = rivage::flow::ResizeArea(Load(which == 0 ? kAloe + "aloeR.jpg" : kSymphony + "0784.jpg"), w,
+                                 h);
   return cache[key] = p;
 }
 
@@ -61,10 +63,10 @@ void SetSize(benchmark::State& state, int which) {
 void BM_SiftFlow(benchmark::State& state) {
   const Pair& p = GetPair(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
                           static_cast<int>(state.range(2)));
-  rivage::SiftFlowOptions o;
+  rivage::flow::SiftFlowOptions o;
   o.consistency_threshold = state.range(3) ? 1.0f : 0.0f;
   double energy = 0;
-  for (auto _ : state) energy = rivage::ComputeSiftFlow(p.a, p.b, cv::Mat(), o).energy;
+  for (auto _ : state) energy = rivage::flow::ComputeSiftFlow(p.a, p.b, cv::Mat(), o).energy;
   state.counters["energy"] = energy;
   SetSize(state, static_cast<int>(state.range(0)));
 }
@@ -72,11 +74,11 @@ void BM_SiftFlow(benchmark::State& state) {
 void BM_SiftFlowOriginalSchedule(benchmark::State& state) {
   const Pair& p = GetPair(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
                           static_cast<int>(state.range(2)));
-  rivage::SiftFlowOptions o;
+  rivage::flow::SiftFlowOptions o;
   o.consistency_threshold = 0;
   o.patience = 0;  // every iteration, as the release
   double energy = 0;
-  for (auto _ : state) energy = rivage::ComputeSiftFlow(p.a, p.b, cv::Mat(), o).energy;
+  for (auto _ : state) energy = rivage::flow::ComputeSiftFlow(p.a, p.b, cv::Mat(), o).energy;
   state.counters["energy"] = energy;
   SetSize(state, static_cast<int>(state.range(0)));
 }
@@ -85,7 +87,8 @@ void BM_DenseSift(benchmark::State& state) {
   const Pair& p = GetPair(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
                           static_cast<int>(state.range(2)));
   for (auto _ : state)
-    benchmark::DoNotOptimize(rivage::ComputeDenseSift(p.a, rivage::DenseSiftOptions()).data.data());
+    benchmark::DoNotOptimize(
+        rivage::flow::ComputeDenseSift(p.a, rivage::flow::DenseSiftOptions()).data.data());
   SetSize(state, static_cast<int>(state.range(0)));
 }
 
@@ -130,12 +133,12 @@ void BM_DeepFlow(benchmark::State& state) {
 // One §5.3 scene-matching score between two precomputed 44×30 descriptors.
 void BM_SceneMatchScore(benchmark::State& state) {
   const Pair& p = GetPair(1, 704, 480);
-  const rivage::SceneMatchOptions o;
-  const rivage::SceneDescriptor a = rivage::ComputeSceneDescriptor(p.a, o);
-  const rivage::SceneDescriptor b = rivage::ComputeSceneDescriptor(p.b, o);
+  const rivage::flow::SceneMatchOptions o;
+  const rivage::flow::SceneDescriptor a = rivage::flow::ComputeSceneDescriptor(p.a, o);
+  const rivage::flow::SceneDescriptor b = rivage::flow::ComputeSceneDescriptor(p.b, o);
   double e = 0;
-  rivage::BpWorkspace workspace;  // as a cost-matrix loop keeps one per thread
-  for (auto _ : state) e = rivage::SceneMatchingEnergy(a, b, o, &workspace);
+  rivage::flow::BpWorkspace workspace;  // as a cost-matrix loop keeps one per thread
+  for (auto _ : state) e = rivage::flow::SceneMatchingEnergy(a, b, o, &workspace);
   state.counters["energy"] = e;
 }
 
@@ -145,8 +148,9 @@ void BM_LocalSearch(benchmark::State& state) {
   const int w = static_cast<int>(state.range(1)), h = static_cast<int>(state.range(2));
   std::vector<cv::Mat> frames;
   for (int i = 783; i <= 789; ++i)
-    frames.push_back(rivage::ResizeArea(Load(kSymphony + "0" + std::to_string(i) + ".jpg"), w, h));
-  rivage::LocalSearchOptions o;
+    frames.push_back(
+        rivage::flow::ResizeArea(Load(kSymphony + "0" + std::to_string(i) + ".jpg"), w, h));
+  rivage::flow::LocalSearchOptions o;
   // Frames here are ~0.1 s apart: map the offsets onto neighbouring frames.
   auto source = [&](int which, double offset) {
     const int centre = which == 0 ? 2 : 4;
@@ -154,12 +158,12 @@ void BM_LocalSearch(benchmark::State& state) {
   };
   for (auto _ : state) {
     if (state.range(3)) {
-      benchmark::DoNotOptimize(rivage::LocalSearch(source, o).best);
+      benchmark::DoNotOptimize(rivage::flow::LocalSearch(source, o).best);
     } else {
       // Top level only: pyramids + 25 top-level alignments, no final full pyramid.
-      rivage::LocalSearchOptions top = o;
+      rivage::flow::LocalSearchOptions top = o;
       top.full_pyramid = false;
-      benchmark::DoNotOptimize(rivage::LocalSearch(source, top).best);
+      benchmark::DoNotOptimize(rivage::flow::LocalSearch(source, top).best);
     }
   }
   state.SetLabel("symphony " + std::to_string(w) + "x" + std::to_string(h) +

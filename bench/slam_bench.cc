@@ -17,18 +17,18 @@ namespace rivage {
 namespace {
 
 void BM_OptimiseSlam(benchmark::State& state) {
-  synthetic::SyntheticSurveyOptions scene;
+  slam::synthetic::SyntheticSurveyOptions scene;
   scene.frames = static_cast<int>(state.range(0));
   scene.points = scene.frames * 10;  // ~25 points per metre of shore at 0.4 m/s
-  const synthetic::SyntheticSurvey survey = synthetic::MakeSyntheticSurvey(scene);
-  SlamOptions options;
+  const slam::synthetic::SyntheticSurvey survey = slam::synthetic::MakeSyntheticSurvey(scene);
+  slam::SlamOptions options;
   options.num_threads = 2;
-  SlamResult result;
+  slam::SlamResult result;
   for (auto _ : state) {
-    result = OptimiseSlam(survey.camera, survey.frames, survey.tracks, options, nullptr);
+    result = slam::OptimiseSlam(survey.camera, survey.frames, survey.tracks, options, nullptr);
   }
-  const TruthMetrics truth = EvaluateAgainstTruth(result, survey.truth);
-  for (const SlamResult::Solve& solve : result.solves) {
+  const slam::TruthMetrics truth = slam::EvaluateAgainstTruth(result, survey.truth);
+  for (const slam::SlamResult::Solve& solve : result.solves) {
     std::fprintf(stderr,
                  "  solve frames [%d, %d): %d iterations, %d landmarks, %d observations, %.2f s\n",
                  solve.first_frame, solve.last_frame, solve.iterations, solve.landmarks,
@@ -74,7 +74,7 @@ void BM_TrackFeatures(benchmark::State& state) {
     views.push_back(texture(cv::Rect(3 * (frames - i), 30, 704, 480)).clone());
   size_t tracks = 0;
   for (auto _ : state) {
-    FeatureTracker tracker{TrackerOptions()};
+    slam::FeatureTracker tracker{slam::TrackerOptions()};
     for (int i = 0; i < frames; ++i) tracker.AddImage(i, views[i], false);
     tracks = tracker.Finish().size();
   }

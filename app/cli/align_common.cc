@@ -47,7 +47,7 @@ align::AlignOptions AlignOptionsFrom(const ArgParser& args) {
 
 align::SlamRunner ChildProcessSlamRunner() {
   return [](const std::string& survey_dir, Feedback* feedback) {
-    const std::string out = SlamDirOf(survey_dir);
+    const std::string out = slam::SlamDirOf(survey_dir);
     std::fprintf(stderr, "no SLAM results in %s: running rivage-cli slam first\n", out.c_str());
     const int code =
         RunChildProgram(SiblingProgram("rivage-cli-slam"), {survey_dir, "--out", out}, feedback);

@@ -46,11 +46,11 @@ int RunAnnotate(int argc, char** argv) {
     std::fprintf(stderr, "rivage-cli annotate: --image must be a or b, not '%s'\n", image.c_str());
     return kExitUsage;
   }
-  Annotation a;
+  changes::Annotation a;
   a.comparison = args.GetInt("comparison");
   a.pair = args.GetInt("pair");
   a.image = image[0];
-  a.polygon = ParsePolygon(args.Get("polygon"));
+  a.polygon = changes::ParsePolygon(args.Get("polygon"));
   a.category = args.Get("category");
   a.note = args.Get("note");
   a.severity = args.GetInt("severity");
@@ -63,7 +63,7 @@ int RunAnnotate(int argc, char** argv) {
     throw Error(StringPrintf("comparison %lld has no pair %d", static_cast<long long>(a.comparison),
                              a.pair));
   }
-  const ComparisonScene scene(project, a.comparison);
+  const exports::ComparisonScene scene(project, a.comparison);
   a.frame_seq = a.image == 'a' ? pair->a_seq : pair->b_seq;
   const Survey& survey = scene.survey(a.image);
   for (const Frame& f : survey.frames) {
@@ -72,10 +72,10 @@ int RunAnnotate(int argc, char** argv) {
     a.image_width = frame_image.cols;
     a.image_height = frame_image.rows;
   }
-  ValidateAnnotation(a);
+  changes::ValidateAnnotation(a);
   const cv::Rect2d box = a.BoundingBox();
   a.place = scene.PlaceOf(a.image, a.frame_seq, {box.x + box.width / 2, box.y + box.height / 2});
-  LabelStore store(&project);
+  labels::LabelStore store(&project);
   std::printf("%lld\n", static_cast<long long>(store.AddAnnotation(a)));
   return kExitOk;
 }

@@ -34,22 +34,22 @@ int RunChanges(int argc, char** argv) {
   const int64_t comparison = args.GetInt("comparison");
   const int top = args.GetInt("top");
   project::Project project = project::Project::Open(args.positional()[0]);
-  std::vector<ChangeCandidate> candidates;
+  std::vector<changes::ChangeCandidate> candidates;
   {
     const bool quiet = args.Flag("quiet");
     ProgressBar bar("changes");
     Feedback feedback([&](double f, const std::string& m) {
       if (!quiet) bar.Update(f, m);
     });
-    candidates = SuggestComparisonChanges(project, comparison, {}, &feedback);
+    candidates = exports::SuggestComparisonChanges(project, comparison, {}, &feedback);
     if (!quiet) bar.Finish();
   }
   if (top > 0 && static_cast<int>(candidates.size()) > top) candidates.resize(top);
-  const ComparisonScene scene(project, comparison);
+  const exports::ComparisonScene scene(project, comparison);
   const auto pairs = project.Pairs(comparison);
   JsonWriter json;
   json.BeginObject().Field("comparison", comparison).Key("candidates").BeginArray();
-  for (const ChangeCandidate& c : candidates) {
+  for (const changes::ChangeCandidate& c : candidates) {
     const Eigen::Vector2d lon_lat = scene.LonLat(c.place);
     json.BeginObject()
         .Field("id", c.id)
@@ -78,7 +78,7 @@ int RunChanges(int argc, char** argv) {
   if (args.Flag("json")) {
     std::printf("%s\n", json.str().c_str());
   } else {
-    for (const ChangeCandidate& c : candidates) {
+    for (const changes::ChangeCandidate& c : candidates) {
       std::printf("pair %d  bbox %d,%d %dx%d  score %.1f  at (%.1f, %.1f) m  %s\n", c.pair,
                   c.bbox.x, c.bbox.y, c.bbox.width, c.bbox.height, c.score, c.place.x(),
                   c.place.y(), c.status.c_str());

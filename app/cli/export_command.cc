@@ -32,7 +32,7 @@ int RunExport(int argc, char** argv) {
   Feedback feedback([&](double f, const std::string& m) {
     if (!quiet) bar.Update(f, m);
   });
-  const ExportSummary s = ExportProject(project, args.Get("out"), &feedback);
+  const exports::ExportSummary s = exports::ExportProject(project, args.Get("out"), &feedback);
   if (!quiet) bar.Finish();
   std::fprintf(stderr,
                "export: %d comparisons, %d pairs, %d labels, %d annotations; %d files in %s\n",

@@ -16,7 +16,7 @@ namespace rivage::cli {
 namespace {
 
 // "COMPARISON PAIR precise|coarse|misaligned" -> a label; throws rivage::Error saying why not.
-Label ParseLabelLine(const std::string& line) {
+labels::Label ParseLabelLine(const std::string& line) {
   std::istringstream in(line);
   std::string c, k, q, extra;
   in >> c >> k >> q;
@@ -27,11 +27,11 @@ Label ParseLabelLine(const std::string& line) {
   const auto pair = ParseInteger(k);
   if (!comparison || *comparison <= 0) throw Error("comparison '" + c + "' is not an id");
   if (!pair || *pair < 0) throw Error("pair '" + k + "' is not an index (from 0)");
-  if (!ParseAlignmentQuality(q)) {
+  if (!labels::ParseAlignmentQuality(q)) {
     throw Error("quality '" + q + "' is not precise, coarse or misaligned");
   }
-  Label label;
-  label.kind = LabelKind::kQuality;
+  labels::Label label;
+  label.kind = labels::LabelKind::kQuality;
   label.comparison = *comparison;
   label.pair = static_cast<int>(*pair);
   label.value = q;
@@ -60,7 +60,7 @@ int RunLabel(int argc, char** argv) {
   const char* user = std::getenv("USER");
   const std::string author = args.Has("author") ? args.Get("author") : (user ? user : "");
   project::Project project = project::Project::Open(args.positional()[0]);
-  LabelStore store(&project);
+  labels::LabelStore store(&project);
   int64_t total = store.CountLabels();
   int rejected = 0, line_number = 0;
   std::string line;
@@ -69,7 +69,7 @@ int RunLabel(int argc, char** argv) {
     const std::string_view text = Trim(line);
     if (text.empty() || text[0] == '#') continue;
     try {
-      Label label = ParseLabelLine(std::string(text));
+      labels::Label label = ParseLabelLine(std::string(text));
       label.author = author;
       store.AddLabel(label);
       ++total;

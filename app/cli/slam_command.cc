@@ -54,7 +54,7 @@ int RunSlam(int argc, char** argv) {
   const std::string survey_dir = args.positional()[0];
   const std::string out_dir = args.Get("out");
 
-  SlamOptions options;
+  slam::SlamOptions options;
   options.frame_step = args.GetInt("step", 0, 1000000);
   options.num_threads = args.GetInt("threads", 1, 1024);
   options.window_frames = args.GetInt("window", 10, 1000000);
@@ -64,7 +64,7 @@ int RunSlam(int argc, char** argv) {
 
   ImportReport import;
   const Survey survey = LoadSurvey(survey_dir, &import);
-  const FrameSelection selection = SelectSlamFrames(survey, options);
+  const slam::FrameSelection selection = slam::SelectSlamFrames(survey, options);
   ProgressBar bar("slam " + survey.id);
   Feedback feedback(
       [&bar](double fraction, const std::string& message) { bar.Update(fraction, message); });
@@ -73,54 +73,55 @@ int RunSlam(int argc, char** argv) {
   // the tracks of the DIR there was).
   OutputFolder out(out_dir, "slam", args.Flag("force"));
 
-  SlamReportContext context;
+  slam::SlamReportContext context;
   context.survey_dir = survey_dir;
   context.rows = static_cast<int>(survey.frames.size());
   context.step = selection.step;
   context.segments = selection.segments;
   context.skipped_rows = selection.skipped;
 
-  std::vector<FeatureTrack> tracks;
-  const std::string tracks_path = JoinPath(out_dir, kSlamTracksFile);
+  std::vector<slam::FeatureTrack> tracks;
+  const std::string tracks_path = JoinPath(out_dir, slam::kSlamTracksFile);
   std::vector<std::string> unreadable;
   if (args.Flag("reuse-tracks") && FileExists(tracks_path)) {
     const std::string text = ReadTextFile(tracks_path);
-    tracks = ParseTracksCsv(text, tracks_path, selection.frames);
-    WriteTextFile(out.File(kSlamTracksFile), text);
+    tracks = slam::ParseTracksCsv(text, tracks_path, selection.frames);
+    WriteTextFile(out.File(slam::kSlamTracksFile), text);
     context.tracks_reused = true;
   } else {
-    TrackingStats stats;
+    slam::TrackingStats stats;
     Feedback front_end = feedback.Sub(0.0, 0.5);
-    tracks = TrackSurveyFeatures(survey, selection.frames, options.tracker, &front_end, &stats);
+    tracks =
+        slam::TrackSurveyFeatures(survey, selection.frames, options.tracker, &front_end, &stats);
     context.images_tracked = stats.images_tracked;
     context.images_unreadable = stats.images_unreadable;
     context.tracking_s = stats.tracking_s;
     unreadable = stats.unreadable_messages;
-    WriteTextFile(out.File(kSlamTracksFile), FormatTracksCsv(selection.frames, tracks));
+    WriteTextFile(out.File(slam::kSlamTracksFile), slam::FormatTracksCsv(selection.frames, tracks));
   }
 
   // The back end reports into the second half of the bar.
   Feedback back_end = feedback.Sub(0.5, 1.0);  // cancelled with `feedback`
-  const SlamResult result =
-      OptimiseSlam(survey.camera, selection.frames, std::move(tracks), options, &back_end);
+  const slam::SlamResult result =
+      slam::OptimiseSlam(survey.camera, selection.frames, std::move(tracks), options, &back_end);
   bar.Finish();
 
-  TruthMetrics truth_metrics;
+  slam::TruthMetrics truth_metrics;
   if (HasSurveyTruth(survey_dir)) {
     const SurveyTruth truth = LoadSurveyTruth(survey_dir);
-    std::vector<TruthBoatPose> poses;
+    std::vector<slam::TruthBoatPose> poses;
     poses.reserve(truth.poses.size());
     for (const TruthPose& p : truth.poses) poses.push_back({p.seq, p.boat_x, p.boat_y, p.boat_yaw});
-    truth_metrics = EvaluateAgainstTruth(result, poses);
+    truth_metrics = slam::EvaluateAgainstTruth(result, poses);
     context.truth = &truth_metrics;
   }
   context.time_s = timer.ElapsedSeconds();
   context.peak_rss_kb = PeakRssKb();
 
-  WriteTextFile(out.File(kSlamPosesFile), FormatPosesCsv(result));
-  WriteTextFile(out.File(kSlamLandmarksFile), FormatLandmarksCsv(result));
-  WriteTextFile(out.File(kSlamReprojectionFile), FormatReprojectionCsv(result));
-  WriteTextFile(out.File(kSlamReportFile), FormatSlamReport(result, context));
+  WriteTextFile(out.File(slam::kSlamPosesFile), slam::FormatPosesCsv(result));
+  WriteTextFile(out.File(slam::kSlamLandmarksFile), slam::FormatLandmarksCsv(result));
+  WriteTextFile(out.File(slam::kSlamReprojectionFile), slam::FormatReprojectionCsv(result));
+  WriteTextFile(out.File(slam::kSlamReportFile), slam::FormatSlamReport(result, context));
   feedback.ThrowIfCancelled();
   back_end.ThrowIfCancelled();
   out.Commit();

@@ -28,7 +28,9 @@ class TaskManager;
 class TimeCursor;
 class ViewLink;
 struct SurveySet;
+namespace slam {
 struct SlamMap;
+}
 class SlamPlot;
 class TrajectoryMapView;
 namespace project {
@@ -104,8 +106,9 @@ class MainWindow : public QMainWindow {
   void rememberRecent(const QString& path);
   void openDialog();
   void openProjectDialog();
-  void showOpened(const QString& path, SurveySet set, std::vector<std::unique_ptr<SlamMap>> slam,
-                  const QStringList& problems, std::shared_ptr<project::Project> project);
+  void showOpened(const QString& path, SurveySet set,
+                  std::vector<std::unique_ptr<slam::SlamMap>> slam, const QStringList& problems,
+                  std::shared_ptr<project::Project> project);
   void showOpenFailure(const QString& path, const QString& error);
   void showJob(qint64 id);
 

@@ -29,8 +29,8 @@ namespace {
 class OpenTask : public Task {
  public:
   using Done = std::function<void(bool ok, const QString& error, SurveySet set,
-                                  std::vector<std::unique_ptr<SlamMap>> slam, QStringList problems,
-                                  std::shared_ptr<project::Project> project)>;
+                                  std::vector<std::unique_ptr<rivage::slam::SlamMap>> slam,
+                                  QStringList problems, std::shared_ptr<project::Project> project)>;
   OpenTask(QString path, Done done) : path_(std::move(path)), done_(std::move(done)) {}
   QString description() const override { return MainWindow::tr("Opening %1").arg(path_); }
   void run(Feedback& feedback) override {
@@ -43,11 +43,11 @@ class OpenTask : public Task {
     for (size_t i = 0; i < set_.surveys.size(); ++i) {
       feedback.ThrowIfCancelled();
       feedback.SetProgress(0.5 + 0.5 * i / set_.surveys.size());
-      const std::string dir = SlamDirOf(set_.surveys[i].root);
-      std::unique_ptr<SlamMap> slam;
-      if (HasSlamMap(dir)) {
+      const std::string dir = rivage::slam::SlamDirOf(set_.surveys[i].root);
+      std::unique_ptr<rivage::slam::SlamMap> slam;
+      if (rivage::slam::HasSlamMap(dir)) {
         try {
-          slam = std::make_unique<SlamMap>(ReadSlamMap(dir));
+          slam = std::make_unique<rivage::slam::SlamMap>(rivage::slam::ReadSlamMap(dir));
         } catch (const Error& e) {
           problems_ << QString::fromUtf8(e.what());
         }
@@ -103,7 +103,7 @@ class OpenTask : public Task {
   QString path_;
   Done done_;
   SurveySet set_;
-  std::vector<std::unique_ptr<SlamMap>> slam_;
+  std::vector<std::unique_ptr<rivage::slam::SlamMap>> slam_;
   QStringList problems_;
   std::shared_ptr<project::Project> project_;
 };
@@ -169,8 +169,8 @@ void MainWindow::openPath(const QString& path) {
   statusBar()->showMessage(tr("Opening %1…").arg(path));
   tasks_->addTask(std::make_unique<OpenTask>(
       path, [this, path](bool ok, const QString& error, SurveySet set,
-                         std::vector<std::unique_ptr<SlamMap>> slam, QStringList problems,
-                         std::shared_ptr<project::Project> project) {
+                         std::vector<std::unique_ptr<rivage::slam::SlamMap>> slam,
+                         QStringList problems, std::shared_ptr<project::Project> project) {
         if (ok)
           showOpened(path, std::move(set), std::move(slam), problems, std::move(project));
         else
@@ -179,7 +179,7 @@ void MainWindow::openPath(const QString& path) {
 }
 
 void MainWindow::showOpened(const QString& path, SurveySet set,
-                            std::vector<std::unique_ptr<SlamMap>> slam,
+                            std::vector<std::unique_ptr<rivage::slam::SlamMap>> slam,
                             const QStringList& slam_problems,
                             std::shared_ptr<project::Project> project) {
   int frames = 0, errors = 0, warnings = 0;

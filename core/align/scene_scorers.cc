@@ -64,18 +64,20 @@ class SiftFlowScorer : public SceneScorer {
     db_.clear();
     // Frames without a partner in the window have no feature (and are never scored).
     for (const cv::Mat& m : a)
-      da_.push_back(m.empty() ? SceneDescriptor() : ComputeSceneDescriptor(m, options_));
+      da_.push_back(m.empty() ? flow::SceneDescriptor()
+                              : flow::ComputeSceneDescriptor(m, options_));
     for (const cv::Mat& m : b)
-      db_.push_back(m.empty() ? SceneDescriptor() : ComputeSceneDescriptor(m, options_));
+      db_.push_back(m.empty() ? flow::SceneDescriptor()
+                              : flow::ComputeSceneDescriptor(m, options_));
   }
   double Cost(size_t i, size_t j, int thread) override {
-    return SceneMatchingEnergy(da_[i], db_[j], options_, &workspaces_[thread]);
+    return flow::SceneMatchingEnergy(da_[i], db_[j], options_, &workspaces_[thread]);
   }
 
  private:
-  SceneMatchOptions options_;
-  std::vector<BpWorkspace> workspaces_;
-  std::vector<SceneDescriptor> da_, db_;
+  flow::SceneMatchOptions options_;
+  std::vector<flow::BpWorkspace> workspaces_;
+  std::vector<flow::SceneDescriptor> da_, db_;
 };
 
 // seqslam: mean absolute difference of patch-normalised grey thumbnails (OpenSeqSLAM).

@@ -7,7 +7,7 @@
 #include "core/util/error.h"
 #include "core/util/text.h"
 
-namespace rivage {
+namespace rivage::changes {
 
 cv::Rect2d Annotation::BoundingBox() const {
   if (polygon.empty()) return {};
@@ -111,4 +111,4 @@ void ValidateAnnotation(const Annotation& a) {
   }
 }
 
-}  // namespace rivage
+}  // namespace rivage::changes

@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <opencv2/core/types.hpp>
 
-namespace rivage {
+namespace rivage::changes {
 
 // A change a person marked on one image of a registered pair: a polygon (a rectangle is a
 // four-point polygon) in pixels of that image, a category, a note and a severity, and the 3D
@@ -50,4 +50,4 @@ std::string PolygonToText(const std::vector<Eigen::Vector2d>& polygon);
 // category not a slug, severity not 1..3, image not a or b.
 void ValidateAnnotation(const Annotation& annotation);
 
-}  // namespace rivage
+}  // namespace rivage::changes

@@ -8,7 +8,7 @@
 #include "core/util/error.h"
 #include "core/util/text.h"
 
-namespace rivage {
+namespace rivage::changes {
 namespace {
 
 double Median(std::vector<double> v) {
@@ -251,4 +251,4 @@ std::vector<ChangeCandidate> RankCandidates(std::vector<ChangeCandidate> candida
   return out;
 }
 
-}  // namespace rivage
+}  // namespace rivage::changes

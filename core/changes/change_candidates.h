@@ -11,8 +11,10 @@
 #include "core/geometry/rigid3.h"
 
 namespace rivage {
-
 class Feedback;
+}  // namespace rivage
+
+namespace rivage::changes {
 
 // Suggested change candidates (beyond the paper, whose §7 leaves detection to people): the
 // places of a registered pair where the reference and the warped target differ more than the
@@ -67,4 +69,4 @@ Eigen::Vector3d PlaceOfPixel(const Eigen::Vector2d& pixel, const Rigid3d& world_
 std::vector<ChangeCandidate> RankCandidates(std::vector<ChangeCandidate> candidates,
                                             double merge_distance_m, int top);
 
-}  // namespace rivage
+}  // namespace rivage::changes

@@ -5,7 +5,7 @@
 #include "core/util/error.h"
 #include "core/util/text.h"
 
-namespace rivage {
+namespace rivage::changes {
 
 struct LocalToWgs84::State {
   PJ_CONTEXT* context = nullptr;
@@ -44,4 +44,4 @@ Eigen::Vector2d LocalToWgs84::LonLat(double x, double y) const {
   return {out.xy.x, out.xy.y};
 }
 
-}  // namespace rivage
+}  // namespace rivage::changes

@@ -6,7 +6,7 @@
 
 #include "core/survey/survey.h"
 
-namespace rivage {
+namespace rivage::changes {
 
 // Local metric coordinates of a survey (east, north from its GeoOrigin) to WGS84 through
 // PROJ (UTM zone of the origin -> EPSG:4326). One converter per thread: PROJ objects are not
@@ -27,4 +27,4 @@ class LocalToWgs84 {
   GeoOrigin origin_;
 };
 
-}  // namespace rivage
+}  // namespace rivage::changes

@@ -33,7 +33,7 @@ std::string Digest(const std::string& text) {
 
 std::string G(double v) { return StringPrintf("%.17g,", v); }
 
-std::string SiftFlowText(const SiftFlowOptions& o) {
+std::string SiftFlowText(const rivage::flow::SiftFlowOptions& o) {
   return G(o.sift.cell_size) + G(o.sift.blur_sigma) + G(o.pyramid_levels) + G(o.alpha) +
          G(o.truncation) + G(o.eta) + G(o.data_truncation) + G(o.top_radius) + G(o.lower_radius) +
          G(o.top_iterations) + G(o.lower_iterations) + G(o.tolerance) + G(o.patience) +
@@ -119,10 +119,10 @@ class ProgressTracker {
   double pending_weight_ = 0.0;
 };
 
-std::optional<SlamMap> ReadSlamIfAny(const Survey& survey) {
-  const std::string dir = SlamDirOf(survey.root);
-  if (!HasSlamMap(dir)) return std::nullopt;
-  return ReadSlamMap(dir);
+std::optional<slam::SlamMap> ReadSlamIfAny(const Survey& survey) {
+  const std::string dir = slam::SlamDirOf(survey.root);
+  if (!slam::HasSlamMap(dir)) return std::nullopt;
+  return slam::ReadSlamMap(dir);
 }
 
 // Marks the comparison as `status` (a failure's message in error), keeping what is stored.
@@ -191,7 +191,8 @@ CompareSummary CompareSurveys(project::Project& project, engine::Engine& engine,
   std::mutex notes_mutex;
   std::vector<engine::task_t> slam_tasks;
   for (const Survey* s : {&sa, &sb}) {
-    if (s->CountImages() == 0 || HasSlamMap(SlamDirOf(s->root)) || !options.align.run_slam)
+    if (s->CountImages() == 0 || slam::HasSlamMap(slam::SlamDirOf(s->root)) ||
+        !options.align.run_slam)
       continue;
     engine::TaskSpec spec;
     spec.name = "slam " + s->id;
@@ -210,7 +211,7 @@ CompareSummary CompareSurveys(project::Project& project, engine::Engine& engine,
   }
   tracker.Wait(slam_tasks, "SLAM");
   for (engine::task_t id : slam_tasks) engine.Wait(id);
-  const std::optional<SlamMap> slam_a = ReadSlamIfAny(sa), slam_b = ReadSlamIfAny(sb);
+  const std::optional<slam::SlamMap> slam_a = ReadSlamIfAny(sa), slam_b = ReadSlamIfAny(sb);
 
   CompareSummary summary;
   summary.a = a;

@@ -19,7 +19,7 @@ void WritePairFiles(const std::string& dir, const RegisteredPair& pair) {
   std::error_code ec;
   fs::remove_all(tmp, ec);
   CreateDirectories(tmp.string());
-  WriteFlo((tmp / kPairFlowFile).string(), pair.flow);
+  rivage::flow::WriteFlo((tmp / kPairFlowFile).string(), pair.flow);
   WriteImage((tmp / kPairWarpedFile).string(), pair.warped);
   if (!pair.consistency_map.empty())
     WriteImage((tmp / kPairConsistencyFile).string(), pair.consistency_map);

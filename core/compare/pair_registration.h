@@ -13,9 +13,11 @@
 
 namespace rivage {
 class Feedback;
-struct SlamMap;
 struct Survey;
 }  // namespace rivage
+namespace rivage::slam {
+struct SlamMap;
+}  // namespace rivage::slam
 
 namespace rivage::compare {
 
@@ -24,11 +26,11 @@ namespace rivage::compare {
 // forward-backward consistency check, then the quality guess.
 struct PairRegistrationOptions {
   // The 25 candidate pairs (offsets 0, ±1.5, ±3 s on each side), top pyramid level only.
-  LocalSearchOptions local_search;
+  rivage::flow::LocalSearchOptions local_search;
   // The final registration (full pyramid, consistency check on: threshold 1 px).
-  SiftFlowOptions flow;
-  ShoreMaskOptions mask;  // discs of r = 28 px around the SLAM shore landmarks
-  bool use_mask = true;   // false, or no SLAM map of A: SIFT Flow without the shore bias
+  rivage::flow::SiftFlowOptions flow;
+  rivage::flow::ShoreMaskOptions mask;  // discs of r = 28 px around the SLAM shore landmarks
+  bool use_mask = true;  // false, or no SLAM map of A: SIFT Flow without the shore bias
   // An offset's frame is the usable frame (image present, camera not moving) nearest in time,
   // if within this; offsets that land on a frame already taken are skipped.
   double max_time_gap_s = 1.6;
@@ -40,7 +42,7 @@ struct PairRegistrationOptions {
 // A's side and B's side of one registration. slam may be null (no mask then).
 struct PairRegistrationSurvey {
   const Survey* survey = nullptr;
-  const SlamMap* slam = nullptr;
+  const slam::SlamMap* slam = nullptr;
 };
 
 struct RegisteredPair {
@@ -66,12 +68,12 @@ struct RegisteredPair {
 // The world_from_camera of a frame of `survey` by SLAM when its map has that frame (the
 // frame's own camera angles on SLAM's boat pose, interpolated in time between SLAM frames),
 // else by its GPS and compass.
-Rigid3d WorldFromCameraBySlam(const Survey& survey, const Frame& frame, const SlamMap* slam);
+Rigid3d WorldFromCameraBySlam(const Survey& survey, const Frame& frame, const slam::SlamMap* slam);
 
 // The shore mask of a frame of `survey` from its SLAM landmarks, at the survey camera's size;
 // empty when there is no map or no landmark.
-cv::Mat ShoreMaskOfFrame(const Survey& survey, const Frame& frame, const SlamMap* slam,
-                         const ShoreMaskOptions& options);
+cv::Mat ShoreMaskOfFrame(const Survey& survey, const Frame& frame, const slam::SlamMap* slam,
+                         const rivage::flow::ShoreMaskOptions& options);
 
 // Index of the usable frame (image present, camera not moving) nearest in time to t within
 // max_gap_s; -1 when none.

@@ -103,8 +103,8 @@ struct ViewSet {
 // Selects the minimum view set of the pairs of `alignment` (frames of a, frames of b).
 // slam_a / slam_b may be null (no SLAM: the shore line from the poses). Throws rivage::Error
 // for bad options or an alignment whose frames are all unknown; rivage::Cancelled when cancelled.
-ViewSet SelectViewSet(const Survey& a, const SlamMap* slam_a, const Survey& b,
-                      const SlamMap* slam_b, const align::Alignment& alignment,
+ViewSet SelectViewSet(const Survey& a, const slam::SlamMap* slam_a, const Survey& b,
+                      const slam::SlamMap* slam_b, const align::Alignment& alignment,
                       const ViewSetOptions& options, Feedback* feedback);
 
 // What one camera sees of the ground plane: its position and the horizontal directions of
@@ -120,7 +120,8 @@ struct CameraFootprint {
 
 // The camera's footprint for a frame: position and yaw from `slam_pose` when not null, the
 // camera angles from the frame, the field of view from the survey's camera model.
-CameraFootprint FootprintOf(const Survey& survey, const Frame& frame, const SlamPoseRow* slam_pose);
+CameraFootprint FootprintOf(const Survey& survey, const Frame& frame,
+                            const slam::SlamPoseRow* slam_pose);
 
 // Whether a point lies on the footprint's arc [d - ε, d + ε] inside its field of view.
 bool OnArc(const CameraFootprint& footprint, const Eigen::Vector2d& point,

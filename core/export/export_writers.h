@@ -11,7 +11,7 @@
 #include "core/labels/label.h"
 #include "core/survey/frame.h"
 
-namespace rivage {
+namespace rivage::exports {
 
 // The export of a project (`rivage-cli export P.rivage --out DIR`, docs/labels.md): text
 // builders here, free of the project file, so that the GUI and tests call the same code.
@@ -31,7 +31,7 @@ std::string PairsCsv(const std::vector<ExportPair>& pairs);
 
 // An annotation with where it lies on Earth (lon, lat in degrees; NaN when it has no place).
 struct PlacedAnnotation {
-  Annotation annotation;
+  rivage::changes::Annotation annotation;
   Eigen::Vector2d lon_lat = Eigen::Vector2d::Constant(NAN);
   std::string image_file;  // the annotated frame's image (absolute path)
 };
@@ -54,7 +54,7 @@ struct ReportComparison {
   int64_t id = 0;
   std::string a_survey, b_survey;
   std::vector<ExportPair> pairs;
-  QualityCounts labelled;  // latest labels
+  labels::QualityCounts labelled;  // latest labels
   int auto_precise = 0, auto_coarse = 0, auto_misaligned = 0;
 };
 struct ReportInput {
@@ -79,4 +79,4 @@ std::string Base64(const std::string& bytes);
 // HTML text escaping (&, <, >, ", ').
 std::string HtmlEscape(const std::string& text);
 
-}  // namespace rivage
+}  // namespace rivage::exports

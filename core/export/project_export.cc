@@ -24,7 +24,7 @@
 #include "core/util/staged_dir.h"
 #include "core/util/text.h"
 
-namespace rivage {
+namespace rivage::exports {
 namespace {
 
 const Frame& FrameOf(const Survey& survey, int64_t seq) {
@@ -50,9 +50,9 @@ std::string PairFolder(project::Project& project, const project::PairRecord& pai
 
 struct ComparisonScene::State {
   Survey a, b;
-  std::optional<SlamMap> slam_a, slam_b;
+  std::optional<rivage::slam::SlamMap> slam_a, slam_b;
   std::vector<Eigen::Vector3d> shore_a, shore_b;
-  std::unique_ptr<LocalToWgs84> geo;
+  std::unique_ptr<rivage::changes::LocalToWgs84> geo;
 };
 
 namespace {
@@ -64,11 +64,12 @@ Survey LoadProjectSurvey(project::Project& project, const std::string& id) {
   return LoadSurvey(record->root, &report);
 }
 
-std::optional<SlamMap> LoadSlam(const Survey& survey, std::vector<Eigen::Vector3d>* shore) {
-  const std::string dir = SlamDirOf(survey.root);
-  if (!HasSlamMap(dir)) return std::nullopt;
-  SlamMap map = ReadSlamMap(dir);
-  for (const SlamLandmarkRow& l : map.landmarks) {
+std::optional<rivage::slam::SlamMap> LoadSlam(const Survey& survey,
+                                              std::vector<Eigen::Vector3d>* shore) {
+  const std::string dir = rivage::slam::SlamDirOf(survey.root);
+  if (!rivage::slam::HasSlamMap(dir)) return std::nullopt;
+  rivage::slam::SlamMap map = rivage::slam::ReadSlamMap(dir);
+  for (const rivage::slam::SlamLandmarkRow& l : map.landmarks) {
     if (l.cls == LandmarkClass::kShore) shore->push_back(l.point);
   }
   return map;
@@ -87,7 +88,7 @@ ComparisonScene::ComparisonScene(project::Project& project, int64_t comparison)
   state_->b = LoadProjectSurvey(project, record->b);
   state_->slam_a = LoadSlam(state_->a, &state_->shore_a);
   state_->slam_b = LoadSlam(state_->b, &state_->shore_b);
-  state_->geo = std::make_unique<LocalToWgs84>(state_->a.origin);
+  state_->geo = std::make_unique<rivage::changes::LocalToWgs84>(state_->a.origin);
 }
 
 ComparisonScene::~ComparisonScene() = default;
@@ -101,13 +102,13 @@ const Survey& ComparisonScene::survey(char image) const {
 Eigen::Vector3d ComparisonScene::PlaceOf(char image, int64_t seq,
                                          const Eigen::Vector2d& pixel) const {
   const Survey& s = survey(image);
-  const std::optional<SlamMap>& slam = image == 'b' ? state_->slam_b : state_->slam_a;
+  const std::optional<rivage::slam::SlamMap>& slam = image == 'b' ? state_->slam_b : state_->slam_a;
   const Frame& frame = FrameOf(s, seq);
   const Rigid3d pose = compare::WorldFromCameraBySlam(s, frame, slam ? &*slam : nullptr);
   // Both surveys share the local frame: either shore map places a pixel.
   const std::vector<Eigen::Vector3d>& own = image == 'b' ? state_->shore_b : state_->shore_a;
   const std::vector<Eigen::Vector3d>& other = image == 'b' ? state_->shore_a : state_->shore_b;
-  return PlaceOfPixel(pixel, pose, s.camera, own.empty() ? other : own);
+  return rivage::changes::PlaceOfPixel(pixel, pose, s.camera, own.empty() ? other : own);
 }
 
 Eigen::Vector2d ComparisonScene::LonLat(const Eigen::Vector3d& place) const {
@@ -119,13 +120,13 @@ void ComparisonChangesOptions::Check() const {
   RIVAGE_CHECK(merge_distance_m >= 0, "ComparisonChangesOptions.merge_distance_m must be >= 0");
 }
 
-std::vector<ChangeCandidate> SuggestComparisonChanges(project::Project& project, int64_t comparison,
-                                                      const ComparisonChangesOptions& options,
-                                                      Feedback* feedback) {
+std::vector<rivage::changes::ChangeCandidate> SuggestComparisonChanges(
+    project::Project& project, int64_t comparison, const ComparisonChangesOptions& options,
+    Feedback* feedback) {
   options.Check();
   const ComparisonScene scene(project, comparison);
   const std::vector<project::PairRecord> pairs = project.Pairs(comparison);
-  std::vector<ChangeCandidate> all;
+  std::vector<rivage::changes::ChangeCandidate> all;
   for (size_t i = 0; i < pairs.size(); ++i) {
     if (feedback != nullptr) {
       feedback->ThrowIfCancelled();
@@ -145,12 +146,12 @@ std::vector<ChangeCandidate> SuggestComparisonChanges(project::Project& project,
     const cv::Mat original = ReadImage(scene.a().ImagePath(frame));
     const cv::Mat reference = original.size() == warped.size()
                                   ? original
-                                  : ResizeArea(original, warped.cols, warped.rows);
+                                  : flow::ResizeArea(original, warped.cols, warped.rows);
     const double sx = static_cast<double>(original.cols) / warped.cols;
     const double sy = static_cast<double>(original.rows) / warped.rows;
-    for (ChangeCandidate c :
-         SuggestChanges(reference, warped, consistency,
-                        mask.size() == warped.size() ? mask : cv::Mat(), options.candidates)) {
+    for (rivage::changes::ChangeCandidate c : rivage::changes::SuggestChanges(
+             reference, warped, consistency, mask.size() == warped.size() ? mask : cv::Mat(),
+             options.candidates)) {
       c.pair = pair.index;
       c.bbox = cv::Rect(static_cast<int>(std::floor(c.bbox.x * sx)),
                         static_cast<int>(std::floor(c.bbox.y * sy)),
@@ -161,8 +162,9 @@ std::vector<ChangeCandidate> SuggestComparisonChanges(project::Project& project,
       all.push_back(c);
     }
   }
-  LabelStore store(&project);
-  store.StoreCandidates(comparison, RankCandidates(all, options.merge_distance_m, 0));
+  rivage::labels::LabelStore store(&project);
+  store.StoreCandidates(comparison,
+                        rivage::changes::RankCandidates(all, options.merge_distance_m, 0));
   if (feedback != nullptr) feedback->SetProgress(1.0);
   return store.Candidates(comparison);
 }
@@ -170,13 +172,13 @@ std::vector<ChangeCandidate> SuggestComparisonChanges(project::Project& project,
 ExportSummary ExportProject(project::Project& project, const std::string& out_dir,
                             Feedback* feedback) {
   ExportSummary summary;
-  LabelStore store(&project);
+  rivage::labels::LabelStore store(&project);
   StagedDirectory folder(out_dir);
-  const std::vector<Label> labels = store.Labels();
-  const std::vector<Label> latest = LatestLabels(labels);
+  const std::vector<rivage::labels::Label> labels = store.Labels();
+  const std::vector<rivage::labels::Label> latest = rivage::labels::LatestLabels(labels);
   std::map<std::pair<int64_t, int>, std::string> labelled;
-  for (const Label& l : latest) {
-    if (l.kind == LabelKind::kQuality) labelled[{l.comparison, l.pair}] = l.value;
+  for (const rivage::labels::Label& l : latest) {
+    if (l.kind == rivage::labels::LabelKind::kQuality) labelled[{l.comparison, l.pair}] = l.value;
   }
 
   ReportInput report;
@@ -210,32 +212,33 @@ ExportSummary ExportProject(project::Project& project, const std::string& out_di
       rc.pairs.push_back(e);
       all_pairs.push_back(e);
     }
-    rc.labelled = CountQualities(latest, c.id);
+    rc.labelled = rivage::labels::CountQualities(latest, c.id);
     report.comparisons.push_back(rc);
     ++summary.comparisons;
   }
   summary.pairs = static_cast<int>(all_pairs.size());
   WriteTextFile(Out(folder, "pairs.csv"), PairsCsv(all_pairs));
-  WriteLabelsCsv(Out(folder, "labels.csv"), labels);
-  WriteLabelsJson(Out(folder, "labels.json"), labels);
+  rivage::labels::WriteLabelsCsv(Out(folder, "labels.csv"), labels);
+  rivage::labels::WriteLabelsJson(Out(folder, "labels.json"), labels);
   summary.labels = static_cast<int>(labels.size());
   summary.files = 4;
 
   // Coarse-alignment truth per pair of surveys, in align-eval --truth's format.
   std::map<std::pair<std::string, std::string>, std::string> truth;
-  for (const Label& l : latest) {
-    if (l.kind != LabelKind::kCoarseTruth) continue;
+  for (const rivage::labels::Label& l : latest) {
+    if (l.kind != rivage::labels::LabelKind::kCoarseTruth) continue;
     std::string& text = truth[{l.a_survey, l.b_survey}];
     if (text.empty()) text = "a_seq,b_seq,score,seconds\n";
-    text += StringPrintf("%lld,%lld,0,%s\n", static_cast<long long>(l.a_seq),
-                         static_cast<long long>(l.b_seq), CsvNumber(l.seconds).c_str());
+    text +=
+        StringPrintf("%lld,%lld,0,%s\n", static_cast<long long>(l.a_seq),
+                     static_cast<long long>(l.b_seq), rivage::labels::CsvNumber(l.seconds).c_str());
   }
   for (const auto& [key, text] : truth) {
     WriteTextFile(Out(folder, "coarse_truth_" + key.first + "_" + key.second + ".csv"), text);
     ++summary.files;
   }
 
-  const std::vector<Annotation> annotations = store.Annotations();
+  const std::vector<rivage::changes::Annotation> annotations = store.Annotations();
   std::vector<PlacedAnnotation> placed;
   std::vector<Eigen::Vector2d> places;
   for (size_t i = 0; i < annotations.size(); ++i) {
@@ -243,7 +246,7 @@ ExportSummary ExportProject(project::Project& project, const std::string& out_di
       feedback->ThrowIfCancelled();
       feedback->SetProgress(static_cast<double>(i) / annotations.size(), "changes");
     }
-    const Annotation& a = annotations[i];
+    const rivage::changes::Annotation& a = annotations[i];
     auto& scene = scenes[a.comparison];
     if (!scene) {
       scene = std::make_unique<ComparisonScene>(project, a.comparison);
@@ -273,10 +276,10 @@ ExportSummary ExportProject(project::Project& project, const std::string& out_di
       cv::Mat other;
       if (pair && a.image == 'a') {
         other = ReadImage(project.CachePath(pair->warp));
-        if (other.size() != image.size()) other = ResizeArea(other, image.cols, image.rows);
+        if (other.size() != image.size()) other = flow::ResizeArea(other, image.cols, image.rows);
       } else if (pair) {
         other = ReadImage(scene->a().ImagePath(FrameOf(scene->a(), pair->a_seq)));
-        if (other.size() != image.size()) other = ResizeArea(other, image.cols, image.rows);
+        if (other.size() != image.size()) other = flow::ResizeArea(other, image.cols, image.rows);
       }
       const cv::Rect2d box = a.BoundingBox();
       const cv::Mat crop = CropAround(image, box);
@@ -286,7 +289,8 @@ ExportSummary ExportProject(project::Project& project, const std::string& out_di
       if (!crop_a.empty()) WriteImage(rc.crop_a = Out(folder, dir + "a.png"), crop_a);
       if (!crop_b.empty()) WriteImage(rc.crop_b = Out(folder, dir + "b.png"), crop_b);
       if (!crop_a.empty() && !crop_b.empty()) {
-        WriteFlickerGif(rc.flicker_gif = Out(folder, dir + "flicker.gif"), {crop_a, crop_b}, 50);
+        flow::WriteFlickerGif(rc.flicker_gif = Out(folder, dir + "flicker.gif"), {crop_a, crop_b},
+                              50);
       }
       summary.files += 3;
     } catch (const Error& e) {
@@ -309,4 +313,4 @@ ExportSummary ExportProject(project::Project& project, const std::string& out_di
   return summary;
 }
 
-}  // namespace rivage
+}  // namespace rivage::exports

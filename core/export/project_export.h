@@ -11,14 +11,17 @@
 #include "core/changes/change_candidates.h"
 
 namespace rivage {
-
 class Feedback;
 struct Survey;
+}  // namespace rivage
+namespace rivage::slam {
 struct SlamMap;
-
-namespace project {
+}  // namespace rivage::slam
+namespace rivage::project {
 class Project;
-}
+}  // namespace rivage::project
+
+namespace rivage::exports {
 
 // What the labelling commands and the GUI need of a comparison besides its rows: its two
 // surveys (loaded from their folders), their SLAM maps when there are, and the geographic
@@ -48,7 +51,7 @@ class ComparisonScene {
 // place (RankCandidates, merge_distance_m), stored in the project (replacing the open ones of
 // an earlier run) and returned, strongest first.
 struct ComparisonChangesOptions {
-  ChangeCandidateOptions candidates;
+  changes::ChangeCandidateOptions candidates;
   double merge_distance_m = 3.0;  // a place seen by consecutive pairs counts once
   // Gate the cells by the pair's shore mask. Off: on three simulated comparisons the mask
   // (SLAM shore points as discs) cut the planted changes at the water line out more often
@@ -56,9 +59,9 @@ struct ComparisonChangesOptions {
   bool use_shore_mask = false;
   void Check() const;
 };
-std::vector<ChangeCandidate> SuggestComparisonChanges(project::Project& project, int64_t comparison,
-                                                      const ComparisonChangesOptions& options,
-                                                      Feedback* feedback = nullptr);
+std::vector<changes::ChangeCandidate> SuggestComparisonChanges(
+    project::Project& project, int64_t comparison, const ComparisonChangesOptions& options,
+    Feedback* feedback = nullptr);
 
 // `rivage-cli export P.rivage --out DIR`: pairs.csv, labels.csv, labels.json,
 // changes.geojson, changes_coco.json, coarse_truth_A_B.csv per surveys labelled (for
@@ -70,4 +73,4 @@ struct ExportSummary {
 ExportSummary ExportProject(project::Project& project, const std::string& out_dir,
                             Feedback* feedback = nullptr);
 
-}  // namespace rivage
+}  // namespace rivage::exports

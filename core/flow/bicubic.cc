@@ -6,7 +6,7 @@
 
 #include "core/flow/parallel.h"
 
-namespace rivage {
+namespace rivage::flow {
 namespace {
 
 double Cubic(double x) {
@@ -100,7 +100,7 @@ void BicubicResize(const unsigned char* in, int width, int height, int channels,
                    int out_height, double scale_x, double scale_y, unsigned char* out,
                    int num_threads) {
   Resize(in, width, height, channels, out_width, out_height, scale_x, scale_y, out,
-         flow_internal::ResolveThreads(num_threads), RoundByte);
+         internal::ResolveThreads(num_threads), RoundByte);
 }
 
 void BicubicResize(const double* in, int width, int height, int out_width, int out_height,
@@ -108,4 +108,4 @@ void BicubicResize(const double* in, int width, int height, int out_width, int o
   Resize(in, width, height, 1, out_width, out_height, scale_x, scale_y, out, 1, RoundValue);
 }
 
-}  // namespace rivage
+}  // namespace rivage::flow

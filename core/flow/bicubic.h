@@ -2,7 +2,7 @@
 
 #include <vector>
 
-namespace rivage {
+namespace rivage::flow {
 
 // One dimension of MATLAB's imresize(..., 'bicubic') as documented: the Keys cubic (a = −0.5),
 // stretched by 1/scale when shrinking (antialiasing), output sample o centred at
@@ -25,4 +25,4 @@ void BicubicResize(const unsigned char* in, int width, int height, int channels,
 void BicubicResize(const double* in, int width, int height, int out_width, int out_height,
                    double scale_x, double scale_y, double* out);
 
-}  // namespace rivage
+}  // namespace rivage::flow

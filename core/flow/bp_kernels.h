@@ -7,7 +7,7 @@
 // lanes run over neighbouring pixels. Each kernel exists three times, compiled for SSE2
 // (every x86-64), AVX2 and AVX-512 (chosen at run time); all perform the same float
 // operations in the same order per pixel, so they give bit-identical messages and labels.
-namespace rivage::bp_kernels {
+namespace rivage::flow::bp_kernels {
 
 // The data term D (n·n planes, D(l_u, l_v) at plane l_v·n + l_u): weight_p · min(cost, cap).
 struct DataTerm {
@@ -124,4 +124,4 @@ bool HasAvx512();
 // (to compare or time them).
 const Kernels& BestKernels();
 
-}  // namespace rivage::bp_kernels
+}  // namespace rivage::flow::bp_kernels

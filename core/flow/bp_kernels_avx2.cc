@@ -4,7 +4,7 @@
 
 #include <immintrin.h>
 
-namespace rivage::bp_kernels {
+namespace rivage::flow::bp_kernels {
 namespace avx2 {
 #define RIVAGE_BP_LANES 8
 #include "core/flow/bp_kernels_impl.h"
@@ -23,4 +23,4 @@ const Kernels& Avx2Kernels() {
   return kernels;
 }
 
-}  // namespace rivage::bp_kernels
+}  // namespace rivage::flow::bp_kernels

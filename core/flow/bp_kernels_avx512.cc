@@ -5,7 +5,7 @@
 
 #include <immintrin.h>
 
-namespace rivage::bp_kernels {
+namespace rivage::flow::bp_kernels {
 namespace avx512 {
 #define RIVAGE_BP_LANES 16
 #include "core/flow/bp_kernels_impl.h"
@@ -24,4 +24,4 @@ const Kernels& Avx512Kernels() {
   return kernels;
 }
 
-}  // namespace rivage::bp_kernels
+}  // namespace rivage::flow::bp_kernels

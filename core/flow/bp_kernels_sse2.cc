@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 
-namespace rivage::bp_kernels {
+namespace rivage::flow::bp_kernels {
 namespace sse2 {
 #define RIVAGE_BP_LANES 4
 #include "core/flow/bp_kernels_impl.h"
@@ -44,4 +44,4 @@ const Kernels& BestKernels() {
   return best;
 }
 
-}  // namespace rivage::bp_kernels
+}  // namespace rivage::flow::bp_kernels

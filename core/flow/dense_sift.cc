@@ -11,7 +11,7 @@
 #include "core/flow/parallel.h"
 #include "core/util/error.h"
 
-namespace rivage {
+namespace rivage::flow {
 namespace {
 
 constexpr int kBins = 8;
@@ -142,7 +142,7 @@ SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options
   RIVAGE_CHECK(!image.empty(), "dense SIFT: empty image");
   RIVAGE_CHECK(image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3),
                "dense SIFT: expects an 8-bit gray or BGR image");
-  const int threads = flow_internal::ResolveThreads(num_threads);
+  const int threads = internal::ResolveThreads(num_threads);
   if (options.descriptor == SiftDescriptor::kRelease)
     return ReleaseDenseSift(image, options, threads);
   cv::Mat gray;
@@ -256,7 +256,7 @@ __attribute__((target_clones("avx2", "default"))) void DownsampleRow(const SiftI
 
 SiftImage DownsampleSift(const SiftImage& in, int num_threads) {
   RIVAGE_CHECK(!in.empty(), "SIFT pyramid: empty descriptor image");
-  const int threads = flow_internal::ResolveThreads(num_threads);
+  const int threads = internal::ResolveThreads(num_threads);
   // 5-tap Gaussian, σ = 0.67, normalised.
   float k[5];
   float sum = 0;
@@ -280,7 +280,7 @@ SiftImage DownsampleSift(const SiftImage& in, int num_threads) {
 // 'bicubic') (bicubic.h): ceil(w/2) × ceil(h/2), sample o centred at input 2o + 0.5.
 SiftImage DownsampleSiftRelease(const SiftImage& in, int num_threads) {
   RIVAGE_CHECK(!in.empty(), "SIFT pyramid: empty descriptor image");
-  const int threads = flow_internal::ResolveThreads(num_threads);
+  const int threads = internal::ResolveThreads(num_threads);
   constexpr int kD = SiftImage::kDims;
   double g[5], sum = 0;
   for (int i = -2; i <= 2; ++i) sum += (g[i + 2] = std::exp(-(i * i) / (2 * 0.67 * 0.67)));
@@ -315,4 +315,4 @@ SiftImage DownsampleSiftRelease(const SiftImage& in, int num_threads) {
   return out;
 }
 
-}  // namespace rivage
+}  // namespace rivage::flow

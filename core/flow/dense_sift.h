@@ -11,7 +11,7 @@
 #include <emmintrin.h>
 #endif
 
-namespace rivage {
+namespace rivage::flow {
 
 // Which dense SIFT (DenseSiftOptions::descriptor).
 enum class SiftDescriptor {
@@ -85,4 +85,4 @@ inline int SiftDistance(const uint8_t* a, const uint8_t* b) {
 #endif
 }
 
-}  // namespace rivage
+}  // namespace rivage::flow

@@ -11,7 +11,7 @@
 #include "core/util/error.h"
 #include "core/util/feedback.h"
 
-namespace rivage {
+namespace rivage::flow {
 namespace {
 
 constexpr int kMaxLabels = 161;  // radius 80
@@ -32,7 +32,7 @@ class DualLayerSolver {
         h_(pb.height),
         p_(static_cast<size_t>(w_) * h_),
         ws_(ws != nullptr ? ws : &own_) {
-    threads_ = flow_internal::ResolveThreads(pb.num_threads);
+    threads_ = internal::ResolveThreads(pb.num_threads);
     // Thread start-up costs more than a small image's sweep.
     if (static_cast<long>(p_) * n_ < 20000) threads_ = 1;
     const size_t size = p_ * n_;
@@ -180,7 +180,7 @@ class DualLayerSolver {
     for (auto& band : ws_->bands) band.resize(4 * band_values);
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
     for (int b = 0; b < bands; ++b) {
-      float* belief = ws_->bands[flow_internal::ThreadIndex()].data();
+      float* belief = ws_->bands[internal::ThreadIndex()].data();
       float* belief_t = belief + band_values;
       float* left_t = belief_t + band_values;
       float* right_t = left_t + band_values;
@@ -417,4 +417,4 @@ double DualLayerEnergy(const BpProblem& pb, const int* lu, const int* lv) {
   return (acc[0] + acc[1]) + (acc[2] + acc[3]);
 }
 
-}  // namespace rivage
+}  // namespace rivage::flow

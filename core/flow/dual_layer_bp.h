@@ -7,8 +7,11 @@
 #include "core/flow/huge_page_allocator.h"
 
 namespace rivage {
-
 class Feedback;
+}  // namespace rivage
+
+namespace rivage::flow {
+
 namespace bp_kernels {
 struct Kernels;
 }
@@ -95,4 +98,4 @@ BpSolution SolveDualLayerBp(const BpProblem& problem, Feedback* stage = nullptr,
 // The energy above for given labels (the exact objective the solver minimises).
 double DualLayerEnergy(const BpProblem& problem, const int* label_u, const int* label_v);
 
-}  // namespace rivage
+}  // namespace rivage::flow

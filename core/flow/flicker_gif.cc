@@ -6,7 +6,7 @@
 
 #include "core/util/error.h"
 
-namespace rivage {
+namespace rivage::flow {
 namespace {
 
 class BitWriter {
@@ -129,4 +129,4 @@ void WriteFlickerGif(const std::string& path, const std::vector<cv::Mat>& frames
   RIVAGE_CHECK(out.good(), path + ": write failed");
 }
 
-}  // namespace rivage
+}  // namespace rivage::flow

@@ -5,7 +5,7 @@
 
 #include <opencv2/core/mat.hpp>
 
-namespace rivage {
+namespace rivage::flow {
 
 // Writes an endlessly looping animated GIF (256 gray levels) of the frames, e.g. image 1 and
 // image 2 warped onto it: flicking between them shows what the registration aligned. Frames
@@ -18,4 +18,4 @@ void WriteFlickerGif(const std::string& path, const std::vector<cv::Mat>& frames
 // sub-block framing. Exposed for tests.
 std::vector<uint8_t> GifLzwEncode(const uint8_t* indices, size_t count);
 
-}  // namespace rivage
+}  // namespace rivage::flow

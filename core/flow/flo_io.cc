@@ -7,7 +7,7 @@
 
 #include "core/util/error.h"
 
-namespace rivage {
+namespace rivage::flow {
 namespace {
 
 constexpr float kFloMagic = 202021.25f;
@@ -51,4 +51,4 @@ cv::Mat ReadFlo(const std::string& path) {
   return flow;
 }
 
-}  // namespace rivage
+}  // namespace rivage::flow

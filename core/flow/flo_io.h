@@ -4,7 +4,7 @@
 
 #include <opencv2/core/mat.hpp>
 
-namespace rivage {
+namespace rivage::flow {
 
 // Middlebury .flo files (readable by every optical-flow tool): the float 202021.25 ("PIEH"),
 // int32 width, int32 height, then width*height (u, v) float pairs, row-major, little endian.
@@ -13,4 +13,4 @@ void WriteFlo(const std::string& path, const cv::Mat& flow);
 // Throws rivage::Error naming the file when it is missing, truncated or not a .flo.
 cv::Mat ReadFlo(const std::string& path);
 
-}  // namespace rivage
+}  // namespace rivage::flow

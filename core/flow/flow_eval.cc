@@ -7,7 +7,7 @@
 
 #include "core/util/error.h"
 
-namespace rivage {
+namespace rivage::flow {
 namespace {
 
 FlowErrorStats Summarise(std::vector<double>* errors) {
@@ -101,4 +101,4 @@ cv::Mat HomographyFlow(const cv::Matx33d& h, int width, int height, double scale
   return flow;
 }
 
-}  // namespace rivage
+}  // namespace rivage::flow

@@ -3,7 +3,7 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/matx.hpp>
 
-namespace rivage {
+namespace rivage::flow {
 
 // Endpoint-error statistics of a flow against ground truth (the figures of docs/benchmarks.md).
 struct FlowErrorStats {
@@ -30,4 +30,4 @@ FlowErrorStats EvaluateAgainstFlow(const cv::Mat& flow, const cv::Mat& truth,
 cv::Mat HomographyFlow(const cv::Matx33d& h, int width, int height, double scale_x = 1.0,
                        double scale_y = 1.0);
 
-}  // namespace rivage
+}  // namespace rivage::flow

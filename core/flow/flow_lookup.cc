@@ -4,7 +4,7 @@
 
 #include "core/util/error.h"
 
-namespace rivage {
+namespace rivage::flow {
 
 std::optional<cv::Point2f> FlowForward(const cv::Mat& flow, cv::Point2f p) {
   RIVAGE_CHECK(flow.empty() || flow.type() == CV_32FC2, "FlowForward: the flow must be CV_32FC2");
@@ -39,4 +39,4 @@ std::optional<cv::Point2f> FlowBackward(const cv::Mat& flow, cv::Point2f q, floa
   return found;
 }
 
-}  // namespace rivage
+}  // namespace rivage::flow

@@ -5,7 +5,7 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
-namespace rivage {
+namespace rivage::flow {
 
 // Point correspondence through a dense flow (CV_32FC2, (u, v) from image 1 to image 2), for
 // the workstation's linked crosshair. Points are in the flow's pixel grid (pixel centres at
@@ -21,4 +21,4 @@ std::optional<cv::Point2f> FlowForward(const cv::Mat& flow, cv::Point2f p);
 std::optional<cv::Point2f> FlowBackward(const cv::Mat& flow, cv::Point2f q,
                                         float max_distance = 3.0f);
 
-}  // namespace rivage
+}  // namespace rivage::flow

@@ -7,7 +7,7 @@
 
 #include "core/util/error.h"
 
-namespace rivage {
+namespace rivage::flow {
 
 cv::Mat WarpByFlow(const cv::Mat& image2, const cv::Mat& flow) {
   RIVAGE_CHECK(flow.type() == CV_32FC2, "warp: flow must be CV_32FC2");
@@ -69,4 +69,4 @@ cv::Mat ResizeArea(const cv::Mat& image, int width, int height) {
   return out;
 }
 
-}  // namespace rivage
+}  // namespace rivage::flow

@@ -2,7 +2,7 @@
 
 #include <opencv2/core/mat.hpp>
 
-namespace rivage {
+namespace rivage::flow {
 
 // Image 2 warped onto image 1 by `flow` (CV_32FC2): out(p) = image2(p + flow(p)), bilinear,
 // black outside.
@@ -21,4 +21,4 @@ cv::Mat CostToImage(const cv::Mat& cost, float full_scale);
 // Resizes to exactly width × height with area interpolation (aspect not kept).
 cv::Mat ResizeArea(const cv::Mat& image, int width, int height);
 
-}  // namespace rivage
+}  // namespace rivage::flow

@@ -7,7 +7,7 @@
 #include <new>
 #include <utility>
 
-namespace rivage {
+namespace rivage::flow {
 
 // std::allocator replacement for the engine's big buffers (descriptor images, BP messages,
 // data costs: tens of MB at 704×480). Blocks of 1 MB and more are 2 MB-aligned and marked
@@ -60,4 +60,4 @@ struct HugePageAllocator {
   }
 };
 
-}  // namespace rivage
+}  // namespace rivage::flow

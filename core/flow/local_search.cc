@@ -8,7 +8,7 @@
 #include "core/util/error.h"
 #include "core/util/feedback.h"
 
-namespace rivage {
+namespace rivage::flow {
 
 void LocalSearchOptions::Check() const {
   RIVAGE_CHECK(!offsets_s.empty(), "local search: no time offsets");
@@ -33,7 +33,7 @@ LocalSearchResult LocalSearch(const LocalSearchFrames& frames, const LocalSearch
     }
   }
   // One thread per pyramid / pair: small top-level problems parallelise better across pairs.
-  const int threads = flow_internal::ResolveThreads(options.flow.num_threads);
+  const int threads = internal::ResolveThreads(options.flow.num_threads);
   SiftFlowOptions single = options.flow;
   single.num_threads = 1;
   std::vector<SiftPyramid> pyramids(2 * n);
@@ -52,7 +52,7 @@ LocalSearchResult LocalSearch(const LocalSearchFrames& frames, const LocalSearch
     const SiftPyramid& a = pyramids[k / n];
     const SiftPyramid& b = pyramids[n + k % n];
     if (a.levels.empty() || b.levels.empty() || cancel_only.IsCancelled()) continue;
-    BpWorkspace* ws = &workspaces[flow_internal::ThreadIndex()];
+    BpWorkspace* ws = &workspaces[internal::ThreadIndex()];
     energy[k] = SiftFlowOnPyramids(a, b, cv::Mat(), single, top, nullptr, ws).energy;
   }
   cancel_only.ThrowIfCancelled();
@@ -86,4 +86,4 @@ LocalSearchResult LocalSearch(const LocalSearchFrames& frames, const LocalSearch
   return result;
 }
 
-}  // namespace rivage
+}  // namespace rivage::flow

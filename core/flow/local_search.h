@@ -8,8 +8,10 @@
 #include "core/flow/sift_flow.h"
 
 namespace rivage {
-
 class Feedback;
+}  // namespace rivage
+
+namespace rivage::flow {
 
 // The paper's local search (§6.2): SIFT Flow seldom aligns the two coarsely matched frames
 // directly, so frames at small time offsets around both candidates are tried, each pair
@@ -42,4 +44,4 @@ struct LocalSearchResult {
 LocalSearchResult LocalSearch(const LocalSearchFrames& frames, const LocalSearchOptions& options,
                               Feedback* feedback = nullptr);
 
-}  // namespace rivage
+}  // namespace rivage::flow

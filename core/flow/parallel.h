@@ -6,7 +6,7 @@
 #include <omp.h>
 #endif
 
-namespace rivage::flow_internal {
+namespace rivage::flow::internal {
 
 // 0 means "all cores".
 inline int ResolveThreads(int requested) {
@@ -27,4 +27,4 @@ inline int ThreadIndex() {
 #endif
 }
 
-}  // namespace rivage::flow_internal
+}  // namespace rivage::flow::internal

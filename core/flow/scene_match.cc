@@ -4,7 +4,7 @@
 #include "core/flow/sift_flow.h"
 #include "core/util/error.h"
 
-namespace rivage {
+namespace rivage::flow {
 namespace {
 
 SiftFlowOptions FlowOptions(const SceneMatchOptions& o) {
@@ -62,4 +62,4 @@ double SceneMatchingEnergy(const cv::Mat& a, const cv::Mat& b, const SceneMatchO
                              options);
 }
 
-}  // namespace rivage
+}  // namespace rivage::flow

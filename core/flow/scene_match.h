@@ -5,7 +5,7 @@
 #include "core/flow/dense_sift.h"
 #include "core/flow/sift_flow.h"
 
-namespace rivage {
+namespace rivage::flow {
 
 struct BpWorkspace;
 
@@ -46,4 +46,4 @@ double SceneMatchingEnergy(const SceneDescriptor& a, const SceneDescriptor& b,
                            const SceneMatchOptions& options, BpWorkspace* workspace = nullptr);
 double SceneMatchingEnergy(const cv::Mat& a, const cv::Mat& b, const SceneMatchOptions& options);
 
-}  // namespace rivage
+}  // namespace rivage::flow

@@ -6,7 +6,7 @@
 
 #include "core/util/error.h"
 
-namespace rivage {
+namespace rivage::flow {
 
 void ShoreMaskOptions::Check() const {
   RIVAGE_CHECK(disc_radius_px > 0, "shore mask: disc_radius_px must be > 0");
@@ -46,4 +46,4 @@ cv::Mat ShoreMaskFromLandmarks(const std::vector<Eigen::Vector3d>& points_in_wor
   return mask;
 }
 
-}  // namespace rivage
+}  // namespace rivage::flow

@@ -10,7 +10,7 @@
 #include "core/geometry/landmark_class.h"
 #include "core/geometry/rigid3.h"
 
-namespace rivage {
+namespace rivage::flow {
 
 // The paper's shore mask (§6.2): the shore landmarks projected as discs.
 struct ShoreMaskOptions {
@@ -29,4 +29,4 @@ cv::Mat ShoreMaskFromLandmarks(const std::vector<Eigen::Vector3d>& points_in_wor
                                const Rigid3d& world_from_camera, const CameraModel& camera,
                                const ShoreMaskOptions& options);
 
-}  // namespace rivage
+}  // namespace rivage::flow

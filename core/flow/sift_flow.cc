@@ -15,7 +15,7 @@
 #include "core/util/feedback.h"
 #include "core/util/timer.h"
 
-namespace rivage {
+namespace rivage::flow {
 namespace {
 
 // Per-pixel data-term weights at a level's size: 1 off the mask, mask_weight on it.
@@ -279,7 +279,7 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
                                 mask.rows == a.levels[0].height),
                "SIFT Flow: the mask must be 8-bit, the size of image 1");
   first_level = std::clamp(first_level, 0, levels - 1);
-  const int threads = flow_internal::ResolveThreads(options.num_threads);
+  const int threads = internal::ResolveThreads(options.num_threads);
   Timer total_timer;
   SiftFlowResult result;
   std::vector<int> fu, fv, cu, cv;
@@ -392,7 +392,7 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
   const bool backward = options.consistency_threshold > 0;
   // Two independent jobs per stage (both pyramids, then forward and backward flows): with two
   // or more cores each job gets half of them, which scales better than splitting sweeps.
-  const int threads = flow_internal::ResolveThreads(options.num_threads);
+  const int threads = internal::ResolveThreads(options.num_threads);
   const bool split = threads >= 2;
   SiftFlowOptions half = options;
   half.num_threads = split ? threads / 2 : threads;
@@ -443,7 +443,7 @@ double SiftFlowEnergyOf(const SiftImage& a, const SiftImage& b, const cv::Mat& f
   const int r = options.RadiusAt(0, options.pyramid_levels);
   std::vector<uint16_t, HugePageAllocator<uint16_t>> cost;
   const cv::Mat weights = MaskWeights(mask, w, h, options.mask_weight);
-  BuildDataCost(a, b, cu, cv, r, flow_internal::ResolveThreads(options.num_threads),
+  BuildDataCost(a, b, cu, cv, r, internal::ResolveThreads(options.num_threads),
                 options.release_outside_cost, &cost);
   std::fill(zero.begin(), zero.end(), r);
   const BpProblem pb =
@@ -451,4 +451,4 @@ double SiftFlowEnergyOf(const SiftImage& a, const SiftImage& b, const cv::Mat& f
   return DualLayerEnergy(pb, zero.data(), zero.data());
 }
 
-}  // namespace rivage
+}  // namespace rivage::flow

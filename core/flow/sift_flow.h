@@ -8,9 +8,11 @@
 #include "core/flow/dense_sift.h"
 
 namespace rivage {
+class Feedback;
+}  // namespace rivage
 
-class Feedback;
-class Feedback;
+namespace rivage::flow {
+
 struct BpWorkspace;
 
 // SIFT Flow (Liu, Yuen & Torralba, TPAMI 2011) as tailored in the paper (§6.2, §6.3).
@@ -133,4 +135,4 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
 double SiftFlowEnergyOf(const SiftImage& a, const SiftImage& b, const cv::Mat& flow,
                         const cv::Mat& mask, const SiftFlowOptions& options);
 
-}  // namespace rivage
+}  // namespace rivage::flow

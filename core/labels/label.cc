@@ -8,7 +8,7 @@
 #include "core/util/error.h"
 #include "core/util/text.h"
 
-namespace rivage {
+namespace rivage::labels {
 
 const char* AlignmentQualityName(AlignmentQuality quality) {
   switch (quality) {
@@ -177,4 +177,4 @@ std::string NowIso8601() {
                       tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec, ms);
 }
 
-}  // namespace rivage
+}  // namespace rivage::labels

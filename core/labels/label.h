@@ -10,7 +10,7 @@
 
 #include "core/survey/frame.h"
 
-namespace rivage {
+namespace rivage::labels {
 
 // What a person says about a registered pair (paper §6.4): the flicker shows the same place
 // pixel for pixel, roughly, or not at all.
@@ -91,4 +91,4 @@ std::vector<double> StudyTimes(const std::vector<Label>& labels, LabelKind kind,
 // The current time as ISO 8601 UTC with milliseconds.
 std::string NowIso8601();
 
-}  // namespace rivage
+}  // namespace rivage::labels

@@ -10,7 +10,7 @@
 #include "core/util/file.h"
 #include "core/util/text.h"
 
-namespace rivage {
+namespace rivage::labels {
 namespace {
 
 constexpr const char* kCsvColumns[] = {
@@ -321,4 +321,4 @@ std::vector<Label> ReadLabelsJson(const std::string& path) {
   return LabelsFromJson(ReadTextFile(path), path);
 }
 
-}  // namespace rivage
+}  // namespace rivage::labels

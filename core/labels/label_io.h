@@ -6,7 +6,7 @@
 
 #include "core/labels/label.h"
 
-namespace rivage {
+namespace rivage::labels {
 
 // labels.csv and labels.json (schema: docs/labels.md). Both carry every label of the history
 // with a `latest` flag (derived on writing, ignored on reading); points are in pixels of
@@ -43,4 +43,4 @@ std::string PointsToText(const std::vector<PointMatch>& points);
 // Throws rivage::Error starting with `where` when a group is not four numbers.
 std::vector<PointMatch> PointsFromText(const std::string& text, const std::string& where);
 
-}  // namespace rivage
+}  // namespace rivage::labels

@@ -5,7 +5,7 @@
 #include "core/util/error.h"
 #include "core/util/text.h"
 
-namespace rivage {
+namespace rivage::labels {
 
 Label MemoryLabelJournal::Append(Label label) {
   ValidateLabel(label);
@@ -57,4 +57,4 @@ std::vector<Label> MemoryLabelJournal::Labels(int64_t comparison) {
   return out;
 }
 
-}  // namespace rivage
+}  // namespace rivage::labels

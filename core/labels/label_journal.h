@@ -6,7 +6,7 @@
 
 #include "core/labels/label.h"
 
-namespace rivage {
+namespace rivage::labels {
 
 // One undoable labelling action, as the GUI's QUndoStack holds it: the label it made and the
 // one it replaced (value kLabelCleared when the target had none).
@@ -55,4 +55,4 @@ class MemoryLabelJournal : public LabelJournal {
   std::map<std::string, PersistedStack> stacks_;
 };
 
-}  // namespace rivage
+}  // namespace rivage::labels

@@ -12,7 +12,7 @@
 #include "core/util/error.h"
 #include "core/util/text.h"
 
-namespace rivage {
+namespace rivage::labels {
 namespace {
 
 constexpr const char* kLabelColumns =
@@ -295,10 +295,10 @@ PersistedStack LabelStore::LoadStack(const std::string& stack) {
 }
 
 void LabelStore::AddCategory(const std::string& name) {
-  if (!IsValidCategoryName(name)) {
+  if (!changes::IsValidCategoryName(name)) {
     throw Error("category '" + name + "' is not a name of lower-case letters, digits and _");
   }
-  const auto& defaults = DefaultChangeCategories();
+  const auto& defaults = changes::DefaultChangeCategories();
   if (std::find(defaults.begin(), defaults.end(), name) != defaults.end()) return;
   project_->Write([&](sql::Database& db) {
     db.Prepare("INSERT OR IGNORE INTO change_categories(name, created_at) VALUES(?, ?)")
@@ -309,7 +309,7 @@ void LabelStore::AddCategory(const std::string& name) {
 }
 
 std::vector<std::string> LabelStore::Categories() {
-  std::vector<std::string> out = DefaultChangeCategories();
+  std::vector<std::string> out = changes::DefaultChangeCategories();
   if (!HasTables()) return out;
   sql::Statement s =
       project_->db().Prepare("SELECT name FROM change_categories ORDER BY created_at, name");
@@ -317,8 +317,8 @@ std::vector<std::string> LabelStore::Categories() {
   return out;
 }
 
-int64_t LabelStore::AddAnnotation(Annotation a, bool add_category) {
-  ValidateAnnotation(a);
+int64_t LabelStore::AddAnnotation(changes::Annotation a, bool add_category) {
+  changes::ValidateAnnotation(a);
   const auto comparison = project_->FindComparison(a.comparison);
   if (!comparison)
     throw Error(
@@ -344,7 +344,7 @@ int64_t LabelStore::AddAnnotation(Annotation a, bool add_category) {
     s.Bind(1, a.comparison)
         .Bind(2, a.pair)
         .Bind(3, std::string(1, a.image))
-        .Bind(4, PolygonToText(a.polygon))
+        .Bind(4, changes::PolygonToText(a.polygon))
         .Bind(5, a.image_width)
         .Bind(6, a.image_height)
         .Bind(7, a.category)
@@ -373,8 +373,8 @@ int64_t LabelStore::AddAnnotation(Annotation a, bool add_category) {
   return a.id;
 }
 
-std::vector<Annotation> LabelStore::Annotations(int64_t comparison) {
-  std::vector<Annotation> out;
+std::vector<changes::Annotation> LabelStore::Annotations(int64_t comparison) {
+  std::vector<changes::Annotation> out;
   if (!HasTables()) return out;
   sql::Statement s = project_->db().Prepare(
       std::string(
@@ -384,12 +384,12 @@ std::vector<Annotation> LabelStore::Annotations(int64_t comparison) {
       (comparison > 0 ? " WHERE comparison = ?" : "") + " ORDER BY id");
   if (comparison > 0) s.Bind(1, comparison);
   while (s.Step()) {
-    Annotation a;
+    changes::Annotation a;
     a.id = s.Int(0);
     a.comparison = s.Int(1);
     a.pair = static_cast<int>(s.Int(2));
     a.image = s.Text(3).empty() ? 'a' : s.Text(3)[0];
-    a.polygon = ParsePolygon(s.Text(4));
+    a.polygon = changes::ParsePolygon(s.Text(4));
     a.image_width = static_cast<int>(s.Int(5));
     a.image_height = static_cast<int>(s.Int(6));
     a.category = s.Text(7);
@@ -412,7 +412,7 @@ int64_t LabelStore::CountAnnotations() {
 }
 
 void LabelStore::StoreCandidates(int64_t comparison,
-                                 const std::vector<ChangeCandidate>& candidates) {
+                                 const std::vector<changes::ChangeCandidate>& candidates) {
   project_->Write([&](sql::Database& db) {
     db.Prepare("DELETE FROM change_candidates WHERE comparison = ? AND status = 'open'")
         .Bind(1, comparison)
@@ -420,7 +420,7 @@ void LabelStore::StoreCandidates(int64_t comparison,
     sql::Statement s = db.Prepare(
         "INSERT INTO change_candidates(comparison, pair, image, x, y, w, h, score, cells, px, py, "
         "pz, status) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 'open')");
-    for (const ChangeCandidate& c : candidates) {
+    for (const changes::ChangeCandidate& c : candidates) {
       s.Reset();
       s.Bind(1, comparison)
           .Bind(2, c.pair)
@@ -443,15 +443,15 @@ void LabelStore::StoreCandidates(int64_t comparison,
   });
 }
 
-std::vector<ChangeCandidate> LabelStore::Candidates(int64_t comparison) {
-  std::vector<ChangeCandidate> out;
+std::vector<changes::ChangeCandidate> LabelStore::Candidates(int64_t comparison) {
+  std::vector<changes::ChangeCandidate> out;
   if (!HasTables()) return out;
   sql::Statement s = project_->db().Prepare(
       "SELECT id, pair, image, x, y, w, h, score, cells, px, py, pz, status FROM change_candidates "
       "WHERE comparison = ? ORDER BY score DESC, id");
   s.Bind(1, comparison);
   while (s.Step()) {
-    ChangeCandidate c;
+    changes::ChangeCandidate c;
     c.id = s.Int(0);
     c.pair = static_cast<int>(s.Int(1));
     c.image = s.Text(2).empty() ? 'a' : s.Text(2)[0];
@@ -488,4 +488,4 @@ void LabelStore::SetCandidateStatus(int64_t candidate, const std::string& status
   });
 }
 
-}  // namespace rivage
+}  // namespace rivage::labels

@@ -14,7 +14,7 @@ class Project;
 struct SchemaModule;
 }  // namespace rivage::project
 
-namespace rivage {
+namespace rivage::labels {
 
 // The "labels" schema module of the project file (docs/project-file.md): labels (the whole
 // history), label_actions and label_stacks (the undo stacks, persisted), annotations,
@@ -46,15 +46,15 @@ class LabelStore : public LabelJournal {
   // --- Annotations ---
   // Validates (ValidateAnnotation; the category must be a default one or added with
   // AddCategory, or `add_category`), stamps created_at; returns the id.
-  int64_t AddAnnotation(Annotation annotation, bool add_category = true);
-  std::vector<Annotation> Annotations(int64_t comparison = 0);
+  int64_t AddAnnotation(changes::Annotation annotation, bool add_category = true);
+  std::vector<changes::Annotation> Annotations(int64_t comparison = 0);
   int64_t CountAnnotations();
   void AddCategory(const std::string& name);
   std::vector<std::string> Categories();  // the defaults, then the user's
 
   // --- Change candidates of a comparison (a re-run replaces them) ---
-  void StoreCandidates(int64_t comparison, const std::vector<ChangeCandidate>& candidates);
-  std::vector<ChangeCandidate> Candidates(int64_t comparison);
+  void StoreCandidates(int64_t comparison, const std::vector<changes::ChangeCandidate>& candidates);
+  std::vector<changes::ChangeCandidate> Candidates(int64_t comparison);
   bool HasCandidates(int64_t comparison);
   // status: accepted or rejected (or open again).
   void SetCandidateStatus(int64_t candidate, const std::string& status);
@@ -66,4 +66,4 @@ class LabelStore : public LabelJournal {
   project::Project* project_;
 };
 
-}  // namespace rivage
+}  // namespace rivage::labels

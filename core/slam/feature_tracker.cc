@@ -9,7 +9,7 @@
 
 #include "core/util/error.h"
 
-namespace rivage {
+namespace rivage::slam {
 
 struct FeatureTracker::Impl {
   TrackerOptions options;
@@ -234,4 +234,4 @@ std::vector<FeatureTrack> FeatureTracker::Finish() {
   return out;
 }
 
-}  // namespace rivage
+}  // namespace rivage::slam

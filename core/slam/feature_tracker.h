@@ -10,7 +10,7 @@ namespace cv {
 class Mat;
 }
 
-namespace rivage {
+namespace rivage::slam {
 
 // The front end of paper §5.1: up to max_features Harris corners spread over a grid of
 // cells, tracked from image to image with pyramidal Lucas-Kanade for as long as they pass a
@@ -37,4 +37,4 @@ class FeatureTracker {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace rivage
+}  // namespace rivage::slam

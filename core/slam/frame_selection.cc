@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace rivage {
+namespace rivage::slam {
 
 int ChooseFrameStep(const Survey& survey, const SlamOptions& options) {
   if (options.frame_step > 0) return options.frame_step;
@@ -81,4 +81,4 @@ FrameSelection SelectSlamFrames(const Survey& survey, const SlamOptions& options
   return out;
 }
 
-}  // namespace rivage
+}  // namespace rivage::slam

@@ -8,7 +8,7 @@
 #include "core/slam/slam_types.h"
 #include "core/survey/survey.h"
 
-namespace rivage {
+namespace rivage::slam {
 
 struct FrameSelection {
   std::vector<SlamFrame> frames;
@@ -27,4 +27,4 @@ int ChooseFrameStep(const Survey& survey, const SlamOptions& options);
 // max_gap_s; tracks do not cross segments.
 FrameSelection SelectSlamFrames(const Survey& survey, const SlamOptions& options);
 
-}  // namespace rivage
+}  // namespace rivage::slam

@@ -2,7 +2,7 @@
 
 #include <limits>
 
-namespace rivage {
+namespace rivage::slam {
 
 int ClassifyLandmarks(const SlamOptions& options, SlamGraph* graph) {
   int shore = 0;
@@ -21,4 +21,4 @@ int ClassifyLandmarks(const SlamOptions& options, SlamGraph* graph) {
   return shore;
 }
 
-}  // namespace rivage
+}  // namespace rivage::slam

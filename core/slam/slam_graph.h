@@ -6,7 +6,7 @@
 #include "core/slam/slam_options.h"
 #include "core/slam/slam_types.h"
 
-namespace rivage {
+namespace rivage::slam {
 
 // The variables and measurements of the factor graph (Fig. 6): boat poses x_t and velocities
 // v_t per frame, landmarks l_j per feature track, and the gyro bias.
@@ -40,4 +40,4 @@ void InitialiseStatesFromSensors(SlamGraph* graph, double velocity_window_s = 5.
 SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int max_iterations,
                           SlamGraph* graph);
 
-}  // namespace rivage
+}  // namespace rivage::slam

@@ -8,7 +8,7 @@
 #include "core/util/json_writer.h"
 #include "core/util/text.h"
 
-namespace rivage {
+namespace rivage::slam {
 namespace {
 
 [[noreturn]] void FailAt(const std::string& file_name, int line, const std::string& why) {
@@ -164,4 +164,4 @@ std::string FormatSlamReport(const SlamResult& result, const SlamReportContext& 
   return json.str() + "\n";
 }
 
-}  // namespace rivage
+}  // namespace rivage::slam

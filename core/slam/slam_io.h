@@ -6,7 +6,7 @@
 #include "core/slam/survey_slam.h"
 #include "core/slam/truth_metrics.h"
 
-namespace rivage {
+namespace rivage::slam {
 
 // The files SLAM writes for a survey (docs/data-formats.md, "SLAM outputs").
 inline constexpr char kSlamPosesFile[] = "poses.csv";
@@ -45,4 +45,4 @@ struct SlamReportContext {
 };
 std::string FormatSlamReport(const SlamResult& result, const SlamReportContext& context);
 
-}  // namespace rivage
+}  // namespace rivage::slam

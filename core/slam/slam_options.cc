@@ -2,7 +2,7 @@
 
 #include "core/util/error.h"
 
-namespace rivage {
+namespace rivage::slam {
 
 void TrackerOptions::Check() const {
   RIVAGE_CHECK(max_features > 0, "tracker: max_features must be positive");
@@ -54,4 +54,4 @@ void SlamOptions::Check() const {
   landmarks.Check();
 }
 
-}  // namespace rivage
+}  // namespace rivage::slam

@@ -4,7 +4,7 @@
 
 #include "core/geometry/landmark_class.h"
 
-namespace rivage {
+namespace rivage::slam {
 
 // The visual front end of paper §5.1: Harris corners from a roughly uniform grid, tracked
 // with pyramidal KLT for as long as they last.
@@ -131,4 +131,4 @@ struct SlamOptions {
   void Check() const;
 };
 
-}  // namespace rivage
+}  // namespace rivage::slam

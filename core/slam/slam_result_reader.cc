@@ -7,7 +7,7 @@
 #include "core/util/file.h"
 #include "core/util/text.h"
 
-namespace rivage {
+namespace rivage::slam {
 namespace {
 
 // Calls `row(fields, line)` for each data line of a CSV whose first line names the columns.
@@ -124,4 +124,4 @@ std::map<seq_t, std::vector<int64_t>> ReadSlamObservations(const std::string& sl
   return seen;
 }
 
-}  // namespace rivage
+}  // namespace rivage::slam

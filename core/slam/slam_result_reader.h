@@ -9,7 +9,7 @@
 #include "core/geometry/landmark_class.h"
 #include "core/survey/frame.h"
 
-namespace rivage {
+namespace rivage::slam {
 
 // SLAM outputs read back for display and later steps (coarse alignment, shore mask): the
 // optimised trajectory with per-frame reprojection errors, and the classified landmarks.
@@ -50,4 +50,4 @@ SlamMap ReadSlamMap(const std::string& slam_dir);
 // landmark ids; tracks left out of the map appear too: intersect with the landmarks).
 std::map<seq_t, std::vector<int64_t>> ReadSlamObservations(const std::string& slam_dir);
 
-}  // namespace rivage
+}  // namespace rivage::slam

@@ -12,7 +12,7 @@
 #include "core/slam/cost_functions/reprojection.h"
 #include "core/slam/slam_graph.h"
 
-namespace rivage {
+namespace rivage::slam {
 
 void InitialiseStatesFromSensors(SlamGraph* graph, double velocity_window_s) {
   std::vector<SlamFrame>& frames = graph->frames;
@@ -91,9 +91,8 @@ SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int m
     ordering->AddElementToGroup(s.velocity, 1);
     // p_t
     if (f.has_gps) {
-      problem.AddResidualBlock(
-          slam_cost::GpsPriorCost::Create(f.gps_x, f.gps_y, options.gps_sigma_m),
-          new ceres::HuberLoss(huber), s.pose);
+      problem.AddResidualBlock(cost::GpsPriorCost::Create(f.gps_x, f.gps_y, options.gps_sigma_m),
+                               new ceres::HuberLoss(huber), s.pose);
     }
     {
       // Low-pass weights over this and earlier frames in the window (exponential, lag tau).
@@ -110,36 +109,35 @@ SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int m
       }
       for (double& w : weights) w /= total;
       problem.AddResidualBlock(
-          slam_cost::CompassPriorCost::Create(f.compass_yaw, options.compass_sigma_rad,
-                                              options.compass_max_deviation_rad, weights),
+          cost::CompassPriorCost::Create(f.compass_yaw, options.compass_sigma_rad,
+                                         options.compass_max_deviation_rad, weights),
           new ceres::HuberLoss(huber), blocks);
     }
     problem.AddResidualBlock(
-        slam_cost::FloatingPriorCost::Create(options.height_sigma_m, options.level_sigma_rad),
-        nullptr, s.pose);
+        cost::FloatingPriorCost::Create(options.height_sigma_m, options.level_sigma_rad), nullptr,
+        s.pose);
     // q_t
-    problem.AddResidualBlock(slam_cost::ImuRateCost::Create(f.imu_yaw_rate, options.imu_rate_sigma,
-                                                            options.level_rate_sigma),
-                             new ceres::CauchyLoss(options.motion_huber), s.velocity,
-                             &graph->imu_bias);
+    problem.AddResidualBlock(
+        cost::ImuRateCost::Create(f.imu_yaw_rate, options.imu_rate_sigma, options.level_rate_sigma),
+        new ceres::CauchyLoss(options.motion_huber), s.velocity, &graph->imu_bias);
     if (i == first) continue;
     const double dt = f.t - graph->frames[i - 1].t;
     if (!(dt > 0.0 && dt <= options.max_gap_s)) continue;
     BoatState& prev = graph->states[i - 1];
     // r_t
     problem.AddResidualBlock(
-        slam_cost::ConstantSpeedCost::Create(dt, options.accel_sigma, options.angular_accel_sigma,
-                                             options.vertical_speed_sigma, options.sideslip_sigma),
+        cost::ConstantSpeedCost::Create(dt, options.accel_sigma, options.angular_accel_sigma,
+                                        options.vertical_speed_sigma, options.sideslip_sigma),
         new ceres::HuberLoss(options.constant_speed_huber), prev.velocity, s.velocity);
     // u_t
-    problem.AddResidualBlock(slam_cost::MotionModelCost::Create(dt, options.motion_position_sigma,
-                                                                options.motion_angle_sigma),
+    problem.AddResidualBlock(cost::MotionModelCost::Create(dt, options.motion_position_sigma,
+                                                           options.motion_angle_sigma),
                              new ceres::HuberLoss(options.motion_huber), prev.pose, prev.velocity,
                              s.pose);
   }
   ordering->AddElementToGroup(&graph->imu_bias, 1);
   ordering->AddElementToGroup(&graph->compass_turn_gain, 1);
-  problem.AddResidualBlock(slam_cost::ScalarPriorCost::Create(options.compass_turn_gain_sigma_s),
+  problem.AddResidualBlock(cost::ScalarPriorCost::Create(options.compass_turn_gain_sigma_s),
                            nullptr, &graph->compass_turn_gain);
   if (!options.estimate_compass_turn_gain)
     problem.SetParameterBlockConstant(&graph->compass_turn_gain);
@@ -165,8 +163,8 @@ SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int m
       const TrackObservation& obs = track.observations[k];
       if (!landmark.inlier[k] || obs.frame < first || obs.frame >= last) continue;
       problem.AddResidualBlock(
-          slam_cost::ReprojectionCost::Create(graph->camera, camera_from_boat[obs.frame - first],
-                                              obs.pixel, options.pixel_sigma),
+          cost::ReprojectionCost::Create(graph->camera, camera_from_boat[obs.frame - first],
+                                         obs.pixel, options.pixel_sigma),
           new ceres::CauchyLoss(options.reprojection_loss_px / options.pixel_sigma),
           graph->states[obs.frame].pose, landmark.point.data());
       ++stats.observations;
@@ -196,4 +194,4 @@ SolveStats SolveSlamGraph(const SlamOptions& options, int first, int last, int m
   return stats;
 }
 
-}  // namespace rivage
+}  // namespace rivage::slam

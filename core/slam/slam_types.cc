@@ -2,7 +2,7 @@
 
 #include "core/geometry/symphony_pose.h"
 
-namespace rivage {
+namespace rivage::slam {
 
 Eigen::Matrix3d WorldFromBoatRotation(double roll, double pitch, double yaw) {
   return RotZ(yaw) * RotY(pitch) * RotX(roll);
@@ -33,4 +33,4 @@ const char* LandmarkStatusName(LandmarkStatus status) {
   return "unknown";
 }
 
-}  // namespace rivage
+}  // namespace rivage::slam

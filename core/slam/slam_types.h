@@ -10,7 +10,7 @@
 #include "core/geometry/rigid3.h"
 #include "core/survey/frame.h"
 
-namespace rivage {
+namespace rivage::slam {
 
 using track_t = int64_t;  // a feature track, and the landmark it becomes
 
@@ -77,4 +77,4 @@ struct Landmark {
   std::vector<bool> inlier;
 };
 
-}  // namespace rivage
+}  // namespace rivage::slam

@@ -14,7 +14,7 @@
 #include "core/util/text.h"
 #include "core/util/timer.h"
 
-namespace rivage {
+namespace rivage::slam {
 namespace {
 
 std::vector<Rigid3d> CamerasOf(const SlamGraph& graph, const std::vector<BoatState>& states) {
@@ -283,4 +283,4 @@ std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey,
   return tracks;
 }
 
-}  // namespace rivage
+}  // namespace rivage::slam

@@ -8,7 +8,7 @@
 #include "core/slam/slam_graph.h"
 #include "core/util/feedback.h"
 
-namespace rivage {
+namespace rivage::slam {
 
 // Everything SLAM produces for one survey.
 struct SlamResult {
@@ -59,4 +59,4 @@ std::vector<FeatureTrack> TrackSurveyFeatures(const Survey& survey,
                                               const TrackerOptions& options, Feedback* feedback,
                                               TrackingStats* stats);
 
-}  // namespace rivage
+}  // namespace rivage::slam

@@ -5,7 +5,7 @@
 
 #include "core/geometry/symphony_pose.h"
 
-namespace rivage::synthetic {
+namespace rivage::slam::synthetic {
 
 SyntheticSurvey MakeSyntheticSurvey(const SyntheticSurveyOptions& o) {
   SyntheticSurvey s;
@@ -108,4 +108,4 @@ SyntheticSurvey MakeSyntheticSurvey(const SyntheticSurveyOptions& o) {
   return s;
 }
 
-}  // namespace rivage::synthetic
+}  // namespace rivage::slam::synthetic

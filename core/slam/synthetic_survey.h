@@ -6,7 +6,7 @@
 #include "core/slam/slam_types.h"
 #include "core/slam/truth_metrics.h"
 
-namespace rivage::synthetic {
+namespace rivage::slam::synthetic {
 
 // A synthetic survey with known truth, without images, for tests and benchmarks: the boat runs 10 m
 // off a shore of random 3D points (trunks, bushes, a few buildings farther back) looking starboard,
@@ -38,4 +38,4 @@ struct SyntheticSurvey {
 
 SyntheticSurvey MakeSyntheticSurvey(const SyntheticSurveyOptions& options);
 
-}  // namespace rivage::synthetic
+}  // namespace rivage::slam::synthetic

@@ -6,7 +6,7 @@
 
 #include <Eigen/Dense>
 
-namespace rivage {
+namespace rivage::slam {
 
 double ReprojectionErrorPx(const CameraModel& camera, const Rigid3d& world_from_camera,
                            const Eigen::Vector3d& point_in_world, const Eigen::Vector2d& pixel) {
@@ -131,4 +131,4 @@ LandmarkStatus TriangulateLandmark(const CameraModel& camera,
   return CheckLandmark(camera, world_from_cameras, pixels, options, max_error_px, *point);
 }
 
-}  // namespace rivage
+}  // namespace rivage::slam

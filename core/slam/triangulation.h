@@ -9,7 +9,7 @@
 #include "core/slam/slam_options.h"
 #include "core/slam/slam_types.h"
 
-namespace rivage {
+namespace rivage::slam {
 
 // Reprojection error (px) of a world point in one camera; +infinity when it does not project
 // (behind the camera or far outside the field of view).
@@ -35,4 +35,4 @@ LandmarkStatus CheckLandmark(const CameraModel& camera,
                              const std::vector<Eigen::Vector2d>& pixels, const SlamOptions& options,
                              double max_error_px, const Eigen::Vector3d& point);
 
-}  // namespace rivage
+}  // namespace rivage::slam

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <unordered_map>
 
-namespace rivage {
+namespace rivage::slam {
 
 TruthMetrics EvaluateAgainstTruth(const SlamResult& result,
                                   const std::vector<TruthBoatPose>& truth) {
@@ -41,4 +41,4 @@ TruthMetrics EvaluateAgainstTruth(const SlamResult& result,
   return m;
 }
 
-}  // namespace rivage
+}  // namespace rivage::slam

@@ -4,7 +4,7 @@
 
 #include "core/slam/survey_slam.h"
 
-namespace rivage {
+namespace rivage::slam {
 
 // The true boat pose of one frame (from a simulator), matched to used frames by seq.
 struct TruthBoatPose {
@@ -30,4 +30,4 @@ struct TruthMetrics {
 TruthMetrics EvaluateAgainstTruth(const SlamResult& result,
                                   const std::vector<TruthBoatPose>& truth);
 
-}  // namespace rivage
+}  // namespace rivage::slam

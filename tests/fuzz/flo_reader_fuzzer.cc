@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path =
       fuzz::WriteInput("input.flo", {reinterpret_cast<const char*>(data), size});
   try {
-    const cv::Mat flow = ReadFlo(path);
+    const cv::Mat flow = rivage::flow::ReadFlo(path);
     // A flow is only returned whole: its size matches the bytes read.
     if (12 + 8 * flow.total() > size) __builtin_trap();
   } catch (const Error&) {

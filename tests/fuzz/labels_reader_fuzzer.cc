@@ -11,11 +11,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace rivage;
   const auto parts = rivage::fuzz::SplitParts(data, size, 2);
   try {
-    LabelsFromCsv(parts[0], "labels.csv");
+    labels::LabelsFromCsv(parts[0], "labels.csv");
   } catch (const Error&) {
   }
   try {
-    LabelsFromJson(parts[1], "labels.json");
+    labels::LabelsFromJson(parts[1], "labels.json");
   } catch (const Error&) {
   }
   return 0;

@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   fuzz::WriteInput("slam/poses.csv", parts[0]);
   fuzz::WriteInput("slam/landmarks.csv", parts[1]);
   try {
-    const SlamMap map = ReadSlamMap(fuzz::WorkDir() + "/slam");
+    const slam::SlamMap map = slam::ReadSlamMap(fuzz::WorkDir() + "/slam");
     map.MeanReprojectionBefore();
     map.MeanReprojectionAfter();
   } catch (const Error&) {

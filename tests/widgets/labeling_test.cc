@@ -19,9 +19,10 @@ std::vector<LabelingPair> Pairs(int n) {
   return pairs;
 }
 
-std::vector<std::string> Latest(LabelJournal* journal, int n) {
+std::vector<std::string> Latest(rivage::labels::LabelJournal* journal, int n) {
   std::vector<std::string> out(n, "-");
-  for (const Label& l : LatestLabels(journal->Labels(7))) out[l.pair] = l.value;
+  for (const rivage::labels::Label& l : rivage::labels::LatestLabels(journal->Labels(7)))
+    out[l.pair] = l.value;
   return out;
 }
 
@@ -36,7 +37,7 @@ void TypeAzerty(QWidget* w, Qt::Key qwerty_position, const QString& text) {
 
 TEST(Labeling, KeysLabelAndAdvanceWithLiveShares) {
   testing::App();
-  MemoryLabelJournal journal;
+  rivage::labels::MemoryLabelJournal journal;
   LabelingSession session(&journal, 7, Pairs(4), "tester");
   LabelingPanel panel(&session);
   panel.show();
@@ -57,7 +58,7 @@ TEST(Labeling, KeysLabelAndAdvanceWithLiveShares) {
 
 TEST(Labeling, AzertyCharactersLabelToo) {
   testing::App();
-  MemoryLabelJournal journal;
+  rivage::labels::MemoryLabelJournal journal;
   LabelingSession session(&journal, 7, Pairs(3), "tester");
   LabelingPanel panel(&session);
   // On AZERTY the letters g, c, b sit where QWERTY has them, but the reported code may be
@@ -76,7 +77,7 @@ TEST(Labeling, AzertyCharactersLabelToo) {
 
 TEST(Labeling, UndoRedoRoundTripAndTheStackSurvivesAReopen) {
   testing::App();
-  MemoryLabelJournal journal;
+  rivage::labels::MemoryLabelJournal journal;
   {
     LabelingSession session(&journal, 7, Pairs(3), "tester");
     LabelingPanel panel(&session);
@@ -113,7 +114,7 @@ TEST(Labeling, UndoRedoRoundTripAndTheStackSurvivesAReopen) {
 
 TEST(Labeling, AViewerWatchedByThePanelLabelsBeforeItsOwnKeys) {
   testing::App();
-  MemoryLabelJournal journal;
+  rivage::labels::MemoryLabelJournal journal;
   LabelingSession session(&journal, 7, Pairs(2), "tester");
   LabelingPanel panel(&session);
   QWidget viewer;

@@ -17,13 +17,13 @@ QString Share(int n, int total) {
                    : QString::number(n);
 }
 
-QString QualityText(AlignmentQuality q) {
+QString QualityText(labels::AlignmentQuality q) {
   switch (q) {
-    case AlignmentQuality::kPrecise:
+    case labels::AlignmentQuality::kPrecise:
       return LabelingPanel::tr("precise");
-    case AlignmentQuality::kCoarse:
+    case labels::AlignmentQuality::kCoarse:
       return LabelingPanel::tr("coarse");
-    case AlignmentQuality::kMisaligned:
+    case labels::AlignmentQuality::kMisaligned:
       return LabelingPanel::tr("misaligned");
   }
   return {};
@@ -45,14 +45,14 @@ LabelingPanel::LabelingPanel(LabelingSession* session, QWidget* parent)
   auto* buttons = new QHBoxLayout;
   const struct {
     QString text;
-    AlignmentQuality quality;
-  } kButtons[] = {{tr("Precise (G)"), AlignmentQuality::kPrecise},
-                  {tr("Coarse (C)"), AlignmentQuality::kCoarse},
-                  {tr("Misaligned (B)"), AlignmentQuality::kMisaligned}};
+    labels::AlignmentQuality quality;
+  } kButtons[] = {{tr("Precise (G)"), labels::AlignmentQuality::kPrecise},
+                  {tr("Coarse (C)"), labels::AlignmentQuality::kCoarse},
+                  {tr("Misaligned (B)"), labels::AlignmentQuality::kMisaligned}};
   for (const auto& b : kButtons) {
     auto* button = new QPushButton(b.text, this);
     button->setFocusPolicy(Qt::NoFocus);
-    const AlignmentQuality q = b.quality;
+    const labels::AlignmentQuality q = b.quality;
     connect(button, &QPushButton::clicked, this, [this, q] { session_->label(q); });
     buttons->addWidget(button);
   }
@@ -94,7 +94,7 @@ void LabelingPanel::Update() {
                      .arg(QString::fromStdString(p.b_survey))
                      .arg(p.b_seq)
                      .arg(q ? QualityText(*q) : tr("not labelled")));
-  const QualityCounts c = session_->counts();
+  const labels::QualityCounts c = session_->counts();
   shares_->setText(tr("Labelled %1 of %2: precise %3, coarse %4, misaligned %5")
                        .arg(c.total())
                        .arg(session_->pairCount())

@@ -12,7 +12,7 @@ namespace rivage {
 // label before pushing it, so that a label that cannot be stored never enters the stack.
 class QualityCommand : public QUndoCommand {
  public:
-  QualityCommand(LabelingSession* session, const LabelAction& action)
+  QualityCommand(LabelingSession* session, const labels::LabelAction& action)
       : QUndoCommand(QString::fromStdString(action.text)), session_(session), action_(action) {}
 
   void redo() override {
@@ -42,11 +42,11 @@ class QualityCommand : public QUndoCommand {
   }
 
   LabelingSession* session_;
-  LabelAction action_;
+  labels::LabelAction action_;
   bool skip_next_redo_ = true;
 };
 
-LabelingSession::LabelingSession(LabelJournal* journal, int64_t comparison,
+LabelingSession::LabelingSession(labels::LabelJournal* journal, int64_t comparison,
                                  std::vector<LabelingPair> pairs, QString author, QObject* parent)
     : QObject(parent),
       journal_(journal),
@@ -57,9 +57,9 @@ LabelingSession::LabelingSession(LabelJournal* journal, int64_t comparison,
   if (pairs_.empty()) throw Error("labelling: the comparison has no registered pair");
   // Rebuild the persisted stack: push every action without writing, then step back to the
   // saved index without writing either.
-  const PersistedStack stack = journal_->LoadStack(stackName());
+  const labels::PersistedStack stack = journal_->LoadStack(stackName());
   restoring_ = true;
-  for (const LabelAction& action : stack.actions) {
+  for (const labels::LabelAction& action : stack.actions) {
     undo_stack_->push(new QualityCommand(this, action));
   }
   undo_stack_->setIndex(stack.index);
@@ -76,40 +76,40 @@ LabelingSession::~LabelingSession() {
 
 std::string LabelingSession::stackName() const { return "quality:" + std::to_string(comparison_); }
 
-std::optional<AlignmentQuality> LabelingSession::qualityOf(int pair) const {
+std::optional<labels::AlignmentQuality> LabelingSession::qualityOf(int pair) const {
   if (pair < 0 || pair >= static_cast<int>(latest_.size())) return std::nullopt;
   return latest_[pair];
 }
 
 void LabelingSession::Refresh() {
   latest_.assign(pairs_.size(), std::nullopt);
-  const std::vector<Label> latest = LatestLabels(journal_->Labels(comparison_));
-  for (const Label& l : latest) {
-    if (l.kind != LabelKind::kQuality || l.pair < 0 || l.pair >= pairCount()) continue;
-    latest_[l.pair] = ParseAlignmentQuality(l.value);
+  const std::vector<labels::Label> latest = labels::LatestLabels(journal_->Labels(comparison_));
+  for (const labels::Label& l : latest) {
+    if (l.kind != labels::LabelKind::kQuality || l.pair < 0 || l.pair >= pairCount()) continue;
+    latest_[l.pair] = labels::ParseAlignmentQuality(l.value);
   }
-  counts_ = CountQualities(latest, comparison_);
+  counts_ = labels::CountQualities(latest, comparison_);
   emit countsChanged();
 }
 
-void LabelingSession::label(AlignmentQuality quality) {
+void LabelingSession::label(labels::AlignmentQuality quality) {
   const LabelingPair& pair = currentPair();
-  LabelAction action;
+  labels::LabelAction action;
   action.position = undo_stack_->index();
-  action.after.kind = LabelKind::kQuality;
+  action.after.kind = labels::LabelKind::kQuality;
   action.after.comparison = comparison_;
   action.after.pair = pair.index;
   action.after.a_survey = pair.a_survey;
   action.after.b_survey = pair.b_survey;
   action.after.a_seq = pair.a_seq;
   action.after.b_seq = pair.b_seq;
-  action.after.value = AlignmentQualityName(quality);
+  action.after.value = labels::AlignmentQualityName(quality);
   action.after.seconds = shown_.elapsed() / 1000.0;
   action.after.author = author_.toStdString();
   action.before = action.after;
   action.before.seconds = 0;
   const auto previous = qualityOf(current_);
-  action.before.value = previous ? AlignmentQualityName(*previous) : kLabelCleared;
+  action.before.value = previous ? labels::AlignmentQualityName(*previous) : labels::kLabelCleared;
   action.text = tr("Pair %1: %2").arg(pair.index).arg(action.after.value.c_str()).toStdString();
   try {
     journal_->PushAction(stackName(), action);
@@ -122,23 +122,23 @@ void LabelingSession::label(AlignmentQuality quality) {
   next();
 }
 
-std::optional<AlignmentQuality> LabelingSession::QualityOfKey(const QKeyEvent* event) {
+std::optional<labels::AlignmentQuality> LabelingSession::QualityOfKey(const QKeyEvent* event) {
   if (event->modifiers() & (Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier)) {
     return std::nullopt;
   }
   // The character first: it is what the person typed whatever the layout.
   const QString text = event->text().toLower();
-  if (text == QLatin1String("g")) return AlignmentQuality::kPrecise;
-  if (text == QLatin1String("c")) return AlignmentQuality::kCoarse;
-  if (text == QLatin1String("b")) return AlignmentQuality::kMisaligned;
+  if (text == QLatin1String("g")) return labels::AlignmentQuality::kPrecise;
+  if (text == QLatin1String("c")) return labels::AlignmentQuality::kCoarse;
+  if (text == QLatin1String("b")) return labels::AlignmentQuality::kMisaligned;
   if (!text.isEmpty()) return std::nullopt;
   switch (event->key()) {
     case Qt::Key_G:
-      return AlignmentQuality::kPrecise;
+      return labels::AlignmentQuality::kPrecise;
     case Qt::Key_C:
-      return AlignmentQuality::kCoarse;
+      return labels::AlignmentQuality::kCoarse;
     case Qt::Key_B:
-      return AlignmentQuality::kMisaligned;
+      return labels::AlignmentQuality::kMisaligned;
     default:
       return std::nullopt;
   }

@@ -33,8 +33,8 @@ class LabelingSession : public QObject {
   Q_OBJECT
 
  public:
-  LabelingSession(LabelJournal* journal, int64_t comparison, std::vector<LabelingPair> pairs,
-                  QString author, QObject* parent = nullptr);
+  LabelingSession(labels::LabelJournal* journal, int64_t comparison,
+                  std::vector<LabelingPair> pairs, QString author, QObject* parent = nullptr);
   ~LabelingSession() override;
 
   QUndoStack* undoStack() const { return undo_stack_; }
@@ -43,17 +43,17 @@ class LabelingSession : public QObject {
   int current() const { return current_; }
   const LabelingPair& currentPair() const { return pairs_[current_]; }
   // The latest quality label of a pair (none when unlabelled or cleared).
-  std::optional<AlignmentQuality> qualityOf(int pair) const;
-  QualityCounts counts() const { return counts_; }
+  std::optional<labels::AlignmentQuality> qualityOf(int pair) const;
+  labels::QualityCounts counts() const { return counts_; }
   // The stack's name in the journal.
   std::string stackName() const;
 
   // Labels the current pair (time since it was shown), then shows the next pair.
-  void label(AlignmentQuality quality);
+  void label(labels::AlignmentQuality quality);
   // The labelling keys; true when the event was one (the caller then stops it).
   bool handleKey(const QKeyEvent* event);
   // The quality a key stands for, by the character typed (then the key code): g, c, b.
-  static std::optional<AlignmentQuality> QualityOfKey(const QKeyEvent* event);
+  static std::optional<labels::AlignmentQuality> QualityOfKey(const QKeyEvent* event);
 
  public slots:
   void setCurrent(int pair);
@@ -71,15 +71,15 @@ class LabelingSession : public QObject {
   friend class QualityCommand;
   void Refresh();  // latest labels and counts from the journal
 
-  LabelJournal* journal_;
+  labels::LabelJournal* journal_;
   int64_t comparison_;
   std::vector<LabelingPair> pairs_;
   QString author_;
   QUndoStack* undo_stack_;
   int current_ = 0;
   QElapsedTimer shown_;
-  std::vector<std::optional<AlignmentQuality>> latest_;
-  QualityCounts counts_;
+  std::vector<std::optional<labels::AlignmentQuality>> latest_;
+  labels::QualityCounts counts_;
   bool restoring_ = false;  // commands neither write nor refresh while the stack is rebuilt
 };
 

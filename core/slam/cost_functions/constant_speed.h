@@ -6,7 +6,7 @@
 
 #include <ceres/ceres.h>
 
-namespace rivage::slam_cost {
+namespace rivage::slam::cost {
 
 // The jets give no odometry, but the boat holds its speed: velocity changes are a random
 // walk over the interval dt,
@@ -38,4 +38,4 @@ struct ConstantSpeedCost {
   double inv_linear_, inv_angular_, inv_vz_, inv_vy_;
 };
 
-}  // namespace rivage::slam_cost
+}  // namespace rivage::slam::cost

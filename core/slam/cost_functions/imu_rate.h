@@ -5,7 +5,7 @@
 
 #include <ceres/ceres.h>
 
-namespace rivage::slam_cost {
+namespace rivage::slam::cost {
 
 // The gyro reads the yaw rate plus a slowly varying bias b (one per survey, estimated):
 //   r0 = (wz + b - omega_imu) / sigma_imu
@@ -28,4 +28,4 @@ struct ImuRateCost {
   double omega_, inv_sigma_, inv_level_;
 };
 
-}  // namespace rivage::slam_cost
+}  // namespace rivage::slam::cost

@@ -8,7 +8,7 @@
 
 #include "core/slam/cost_functions/rotation.h"
 
-namespace rivage::slam_cost {
+namespace rivage::slam::cost {
 
 // With R = R(roll, pitch, yaw) and p the boat's position, the boat moves for dt with the
 // constant body velocity (v, w) of v_{t-1}:
@@ -51,4 +51,4 @@ struct MotionModelCost {
   double dt_, inv_p_, inv_r_;
 };
 
-}  // namespace rivage::slam_cost
+}  // namespace rivage::slam::cost

@@ -10,7 +10,7 @@
 
 #include "core/slam/cost_functions/rotation.h"
 
-namespace rivage::slam_cost {
+namespace rivage::slam::cost {
 
 // GPS position:   r = ((x - x_gps) / sigma_gps, (y - y_gps) / sigma_gps)
 struct GpsPriorCost {
@@ -100,4 +100,4 @@ struct FloatingPriorCost {
   double inv_z_, inv_level_;
 };
 
-}  // namespace rivage::slam_cost
+}  // namespace rivage::slam::cost

@@ -9,7 +9,7 @@
 #include "core/geometry/camera_model.h"
 #include "core/slam/cost_functions/rotation.h"
 
-namespace rivage::slam_cost {
+namespace rivage::slam::cost {
 
 // The camera sits at the boat's origin, turned by the known pan/tilt (C = camera_from_boat):
 //   X = C R^T (l - p)                                  (landmark in the camera frame)
@@ -62,4 +62,4 @@ struct ReprojectionCost {
   double inv_sigma_;
 };
 
-}  // namespace rivage::slam_cost
+}  // namespace rivage::slam::cost

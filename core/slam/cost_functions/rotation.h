@@ -5,7 +5,7 @@
 
 #include <ceres/rotation.h>
 
-namespace rivage::slam_cost {
+namespace rivage::slam::cost {
 
 // R = Rz(yaw) Ry(pitch) Rx(roll) from rpy = (roll, pitch, yaw): the boat's world_from_boat.
 template <typename T>
@@ -72,4 +72,4 @@ T WrappedDifference(const T& a, double b) {
   return atan2(sin(d), cos(d));
 }
 
-}  // namespace rivage::slam_cost
+}  // namespace rivage::slam::cost

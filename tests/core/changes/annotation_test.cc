@@ -7,11 +7,11 @@
 namespace rivage {
 namespace {
 
-Annotation Box() {
-  Annotation a;
+changes::Annotation Box() {
+  changes::Annotation a;
   a.comparison = 1;
   a.pair = 0;
-  a.polygon = ParsePolygon("100,100 200,100  200,180 100,180");
+  a.polygon = changes::ParsePolygon("100,100 200,100  200,180 100,180");
   a.image_width = 352;
   a.image_height = 240;
   a.category = "fallen_tree";
@@ -19,44 +19,45 @@ Annotation Box() {
 }
 
 TEST(Annotation, PolygonParsesAndMeasures) {
-  const Annotation a = Box();
+  const changes::Annotation a = Box();
   ASSERT_EQ(a.polygon.size(), 4u);
   EXPECT_EQ(a.polygon[2], Eigen::Vector2d(200, 180));
   EXPECT_DOUBLE_EQ(a.Area(), 8000);
   EXPECT_EQ(a.BoundingBox(), cv::Rect2d(100, 100, 100, 80));
-  EXPECT_NO_THROW(ValidateAnnotation(a));
+  EXPECT_NO_THROW(changes::ValidateAnnotation(a));
 }
 
 TEST(Annotation, ErrorsNameWhatIsWrong) {
   try {
-    ParsePolygon("1,2 3;4 5,6");
+    changes::ParsePolygon("1,2 3;4 5,6");
     FAIL();
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "polygon: point 2 '3;4' is not x,y");
   }
-  Annotation a = Box();
+  changes::Annotation a = Box();
   a.polygon[1].x() = 400;
   try {
-    ValidateAnnotation(a);
+    changes::ValidateAnnotation(a);
     FAIL();
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "annotation: polygon point 2 (400, 100) is outside the 352x240 image");
   }
   a = Box();
   a.severity = 4;
-  EXPECT_THROW(ValidateAnnotation(a), Error);
+  EXPECT_THROW(changes::ValidateAnnotation(a), Error);
   a = Box();
   a.category = "Fallen Tree";
-  EXPECT_THROW(ValidateAnnotation(a), Error);
+  EXPECT_THROW(changes::ValidateAnnotation(a), Error);
   a.category = "beaver_dam";  // a user's own category
-  EXPECT_NO_THROW(ValidateAnnotation(a));
+  EXPECT_NO_THROW(changes::ValidateAnnotation(a));
   a.polygon.resize(2);
-  EXPECT_THROW(ValidateAnnotation(a), Error);
+  EXPECT_THROW(changes::ValidateAnnotation(a), Error);
 }
 
 TEST(Annotation, DefaultCategoriesAreValidNames) {
-  ASSERT_EQ(DefaultChangeCategories().size(), 8u);
-  for (const std::string& c : DefaultChangeCategories()) EXPECT_TRUE(IsValidCategoryName(c)) << c;
+  ASSERT_EQ(changes::DefaultChangeCategories().size(), 8u);
+  for (const std::string& c : changes::DefaultChangeCategories())
+    EXPECT_TRUE(changes::IsValidCategoryName(c)) << c;
 }
 
 }  // namespace

@@ -35,17 +35,19 @@ cv::Mat WithObject(const cv::Mat& image) {
 TEST(ChangeCandidates, FindsThePlantedObjectAndNothingElse) {
   const cv::Mat reference = Scene(1);
   const cv::Mat warped = WithObject(Season(reference));
-  const auto candidates = SuggestChanges(reference, warped, {}, {}, ChangeCandidateOptions());
+  const auto candidates =
+      changes::SuggestChanges(reference, warped, {}, {}, changes::ChangeCandidateOptions());
   ASSERT_EQ(candidates.size(), 1u);
   const cv::Rect overlap = candidates[0].bbox & kObject;
   EXPECT_GT(overlap.area(), 0.6 * kObject.area()) << candidates[0].bbox;
-  EXPECT_GT(candidates[0].score, ChangeCandidateOptions().z_threshold);
+  EXPECT_GT(candidates[0].score, changes::ChangeCandidateOptions().z_threshold);
 }
 
 TEST(ChangeCandidates, TheSeasonAloneIsNoChange) {
   const cv::Mat reference = Scene(2);
-  EXPECT_TRUE(
-      SuggestChanges(reference, Season(reference), {}, {}, ChangeCandidateOptions()).empty());
+  EXPECT_TRUE(changes::SuggestChanges(reference, Season(reference), {}, {},
+                                      changes::ChangeCandidateOptions())
+                  .empty());
 }
 
 TEST(ChangeCandidates, OffTheShoreAndInconsistentCellsAreGated) {
@@ -54,18 +56,19 @@ TEST(ChangeCandidates, OffTheShoreAndInconsistentCellsAreGated) {
   cv::Mat mask(reference.size(), CV_8U, cv::Scalar(255));
   mask(kObject + cv::Size(32, 32) - cv::Point(16, 16)).setTo(0);  // the object is "water"
   // Off the shore: no candidate there (a random cell elsewhere may still stand out).
-  for (const auto& c : SuggestChanges(reference, warped, {}, mask, ChangeCandidateOptions())) {
+  for (const auto& c :
+       changes::SuggestChanges(reference, warped, {}, mask, changes::ChangeCandidateOptions())) {
     EXPECT_TRUE((c.bbox & kObject).empty()) << c.bbox;
   }
   cv::Mat consistency(reference.size(), CV_8U, cv::Scalar(255));
   consistency(kObject + cv::Size(32, 32) - cv::Point(16, 16)).setTo(0);
-  for (const auto& c :
-       SuggestChanges(reference, warped, consistency, {}, ChangeCandidateOptions())) {
+  for (const auto& c : changes::SuggestChanges(reference, warped, consistency, {},
+                                               changes::ChangeCandidateOptions())) {
     EXPECT_TRUE((c.bbox & kObject).empty()) << c.bbox;
   }
-  ChangeCandidateOptions no_gate;
+  changes::ChangeCandidateOptions no_gate;
   no_gate.min_consistent_fraction = 0;
-  const auto ungated = SuggestChanges(reference, warped, consistency, {}, no_gate);
+  const auto ungated = changes::SuggestChanges(reference, warped, consistency, {}, no_gate);
   ASSERT_FALSE(ungated.empty());
   EXPECT_GT((ungated[0].bbox & kObject).area(), 0.6 * kObject.area()) << ungated[0].bbox;
 }
@@ -73,12 +76,13 @@ TEST(ChangeCandidates, OffTheShoreAndInconsistentCellsAreGated) {
 TEST(ChangeCandidates, WrongSizesAreClearErrors) {
   const cv::Mat reference = Scene(4);
   try {
-    SuggestChanges(reference, cv::Mat(10, 10, CV_8UC3), {}, {}, ChangeCandidateOptions());
+    changes::SuggestChanges(reference, cv::Mat(10, 10, CV_8UC3), {}, {},
+                            changes::ChangeCandidateOptions());
     FAIL();
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "change candidates: warped is 10x10 (depth 0), expected 8-bit 352x240");
   }
-  ChangeCandidateOptions bad;
+  changes::ChangeCandidateOptions bad;
   bad.cell_px = 2;
   EXPECT_THROW(bad.Check(), Error);
 }
@@ -90,24 +94,25 @@ TEST(ChangeCandidates, PlaceOfPixelUsesTheMapPointsDepth) {
   const Eigen::Vector3d ray = camera.Unproject(pixel);
   std::vector<Eigen::Vector3d> points = {ray * 20.0, camera.Unproject({410, 300}) * 22.0,
                                          camera.Unproject({100, 100}) * 5.0};
-  const Eigen::Vector3d place = PlaceOfPixel(pixel, Rigid3d(), camera, points);
+  const Eigen::Vector3d place = changes::PlaceOfPixel(pixel, Rigid3d(), camera, points);
   EXPECT_NEAR(place.z(), 22.0, 1e-9);  // median of 20 and 22 (the upper one), the far point ignored
-  const Eigen::Vector3d fallback = PlaceOfPixel({600, 50}, Rigid3d(), camera, points, 40, 12);
+  const Eigen::Vector3d fallback =
+      changes::PlaceOfPixel({600, 50}, Rigid3d(), camera, points, 40, 12);
   EXPECT_NEAR(fallback.z(), 12.0, 1e-9);
 }
 
 TEST(ChangeCandidates, RankingKeepsOneCandidatePerPlace) {
-  std::vector<ChangeCandidate> c(4);
+  std::vector<changes::ChangeCandidate> c(4);
   c[0].score = 5, c[0].place = {0, 0, 0}, c[0].pair = 0;
   c[1].score = 9, c[1].place = {1, 1, 0}, c[1].pair = 1;  // same place as 0, stronger
   c[2].score = 7, c[2].place = {20, 0, 0}, c[2].pair = 2;
   c[3].score = 6, c[3].pair = 3;  // no place: kept
-  const auto ranked = RankCandidates(c, 3.0, 0);
+  const auto ranked = changes::RankCandidates(c, 3.0, 0);
   ASSERT_EQ(ranked.size(), 3u);
   EXPECT_EQ(ranked[0].pair, 1);
   EXPECT_EQ(ranked[1].pair, 2);
   EXPECT_EQ(ranked[2].pair, 3);
-  EXPECT_EQ(RankCandidates(c, 3.0, 2).size(), 2u);
+  EXPECT_EQ(changes::RankCandidates(c, 3.0, 2).size(), 2u);
 }
 
 }  // namespace

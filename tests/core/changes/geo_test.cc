@@ -11,7 +11,7 @@ namespace {
 
 TEST(Geo, LocalMetresGoBackToTheLatLonTheyCameFrom) {
   GeoOrigin origin{32, true, kSymphonyOriginEasting, kSymphonyOriginNorthing};
-  const LocalToWgs84 geo(origin);
+  const changes::LocalToWgs84 geo(origin);
   // Lake Symphony, Metz.
   for (const auto& [lat, lon] : {std::pair{49.1039, 6.2175}, std::pair{49.1010, 6.2140}}) {
     double e, n;
@@ -25,11 +25,11 @@ TEST(Geo, LocalMetresGoBackToTheLatLonTheyCameFrom) {
 TEST(Geo, SouthernZonesAndBadZones) {
   double e, n;
   const int zone = LatLonToUtm(-33.9, 18.4, 0, &e, &n);  // Cape Town: 34 S
-  const LocalToWgs84 geo(GeoOrigin{zone, false, e - 100, n - 50});
+  const changes::LocalToWgs84 geo(GeoOrigin{zone, false, e - 100, n - 50});
   const Eigen::Vector2d lon_lat = geo.LonLat(100, 50);
   EXPECT_NEAR(lon_lat.x(), 18.4, 1e-8);
   EXPECT_NEAR(lon_lat.y(), -33.9, 1e-8);
-  EXPECT_THROW(LocalToWgs84 bad(GeoOrigin{61, true, 0, 0}), Error);
+  EXPECT_THROW(changes::LocalToWgs84 bad(GeoOrigin{61, true, 0, 0}), Error);
 }
 
 }  // namespace

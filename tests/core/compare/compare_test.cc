@@ -157,8 +157,8 @@ TEST(ShoreMask, SlamPoseInterpolatedAndMaskDrawn) {
   f.tilt = 0;
   f.x = 100;  // GPS far from SLAM's pose: the mask must follow SLAM
   s.frames.push_back(f);
-  SlamMap map;
-  SlamPoseRow p0, p1;
+  slam::SlamMap map;
+  slam::SlamPoseRow p0, p1;
   p0.seq = 10, p0.t = 1.0, p0.position = {0, 0, 0};
   p1.seq = 20, p1.t = 2.0, p1.position = {2, 0, 0};
   map.poses = {p0, p1};
@@ -167,7 +167,7 @@ TEST(ShoreMask, SlamPoseInterpolatedAndMaskDrawn) {
   EXPECT_NEAR(pose.translation.y(), 0.0, 1e-12);
   // Boat yaw 0 (east), camera to starboard: it looks south. A shore point 20 m south of the
   // camera is drawn; a water point beside it is not.
-  SlamLandmarkRow shore, water;
+  slam::SlamLandmarkRow shore, water;
   shore.point = {1, -20, 0.5}, shore.cls = LandmarkClass::kShore;
   water.point = {1, -20, 0.5}, water.cls = LandmarkClass::kWater;
   map.landmarks = {water};
@@ -193,7 +193,7 @@ TEST(PairFiles, WrittenWholeAndReadBack) {
   WritePairFiles(pair_dir, p);
   EXPECT_FALSE(std::filesystem::exists(pair_dir + "/stale.txt"));
   EXPECT_FALSE(std::filesystem::exists(pair_dir + "/mask.png"));
-  const cv::Mat flow = ReadFlo(pair_dir + "/flow.flo");
+  const cv::Mat flow = rivage::flow::ReadFlo(pair_dir + "/flow.flo");
   EXPECT_EQ(cv::norm(flow, p.flow, cv::NORM_INF), 0.0);
   EXPECT_EQ(ReadImage(pair_dir + "/consistency.png", ImageMode::kGray).size(), cv::Size(12, 8));
   // Only the pair's folder is left: no temporary sibling.

@@ -57,8 +57,8 @@ align::Alignment SameIndex(const Survey& a, const Survey& b) {
 }
 
 // SLAM shore landmarks every 0.25 m along y = y_shore, x in [x0, x1].
-SlamMap ShoreLine(double y_shore, double x0, double x1) {
-  SlamMap m;
+slam::SlamMap ShoreLine(double y_shore, double x0, double x1) {
+  slam::SlamMap m;
   int64_t id = 0;
   for (double x = x0; x <= x1; x += 0.25)
     m.landmarks.push_back({id++, {x, y_shore, 1.0}, LandmarkClass::kShore});
@@ -94,7 +94,7 @@ TEST(ViewSetGeometry, ArcOfRadiusDAndThicknessEpsilonInsideTheFieldOfView) {
 
 TEST(ViewSetGeometry, ThePosesSeeTheShoreCellsAtDPlusMinusEpsilon) {
   const Survey a = StraightSurvey("A", 1, 1.0);
-  const SlamMap shore = ShoreLine(-10.0, -30.0, 30.0);
+  const slam::SlamMap shore = ShoreLine(-10.0, -30.0, 30.0);
   const ViewSet vs =
       SelectViewSet(a, &shore, a, &shore, SameIndex(a, a), ViewSetOptions(), nullptr);
   ASSERT_EQ(vs.pairs.size(), 1u);
@@ -171,7 +171,7 @@ TEST(ViewSet, CoverageCountsTheCoVisibleShoreOnly) {
 
 TEST(ViewSet, SimilarViewFilter) {
   const Survey a = StraightSurvey("A", 1, 1.0);
-  const SlamMap shore = ShoreLine(-10.0, -30.0, 30.0);
+  const slam::SlamMap shore = ShoreLine(-10.0, -30.0, 30.0);
   const auto run = [&](double dx, double dyaw_deg, const ViewSetOptions& o) {
     Survey b = StraightSurvey("B", 1, 1.0);
     b.frames[0].x = dx;
@@ -244,15 +244,15 @@ TEST(ViewSet, UsesTheSlamPosesOverTheSurveys) {
   // B's GPS is 8 m off to the north; its SLAM poses put it back on A's track.
   const Survey a = StraightSurvey("A", 40, 0.5);
   const Survey b = StraightSurvey("B", 40, 0.5, 8.0, 5000);
-  SlamMap slam_b = ShoreLine(-10.0, -30.0, 60.0);
+  slam::SlamMap slam_b = ShoreLine(-10.0, -30.0, 60.0);
   for (const Frame& f : b.frames) {
-    SlamPoseRow p;
+    slam::SlamPoseRow p;
     p.seq = f.seq;
     p.position = {f.x, 0.0, 0.0};
     p.yaw = 0.0;
     slam_b.poses.push_back(p);
   }
-  const SlamMap slam_a = ShoreLine(-10.0, -30.0, 60.0);
+  const slam::SlamMap slam_a = ShoreLine(-10.0, -30.0, 60.0);
   const align::Alignment al = SameIndex(a, b);
   EXPECT_EQ(
       SelectViewSet(a, &slam_a, b, &slam_b, al, ViewSetOptions(), nullptr).rejected.far_positions,

@@ -12,13 +12,13 @@ namespace rivage {
 namespace {
 using testing::TempDir;
 
-PlacedAnnotation Placed(int64_t id, const std::string& category) {
-  PlacedAnnotation p;
-  Annotation& a = p.annotation;
+exports::PlacedAnnotation Placed(int64_t id, const std::string& category) {
+  exports::PlacedAnnotation p;
+  rivage::changes::Annotation& a = p.annotation;
   a.id = id;
   a.comparison = 2;
   a.pair = 5;
-  a.polygon = ParsePolygon("100,100 200,100 200,180 100,180");
+  a.polygon = rivage::changes::ParsePolygon("100,100 200,100 200,180 100,180");
   a.image_width = 352;
   a.image_height = 240;
   a.category = category;
@@ -33,11 +33,11 @@ PlacedAnnotation Placed(int64_t id, const std::string& category) {
 }
 
 TEST(ExportWriters, PairsCsvParsesBack) {
-  ExportPair p{2, 0, "140616", "140707", 2619, 2630, "precise", "", 1234.5, 0.75};
-  ExportPair q = p;
+  exports::ExportPair p{2, 0, "140616", "140707", 2619, 2630, "precise", "", 1234.5, 0.75};
+  exports::ExportPair q = p;
   q.index = 1;
   q.labelled_quality = "coarse";
-  const auto rows = ParseCsv(PairsCsv({p, q}), "pairs.csv");
+  const auto rows = labels::ParseCsv(exports::PairsCsv({p, q}), "pairs.csv");
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[0].fields[7], "labelled_quality");
   EXPECT_EQ(rows[1].fields, (std::vector<std::string>{"2", "0", "140616", "2619", "140707", "2630",
@@ -46,9 +46,10 @@ TEST(ExportWriters, PairsCsvParsesBack) {
 }
 
 TEST(ExportWriters, GeoJsonHasOneFeaturePerAnnotationInLonLat) {
-  PlacedAnnotation unplaced = Placed(8, "other");
+  exports::PlacedAnnotation unplaced = Placed(8, "other");
   unplaced.lon_lat.setConstant(NAN);
-  const auto doc = nlohmann::json::parse(ChangesGeoJson({Placed(7, "fallen_tree"), unplaced}));
+  const auto doc =
+      nlohmann::json::parse(exports::ChangesGeoJson({Placed(7, "fallen_tree"), unplaced}));
   EXPECT_EQ(doc["type"], "FeatureCollection");
   ASSERT_EQ(doc["features"].size(), 2u);
   const auto& f = doc["features"][0];
@@ -62,10 +63,10 @@ TEST(ExportWriters, GeoJsonHasOneFeaturePerAnnotationInLonLat) {
 }
 
 TEST(ExportWriters, CocoNamesImagesRegionsAndCategories) {
-  PlacedAnnotation other_frame = Placed(9, "beaver_dam");
+  exports::PlacedAnnotation other_frame = Placed(9, "beaver_dam");
   other_frame.annotation.frame_seq = 3250;
   const auto doc = nlohmann::json::parse(
-      ChangesCoco({Placed(7, "fallen_tree"), Placed(8, "erosion"), other_frame}));
+      exports::ChangesCoco({Placed(7, "fallen_tree"), Placed(8, "erosion"), other_frame}));
   ASSERT_EQ(doc["images"].size(), 2u);  // two annotations share a frame
   EXPECT_EQ(doc["images"][0]["width"], 352);
   ASSERT_EQ(doc["annotations"].size(), 3u);
@@ -83,31 +84,33 @@ TEST(ExportWriters, ReportIsOnePageWithItsImagesEmbedded) {
   TempDir dir;
   const std::string map = dir / "map.png";
   WriteTextFile(map, "\x89PNG fake");
-  ReportInput in;
+  exports::ReportInput in;
   in.title = "Rivage <export>";
   in.map_png = map;
   in.changes.push_back({Placed(7, "fallen_tree"), "", "", ""});
-  const std::string html = ReportHtml(in);
+  const std::string html = exports::ReportHtml(in);
   EXPECT_NE(html.find("<title>Rivage &lt;export&gt;</title>"), std::string::npos);
-  EXPECT_NE(html.find("data:image/png;base64," + Base64("\x89PNG fake")), std::string::npos);
+  EXPECT_NE(html.find("data:image/png;base64," + exports::Base64("\x89PNG fake")),
+            std::string::npos);
   EXPECT_EQ(html.find("src=\"/"), std::string::npos);  // nothing outside the page
   EXPECT_NE(html.find("a note with &quot;quotes&quot; &amp; &lt;tags&gt;"), std::string::npos);
 }
 
 TEST(ExportWriters, Base64MatchesRfc4648) {
-  EXPECT_EQ(Base64(""), "");
-  EXPECT_EQ(Base64("f"), "Zg==");
-  EXPECT_EQ(Base64("fo"), "Zm8=");
-  EXPECT_EQ(Base64("foo"), "Zm9v");
-  EXPECT_EQ(Base64("foobar"), "Zm9vYmFy");
+  EXPECT_EQ(exports::Base64(""), "");
+  EXPECT_EQ(exports::Base64("f"), "Zg==");
+  EXPECT_EQ(exports::Base64("fo"), "Zm8=");
+  EXPECT_EQ(exports::Base64("foo"), "Zm9v");
+  EXPECT_EQ(exports::Base64("foobar"), "Zm9vYmFy");
 }
 
 TEST(ExportWriters, MapAndCrops) {
-  const cv::Mat map = DrawChangeMap({{{0, 0}, {10, 5}, {20, 0}}}, {{10, 2}});
+  const cv::Mat map = exports::DrawChangeMap({{{0, 0}, {10, 5}, {20, 0}}}, {{10, 2}});
   EXPECT_EQ(map.size(), cv::Size(640, 480));
   const cv::Mat image(240, 352, CV_8UC3, cv::Scalar(1, 2, 3));
-  EXPECT_EQ(CropAround(image, {100, 100, 100, 80}, 24).size(), cv::Size(148, 128));
-  EXPECT_EQ(CropAround(image, {300, 200, 100, 80}, 24).size(), cv::Size(76, 64));  // clipped
+  EXPECT_EQ(exports::CropAround(image, {100, 100, 100, 80}, 24).size(), cv::Size(148, 128));
+  EXPECT_EQ(exports::CropAround(image, {300, 200, 100, 80}, 24).size(),
+            cv::Size(76, 64));  // clipped
 }
 
 }  // namespace

@@ -17,13 +17,13 @@ namespace {
 
 int ScalarL1(const uint8_t* a, const uint8_t* b) {
   int s = 0;
-  for (int i = 0; i < SiftImage::kDims; ++i) s += std::abs(int{a[i]} - int{b[i]});
+  for (int i = 0; i < flow::SiftImage::kDims; ++i) s += std::abs(int{a[i]} - int{b[i]});
   return s;
 }
 
 TEST(DenseSift, OneDescriptorPerPixel) {
   const cv::Mat image = testing::Texture(40, 30, 1);
-  const SiftImage sift = ComputeDenseSift(image, DenseSiftOptions());
+  const flow::SiftImage sift = flow::ComputeDenseSift(image, flow::DenseSiftOptions());
   EXPECT_EQ(sift.width, 40);
   EXPECT_EQ(sift.height, 30);
   EXPECT_EQ(sift.data.size(), 40u * 30u * 128u);
@@ -43,8 +43,8 @@ TEST(DenseSift, ShiftEquivariant) {
   const cv::Mat big = testing::Texture(90, 70, 2);
   const cv::Mat a = testing::Crop(big, 10, 10, 60, 50);
   const cv::Mat b = testing::Crop(big, 17, 6, 60, 50);  // b(x, y) = a(x + 7, y − 4)
-  const SiftImage sa = ComputeDenseSift(a, DenseSiftOptions());
-  const SiftImage sb = ComputeDenseSift(b, DenseSiftOptions());
+  const flow::SiftImage sa = flow::ComputeDenseSift(a, flow::DenseSiftOptions());
+  const flow::SiftImage sb = flow::ComputeDenseSift(b, flow::DenseSiftOptions());
   int compared = 0;
   for (int y = 12; y < 50 - 16; ++y) {
     for (int x = 12; x < 60 - 19; ++x) {
@@ -57,35 +57,37 @@ TEST(DenseSift, ShiftEquivariant) {
 
 TEST(DenseSift, FlatImageGivesZeroDescriptors) {
   const cv::Mat flat(20, 20, CV_8U, cv::Scalar(128));
-  const SiftImage sift = ComputeDenseSift(flat, DenseSiftOptions());
+  const flow::SiftImage sift = flow::ComputeDenseSift(flat, flow::DenseSiftOptions());
   for (uint8_t v : sift.data) ASSERT_EQ(v, 0);
 }
 
 TEST(DenseSift, DistanceMatchesScalarL1) {
-  const SiftImage s = ComputeDenseSift(testing::Texture(16, 16, 3), DenseSiftOptions());
+  const flow::SiftImage s =
+      flow::ComputeDenseSift(testing::Texture(16, 16, 3), flow::DenseSiftOptions());
   for (int i = 0; i < 20; ++i) {
     const uint8_t* a = s.at(i % 16, i / 2);
     const uint8_t* b = s.at((i * 7) % 16, (i * 3) % 16);
-    EXPECT_EQ(SiftDistance(a, b), ScalarL1(a, b));
+    EXPECT_EQ(flow::SiftDistance(a, b), ScalarL1(a, b));
   }
 }
 
 TEST(DenseSift, DownsampleHalvesAndSmooths) {
-  const SiftImage s = ComputeDenseSift(testing::Texture(41, 30, 4), DenseSiftOptions());
-  const SiftImage d = DownsampleSift(s);
+  const flow::SiftImage s =
+      flow::ComputeDenseSift(testing::Texture(41, 30, 4), flow::DenseSiftOptions());
+  const flow::SiftImage d = flow::DownsampleSift(s);
   EXPECT_EQ(d.width, 21);
   EXPECT_EQ(d.height, 15);
   // A constant descriptor field stays constant (the filter is normalised).
-  SiftImage c = s;
+  flow::SiftImage c = s;
   for (size_t i = 0; i < c.data.size(); ++i) c.data[i] = static_cast<uint8_t>(i % 128);
-  const SiftImage dc = DownsampleSift(c);
+  const flow::SiftImage dc = flow::DownsampleSift(c);
   for (int k = 0; k < 128; ++k) EXPECT_EQ(dc.at(10, 7)[k], k);
 }
 
 TEST(DenseSift, RejectsBadInput) {
-  EXPECT_THROW(ComputeDenseSift(cv::Mat(), DenseSiftOptions()), Error);
-  EXPECT_THROW(ComputeDenseSift(cv::Mat(8, 8, CV_32F), DenseSiftOptions()), Error);
-  DenseSiftOptions bad;
+  EXPECT_THROW(flow::ComputeDenseSift(cv::Mat(), flow::DenseSiftOptions()), Error);
+  EXPECT_THROW(flow::ComputeDenseSift(cv::Mat(8, 8, CV_32F), flow::DenseSiftOptions()), Error);
+  flow::DenseSiftOptions bad;
   bad.cell_size = 0;
   EXPECT_THROW(bad.Check(), Error);
 }
@@ -103,7 +105,7 @@ TEST(DenseSift, DescriptorKernelsMatchTheScalarDefinition) {
       for (int k = 0; k < 32; ++k) planes[k * w + x] *= 0.01f;
     }
   }
-  bp_kernels::DescribeArgs args;
+  flow::bp_kernels::DescribeArgs args;
   const int offset[4] = {-4, -1, 2, 5};
   for (int j = 0; j < 4; ++j) {
     args.offset[j] = offset[j];
@@ -131,10 +133,10 @@ TEST(DenseSift, DescriptorKernelsMatchTheScalarDefinition) {
       expected[x * 128 + k] = static_cast<uint8_t>(std::min(255.0f, d[k] * out_scale + 0.5f));
     }
   }
-  std::vector<const bp_kernels::Kernels*> kernels = {&bp_kernels::Sse2Kernels()};
-  if (bp_kernels::HasAvx2()) kernels.push_back(&bp_kernels::Avx2Kernels());
-  if (bp_kernels::HasAvx512()) kernels.push_back(&bp_kernels::Avx512Kernels());
-  for (const bp_kernels::Kernels* k : kernels) {
+  std::vector<const flow::bp_kernels::Kernels*> kernels = {&flow::bp_kernels::Sse2Kernels()};
+  if (flow::bp_kernels::HasAvx2()) kernels.push_back(&flow::bp_kernels::Avx2Kernels());
+  if (flow::bp_kernels::HasAvx512()) kernels.push_back(&flow::bp_kernels::Avx512Kernels());
+  for (const flow::bp_kernels::Kernels* k : kernels) {
     std::vector<uint8_t> out(expected.size(), 7);
     args.out = out.data();
     k->describe_row(args);

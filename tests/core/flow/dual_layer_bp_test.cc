@@ -18,12 +18,12 @@ namespace rivage {
 namespace {
 
 // Exhaustive minimum of the energy over every labelling (tiny problems only).
-double ExhaustiveMinimum(const BpProblem& pb) {
+double ExhaustiveMinimum(const flow::BpProblem& pb) {
   const int p = pb.width * pb.height, n = pb.num_labels();
   std::vector<int> lu(p, 0), lv(p, 0);
   double best = std::numeric_limits<double>::infinity();
   while (true) {
-    best = std::min(best, DualLayerEnergy(pb, lu.data(), lv.data()));
+    best = std::min(best, flow::DualLayerEnergy(pb, lu.data(), lv.data()));
     int i = 0;
     for (; i < 2 * p; ++i) {  // odometer over (u labels, v labels)
       int& digit = i < p ? lu[i] : lv[i - p];
@@ -36,7 +36,7 @@ double ExhaustiveMinimum(const BpProblem& pb) {
 }
 
 // Each pixel's label pair with the lowest data cost alone.
-void WinnerTakeAllLabels(const BpProblem& pb, std::vector<int>* lu, std::vector<int>* lv) {
+void WinnerTakeAllLabels(const flow::BpProblem& pb, std::vector<int>* lu, std::vector<int>* lv) {
   const int p = pb.width * pb.height, n = pb.num_labels();
   lu->resize(p);
   lv->resize(p);
@@ -50,19 +50,19 @@ void WinnerTakeAllLabels(const BpProblem& pb, std::vector<int>* lu, std::vector<
   }
 }
 
-double WinnerTakeAll(const BpProblem& pb) {
+double WinnerTakeAll(const flow::BpProblem& pb) {
   std::vector<int> lu, lv;
   WinnerTakeAllLabels(pb, &lu, &lv);
-  return DualLayerEnergy(pb, lu.data(), lv.data());
+  return flow::DualLayerEnergy(pb, lu.data(), lv.data());
 }
 
 // The straightforward reference: per-pixel winner-take-all, then iterated conditional modes
 // (each node moved to its best label given its neighbours) until nothing changes.
-double IcmMinimum(const BpProblem& pb) {
+double IcmMinimum(const flow::BpProblem& pb) {
   const int p = pb.width * pb.height, n = pb.num_labels();
   std::vector<int> lu, lv;
   WinnerTakeAllLabels(pb, &lu, &lv);
-  double e = DualLayerEnergy(pb, lu.data(), lv.data());
+  double e = flow::DualLayerEnergy(pb, lu.data(), lv.data());
   for (bool changed = true; changed;) {
     changed = false;
     for (int i = 0; i < p; ++i) {
@@ -71,7 +71,7 @@ double IcmMinimum(const BpProblem& pb) {
         int best = l;
         for (int c = 0; c < n; ++c) {
           l = c;
-          const double ec = DualLayerEnergy(pb, lu.data(), lv.data());
+          const double ec = flow::DualLayerEnergy(pb, lu.data(), lv.data());
           if (ec < e - 1e-6) {
             e = ec;
             best = c;
@@ -103,8 +103,8 @@ std::vector<uint16_t> RandomCosts(int pixels, int n, bool separable, uint32_t se
   return cost;
 }
 
-BpProblem Problem(int w, int h, int radius, const std::vector<uint16_t>& cost) {
-  BpProblem pb;
+flow::BpProblem Problem(int w, int h, int radius, const std::vector<uint16_t>& cost) {
+  flow::BpProblem pb;
   pb.width = w;
   pb.height = h;
   pb.radius = radius;
@@ -122,10 +122,11 @@ BpProblem Problem(int w, int h, int radius, const std::vector<uint16_t>& cost) {
 TEST(DualLayerBp, ChainMatchesExhaustiveMinimum) {
   for (uint32_t seed = 1; seed <= 6; ++seed) {
     const std::vector<uint16_t> cost = RandomCosts(4, 5, /*separable=*/true, seed, 20.0f);
-    const BpProblem pb = Problem(4, 1, 2, cost);
-    const BpSolution sol = SolveDualLayerBp(pb);
+    const flow::BpProblem pb = Problem(4, 1, 2, cost);
+    const flow::BpSolution sol = flow::SolveDualLayerBp(pb);
     EXPECT_NEAR(sol.energy, ExhaustiveMinimum(pb), 1e-3) << "seed " << seed;
-    EXPECT_NEAR(sol.energy, DualLayerEnergy(pb, sol.label_u.data(), sol.label_v.data()), 1e-3);
+    EXPECT_NEAR(sol.energy, flow::DualLayerEnergy(pb, sol.label_u.data(), sol.label_v.data()),
+                1e-3);
   }
 }
 
@@ -137,15 +138,15 @@ TEST(DualLayerBp, ChainWithMovingWindowsMatchesExhaustiveMinimum) {
     std::vector<int> cu(4), cv(4);
     for (auto& c : cu) c = static_cast<int>(rng() % 9) - 4;
     for (auto& c : cv) c = static_cast<int>(rng() % 9) - 4;
-    BpProblem pb = Problem(4, 1, 2, cost);
+    flow::BpProblem pb = Problem(4, 1, 2, cost);
     pb.centre_u = cu.data();
     pb.centre_v = cv.data();
     // A vertical chain too, for the vertical sweeps.
-    BpProblem column = pb;
+    flow::BpProblem column = pb;
     column.width = 1;
     column.height = 4;
-    for (const BpProblem* p : {&pb, &column}) {
-      const BpSolution sol = SolveDualLayerBp(*p);
+    for (const flow::BpProblem* p : {&pb, &column}) {
+      const flow::BpSolution sol = flow::SolveDualLayerBp(*p);
       EXPECT_NEAR(sol.energy, ExhaustiveMinimum(*p), 1e-3) << "seed " << seed;
     }
   }
@@ -157,8 +158,8 @@ TEST(DualLayerBp, BeatsNaiveReferenceOnTinyGrids) {
   double bp_total = 0, icm_total = 0, exact_total = 0;
   for (uint32_t seed = 21; seed <= 30; ++seed) {
     const std::vector<uint16_t> cost = RandomCosts(4, 3, /*separable=*/false, seed, 25.0f);
-    const BpProblem pb = Problem(2, 2, 1, cost);
-    const double bp = SolveDualLayerBp(pb).energy;
+    const flow::BpProblem pb = Problem(2, 2, 1, cost);
+    const double bp = flow::SolveDualLayerBp(pb).energy;
     const double icm = IcmMinimum(pb);
     const double wta = WinnerTakeAll(pb);
     const double exact = ExhaustiveMinimum(pb);
@@ -186,23 +187,24 @@ TEST(DualLayerBp, SmoothnessFillsInAmbiguousPixels) {
       }
     }
   }
-  BpProblem pb = Problem(w, 1, 2, cost);
+  flow::BpProblem pb = Problem(w, 1, 2, cost);
   pb.alpha = 2.0f;
   pb.truncation = 100.0f;
   pb.eta = 0.0f;
-  const BpSolution sol = SolveDualLayerBp(pb);
+  const flow::BpSolution sol = flow::SolveDualLayerBp(pb);
   for (int p = 0; p < w; ++p) EXPECT_EQ(sol.label_u[p], 3) << p;
 }
 
 TEST(DualLayerBp, WorkspaceReuseGivesTheSameResult) {
   const std::vector<uint16_t> big = RandomCosts(30, 5, false, 41, 30.0f);
   const std::vector<uint16_t> small = RandomCosts(6, 3, false, 42, 30.0f);
-  const BpProblem pa = Problem(6, 5, 2, big), pb = Problem(3, 2, 1, small);
-  BpWorkspace ws;
-  const BpSolution a1 = SolveDualLayerBp(pa, nullptr, 0, 1, &ws);
-  const BpSolution b1 = SolveDualLayerBp(pb, nullptr, 0, 1, &ws);  // smaller, stale data around
-  const BpSolution a2 = SolveDualLayerBp(pa, nullptr, 0, 1, &ws);
-  const BpSolution b2 = SolveDualLayerBp(pb);
+  const flow::BpProblem pa = Problem(6, 5, 2, big), pb = Problem(3, 2, 1, small);
+  flow::BpWorkspace ws;
+  const flow::BpSolution a1 = flow::SolveDualLayerBp(pa, nullptr, 0, 1, &ws);
+  const flow::BpSolution b1 =
+      flow::SolveDualLayerBp(pb, nullptr, 0, 1, &ws);  // smaller, stale data around
+  const flow::BpSolution a2 = flow::SolveDualLayerBp(pa, nullptr, 0, 1, &ws);
+  const flow::BpSolution b2 = flow::SolveDualLayerBp(pb);
   EXPECT_EQ(a1.label_u, a2.label_u);
   EXPECT_EQ(a1.label_v, a2.label_v);
   EXPECT_EQ(b1.label_u, b2.label_u);
@@ -225,7 +227,7 @@ TEST(DualLayerBp, InstructionSetsAndThreadsAgreeBitForBit) {
       cu[p] = static_cast<int>((p % c.w) / 9 + rng() % 2) - 2;
       cv[p] = static_cast<int>((p / c.w) / 7 + rng() % 2) - 2;
     }
-    BpProblem pb = Problem(c.w, c.h, c.radius, cost);
+    flow::BpProblem pb = Problem(c.w, c.h, c.radius, cost);
     pb.centre_u = cu.data();
     pb.centre_v = cv.data();
     pb.iterations = 12;
@@ -236,23 +238,23 @@ TEST(DualLayerBp, InstructionSetsAndThreadsAgreeBitForBit) {
       pb.data_weight = weight.data();
       pb.data_cap = 33.5f;
     }
-    pb.kernels = &bp_kernels::Sse2Kernels();
-    const BpSolution reference = SolveDualLayerBp(pb);
+    pb.kernels = &flow::bp_kernels::Sse2Kernels();
+    const flow::BpSolution reference = flow::SolveDualLayerBp(pb);
     EXPECT_LT(reference.energy, WinnerTakeAll(pb));
-    std::vector<std::pair<const bp_kernels::Kernels*, int>> runs = {
-        {&bp_kernels::Sse2Kernels(), 2}};
-    if (bp_kernels::HasAvx2()) {
-      runs.push_back({&bp_kernels::Avx2Kernels(), 1});
-      runs.push_back({&bp_kernels::Avx2Kernels(), 2});
+    std::vector<std::pair<const flow::bp_kernels::Kernels*, int>> runs = {
+        {&flow::bp_kernels::Sse2Kernels(), 2}};
+    if (flow::bp_kernels::HasAvx2()) {
+      runs.push_back({&flow::bp_kernels::Avx2Kernels(), 1});
+      runs.push_back({&flow::bp_kernels::Avx2Kernels(), 2});
     }
-    if (bp_kernels::HasAvx512()) {
-      runs.push_back({&bp_kernels::Avx512Kernels(), 1});
-      runs.push_back({&bp_kernels::Avx512Kernels(), 2});
+    if (flow::bp_kernels::HasAvx512()) {
+      runs.push_back({&flow::bp_kernels::Avx512Kernels(), 1});
+      runs.push_back({&flow::bp_kernels::Avx512Kernels(), 2});
     }
     for (const auto& [kernels, threads] : runs) {
       pb.kernels = kernels;
       pb.num_threads = threads;
-      const BpSolution sol = SolveDualLayerBp(pb);
+      const flow::BpSolution sol = flow::SolveDualLayerBp(pb);
       EXPECT_EQ(sol.label_u, reference.label_u) << kernels->name << " x" << threads;
       EXPECT_EQ(sol.label_v, reference.label_v) << kernels->name << " x" << threads;
       EXPECT_EQ(sol.energy_per_iteration, reference.energy_per_iteration) << kernels->name;
@@ -264,9 +266,9 @@ TEST(DualLayerBp, InstructionSetsAndThreadsAgreeBitForBit) {
 TEST(DualLayerBp, ZeroIterationsDecodeEachPixelAlone) {
   const int w = 9, h = 5, radius = 2, n = 2 * radius + 1;
   const std::vector<uint16_t> cost = RandomCosts(w * h, n, false, 21, 30.0f);
-  BpProblem pb = Problem(w, h, radius, cost);
+  flow::BpProblem pb = Problem(w, h, radius, cost);
   pb.iterations = 0;
-  const BpSolution sol = SolveDualLayerBp(pb);
+  const flow::BpSolution sol = flow::SolveDualLayerBp(pb);
   for (int p = 0; p < w * h; ++p) {
     double best = 1e30;
     int bu = -1, bv = -1;
@@ -289,14 +291,14 @@ TEST(DualLayerBp, ZeroIterationsDecodeEachPixelAlone) {
 
 TEST(DualLayerBp, CancelThrows) {
   const std::vector<uint16_t> cost = RandomCosts(16, 5, false, 5, 10.0f);
-  const BpProblem pb = Problem(4, 4, 2, cost);
+  const flow::BpProblem pb = Problem(4, 4, 2, cost);
   Feedback feedback;
   feedback.Cancel();
   Feedback stage(&feedback, 0, 1);
-  EXPECT_THROW(SolveDualLayerBp(pb, &stage), Cancelled);
-  BpProblem bad = pb;
+  EXPECT_THROW(flow::SolveDualLayerBp(pb, &stage), Cancelled);
+  flow::BpProblem bad = pb;
   bad.data_cost = nullptr;
-  EXPECT_THROW(SolveDualLayerBp(bad), Error);
+  EXPECT_THROW(flow::SolveDualLayerBp(bad), Error);
 }
 
 }  // namespace

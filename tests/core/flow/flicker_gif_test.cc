@@ -67,7 +67,7 @@ TEST(FlickerGif, LzwRoundTrip) {
     // Runs and noise: exercises long strings, code-size growth and table resets.
     for (size_t i = 0; i < n; ++i)
       in[i] = (i / 300) % 2 ? static_cast<uint8_t>(rng() % 256) : static_cast<uint8_t>(i / 1000);
-    EXPECT_EQ(Decode(GifLzwEncode(in.data(), in.size())), in) << n;
+    EXPECT_EQ(Decode(flow::GifLzwEncode(in.data(), in.size())), in) << n;
   }
 }
 
@@ -75,7 +75,7 @@ TEST(FlickerGif, WritesALoopingTwoFrameGif) {
   cv::Mat a(30, 40, CV_8U), b(30, 40, CV_8UC3, cv::Scalar(10, 200, 30));
   cv::randu(a, 0, 256);
   const std::string path = ::testing::TempDir() + "/flicker.gif";
-  WriteFlickerGif(path, {a, b}, 50);
+  flow::WriteFlickerGif(path, {a, b}, 50);
   std::ifstream in(path, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), {});
   ASSERT_GT(bytes.size(), 800u);
@@ -89,7 +89,7 @@ TEST(FlickerGif, WritesALoopingTwoFrameGif) {
   for (size_t pos = 0; (pos = bytes.find("\x21\xF9\x04", pos)) != std::string::npos; ++pos)
     ++frames;
   EXPECT_EQ(frames, 2u);
-  EXPECT_THROW(WriteFlickerGif(path, {a, cv::Mat(10, 10, CV_8U)}), Error);
+  EXPECT_THROW(flow::WriteFlickerGif(path, {a, cv::Mat(10, 10, CV_8U)}), Error);
 }
 
 }  // namespace

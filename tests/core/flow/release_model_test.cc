@@ -13,7 +13,7 @@ namespace rivage {
 namespace {
 
 // FNV-1a over a descriptor image's bytes.
-uint64_t Fingerprint(const SiftImage& s) {
+uint64_t Fingerprint(const flow::SiftImage& s) {
   uint64_t h = 0xcbf29ce484222325ull;
   for (uint8_t v : s.data) h = (h ^ v) * 0x100000001b3ull;
   return h;
@@ -25,11 +25,11 @@ uint64_t Fingerprint(const SiftImage& s) {
 TEST(DenseSift, ReleaseDescriptorsAndPyramidAreTheOriginalsByteForByte) {
   const std::string path = "/usr/share/doc/opencv-doc/examples/data/graf1.png";
   ASSERT_TRUE(FileExists(path)) << "run scripts/install-deps.sh (opencv-doc)";
-  const cv::Mat image = ResizeArea(cv::imread(path), 64, 48);
-  SiftFlowOptions options;
+  const cv::Mat image = flow::ResizeArea(cv::imread(path), 64, 48);
+  flow::SiftFlowOptions options;
   options.UseReleaseModel();
   options.num_threads = 2;
-  const SiftPyramid pyr = BuildSiftPyramid(image, options);
+  const flow::SiftPyramid pyr = flow::BuildSiftPyramid(image, options);
   ASSERT_EQ(pyr.levels.size(), 4u);
   const uint64_t expected[4] = {0x4573ff551842d3a0ull, 0xab32fda036129a43ull, 0x7468b2979df1bd58ull,
                                 0x42382757b2542cc4ull};

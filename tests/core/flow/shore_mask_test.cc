@@ -37,8 +37,8 @@ TEST(ShoreMask, DrawsDiscsOfShorePointsOnly) {
   const std::vector<LandmarkClass> classes = {LandmarkClass::kShore, LandmarkClass::kUnknown,
                                               LandmarkClass::kUnknown, LandmarkClass::kUnknown,
                                               LandmarkClass::kWater};
-  const cv::Mat mask = ShoreMaskFromLandmarks(points, classes, rig.world_from_camera, rig.camera,
-                                              ShoreMaskOptions());
+  const cv::Mat mask = flow::ShoreMaskFromLandmarks(points, classes, rig.world_from_camera,
+                                                    rig.camera, flow::ShoreMaskOptions());
   ASSERT_EQ(mask.size(), cv::Size(320, 240));
   EXPECT_EQ(mask.at<uint8_t>(120, 160), 255);
   EXPECT_EQ(mask.at<uint8_t>(120, 160 + 27), 255);  // inside the 28 px disc
@@ -53,15 +53,16 @@ TEST(ShoreMask, DrawsDiscsOfShorePointsOnly) {
 
 TEST(ShoreMask, ChecksItsInput) {
   const Rig rig;
-  EXPECT_THROW(ShoreMaskFromLandmarks({{30, 0, 1}}, {LandmarkClass::kShore, LandmarkClass::kShore},
-                                      rig.world_from_camera, rig.camera, ShoreMaskOptions()),
-               Error);
-  ShoreMaskOptions bad;
+  EXPECT_THROW(
+      flow::ShoreMaskFromLandmarks({{30, 0, 1}}, {LandmarkClass::kShore, LandmarkClass::kShore},
+                                   rig.world_from_camera, rig.camera, flow::ShoreMaskOptions()),
+      Error);
+  flow::ShoreMaskOptions bad;
   bad.disc_radius_px = 0;
   EXPECT_THROW(bad.Check(), Error);
   // Points behind the camera draw nothing.
-  const cv::Mat mask = ShoreMaskFromLandmarks({{-30, 0, 1}}, {}, rig.world_from_camera, rig.camera,
-                                              ShoreMaskOptions());
+  const cv::Mat mask = flow::ShoreMaskFromLandmarks({{-30, 0, 1}}, {}, rig.world_from_camera,
+                                                    rig.camera, flow::ShoreMaskOptions());
   EXPECT_EQ(cv::countNonZero(mask), 0);
 }
 
@@ -70,8 +71,8 @@ TEST(ShoreMask, AppliesTheOneLandmarkRuleFromThisCamera) {
   // SLAM's rule: the bank just above z = -0.3 is shore, below it water; from this camera a
   // shore point beyond 150 m is background, whatever SLAM said.
   const auto drawn = [&](const Eigen::Vector3d& p, LandmarkClass cls) {
-    return cv::countNonZero(ShoreMaskFromLandmarks({p}, {cls}, rig.world_from_camera, rig.camera,
-                                                   ShoreMaskOptions())) > 0;
+    return cv::countNonZero(flow::ShoreMaskFromLandmarks({p}, {cls}, rig.world_from_camera,
+                                                         rig.camera, flow::ShoreMaskOptions())) > 0;
   };
   EXPECT_TRUE(drawn({30, 0, -0.2}, LandmarkClass::kUnknown));
   EXPECT_FALSE(drawn({30, 0, -0.4}, LandmarkClass::kUnknown));
@@ -79,10 +80,10 @@ TEST(ShoreMask, AppliesTheOneLandmarkRuleFromThisCamera) {
   EXPECT_TRUE(drawn({140, 0, 1}, LandmarkClass::kShore));
   EXPECT_FALSE(drawn({160, 0, 1}, LandmarkClass::kShore));
   EXPECT_FALSE(drawn({30, 0, 1}, LandmarkClass::kSky));
-  ShoreMaskOptions level;
+  flow::ShoreMaskOptions level;
   level.landmarks.water_below_z = -0.9;  // the simulator's true water level
-  EXPECT_GT(cv::countNonZero(ShoreMaskFromLandmarks({{30, 0, -0.4}}, {}, rig.world_from_camera,
-                                                    rig.camera, level)),
+  EXPECT_GT(cv::countNonZero(flow::ShoreMaskFromLandmarks(
+                {{30, 0, -0.4}}, {}, rig.world_from_camera, rig.camera, level)),
             0);
 }
 

@@ -15,8 +15,8 @@
 namespace rivage {
 namespace {
 
-SiftFlowOptions SmallOptions() {
-  SiftFlowOptions o;
+rivage::flow::SiftFlowOptions SmallOptions() {
+  rivage::flow::SiftFlowOptions o;
   o.pyramid_levels = 3;
   return o;
 }
@@ -38,14 +38,15 @@ TEST(SiftFlow, RecoversATranslation) {
   const cv::Mat big = testing::Texture(140, 110, 7);
   const cv::Mat a = testing::Crop(big, 20, 20, 96, 72);
   const cv::Mat b = testing::Crop(big, 14, 23, 96, 72);  // a(p) = b(p + (6, −3))
-  const SiftFlowResult r = ComputeSiftFlow(a, b, cv::Mat(), SmallOptions());
+  const rivage::flow::SiftFlowResult r =
+      rivage::flow::ComputeSiftFlow(a, b, cv::Mat(), SmallOptions());
   ASSERT_EQ(r.flow.size(), a.size());
   EXPECT_GT(ShareWithFlow(r.flow, 6, -3, 8), 0.97);
   EXPECT_GT(r.consistent_fraction, 0.95);
   EXPECT_EQ(r.levels.size(), 3u);
   EXPECT_NEAR(r.normalized_energy, r.energy / (96.0 * 72.0), 1e-9);
   // The warped image reproduces a where the match is inside b.
-  const cv::Mat warped = WarpByFlow(b, r.flow);
+  const cv::Mat warped = rivage::flow::WarpByFlow(b, r.flow);
   cv::Mat diff;
   cv::absdiff(warped(cv::Rect(8, 8, 80, 56)), a(cv::Rect(8, 8, 80, 56)), diff);
   EXPECT_LT(cv::mean(diff)[0], 2.0);
@@ -68,8 +69,9 @@ TEST(SiftFlow, RecoversASmoothWarp) {
   }
   cv::Mat inner = cv::Mat::zeros(a.size(), CV_8U);
   inner(cv::Rect(10, 10, a.cols - 20, a.rows - 20)).setTo(255);
-  const SiftFlowResult r = ComputeSiftFlow(a, b, cv::Mat(), SmallOptions());
-  const FlowErrorStats s = EvaluateAgainstFlow(r.flow, truth, inner);
+  const rivage::flow::SiftFlowResult r =
+      rivage::flow::ComputeSiftFlow(a, b, cv::Mat(), SmallOptions());
+  const rivage::flow::FlowErrorStats s = rivage::flow::EvaluateAgainstFlow(r.flow, truth, inner);
   EXPECT_LT(s.median_epe, 0.8);
   EXPECT_GT(s.within_1px, 0.85);
 }
@@ -83,11 +85,13 @@ TEST(SiftFlow, EnergyNoWorseThanNaiveReference) {
   cv::Mat noise(b.size(), CV_8U);
   cv::randu(noise, 0, 40);
   b = b + noise;  // make the data term ambiguous in places
-  SiftFlowOptions o;
+  rivage::flow::SiftFlowOptions o;
   o.pyramid_levels = 1;
   o.consistency_threshold = 0;
-  const SiftPyramid pa = BuildSiftPyramid(a, o), pb = BuildSiftPyramid(b, o);
-  const SiftFlowResult r = SiftFlowOnPyramids(pa, pb, cv::Mat(), o, 0, nullptr);
+  const rivage::flow::SiftPyramid pa = rivage::flow::BuildSiftPyramid(a, o),
+                                  pb = rivage::flow::BuildSiftPyramid(b, o);
+  const rivage::flow::SiftFlowResult r =
+      rivage::flow::SiftFlowOnPyramids(pa, pb, cv::Mat(), o, 0, nullptr);
   cv::Mat naive(a.size(), CV_32FC2);
   for (int y = 0; y < a.rows; ++y) {
     for (int x = 0; x < a.cols; ++x) {
@@ -96,7 +100,8 @@ TEST(SiftFlow, EnergyNoWorseThanNaiveReference) {
       for (int v = -o.top_radius; v <= o.top_radius; ++v) {
         for (int u = -o.top_radius; u <= o.top_radius; ++u) {
           if (x + u < 0 || y + v < 0 || x + u >= b.cols || y + v >= b.rows) continue;
-          const int d = SiftDistance(pa.levels[0].at(x, y), pb.levels[0].at(x + u, y + v));
+          const int d =
+              rivage::flow::SiftDistance(pa.levels[0].at(x, y), pb.levels[0].at(x + u, y + v));
           if (d < best) {
             best = d;
             bf = cv::Vec2f(static_cast<float>(u), static_cast<float>(v));
@@ -106,12 +111,13 @@ TEST(SiftFlow, EnergyNoWorseThanNaiveReference) {
       naive.at<cv::Vec2f>(y, x) = bf;
     }
   }
-  const double naive_energy = SiftFlowEnergyOf(pa.levels[0], pb.levels[0], naive, cv::Mat(), o);
+  const double naive_energy =
+      rivage::flow::SiftFlowEnergyOf(pa.levels[0], pb.levels[0], naive, cv::Mat(), o);
   EXPECT_LT(r.energy, naive_energy);
   // SiftFlowEnergyOf scores the solver's own flow as the solver does, up to the out-of-image
   // cost (a median over differently centred windows).
-  EXPECT_NEAR(SiftFlowEnergyOf(pa.levels[0], pb.levels[0], r.flow, cv::Mat(), o), r.energy,
-              0.05 * r.energy);
+  EXPECT_NEAR(rivage::flow::SiftFlowEnergyOf(pa.levels[0], pb.levels[0], r.flow, cv::Mat(), o),
+              r.energy, 0.05 * r.energy);
   EXPECT_GT(ShareWithFlow(r.flow, -3, 2, 6), 0.9);  // a(p) = b(p + (−3, 2))
 }
 
@@ -124,24 +130,27 @@ TEST(SiftFlow, MaskChangesTheResult) {
   b = b + noise;
   cv::Mat mask = cv::Mat::zeros(a.size(), CV_8U);
   mask(cv::Rect(0, 24, 64, 24)).setTo(255);
-  SiftFlowOptions o = SmallOptions();
+  rivage::flow::SiftFlowOptions o = SmallOptions();
   o.consistency_threshold = 0;
-  const SiftFlowResult plain = ComputeSiftFlow(a, b, cv::Mat(), o);
-  const SiftFlowResult masked = ComputeSiftFlow(a, b, mask, o);
+  const rivage::flow::SiftFlowResult plain = rivage::flow::ComputeSiftFlow(a, b, cv::Mat(), o);
+  const rivage::flow::SiftFlowResult masked = rivage::flow::ComputeSiftFlow(a, b, mask, o);
   EXPECT_GT(masked.data_energy, plain.data_energy);  // the bias weighs the data term up
-  EXPECT_THROW(ComputeSiftFlow(a, b, cv::Mat::zeros(10, 10, CV_8U), o), Error);
+  EXPECT_THROW(rivage::flow::ComputeSiftFlow(a, b, cv::Mat::zeros(10, 10, CV_8U), o), Error);
 }
 
 TEST(SiftFlow, RejectsBadInputAndCancels) {
   const cv::Mat a = testing::Texture(64, 48, 11);
-  EXPECT_THROW(ComputeSiftFlow(a, testing::Texture(60, 48, 12), cv::Mat(), SmallOptions()), Error);
-  EXPECT_THROW(ComputeSiftFlow(a, cv::Mat(), cv::Mat(), SmallOptions()), Error);
-  SiftFlowOptions deep = SmallOptions();
+  EXPECT_THROW(
+      rivage::flow::ComputeSiftFlow(a, testing::Texture(60, 48, 12), cv::Mat(), SmallOptions()),
+      Error);
+  EXPECT_THROW(rivage::flow::ComputeSiftFlow(a, cv::Mat(), cv::Mat(), SmallOptions()), Error);
+  rivage::flow::SiftFlowOptions deep = SmallOptions();
   deep.pyramid_levels = 8;
-  EXPECT_THROW(ComputeSiftFlow(a, a, cv::Mat(), deep), Error);
+  EXPECT_THROW(rivage::flow::ComputeSiftFlow(a, a, cv::Mat(), deep), Error);
   Feedback feedback;
   feedback.Cancel();
-  EXPECT_THROW(ComputeSiftFlow(a, a, cv::Mat(), SmallOptions(), &feedback), Cancelled);
+  EXPECT_THROW(rivage::flow::ComputeSiftFlow(a, a, cv::Mat(), SmallOptions(), &feedback),
+               Cancelled);
 }
 
 TEST(SiftFlow, ReportsProgress) {
@@ -152,7 +161,7 @@ TEST(SiftFlow, ReportsProgress) {
     monotone = monotone && f >= last - 1e-12;
     last = f;
   });
-  ComputeSiftFlow(a, a, cv::Mat(), SmallOptions(), &feedback);
+  rivage::flow::ComputeSiftFlow(a, a, cv::Mat(), SmallOptions(), &feedback);
   EXPECT_TRUE(monotone);
   EXPECT_DOUBLE_EQ(last, 1.0);
 }

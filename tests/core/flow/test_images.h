@@ -56,7 +56,7 @@ inline WarpedPair WarpPair(const cv::Mat& a, const cv::Matx33d& h, double gain, 
         cv::saturate_cast<uint8_t>(gain * std::pow(i / 255.0, gamma) * 255 + offset);
   }
   cv::LUT(warped, lut, pair.b);
-  pair.truth = HomographyFlow(h, a.cols, a.rows);
+  pair.truth = flow::HomographyFlow(h, a.cols, a.rows);
   return pair;
 }
 

@@ -21,9 +21,9 @@ std::string ErrorOf(F&& fn) {
   return testing::ErrorMessageOf(fn);
 }
 
-Label Quality(int64_t comparison, int pair, const std::string& value) {
-  Label l;
-  l.kind = LabelKind::kQuality;
+rivage::labels::Label Quality(int64_t comparison, int pair, const std::string& value) {
+  rivage::labels::Label l;
+  l.kind = rivage::labels::LabelKind::kQuality;
   l.comparison = comparison;
   l.pair = pair;
   l.value = value;
@@ -34,8 +34,8 @@ TEST(LabelStore, LabelsAreCompletedFromThePairAndCounted) {
   TempDir dir;
   Project p = Project::Create(dir / "p.rivage");
   const int64_t c = PopulateLabelProject(&p, 3);
-  LabelStore store(&p);
-  EXPECT_EQ(p.SchemaVersion("labels"), LabelsSchema().latest());
+  rivage::labels::LabelStore store(&p);
+  EXPECT_EQ(p.SchemaVersion("labels"), rivage::labels::LabelsSchema().latest());
   const int64_t id = store.AddLabel(Quality(c, 1, "precise"));
   EXPECT_GT(id, 0);
   store.AddLabel(Quality(c, 1, "coarse"));
@@ -45,7 +45,7 @@ TEST(LabelStore, LabelsAreCompletedFromThePairAndCounted) {
   EXPECT_EQ(labels[0].a_survey, "140616");
   EXPECT_EQ(labels[0].b_seq, 201);
   EXPECT_FALSE(labels[0].created_at.empty());
-  EXPECT_EQ(CountQualities(LatestLabels(labels), c).coarse, 1);
+  EXPECT_EQ(rivage::labels::CountQualities(rivage::labels::LatestLabels(labels), c).coarse, 1);
   EXPECT_EQ(ErrorOf([&] { store.AddLabel(Quality(c, 3, "precise")); }),
             "comparison " + std::to_string(c) + " has no pair 3 (3 pairs)");
   EXPECT_EQ(ErrorOf([&] { store.AddLabel(Quality(c + 1, 0, "precise")); }),
@@ -60,29 +60,31 @@ TEST(LabelStore, UndoStackIsPersistedAndHistoryAppendOnly) {
   {
     Project p = Project::Create(path);
     c = PopulateLabelProject(&p, 2);
-    LabelStore store(&p);
-    LabelAction first{0, "pair 0", Quality(c, 0, kLabelCleared), Quality(c, 0, "precise")};
-    LabelAction second{1, "pair 0", Quality(c, 0, "precise"), Quality(c, 0, "misaligned")};
+    rivage::labels::LabelStore store(&p);
+    rivage::labels::LabelAction first{0, "pair 0", Quality(c, 0, labels::kLabelCleared),
+                                      Quality(c, 0, "precise")};
+    rivage::labels::LabelAction second{1, "pair 0", Quality(c, 0, "precise"),
+                                       Quality(c, 0, "misaligned")};
     store.PushAction("quality:1", first);
     store.PushAction("quality:1", second);
     store.UndoAction("quality:1", 1);
-    EXPECT_EQ(LatestLabels(store.Labels(c))[0].value, "precise");
+    EXPECT_EQ(rivage::labels::LatestLabels(store.Labels(c))[0].value, "precise");
   }
   Project p = Project::Open(path);
-  LabelStore store(&p);
-  const PersistedStack stack = store.LoadStack("quality:1");
+  rivage::labels::LabelStore store(&p);
+  const rivage::labels::PersistedStack stack = store.LoadStack("quality:1");
   ASSERT_EQ(stack.actions.size(), 2u);
   EXPECT_EQ(stack.index, 1);
   EXPECT_EQ(stack.actions[1].after.value, "misaligned");
   store.RedoAction("quality:1", 1);
-  EXPECT_EQ(LatestLabels(store.Labels(c))[0].value, "misaligned");
+  EXPECT_EQ(rivage::labels::LatestLabels(store.Labels(c))[0].value, "misaligned");
   store.UndoAction("quality:1", 1);
   store.UndoAction("quality:1", 0);
-  EXPECT_TRUE(LatestLabels(store.Labels(c)).empty());
+  EXPECT_TRUE(rivage::labels::LatestLabels(store.Labels(c)).empty());
   EXPECT_EQ(store.CountLabels(), 6);  // nothing was deleted
   // A new action after undoing drops the redo tail, as QUndoStack does.
   store.PushAction("quality:1",
-                   {0, "pair 1", Quality(c, 1, kLabelCleared), Quality(c, 1, "coarse")});
+                   {0, "pair 1", Quality(c, 1, labels::kLabelCleared), Quality(c, 1, "coarse")});
   EXPECT_EQ(store.LoadStack("quality:1").actions.size(), 1u);
   EXPECT_EQ(p.CheckIntegrity(), "ok");
 }
@@ -91,11 +93,11 @@ TEST(LabelStore, AnnotationsCategoriesAndCandidates) {
   TempDir dir;
   Project p = Project::Create(dir / "p.rivage");
   const int64_t c = PopulateLabelProject(&p, 2);
-  LabelStore store(&p);
-  Annotation a;
+  rivage::labels::LabelStore store(&p);
+  changes::Annotation a;
   a.comparison = c;
   a.pair = 1;
-  a.polygon = ParsePolygon("10,10 50,10 50,40");
+  a.polygon = changes::ParsePolygon("10,10 50,10 50,40");
   a.image_width = 352;
   a.image_height = 240;
   a.category = "beaver_dam";
@@ -117,7 +119,7 @@ TEST(LabelStore, AnnotationsCategoriesAndCandidates) {
   EXPECT_EQ(ErrorOf([&] { store.AddAnnotation(a); }),
             "comparison " + std::to_string(c) + " has no pair 9");
 
-  ChangeCandidate k;
+  changes::ChangeCandidate k;
   k.pair = 0;
   k.bbox = {1, 2, 30, 40};
   k.score = 7.5;
@@ -138,14 +140,14 @@ TEST(LabelStore, ANewerLabelsModuleIsAClearError) {
   const std::string path = dir / "p.rivage";
   {
     Project p = Project::Create(path);
-    LabelStore store(&p);
+    rivage::labels::LabelStore store(&p);
   }
   {
     sql::Database db(path, sql::Database::Access::kReadWrite);
     db.Exec("UPDATE rivage_schema SET version = 99 WHERE module = 'labels'");
   }
   Project p = Project::Open(path);
-  EXPECT_NE(ErrorOf([&] { LabelStore store(&p); }).find("99"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { rivage::labels::LabelStore store(&p); }).find("99"), std::string::npos);
 }
 
 }  // namespace

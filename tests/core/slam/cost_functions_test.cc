@@ -54,7 +54,7 @@ std::vector<double> Evaluate(ceres::CostFunction* cost, std::vector<double*> blo
 
 TEST(GpsPrior, WeightsThePositionErrorBySigma) {
   double pose[6] = {10.0, -3.0, 0.2, 0.01, 0.02, 1.0};
-  const auto r = Evaluate(slam_cost::GpsPriorCost::Create(9.0, -1.0, 0.5), {pose});
+  const auto r = Evaluate(slam::cost::GpsPriorCost::Create(9.0, -1.0, 0.5), {pose});
   EXPECT_NEAR(r[0], 2.0, 1e-12);
   EXPECT_NEAR(r[1], -4.0, 1e-12);
 }
@@ -65,7 +65,7 @@ TEST(CompassPrior, WrapsTheHeadingDifference) {
   double velocity[6] = {0.4, 0, 0, 0, 0, 0.0};
   // The compass reads -179 deg: the boat is 2 deg off, not 358.
   const auto r =
-      Evaluate(slam_cost::CompassPriorCost::Create(-M_PI + 1 * kDeg, 2 * kDeg, 10 * kDeg, {1.0}),
+      Evaluate(slam::cost::CompassPriorCost::Create(-M_PI + 1 * kDeg, 2 * kDeg, 10 * kDeg, {1.0}),
                {pose, &kappa, velocity});
   EXPECT_NEAR(r[0], -1.0, 1e-9);
 }
@@ -78,21 +78,21 @@ TEST(CompassPrior, ModelsTheTurnDeviation) {
   double v_now[6] = {0.4, 0, 0, 0, 0, 4 * kDeg};
   double v_before[6] = {0.4, 0, 0, 0, 0, 2 * kDeg};
   // Saturating at D = 1 rad: the deviation is tanh(10.5 deg).
-  auto r = Evaluate(slam_cost::CompassPriorCost::Create(0.5 + std::tanh(10.5 * kDeg), 1.5 * kDeg,
-                                                        1.0, {0.75, 0.25}),
+  auto r = Evaluate(slam::cost::CompassPriorCost::Create(0.5 + std::tanh(10.5 * kDeg), 1.5 * kDeg,
+                                                         1.0, {0.75, 0.25}),
                     {pose, &kappa, v_now, v_before});
   EXPECT_NEAR(r[0], 0.0, 1e-9);
   // A sharp turn (2 rad/s) saturates at D = 10 deg instead of predicting 6 rad.
   v_now[5] = v_before[5] = 2.0;
   r = Evaluate(
-      slam_cost::CompassPriorCost::Create(0.5 + 10 * kDeg, 1.5 * kDeg, 10 * kDeg, {0.75, 0.25}),
+      slam::cost::CompassPriorCost::Create(0.5 + 10 * kDeg, 1.5 * kDeg, 10 * kDeg, {0.75, 0.25}),
       {pose, &kappa, v_now, v_before});
   EXPECT_NEAR(r[0], 0.0, 1e-6);
 }
 
 TEST(FloatingPrior, PenalisesHeightRollAndPitch) {
   double pose[6] = {5, 5, 0.1, 0.02, -0.04, 3};
-  const auto r = Evaluate(slam_cost::FloatingPriorCost::Create(0.05, 0.02), {pose});
+  const auto r = Evaluate(slam::cost::FloatingPriorCost::Create(0.05, 0.02), {pose});
   EXPECT_NEAR(r[0], 2.0, 1e-12);
   EXPECT_NEAR(r[1], 1.0, 1e-12);
   EXPECT_NEAR(r[2], -2.0, 1e-12);
@@ -102,11 +102,11 @@ TEST(ImuRate, MeasuresYawRatePlusBias) {
   double velocity[6] = {0.4, 0, 0, 0.01, 0, 0.05};
   double bias = 0.01;
   // Gyro reads 0.06 = 0.05 + 0.01: no error in yaw; roll rate 0.01 at sigma 0.02 is half.
-  auto r = Evaluate(slam_cost::ImuRateCost::Create(0.06, 0.0175, 0.02), {velocity, &bias});
+  auto r = Evaluate(slam::cost::ImuRateCost::Create(0.06, 0.0175, 0.02), {velocity, &bias});
   EXPECT_NEAR(r[0], 0.0, 1e-12);
   EXPECT_NEAR(r[1], 0.5, 1e-12);
   EXPECT_NEAR(r[2], 0.0, 1e-12);
-  r = Evaluate(slam_cost::ImuRateCost::Create(0.06 + 0.035, 0.0175, 0.02), {velocity, &bias});
+  r = Evaluate(slam::cost::ImuRateCost::Create(0.06 + 0.035, 0.0175, 0.02), {velocity, &bias});
   EXPECT_NEAR(r[0], -2.0, 1e-9);
 }
 
@@ -115,7 +115,7 @@ TEST(ConstantSpeed, ScalesVelocityChangeWithTheInterval) {
   double v1[6] = {0.5, 0.01, 0.02, 0, 0, 0.03};
   // dt = 4 s: sqrt(dt) = 2, so a 0.1 m/s change at sigma 0.05 is one sigma.
   const auto r =
-      Evaluate(slam_cost::ConstantSpeedCost::Create(4.0, 0.05, 0.01, 0.02, 0.05), {v0, v1});
+      Evaluate(slam::cost::ConstantSpeedCost::Create(4.0, 0.05, 0.01, 0.02, 0.05), {v0, v1});
   EXPECT_NEAR(r[0], 1.0, 1e-12);
   EXPECT_NEAR(r[2], 0.2, 1e-12);
   EXPECT_NEAR(r[5], 1.0, 1e-12);
@@ -132,25 +132,26 @@ TEST(MotionModel, ExactForConstantBodyVelocity) {
   const double mid = yaw0 + 0.5 * w * dt;
   double pose1[6] = {
       1.0 + v * dt * std::cos(mid), 2.0 + v * dt * std::sin(mid), 0, 0, 0, yaw0 + w * dt};
-  auto r = Evaluate(slam_cost::MotionModelCost::Create(dt, 0.05, 0.005), {pose0, vel0, pose1});
+  auto r = Evaluate(slam::cost::MotionModelCost::Create(dt, 0.05, 0.005), {pose0, vel0, pose1});
   for (double x : r) EXPECT_NEAR(x, 0.0, 1e-9);
   // 0.1 m too far east at sigma 0.05 sqrt(2) and 1 deg too much yaw.
   pose1[0] += 0.1;
   pose1[5] += 1 * kDeg;
-  r = Evaluate(slam_cost::MotionModelCost::Create(dt, 0.05, 0.005), {pose0, vel0, pose1});
+  r = Evaluate(slam::cost::MotionModelCost::Create(dt, 0.05, 0.005), {pose0, vel0, pose1});
   EXPECT_NEAR(r[0], 0.1 / (0.05 * std::sqrt(2.0)), 1e-9);
   EXPECT_NEAR(r[5], 1 * kDeg / (0.005 * std::sqrt(2.0)), 1e-6);
 }
 
 TEST(Reprojection, MatchesTheCameraModel) {
   const CameraModel camera = CameraModel::SymphonyAxis();
-  BoatState state;
+  slam::BoatState state;
   state.pose[0] = 3.0;
   state.pose[1] = -1.0;
   state.pose[3] = 0.02;
   state.pose[4] = -0.01;
   state.pose[5] = 0.7;
-  const Rigid3d world_from_camera = WorldFromCamera(state, kSymphonyPanStarboard, kSymphonyTilt);
+  const Rigid3d world_from_camera =
+      slam::WorldFromCamera(state, kSymphonyPanStarboard, kSymphonyTilt);
   // A point 12 m in front, off axis, so distortion matters.
   Eigen::Vector3d point = world_from_camera * Eigen::Vector3d(-3.0, 1.5, 12.0);
   Eigen::Vector2d expected;
@@ -159,7 +160,7 @@ TEST(Reprojection, MatchesTheCameraModel) {
       BoatFromCameraRotation(kSymphonyPanStarboard, kSymphonyTilt).transpose();
   const Eigen::Vector2d observed = expected + Eigen::Vector2d(1.5, -2.0);
   const auto r =
-      Evaluate(slam_cost::ReprojectionCost::Create(camera, camera_from_boat, observed, 0.5),
+      Evaluate(slam::cost::ReprojectionCost::Create(camera, camera_from_boat, observed, 0.5),
                {state.pose, point.data()});
   EXPECT_NEAR(r[0], -3.0, 1e-6);
   EXPECT_NEAR(r[1], 4.0, 1e-6);
@@ -167,13 +168,14 @@ TEST(Reprojection, MatchesTheCameraModel) {
 
 TEST(Reprojection, RefusesPointsBehindTheCamera) {
   const CameraModel camera = CameraModel::SymphonyAxis();
-  BoatState state;
-  const Rigid3d world_from_camera = WorldFromCamera(state, kSymphonyPanStarboard, kSymphonyTilt);
+  slam::BoatState state;
+  const Rigid3d world_from_camera =
+      slam::WorldFromCamera(state, kSymphonyPanStarboard, kSymphonyTilt);
   Eigen::Vector3d point = world_from_camera * Eigen::Vector3d(0.0, 0.0, -5.0);
   const Eigen::Matrix3d camera_from_boat =
       BoatFromCameraRotation(kSymphonyPanStarboard, kSymphonyTilt).transpose();
   ceres::CostFunction* cost =
-      slam_cost::ReprojectionCost::Create(camera, camera_from_boat, {300, 200}, 1.0);
+      slam::cost::ReprojectionCost::Create(camera, camera_from_boat, {300, 200}, 1.0);
   double residuals[2];
   const double* blocks[] = {state.pose, point.data()};
   EXPECT_FALSE(cost->Evaluate(blocks, residuals, nullptr));
@@ -182,11 +184,11 @@ TEST(Reprojection, RefusesPointsBehindTheCamera) {
 
 TEST(BoatFrame, CameraComposesWithPanAndTilt) {
   // Level boat: WorldFromCamera must agree with the dataset's convention.
-  BoatState state;
+  slam::BoatState state;
   state.pose[0] = 4.0;
   state.pose[1] = 5.0;
   state.pose[5] = -2.0;
-  const Rigid3d a = WorldFromCamera(state, kSymphonyPanStarboard, kSymphonyTilt);
+  const Rigid3d a = slam::WorldFromCamera(state, kSymphonyPanStarboard, kSymphonyTilt);
   const Rigid3d b = SymphonyWorldFromCamera(4.0, 5.0, -2.0, kSymphonyPanStarboard, kSymphonyTilt);
   EXPECT_LT((a.RotationMatrix() - b.RotationMatrix()).norm(), 1e-12);
   EXPECT_LT((a.translation - b.translation).norm(), 1e-12);

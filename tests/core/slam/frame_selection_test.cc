@@ -22,7 +22,7 @@ Survey TenFps(int rows) {
 
 TEST(FrameSelection, AutomaticStepGivesHalfSecondSpacing) {
   Survey s = TenFps(50);
-  const FrameSelection sel = SelectSlamFrames(s, SlamOptions());
+  const slam::FrameSelection sel = slam::SelectSlamFrames(s, slam::SlamOptions());
   EXPECT_EQ(sel.step, 5);
   ASSERT_EQ(sel.frames.size(), 10u);
   EXPECT_EQ(sel.frames[1].seq, 5);
@@ -38,9 +38,9 @@ TEST(FrameSelection, SkipsUnusableRowsAndBreaksSegmentsOnPan) {
   }
   s.frames[20].flags |= kFlagImageMissing;
   s.frames[21].flags |= kFlagGpsRepeat;
-  SlamOptions options;
+  slam::SlamOptions options;
   options.frame_step = 1;
-  const FrameSelection sel = SelectSlamFrames(s, options);
+  const slam::FrameSelection sel = slam::SelectSlamFrames(s, options);
   EXPECT_EQ(sel.frames.size(), 26u);
   EXPECT_EQ(sel.skipped.at("camera_moving"), 3);
   EXPECT_EQ(sel.skipped.at("image_missing"), 1);
@@ -49,7 +49,7 @@ TEST(FrameSelection, SkipsUnusableRowsAndBreaksSegmentsOnPan) {
   EXPECT_EQ(sel.frames[10].seq, 13);
   EXPECT_EQ(sel.frames[10].segment, 1);
   // A stale GPS reading is used without its prior.
-  for (const SlamFrame& f : sel.frames) EXPECT_EQ(f.has_gps, f.seq != 21);
+  for (const slam::SlamFrame& f : sel.frames) EXPECT_EQ(f.has_gps, f.seq != 21);
 }
 
 }  // namespace

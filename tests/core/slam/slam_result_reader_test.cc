@@ -34,8 +34,8 @@ TEST(SlamResultReader, ReadsPosesAndLandmarks) {
                                   "1.4,0,nan,nan,0.4,0,0,0\n");
   dir.Write("slam/landmarks.csv",
             "id,x,y,z,class\n0,5,6,0.8,shore\n7,5,9,-1.5,water\n9,50,60,30,sky\n");
-  ASSERT_TRUE(HasSlamMap(dir / "slam"));
-  const SlamMap map = ReadSlamMap(dir / "slam");
+  ASSERT_TRUE(slam::HasSlamMap(dir / "slam"));
+  const slam::SlamMap map = slam::ReadSlamMap(dir / "slam");
   ASSERT_EQ(map.poses.size(), 3u);
   EXPECT_EQ(map.poses[1].seq, 20);
   EXPECT_DOUBLE_EQ(map.poses[1].position.x(), 2.0);
@@ -56,7 +56,7 @@ TEST(SlamResultReader, ErrorsNameFileLineAndField) {
                                   "11,1.0,nan,2,0,0,0,0,0,0,1,0,0,0,0,0,0,1,1,1,0,0,0,0\n");
   dir.Write("slam/landmarks.csv", "id,x,y,z,class\n");
   try {
-    ReadSlamMap(dir / "slam");
+    slam::ReadSlamMap(dir / "slam");
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("poses.csv:3: 'x' is not a finite number"),
@@ -66,7 +66,7 @@ TEST(SlamResultReader, ErrorsNameFileLineAndField) {
   dir.Write("slam/poses.csv", std::string(kPosesHeader) + PoseRow(10, 1.0, 3, 2, 1));
   dir.Write("slam/landmarks.csv", "id,x,y,z,class\n4,1,2,3,tree\n");
   try {
-    ReadSlamMap(dir / "slam");
+    slam::ReadSlamMap(dir / "slam");
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("landmarks.csv:2: unknown class 'tree'"),
@@ -74,13 +74,13 @@ TEST(SlamResultReader, ErrorsNameFileLineAndField) {
         << e.what();
   }
   dir.Write("slam/poses.csv", "seq,t\n1,2\n");
-  EXPECT_THROW(ReadSlamMap(dir / "slam"), Error);
+  EXPECT_THROW(slam::ReadSlamMap(dir / "slam"), Error);
 }
 
 TEST(SlamResultReader, AbsentResultsAreNotAMap) {
   TempDir dir;
-  EXPECT_FALSE(HasSlamMap(dir / "slam"));
-  EXPECT_EQ(SlamDirOf("/data/140106"), "/data/140106/slam");
+  EXPECT_FALSE(slam::HasSlamMap(dir / "slam"));
+  EXPECT_EQ(slam::SlamDirOf("/data/140106"), "/data/140106/slam");
 }
 
 }  // namespace

@@ -11,11 +11,11 @@ namespace rivage {
 namespace {
 
 TEST(OptimiseSlam, SyntheticSurveyBeatsTheSensors) {
-  const synthetic::SyntheticSurvey survey = synthetic::MakeSyntheticSurvey({});
-  SlamOptions options;
-  const SlamResult result =
-      OptimiseSlam(survey.camera, survey.frames, survey.tracks, options, nullptr);
-  const TruthMetrics truth = EvaluateAgainstTruth(result, survey.truth);
+  const slam::synthetic::SyntheticSurvey survey = slam::synthetic::MakeSyntheticSurvey({});
+  slam::SlamOptions options;
+  const slam::SlamResult result =
+      slam::OptimiseSlam(survey.camera, survey.frames, survey.tracks, options, nullptr);
+  const slam::TruthMetrics truth = slam::EvaluateAgainstTruth(result, survey.truth);
   std::printf(
       "before %.2f px after %.2f px, position %.3f m (gps %.3f m), heading %.3f deg (compass "
       "%.3f), "
@@ -41,17 +41,17 @@ namespace rivage {
 namespace {
 
 TEST(OptimiseSlam, WindowedSolveMatchesTheSensorBeatingResult) {
-  synthetic::SyntheticSurveyOptions scene;
+  slam::synthetic::SyntheticSurveyOptions scene;
   scene.frames = 120;
   scene.points = 1000;
   scene.seed = 11;
-  const synthetic::SyntheticSurvey survey = synthetic::MakeSyntheticSurvey(scene);
-  SlamOptions options;
+  const slam::synthetic::SyntheticSurvey survey = slam::synthetic::MakeSyntheticSurvey(scene);
+  slam::SlamOptions options;
   options.window_frames = 40;
   options.window_overlap = 10;
-  const SlamResult result =
-      OptimiseSlam(survey.camera, survey.frames, survey.tracks, options, nullptr);
-  const TruthMetrics truth = EvaluateAgainstTruth(result, survey.truth);
+  const slam::SlamResult result =
+      slam::OptimiseSlam(survey.camera, survey.frames, survey.tracks, options, nullptr);
+  const slam::TruthMetrics truth = slam::EvaluateAgainstTruth(result, survey.truth);
   EXPECT_EQ(result.windows, 4);
   EXPECT_LT(result.reproj_after_px, 1.0);
   EXPECT_LT(truth.position_rmse_m, 0.6 * truth.gps_rmse_m);
@@ -65,32 +65,33 @@ TEST(OptimiseSlam, WindowedSolveMatchesTheSensorBeatingResult) {
 }
 
 TEST(OptimiseSlam, CancelsThroughFeedback) {
-  synthetic::SyntheticSurveyOptions scene;
+  slam::synthetic::SyntheticSurveyOptions scene;
   scene.frames = 30;
   scene.points = 200;
-  const synthetic::SyntheticSurvey survey = synthetic::MakeSyntheticSurvey(scene);
+  const slam::synthetic::SyntheticSurvey survey = slam::synthetic::MakeSyntheticSurvey(scene);
   Feedback feedback;
   feedback.Cancel();
-  EXPECT_THROW(OptimiseSlam(survey.camera, survey.frames, survey.tracks, SlamOptions(), &feedback),
+  EXPECT_THROW(slam::OptimiseSlam(survey.camera, survey.frames, survey.tracks, slam::SlamOptions(),
+                                  &feedback),
                Cancelled);
 }
 
 TEST(ShoreMap, ClassifiesWaterSkyAndShore) {
-  SlamGraph graph;
+  slam::SlamGraph graph;
   graph.frames.resize(1);
   graph.states.resize(1);
   const Eigen::Vector3d points[] = {{0, -10, 1.5}, {0, -10, -1.2}, {0, -400, 20}, {0, -20, 45}};
   for (int j = 0; j < 4; ++j) {
-    FeatureTrack track;
+    slam::FeatureTrack track;
     track.id = j;
     track.observations = {{0, {0, 0}}};
     graph.tracks.push_back(track);
-    Landmark l;
+    slam::Landmark l;
     l.id = j;
     l.point = points[j];
     graph.landmarks.push_back(l);
   }
-  EXPECT_EQ(ClassifyLandmarks(SlamOptions(), &graph), 1);
+  EXPECT_EQ(slam::ClassifyLandmarks(slam::SlamOptions(), &graph), 1);
   EXPECT_EQ(graph.landmarks[0].cls, LandmarkClass::kShore);
   EXPECT_EQ(graph.landmarks[1].cls, LandmarkClass::kWater);
   EXPECT_EQ(graph.landmarks[2].cls, LandmarkClass::kSky);

@@ -34,9 +34,9 @@ TEST(Triangulation, RecoversAPointFromExactViews) {
   const auto cameras = CamerasAlongX(6, 0.4);
   const Eigen::Vector3d truth(1.5, -11.0, 1.2);  // starboard of a boat heading east
   Eigen::Vector3d point;
-  EXPECT_EQ(TriangulateLandmark(camera, cameras, Project(camera, cameras, truth), SlamOptions(),
-                                1.0, &point),
-            LandmarkStatus::kValid);
+  EXPECT_EQ(slam::TriangulateLandmark(camera, cameras, Project(camera, cameras, truth),
+                                      slam::SlamOptions(), 1.0, &point),
+            slam::LandmarkStatus::kValid);
   EXPECT_LT((point - truth).norm(), 1e-6);
 }
 
@@ -44,7 +44,7 @@ double RmsErrorPx(const CameraModel& camera, const std::vector<Rigid3d>& cameras
                   const std::vector<Eigen::Vector2d>& pixels, const Eigen::Vector3d& point) {
   double sum = 0.0;
   for (size_t i = 0; i < cameras.size(); ++i)
-    sum += std::pow(ReprojectionErrorPx(camera, cameras[i], point, pixels[i]), 2);
+    sum += std::pow(slam::ReprojectionErrorPx(camera, cameras[i], point, pixels[i]), 2);
   return std::sqrt(sum / cameras.size());
 }
 
@@ -61,11 +61,11 @@ TEST(Triangulation, RefinesTheMidpointByReprojectionError) {
   }
   const auto exact = CamerasAlongX(6, 1.2);
   const auto pixels = Project(camera, exact, {3.0, -14.0, 2.0});
-  SlamOptions midpoint_only;
+  slam::SlamOptions midpoint_only;
   midpoint_only.triangulation_iterations = 0;
   Eigen::Vector3d midpoint, refined;
-  TriangulateLandmark(camera, cameras, pixels, midpoint_only, 1e9, &midpoint);
-  TriangulateLandmark(camera, cameras, pixels, SlamOptions(), 1e9, &refined);
+  slam::TriangulateLandmark(camera, cameras, pixels, midpoint_only, 1e9, &midpoint);
+  slam::TriangulateLandmark(camera, cameras, pixels, slam::SlamOptions(), 1e9, &refined);
   const double before = RmsErrorPx(camera, cameras, pixels, midpoint);
   const double after = RmsErrorPx(camera, cameras, pixels, refined);
   EXPECT_GT(before, 5.0);
@@ -74,7 +74,7 @@ TEST(Triangulation, RefinesTheMidpointByReprojectionError) {
   auto squared = [&](const Eigen::Vector3d& x) {
     double sum = 0.0;
     for (size_t i = 0; i < cameras.size(); ++i)
-      sum += std::pow(ReprojectionErrorPx(camera, cameras[i], x, pixels[i]), 2);
+      sum += std::pow(slam::ReprojectionErrorPx(camera, cameras[i], x, pixels[i]), 2);
     return sum;
   };
   for (int k = 0; k < 3; ++k) {
@@ -87,28 +87,28 @@ TEST(Triangulation, RefinesTheMidpointByReprojectionError) {
 
 TEST(Triangulation, FlagsDegenerateLandmarks) {
   const CameraModel camera;
-  const SlamOptions options;
+  const slam::SlamOptions options;
   Eigen::Vector3d point;
   // Too short a track.
   auto cameras = CamerasAlongX(2, 0.4);
-  EXPECT_EQ(TriangulateLandmark(camera, cameras, Project(camera, cameras, {0.4, -10, 1}), options,
-                                5, &point),
-            LandmarkStatus::kShortTrack);
+  EXPECT_EQ(slam::TriangulateLandmark(camera, cameras, Project(camera, cameras, {0.4, -10, 1}),
+                                      options, 5, &point),
+            slam::LandmarkStatus::kShortTrack);
   // A far point seen over 1.2 m: well under a degree of parallax.
   cameras = CamerasAlongX(4, 0.4);
-  EXPECT_EQ(TriangulateLandmark(camera, cameras, Project(camera, cameras, {0.6, -400, 30}), options,
-                                5, &point),
-            LandmarkStatus::kLowParallax);
+  EXPECT_EQ(slam::TriangulateLandmark(camera, cameras, Project(camera, cameras, {0.6, -400, 30}),
+                                      options, 5, &point),
+            slam::LandmarkStatus::kLowParallax);
   // Pixels that do not belong together: a large error.
   auto pixels = Project(camera, cameras, {0.6, -10, 1});
   pixels[1].x() += 40;
   pixels[2].y() -= 40;
-  EXPECT_EQ(TriangulateLandmark(camera, cameras, pixels, options, 5, &point),
-            LandmarkStatus::kLargeError);
+  EXPECT_EQ(slam::TriangulateLandmark(camera, cameras, pixels, options, 5, &point),
+            slam::LandmarkStatus::kLargeError);
   // A landmark estimate behind the cameras.
-  EXPECT_EQ(CheckLandmark(camera, cameras, Project(camera, cameras, {0.6, -10, 1}), options, 5,
-                          {0.6, 10, 1}),
-            LandmarkStatus::kBehindCamera);
+  EXPECT_EQ(slam::CheckLandmark(camera, cameras, Project(camera, cameras, {0.6, -10, 1}), options,
+                                5, {0.6, 10, 1}),
+            slam::LandmarkStatus::kBehindCamera);
 }
 
 }  // namespace
