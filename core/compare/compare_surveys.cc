@@ -15,6 +15,7 @@
 #include "core/survey/survey_loader.h"
 #include "core/util/error.h"
 #include "core/util/feedback.h"
+#include "core/util/file.h"
 #include "core/util/text.h"
 #include "core/util/timer.h"
 
@@ -221,34 +222,51 @@ CompareSummary CompareSurveys(project::Project& project, engine::Engine& engine,
     align_options.method = align::AlignMethod::kGps;  // no images, or SLAM failed
   summary.method = align::AlignMethodName(align_options.method);
 
-  // Coarse alignment, stored once per (a, b, method, options).
+  // Coarse alignment, stored once per (a, b, method, options); its cost matrix and path go to
+  // the cache (AlignmentFilesDir) for the workstation's matrix panel.
   align::Alignment alignment;
   int64_t alignment_id = 0;
   const std::string alignment_key = AlignmentKey(align_options);
+  const auto align_task = [&](const std::string& name, bool store) {
+    engine::TaskSpec spec;
+    spec.name = name;
+    spec.run = [&, store](Feedback& fb) {
+      Timer t;
+      const align::AlignResult result = align::AlignSurveysDetailed(sa, sb, align_options, &fb);
+      if (store) {
+        alignment = result.alignment;
+        project::AlignmentRecord record;
+        record.a = a;
+        record.b = b;
+        record.method = summary.method;
+        record.options_key = alignment_key;
+        record.matches = alignment.matches;
+        record.time_s = t.ElapsedSeconds();
+        alignment_id = project.StoreAlignment(record);
+      }
+      WriteAlignmentFiles(project.CachePath(AlignmentFilesDir(alignment_id)), result.matrix,
+                          result.path);
+    };
+    const engine::task_t id = tracker.Add(std::move(spec), kAlignWeight);
+    tracker.Wait({id}, "coarse alignment");
+    engine.Wait(id);
+  };
+  const std::string align_name = "align " + a + " " + b + " (" + summary.method + ")";
   if (const auto stored = project.FindAlignment(a, b, summary.method, alignment_key)) {
     alignment_id = stored->id;
     alignment.method = stored->method;
     alignment.a_id = a;
     alignment.b_id = b;
     alignment.matches = stored->matches;
+    // Stored before the matrix was kept: the pose methods redo it in under a second (the
+    // stored matches stay); the appearance ones would take minutes, their panel shows the path.
+    const bool pose = align_options.method == align::AlignMethod::kGps ||
+                      align_options.method == align::AlignMethod::kSlam;
+    if (pose && !FileExists(project.CachePath(AlignmentFilesDir(alignment_id) + "/" +
+                                              kAlignmentMatrixFile)))
+      align_task(align_name + " cost matrix", /*store=*/false);
   } else {
-    engine::TaskSpec spec;
-    spec.name = "align " + a + " " + b + " (" + summary.method + ")";
-    spec.run = [&](Feedback& fb) {
-      Timer t;
-      alignment = align::AlignSurveys(sa, sb, align_options, &fb);
-      project::AlignmentRecord record;
-      record.a = a;
-      record.b = b;
-      record.method = summary.method;
-      record.options_key = alignment_key;
-      record.matches = alignment.matches;
-      record.time_s = t.ElapsedSeconds();
-      alignment_id = project.StoreAlignment(record);
-    };
-    const engine::task_t id = tracker.Add(std::move(spec), kAlignWeight);
-    tracker.Wait({id}, "coarse alignment");
-    engine.Wait(id);
+    align_task(align_name, /*store=*/true);
   }
 
   // The minimum view set of that alignment.

@@ -6,9 +6,11 @@
 #include <system_error>
 
 #include "core/flow/flo_io.h"
+#include "core/util/atomic_output.h"
 #include "core/util/error.h"
 #include "core/util/file.h"
 #include "core/util/image_io.h"
+#include "core/util/text.h"
 
 namespace rivage::compare {
 
@@ -31,6 +33,18 @@ void WritePairFiles(const std::string& dir, const RegisteredPair& pair) {
     fs::remove_all(tmp, ec);
     throw Error(dir + ": cannot store the pair's files: " + ec.message());
   }
+}
+
+std::string AlignmentFilesDir(int64_t alignment) {
+  return StringPrintf("alignments/%lld", static_cast<long long>(alignment));
+}
+
+void WriteAlignmentFiles(const std::string& dir, const align::CostMatrix& matrix,
+                         const std::vector<align::PathCell>& path) {
+  OutputFolder out(dir, "compare", /*replace=*/true);
+  align::WriteCostMatrixCsv(out.File(kAlignmentMatrixFile), matrix);
+  align::WritePathCsv(out.File(kAlignmentPathFile), matrix, path);
+  out.Commit();
 }
 
 }  // namespace rivage::compare

@@ -1,7 +1,10 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
+#include "core/align/cost_matrix.h"
 #include "core/compare/pair_registration.h"
 
 namespace rivage::compare {
@@ -18,5 +21,16 @@ inline constexpr char kPairFlowFile[] = "flow.flo";
 inline constexpr char kPairWarpedFile[] = "warped.png";
 inline constexpr char kPairConsistencyFile[] = "consistency.png";
 inline constexpr char kPairMaskFile[] = "mask.png";
+
+// A stored coarse alignment's cost matrix and path (the workstation's cost-matrix panel), in
+// the cache folder AlignmentFilesDir(id) = "alignments/<id>": matrix.csv and path.csv, the
+// formats `rivage-cli align` writes (core/align/cost_matrix.h).
+std::string AlignmentFilesDir(int64_t alignment);
+inline constexpr char kAlignmentMatrixFile[] = "matrix.csv";
+inline constexpr char kAlignmentPathFile[] = "path.csv";
+// Writes both into `dir` (absolute), whole or not at all (core/util/atomic_output's
+// OutputFolder: a folder left by an earlier attempt is replaced).
+void WriteAlignmentFiles(const std::string& dir, const align::CostMatrix& matrix,
+                         const std::vector<align::PathCell>& path);
 
 }  // namespace rivage::compare

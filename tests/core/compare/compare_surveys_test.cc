@@ -1,11 +1,14 @@
 #include "core/compare/compare_surveys.h"
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <thread>
 
 #include <gtest/gtest.h>
 
+#include "core/align/cost_matrix.h"
+#include "core/compare/pair_files.h"
 #include "core/engine/engine.h"
 #include "core/project/project.h"
 #include "core/project/survey_import.h"
@@ -72,9 +75,26 @@ TEST_F(CompareSurveysTest, StoresEveryPairAndARerunReusesThem) {
     EXPECT_TRUE(std::filesystem::exists(p.CachePath(r.flow))) << r.flow;
     EXPECT_TRUE(std::filesystem::exists(p.CachePath(r.warp))) << r.warp;
   }
-  EXPECT_EQ(p.FindComparison(s.comparison)->status, project::ComparisonStatus::kDone);
+  const project::ComparisonRecord c = *p.FindComparison(s.comparison);
+  EXPECT_EQ(c.status, project::ComparisonStatus::kDone);
+  // The coarse alignment's cost matrix and path, for the workstation: its path is the stored
+  // matches, each on a finite cell of the matrix.
+  const std::string files = p.CachePath(AlignmentFilesDir(c.alignment));
+  const align::CostMatrix m = align::ReadCostMatrixCsv(files + "/" + kAlignmentMatrixFile);
+  const std::vector<align::PathCell> path = align::ReadPathCsv(files + "/" + kAlignmentPathFile, m);
+  const std::vector<align::FrameMatch> matches = p.FindAlignment(c.alignment)->matches;
+  ASSERT_EQ(path.size(), matches.size());
+  for (size_t k = 0; k < path.size(); ++k) {
+    EXPECT_EQ(m.a_seqs[path[k].i], matches[k].a_seq);
+    EXPECT_EQ(m.b_seqs[path[k].j], matches[k].b_seq);
+    EXPECT_TRUE(std::isfinite(m.at(path[k].i, path[k].j)));
+  }
+  EXPECT_GT(m.CountFinite(), path.size());  // the whole window, not only the path
+  // A project stored before the matrix was kept: a re-run writes it (gps redoes it at once).
+  std::filesystem::remove_all(files);
   // Same options again: the same comparison, nothing redone.
   const CompareSummary again = CompareSurveys(p, engine, "140616", "140707", Options());
+  EXPECT_TRUE(std::filesystem::exists(files + "/" + kAlignmentMatrixFile));
   EXPECT_EQ(again.comparison, s.comparison);
   EXPECT_EQ(again.reused, s.selected);
   EXPECT_EQ(again.registered, s.registered);
