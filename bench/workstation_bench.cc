@@ -14,6 +14,7 @@
 
 #include "app/gui/comparison_controller.h"
 #include "app/gui/main_window.h"
+#include "widgets/map/trajectory_map_view.h"
 #include "widgets/tasks/task_manager.h"
 #include "widgets/viewers/image_cache.h"
 #include "widgets/vtk/vtk_opengl_widget.h"
@@ -64,6 +65,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "workstation_bench: %s\n", qPrintable(error));
     return 2;
   }
+  // The layout a user flickers in: the flicker viewer raised (opening raises the frame panel).
+  window.showPanel(QStringLiteral("flicker"));
   wait_shown();
   const int pairs = std::min(c->pairCount(), max_pairs);
   Stats cold, warm, cold_set, warm_set;
@@ -101,6 +104,8 @@ int main(int argc, char** argv) {
   cold.Print("not cached, window repainted");
   warm_set.Print("cached, in the viewers");
   warm.Print("cached, window repainted");
-  std::printf("\npeak RSS: %.0f MiB\n", PeakRssMiB());
+  std::printf("\nmap: %d VTK renders in all (stepping re-renders none)\n",
+              window.mapView()->framesRendered());
+  std::printf("peak RSS: %.0f MiB\n", PeakRssMiB());
   return 0;
 }

@@ -12,6 +12,8 @@ rivage_add_library(rivage_widgets
     map/trajectory_map_view.h
     plots/cost_matrix_view.cc
     plots/cost_matrix_view.h
+    plots/lazy_replot.cc
+    plots/lazy_replot.h
     plots/plot_export.cc
     plots/plot_export.h
     plots/quality_plot.cc

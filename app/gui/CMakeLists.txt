@@ -8,6 +8,8 @@ rivage_add_library(rivage_gui
     compare_job.h
     comparison_controller.cc
     comparison_controller.h
+    cost_matrix_folder.cc
+    cost_matrix_folder.h
     main_window.cc
     main_window.h
     main_window_compare.cc

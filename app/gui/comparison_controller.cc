@@ -1,11 +1,20 @@
 #include "app/gui/comparison_controller.h"
 
 #include <QDate>
+#include <QDockWidget>
+#include <QEvent>
 #include <QFileInfo>
+#include <QFutureWatcher>
+#include <QUnhandledException>
+#include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
+#include <cstdlib>
 
+#include "app/gui/cost_matrix_folder.h"
+#include "core/compare/pair_files.h"
 #include "core/project/project.h"
 #include "core/util/error.h"
+#include "core/util/file.h"
 #include "widgets/common/survey_model.h"
 #include "widgets/common/time_cursor.h"
 #include "widgets/map/trajectory_map_view.h"
@@ -35,7 +44,19 @@ ComparisonController::ComparisonController(SurveyModel* model, TimeCursor* curso
   connect(cache_, &ImageCache::ready, this, [this] {
     if (!shown_) present();
   });
-  connect(views_.flicker, &FlickerPanel::registeredChanged, this, &ComparisonController::present);
+  connect(views_.flicker, &FlickerPanel::registeredChanged, this,
+          &ComparisonController::invalidate);
+  // A viewer that was off screen when the pair changed is filled as it comes on screen: as
+  // its dock's tab is picked (a tab behind another stays "visible" to Qt, with nothing of it
+  // on screen), or as it is shown.
+  for (QWidget* viewer :
+       {static_cast<QWidget*>(views_.flicker), static_cast<QWidget*>(views_.side)}) {
+    viewer->installEventFilter(this);
+    if (auto* dock = qobject_cast<QDockWidget*>(viewer->parentWidget()))
+      connect(dock, &QDockWidget::visibilityChanged, this, [this, viewer](bool visible) {
+        if (visible) viewerShown(viewer);
+      });
+  }
   for (QObject* source :
        {static_cast<QObject*>(views_.flicker), static_cast<QObject*>(views_.side)}) {
     connect(source, SIGNAL(nextRequested()), this, SLOT(next()));
@@ -123,7 +144,13 @@ QString ComparisonController::showPair(qint64 id, int pair) {
   for (int i = 0; i < static_cast<int>(comparisons_.size()); ++i)
     if (comparisons_[i].id == id) index = i;
   if (index < 0) return tr("unknown comparison %1").arg(id);
-  std::vector<project::PairRecord> pairs = project_->Pairs(id);
+  // Stepping within the comparison shown reads nothing (reload() refreshes it); another
+  // comparison, or a pair beyond those read (one still running), is read from the project.
+  std::vector<project::PairRecord> pairs;
+  if (index == current_ && pair >= 0 && pair < pairCount())
+    pairs = std::move(pairs_);
+  else
+    pairs = project_->Pairs(id);
   if (pair < 0 || pair >= static_cast<int>(pairs.size()))
     return tr("comparison %1 has no pair %2 (it has %n pair(s), from 0)", nullptr,
               static_cast<int>(pairs.size()))
@@ -147,8 +174,7 @@ QString ComparisonController::showPair(qint64 id, int pair) {
     for (const project::PairRecord& p : pairs_) frames.push_back(frameOfSeq(a, p.a_seq));
     views_.map->setComparison(a, surveyIndex(QString::fromStdString(c.b)), frames);
   }
-  shown_ = false;
-  present();
+  invalidate();
   return {};
 }
 
@@ -188,61 +214,98 @@ ComparisonController::PairPaths ComparisonController::pathsOf(const project::Pai
   return paths;
 }
 
+void ComparisonController::invalidate() {
+  ++serial_;
+  shown_ = false;
+  present();
+}
+
+bool ComparisonController::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() == QEvent::Show) viewerShown(static_cast<QWidget*>(watched));
+  return false;
+}
+
+void ComparisonController::viewerShown(QWidget* viewer) {
+  if ((viewer == views_.flicker && flicker_serial_ != serial_) ||
+      (viewer == views_.side && side_serial_ != serial_)) {
+    shown_ = false;
+    present();
+  }
+}
+
 void ComparisonController::present() {
   if (current() == nullptr || cursor_->pair() < 0 || cursor_->pair() >= pairCount()) return;
   const project::PairRecord& pair = pairs_[cursor_->pair()];
   const PairPaths paths = pathsOf(pair);
   const bool registered = views_.flicker->registered();
   const QString second = registered ? paths.warped : paths.b;
-  const QImage a = cache_->image(paths.a), b = cache_->image(paths.b),
-               second_image = cache_->image(second);
-  const cv::Mat flow = cache_->flow(paths.flow);
-  const auto settled = [&](const QString& path) {
-    return path.isEmpty() || cache_->contains(path);
-  };
+  // Everything the pair needs is queued at once, the flicker's images first; only what the
+  // viewers on screen show is waited for (a hidden one is filled when it is shown), so the
+  // usual layout waits for two decodes, not four.
+  cache_->prefetch({paths.a, second, paths.b, paths.flow});
+  const auto on_screen = [](QWidget* w) { return w->isVisible() && !w->visibleRegion().isEmpty(); };
+  const bool side_on = on_screen(views_.side);
+  const bool flicker_on = on_screen(views_.flicker) || !side_on;
   const QString quality = QString::fromUtf8(project::QualityName(pair.quality));
   views_.flicker->setPairText(tr("Comparison %1 · pair %2 of %3 · %4")
                                   .arg(current()->id)
                                   .arg(cursor_->pair())
                                   .arg(pairCount())
                                   .arg(quality));
-  if (!settled(paths.a) || !settled(second) || !settled(paths.b) || !settled(paths.flow)) {
-    views_.flicker->view()->setMessage(tr("Loading…"));
-    return;  // ImageCache::ready comes back here
-  }
-  if (time_lapse_) {
-    QStringList lapse, labels;
-    timeLapseImages(paths, &lapse, &labels);
-    std::vector<QImage> images;
-    for (const QString& path : lapse) {
-      images.push_back(cache_->image(path));
-      if (!settled(path)) {
-        views_.flicker->view()->setMessage(tr("Loading…"));
-        return;
-      }
-    }
-    views_.flicker->view()->setImages(images, labels);
-    views_.flicker->view()->setMessage(QString());
-  }
-  QStringList problems;
-  for (const QString& path : {paths.a, second, paths.b, paths.flow})
-    if (!cache_->error(path).isEmpty()) problems << cache_->error(path);
-  if (paths.a.isEmpty())
-    problems << tr("frame %1 of the reference is not in the survey").arg(pair.a_seq);
-  if (!time_lapse_) {
-    views_.flicker->view()->setImages(
-        {a, second_image},
-        {paths.a_label, registered ? paths.b_label + tr(", registered") : paths.b_label});
-    views_.flicker->view()->setMessage(problems.join(QLatin1Char('\n')));
-  }
-  views_.side->setPair(a, b.isNull() ? second_image : b, flow, paths.a_label, paths.b_label);
-  views_.side->setMessage(problems.join(QLatin1Char('\n')));
-  const auto index_of = [](const std::vector<seq_t>& seqs, seq_t seq) {
-    const auto it = std::find(seqs.begin(), seqs.end(), seq);
-    return it == seqs.end() ? -1 : static_cast<int>(it - seqs.begin());
+  const auto settled = [&](std::initializer_list<QString> list) {
+    for (const QString& path : list)
+      if (!path.isEmpty() && !cache_->contains(path)) return false;
+    return true;
   };
-  views_.matrix->setCurrent(index_of(matrix_a_seqs_, pair.a_seq),
-                            index_of(matrix_b_seqs_, pair.b_seq));
+  const auto problems = [&](std::initializer_list<QString> list) {
+    QStringList found;
+    for (const QString& path : list)
+      if (!cache_->error(path).isEmpty()) found << cache_->error(path);
+    if (paths.a.isEmpty())
+      found << tr("frame %1 of the reference is not in the survey").arg(pair.a_seq);
+    return found.join(QLatin1Char('\n'));
+  };
+  bool waiting = false;
+  if (flicker_on && flicker_serial_ != serial_) {
+    if (!settled({paths.a, second})) {
+      views_.flicker->view()->setMessage(tr("Loading…"));
+      waiting = true;  // ImageCache::ready comes back here
+    } else if (time_lapse_) {
+      QStringList lapse, labels;
+      timeLapseImages(paths, &lapse, &labels);
+      std::vector<QImage> images;
+      for (const QString& path : lapse) images.push_back(cache_->image(path));
+      if (std::all_of(lapse.begin(), lapse.end(),
+                      [&](const QString& path) { return settled({path}); })) {
+        views_.flicker->view()->setImages(images, labels);
+        views_.flicker->view()->setMessage(QString());
+        flicker_serial_ = serial_;
+      } else {
+        views_.flicker->view()->setMessage(tr("Loading…"));
+        waiting = true;
+      }
+    } else {
+      views_.flicker->view()->setImages(
+          {cache_->image(paths.a), cache_->image(second)},
+          {paths.a_label, registered ? paths.b_label + tr(", registered") : paths.b_label});
+      views_.flicker->view()->setMessage(problems({paths.a, second}));
+      flicker_serial_ = serial_;
+    }
+  }
+  if (side_on && side_serial_ != serial_) {
+    if (!settled({paths.a, second, paths.b, paths.flow})) {
+      views_.side->setMessage(tr("Loading…"));
+      waiting = true;
+    } else {
+      const QImage b = cache_->image(paths.b);
+      views_.side->setPair(cache_->image(paths.a), b.isNull() ? cache_->image(second) : b,
+                           cache_->flow(paths.flow), paths.a_label, paths.b_label);
+      views_.side->setMessage(problems({paths.a, second, paths.b, paths.flow}));
+      side_serial_ = serial_;
+    }
+  }
+  markMatrixCurrent();
+  if (waiting) return;
   shown_ = true;
   emit pairShownChanged(true);
   prefetchAround();
@@ -250,8 +313,7 @@ void ComparisonController::present() {
 
 void ComparisonController::setTimeLapse(bool on) {
   time_lapse_ = on;
-  shown_ = false;
-  present();
+  invalidate();
 }
 
 void ComparisonController::timeLapseImages(const PairPaths& current, QStringList* paths,
@@ -331,18 +393,63 @@ void ComparisonController::setCostMatrix(const CostMatrix& matrix, std::vector<s
   matrix_a_seqs_ = std::move(a_seqs);
   matrix_b_seqs_ = std::move(b_seqs);
   views_.matrix->setMatrix(matrix, a_name, b_name);
+  markMatrixCurrent();
 }
 
 void ComparisonController::refreshMatrix() {
-  // The coarse alignment's matches over A's and B's frames; costs are known on the path.
-  CostMatrix m;
-  const project::ComparisonRecord* c = current();
   if (matrix_from_file_) return;  // the user's matrix.csv stays until another is opened
+  ++matrix_generation_;
   matrix_a_seqs_.clear();
   matrix_b_seqs_.clear();
-  if (c == nullptr) return views_.matrix->setMatrix(m, {}, {});
+  const project::ComparisonRecord* c = current();
+  if (c == nullptr) return views_.matrix->setMatrix(CostMatrix(), {}, {});
+  const QString a_name = QString::fromStdString(c->a), b_name = QString::fromStdString(c->b);
+  // The whole matrix that compare stored beside the alignment, read off the GUI thread.
+  const std::string dir = project_->CachePath(compare::AlignmentFilesDir(c->alignment));
+  if (c->alignment != 0 && FileExists(JoinPath(dir, compare::kAlignmentMatrixFile))) {
+    views_.matrix->setMatrix(CostMatrix(), a_name, b_name);
+    auto* watcher = new QFutureWatcher<CostMatrixFolder>(this);
+    const int generation = matrix_generation_;
+    connect(watcher, &QFutureWatcher<CostMatrixFolder>::finished, this,
+            [this, watcher, generation, a_name, b_name] {
+              watcher->deleteLater();
+              if (generation != matrix_generation_ || matrix_from_file_) return;  // moved on
+              QString why;
+              try {
+                CostMatrixFolder read = watcher->result();
+                matrix_a_seqs_ = std::move(read.a_seqs);
+                matrix_b_seqs_ = std::move(read.b_seqs);
+                views_.matrix->setMatrix(read.matrix, a_name, b_name);
+                markMatrixCurrent();
+                return;
+              } catch (const QUnhandledException& e) {  // the worker's rivage::Error, wrapped
+                why = tr("unreadable cost matrix");
+                try {
+                  if (e.exception()) std::rethrow_exception(e.exception());
+                } catch (const std::exception& inner) {
+                  why = QString::fromUtf8(inner.what());
+                }
+              } catch (const std::exception& e) {
+                why = QString::fromUtf8(e.what());
+              }
+              // Said (problems panel), not dropped; the panel shows the path instead.
+              emit matrixError(why);
+              showPathMatrix();
+            });
+    watcher->setFuture(QtConcurrent::run([dir] { return ReadCostMatrixFolder(dir); }));
+    return;
+  }
+  showPathMatrix();
+}
+
+void ComparisonController::showPathMatrix() {
+  // The coarse alignment's matches over A's and B's frames; costs are known on the path.
+  const project::ComparisonRecord* c = current();
+  CostMatrix m;
   const int a = surveyIndex(QString::fromStdString(c->a)),
             b = surveyIndex(QString::fromStdString(c->b));
+  matrix_a_seqs_.clear();
+  matrix_b_seqs_.clear();
   m.a_frames = static_cast<int>(model_->survey(a).frames.size());
   m.b_frames = static_cast<int>(model_->survey(b).frames.size());
   for (const Frame& f : model_->survey(a).frames) matrix_a_seqs_.push_back(f.seq);
@@ -360,6 +467,23 @@ void ComparisonController::refreshMatrix() {
     }
   }
   views_.matrix->setMatrix(m, QString::fromStdString(c->a), QString::fromStdString(c->b));
+  markMatrixCurrent();
+}
+
+void ComparisonController::markMatrixCurrent() {
+  if (current() == nullptr || cursor_->pair() < 0 || cursor_->pair() >= pairCount())
+    return views_.matrix->setCurrent(-1, -1);
+  // The row and column nearest to the pair's frames: a stored matrix samples A every few
+  // seconds, and the local search may have moved the pair off its row.
+  const auto nearest = [](const std::vector<seq_t>& seqs, seq_t seq) {
+    int best = -1;
+    for (int i = 0; i < static_cast<int>(seqs.size()); ++i)
+      if (best < 0 || std::llabs(seqs[i] - seq) < std::llabs(seqs[best] - seq)) best = i;
+    return best;
+  };
+  const project::PairRecord& pair = pairs_[cursor_->pair()];
+  views_.matrix->setCurrent(nearest(matrix_a_seqs_, pair.a_seq),
+                            nearest(matrix_b_seqs_, pair.b_seq));
 }
 
 }  // namespace rivage

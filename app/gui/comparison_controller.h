@@ -9,6 +9,8 @@
 #include "core/project/records.h"
 #include "widgets/plots/cost_matrix_view.h"
 
+class QWidget;
+
 namespace rivage {
 
 namespace project {
@@ -67,7 +69,8 @@ class ComparisonController : public QObject {
   // all the comparisons of the same reference that hold a pair of that frame (by date).
   void setTimeLapse(bool on);
   bool timeLapse() const { return time_lapse_; }
-  // The pair's images (and flow) are decoded and on screen.
+  // The pair's images (and flow) are decoded and on screen in the viewers shown (a hidden
+  // viewer is filled when it is shown: pairShown() is false again until it is).
   bool pairShown() const { return shown_; }
   ImageCache* cache() const { return cache_; }
   // Survey index in the model of a survey id, or -1.
@@ -81,17 +84,28 @@ class ComparisonController : public QObject {
  signals:
   // The current pair is on screen (for screenshots and tests).
   void pairShownChanged(bool shown);
+  // The comparison's stored cost matrix could not be read (the panel shows the path only).
+  void matrixError(const QString& error);
 
  private:
   struct PairPaths;
   PairPaths pathsOf(const project::PairRecord& pair) const;
+  // Shows the current pair anew (another pair, registered/original, time-lapse).
+  void invalidate();
+  // Fills the viewers on screen that do not show the current pair yet.
   void present();
+  bool eventFilter(QObject* watched, QEvent* event) override;
+  // Fills `viewer` (the flicker or side-by-side view) if it does not show the current pair.
+  void viewerShown(QWidget* viewer);
   void prefetchAround();
   // The registered images of the current reference frame in every comparison of its survey.
   void timeLapseImages(const PairPaths& current, QStringList* paths, QStringList* labels) const;
   void refreshTimeline();
   void refreshQuality();
   void refreshMatrix();
+  void showPathMatrix();
+  // Marks the current pair in the matrix panel.
+  void markMatrixCurrent();
   int frameOfSeq(int survey, seq_t seq) const;
 
   SurveyModel* model_;
@@ -104,12 +118,17 @@ class ComparisonController : public QObject {
   int current_ = -1;                        // index into comparisons_
   mutable std::map<int, std::map<seq_t, int>> frame_of_seq_;
   bool shown_ = false;
-  bool syncing_timeline_ = false;
+  // What the viewers show: serial_ counts invalidate()s, each viewer keeps the one it shows.
+  int serial_ = 0;
+  int flicker_serial_ = -1;
+  int side_serial_ = -1;
+  bool syncing_timeline_ = false;  // showPair() moving the timeline's picks itself
   bool time_lapse_ = false;
   // The matrix panel's rows and columns as frame seqs of the reference and the target.
   std::vector<seq_t> matrix_a_seqs_;
   std::vector<seq_t> matrix_b_seqs_;
-  bool matrix_from_file_ = false;  // showPair() moving the timeline's picks itself
+  bool matrix_from_file_ = false;  // a matrix.csv the user opened stays until another is
+  int matrix_generation_ = 0;      // a background read of an older comparison's is dropped
 };
 
 }  // namespace rivage

@@ -103,6 +103,8 @@ MainWindow::MainWindow(QWidget* parent)
       model_, cursor_, {flicker_, side_, matrix_, project_timeline_, quality_, map_}, this);
   connect(model_, &SurveyModel::surveysChanged, this,
           [this] { comparisons_->setProject(nullptr); });
+  connect(comparisons_, &ComparisonController::matrixError, problems_,
+          [this](const QString& error) { problems_->addItem(error); });
   // The jobs panel lists every task of the window's engine: opening, comparisons' steps.
   connect(jobs_, &JobsPanel::cancelRequested, tasks_, &TaskManager::cancel);
   connect(tasks_, &TaskManager::taskStatusChanged, this, &MainWindow::showJob);

@@ -8,8 +8,8 @@
 #include <thread>
 
 #include "app/gui/comparison_controller.h"
+#include "app/gui/cost_matrix_folder.h"
 #include "app/gui/main_window.h"
-#include "core/align/cost_matrix.h"
 #include "core/project/project.h"
 #include "core/survey/survey_loader.h"
 #include "core/survey/survey_set.h"
@@ -118,18 +118,11 @@ class OpenMatrixTask : public Task {
     return MainWindow::tr("Reading the cost matrix %1").arg(dir_);
   }
   void run(Feedback& feedback) override {
-    const std::string dir = dir_.toStdString();
-    const align::CostMatrix read = align::ReadCostMatrixCsv(JoinPath(dir, "matrix.csv"));
-    feedback.SetProgress(0.7);
-    const std::string path_csv = JoinPath(dir, "path.csv");
-    std::vector<align::PathCell> path;
-    if (FileExists(path_csv)) path = align::ReadPathCsv(path_csv, read);
-    matrix_.a_frames = static_cast<int>(read.rows());
-    matrix_.b_frames = static_cast<int>(read.cols());
-    matrix_.cost = read.values;
-    for (const align::PathCell& cell : path) matrix_.path.emplace_back(cell.i, cell.j);
-    a_seqs_ = read.a_seqs;
-    b_seqs_ = read.b_seqs;
+    CostMatrixFolder read = ReadCostMatrixFolder(dir_.toStdString());
+    feedback.SetProgress(1.0);
+    matrix_ = std::move(read.matrix);
+    a_seqs_ = std::move(read.a_seqs);
+    b_seqs_ = std::move(read.b_seqs);
   }
   void finished(bool ok, bool, const QString& error) override {
     done_(ok, error, matrix_, std::move(a_seqs_), std::move(b_seqs_));

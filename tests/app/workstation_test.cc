@@ -18,6 +18,8 @@
 #include "app/gui/main_window.h"
 #include "app/gui/shortcuts.h"
 #include "core/align/cost_matrix.h"
+#include "core/compare/pair_files.h"
+#include "core/engine/engine.h"
 #include "core/flow/flo_io.h"
 #include "core/project/project.h"
 #include "tests/support/qt_app.h"
@@ -113,6 +115,16 @@ class WorkstationTest : public ::testing::Test {
     return condition();
   }
 
+  // A left click (press and release in place) at a widget point.
+  static void Click(QWidget* widget, QPointF at) {
+    QMouseEvent press(QEvent::MouseButtonPress, at, widget->mapToGlobal(at), Qt::LeftButton,
+                      Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(widget, &press);
+    QMouseEvent release(QEvent::MouseButtonRelease, at, widget->mapToGlobal(at), Qt::LeftButton,
+                        Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(widget, &release);
+  }
+
   testing::TempDir dir_;
   std::string path_;
 };
@@ -200,8 +212,11 @@ TEST_F(WorkstationTest, ZoomLockAndTheCrosshairLinkedThroughTheFlow) {
   ComparisonController* comparisons = window.comparisons();
   ASSERT_EQ(comparisons->showComparison("140106", "140120", 0), QString());
   ASSERT_TRUE(WaitFor([&] { return comparisons->pairShown(); }));
+  // The side-by-side view, a tab behind the flicker, is filled only as it is shown.
+  EXPECT_TRUE(window.sideBySide()->a()->imageSize().isEmpty());
   window.showPanel("side");
-  QApplication::processEvents();
+  ASSERT_TRUE(WaitFor([&] { return comparisons->pairShown(); }));
+  EXPECT_EQ(window.sideBySide()->a()->imageSize(), QSize(704, 480));
 
   // Zoom in the flicker viewer: with zoom + pan locked (the default) both sides follow.
   FlickerView* flicker = window.flicker()->view();
@@ -252,12 +267,7 @@ TEST_F(WorkstationTest, TimelinePicksAndTheMapClickMovesTheCursor) {
   ASSERT_TRUE(WaitFor([&] { return map->framesRendered() > 0; }));
   const Frame& target = window.model()->survey(0).frames[300];
   const QPointF at = map->toWidget(target.x, target.y);
-  QMouseEvent press(QEvent::MouseButtonPress, at, map->mapToGlobal(at), Qt::LeftButton,
-                    Qt::LeftButton, Qt::NoModifier);
-  QApplication::sendEvent(map, &press);
-  QMouseEvent release(QEvent::MouseButtonRelease, at, map->mapToGlobal(at), Qt::LeftButton,
-                      Qt::NoButton, Qt::NoModifier);
-  QApplication::sendEvent(map, &release);
+  Click(map, at);
   ASSERT_GE(window.cursor()->frame(), 0);
   const Frame& picked =
       window.model()->survey(window.cursor()->survey()).frames[window.cursor()->frame()];
@@ -294,12 +304,7 @@ TEST_F(WorkstationTest, ShowsAnAlignmentsCostMatrixAndOpensTheClickedPair) {
   plot->replot();
   // Row 2 is frame 5785 of the reference: pair 2 of the view set.
   const QPointF at(plot->xAxis->coordToPixel(2), plot->yAxis->coordToPixel(2));
-  QMouseEvent press(QEvent::MouseButtonPress, at, plot->mapToGlobal(at), Qt::LeftButton,
-                    Qt::LeftButton, Qt::NoModifier);
-  QApplication::sendEvent(plot, &press);
-  QMouseEvent release(QEvent::MouseButtonRelease, at, plot->mapToGlobal(at), Qt::LeftButton,
-                      Qt::NoButton, Qt::NoModifier);
-  QApplication::sendEvent(plot, &release);
+  Click(plot, at);
   EXPECT_EQ(window.cursor()->pair(), 2);
   // A folder without matrix.csv is reported, not shown.
   opened = true;
@@ -307,6 +312,54 @@ TEST_F(WorkstationTest, ShowsAnAlignmentsCostMatrixAndOpensTheClickedPair) {
   ASSERT_TRUE(window.tasks()->waitForIdle(10000));
   EXPECT_FALSE(opened);
   EXPECT_TRUE(error.contains("matrix.csv")) << error.toStdString();
+}
+
+TEST_F(WorkstationTest, ShowsTheCostMatrixACompareStoredWithItsAlignment) {
+  {
+    // What compare stores: the alignment, and its matrix and path in the cache (4 x 3 frames).
+    project::Project p = project::Project::Open(path_);
+    project::AlignmentRecord record;
+    record.a = "140106";
+    record.b = "140120";
+    record.method = "gps";
+    record.options_key = "test";
+    align::CostMatrix m;
+    m.a_seqs = {5783, 5784, 5785, 5786};
+    m.b_seqs = {5784, 5785, 5786};
+    m.Resize(4, 3);
+    std::vector<align::PathCell> path;
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 3; ++j) m.at(i, j) = static_cast<float>(i + j);
+      path.push_back({i, std::min(i, 2)});
+      record.matches.push_back({m.a_seqs[i], m.b_seqs[std::min(i, 2)], 0.0});
+    }
+    const int64_t id = p.StoreAlignment(record);
+    compare::WriteAlignmentFiles(p.CachePath(compare::AlignmentFilesDir(id)), m, path);
+    project::ComparisonRecord c = *p.FindComparison(1);
+    c.alignment = id;
+    p.UpdateComparison(c);
+  }
+  MainWindow window;
+  Open(window);
+  ASSERT_EQ(window.comparisons()->showComparison("140106", "140120", 1), QString());
+  window.showPanel("matrix");
+  QCustomPlot* plot = window.costMatrix()->plot();
+  auto* map = qobject_cast<QCPColorMap*>(plot->plottable(0));
+  ASSERT_NE(map, nullptr);
+  // Read in the background: the whole matrix, not only the path.
+  ASSERT_TRUE(WaitFor([&] { return map->data()->keySize() == 4; }));
+  EXPECT_EQ(map->data()->valueSize(), 3);
+  EXPECT_DOUBLE_EQ(map->data()->cell(3, 1), 4.0);
+  // Pair 1 (a_seq 5784, b_seq 5785) is marked at row 1, column 1.
+  auto* current = qobject_cast<QCPGraph*>(plot->plottable(2));
+  ASSERT_EQ(current->data()->size(), 1);
+  EXPECT_EQ(current->data()->begin()->key, 1);
+  EXPECT_EQ(current->data()->begin()->value, 1);
+  plot->replot();
+  // Row 2 is frame 5785 of the reference: pair 2 of the view set.
+  const QPointF at(plot->xAxis->coordToPixel(2), plot->yAxis->coordToPixel(2));
+  Click(plot, at);
+  EXPECT_EQ(window.cursor()->pair(), 2);
 }
 
 TEST_F(WorkstationTest, StartsCancelsAndRestartsAComparisonWithoutBlocking) {
@@ -333,6 +386,20 @@ TEST_F(WorkstationTest, StartsCancelsAndRestartsAComparisonWithoutBlocking) {
     // The GUI keeps running while the engine works: its steps appear in the jobs panel.
     ASSERT_TRUE(
         WaitFor([&] { return window.jobs()->jobCount() > jobs_before || finished; }, 20000));
+    if (attempt == 0) {
+      // A step's progress shows in its row while it runs (a pair's registration reports its
+      // pyramid levels).
+      const auto moving = [&] {
+        for (const engine::TaskStatus& s : window.tasks()->statuses()) {
+          const JobRow* row = window.jobs()->job(s.id);
+          if (row != nullptr && row->state == JobRow::State::kRunning && row->progress > 0 &&
+              row->progress < 1)
+            return true;
+        }
+        return false;
+      };
+      EXPECT_TRUE(WaitFor(moving, 20000)) << "no running step with progress in the jobs panel";
+    }
     window.cancelComparison();
     ASSERT_TRUE(WaitFor([&] { return finished; }, 20000)) << "attempt " << attempt;
     EXPECT_TRUE(cancelled) << error.toStdString();

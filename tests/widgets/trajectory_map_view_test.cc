@@ -48,7 +48,8 @@ QImage RenderAndGrab(TrajectoryMapView& view) {
     view.update();
     QApplication::processEvents(QEventLoop::AllEvents, 50);
   }
-  return view.grabFramebuffer();
+  // grab(), not grabFramebuffer(): the cursor ray is a child widget over the VTK view.
+  return view.grab().toImage();
 }
 
 TEST(TrajectoryMapView, DrawsTheTrajectoryWhereItIs) {

@@ -17,6 +17,7 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 #include <QMouseEvent>
+#include <QPainter>
 
 #include <algorithm>
 #include <cmath>
@@ -97,12 +98,48 @@ struct TrajectoryMapView::Scene {
   std::vector<vtkSmartPointer<vtkActor>> trajectories;
   vtkSmartPointer<vtkActor> frustums;
   int frustum_count = 0;
-  vtkSmartPointer<vtkActor> cursor;
   vtkNew<vtkTextActor> legend;
 };
 
+// Paints the cursor's ray over the VTK view; transparent to the mouse.
+class TrajectoryMapView::CursorOverlay : public QWidget {
+ public:
+  explicit CursorOverlay(TrajectoryMapView* map) : QWidget(map), map_(map) {
+    setAttribute(Qt::WA_TransparentForMouseEvents);
+    setAttribute(Qt::WA_NoSystemBackground);
+    setAttribute(Qt::WA_TranslucentBackground);
+  }
+
+ protected:
+  void paintEvent(QPaintEvent*) override {
+    map_->overlay_camera_mtime_ = map_->renderer()->GetActiveCamera()->GetMTime();
+    QPointF from, to;
+    if (!map_->cursorRay(&from, &to)) return;
+    QPainter painter(this);
+    painter.setRenderHint(QPainter::Antialiasing);
+    const QPointF a = map_->toWidget(from.x(), from.y()), b = map_->toWidget(to.x(), to.y());
+    painter.setPen(QPen(QColor(0, 0, 0, 160), 4.0, Qt::SolidLine, Qt::RoundCap));
+    painter.drawLine(a, b);
+    painter.setPen(QPen(QColor(255, 255, 255), 2.0, Qt::SolidLine, Qt::RoundCap));
+    painter.drawLine(a, b);
+    painter.setBrush(QColor(255, 255, 255));
+    painter.drawEllipse(a, 3.0, 3.0);
+  }
+
+ private:
+  TrajectoryMapView* map_;
+};
+
 TrajectoryMapView::TrajectoryMapView(SurveyModel* model, TimeCursor* cursor, QWidget* parent)
-    : VtkOpenGLWidget(parent), model_(model), cursor_(cursor), scene_(std::make_unique<Scene>()) {
+    : VtkOpenGLWidget(parent),
+      model_(model),
+      cursor_(cursor),
+      scene_(std::make_unique<Scene>()),
+      overlay_(new CursorOverlay(this)) {
+  // The camera moved (zoom, pan, fit): the ray follows once the scene has been drawn.
+  connect(this, &VtkOpenGLWidget::frameRendered, this, [this] {
+    if (renderer()->GetActiveCamera()->GetMTime() != overlay_camera_mtime_) overlay_->update();
+  });
   renderer()->SetBackground(0.08, 0.11, 0.16);
   scene_->legend->GetTextProperty()->SetFontSize(14);
   scene_->legend->GetTextProperty()->SetColor(0.9, 0.9, 0.9);
@@ -120,6 +157,8 @@ void TrajectoryMapView::rebuild() {
   resetView();
   updateCursor();
 }
+
+void TrajectoryMapView::renderScene() { update(); }
 
 void TrajectoryMapView::rebuildScene() {
   for (auto& actor : scene_->trajectories) renderer()->RemoveActor(actor);
@@ -173,7 +212,7 @@ void TrajectoryMapView::setComparison(int reference, int target, const std::vect
   target_ = target;
   viewset_frames_ = frames;
   rebuildScene();  // keeps the user's view
-  updateCursor();
+  renderScene();
 }
 
 int TrajectoryMapView::frustumCount() const { return scene_->frustum_count; }
@@ -248,7 +287,7 @@ void TrajectoryMapView::resetView() {
   camera->SetParallelScale(half * 1.1);
   renderer()->ResetCameraClippingRange();
   user_moved_ = false;
-  update();
+  renderScene();
 }
 
 void TrajectoryMapView::mousePressEvent(QMouseEvent* event) {
@@ -332,23 +371,34 @@ void TrajectoryMapView::resizeGL(int w, int h) {
   if (!user_moved_) resetView();
 }
 
+void TrajectoryMapView::resizeEvent(QResizeEvent* event) {
+  VtkOpenGLWidget::resizeEvent(event);
+  overlay_->setGeometry(rect());
+}
+
+bool TrajectoryMapView::cursorRay(QPointF* from, QPointF* to) const {
+  if (!has_ray_) return false;
+  *from = ray_from_;
+  *to = ray_to_;
+  return true;
+}
+
 void TrajectoryMapView::updateCursor() {
-  if (scene_->cursor) renderer()->RemoveActor(scene_->cursor);
-  scene_->cursor = nullptr;
+  has_ray_ = false;
   const int s = cursor_->survey(), f = cursor_->frame();
   if (s >= 0 && s < model_->count() && f >= 0 &&
       f < static_cast<int>(model_->survey(s).frames.size())) {
     const Survey& survey = model_->survey(s);
     const Frame& frame = survey.frames[f];
-    const Eigen::Vector3d origin(frame.x, frame.y, 0.1);
     Eigen::Vector3d dir = survey.ViewDirection(frame);
     dir.z() = 0;
     if (dir.norm() > 1e-6) dir.normalize();
     // The viewing direction as a 15 m ray from the camera.
-    scene_->cursor = PolylineActor({origin, origin + 15.0 * dir}, QColor(255, 255, 255), 2.0f);
-    renderer()->AddActor(scene_->cursor);
+    has_ray_ = true;
+    ray_from_ = QPointF(frame.x, frame.y);
+    ray_to_ = QPointF(frame.x + 15.0 * dir.x(), frame.y + 15.0 * dir.y());
   }
-  update();
+  overlay_->update();  // the overlay only: the scene stays as rendered
 }
 
 }  // namespace rivage

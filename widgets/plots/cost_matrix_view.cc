@@ -4,6 +4,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "widgets/plots/lazy_replot.h"
 #include "widgets/plots/plot_export.h"
 
 namespace rivage {
@@ -71,7 +72,7 @@ void CostMatrixView::setMatrix(const CostMatrix& matrix, const QString& a_name,
   plot_->yAxis->setLabel(tr("Frame of %1 (target)").arg(b_name));
   plot_->xAxis->setRange(-0.5, std::max(1, a_frames_) - 0.5);
   plot_->yAxis->setRange(-0.5, std::max(1, b_frames_) - 0.5);
-  plot_->replot(QCustomPlot::rpQueuedReplot);
+  ReplotWhenShown(plot_);
 }
 
 void CostMatrixView::setCurrent(int a_frame, int b_frame) {
@@ -79,7 +80,7 @@ void CostMatrixView::setCurrent(int a_frame, int b_frame) {
     current_->data()->clear();
   else
     current_->setData({static_cast<double>(a_frame)}, {static_cast<double>(b_frame)});
-  plot_->replot(QCustomPlot::rpQueuedReplot);
+  ReplotWhenShown(plot_);
 }
 
 std::pair<int, int> CostMatrixView::cellAt(QPoint plot_point) const {

@@ -7,6 +7,7 @@
 #include "widgets/common/survey_model.h"
 #include "widgets/common/survey_palette.h"
 #include "widgets/common/time_cursor.h"
+#include "widgets/plots/lazy_replot.h"
 
 namespace rivage {
 
@@ -87,7 +88,7 @@ void SurveyPlot::updateCursor() {
   } else {
     cursor_line_->setVisible(false);
   }
-  plot_->replot(QCustomPlot::rpQueuedReplot);
+  ReplotWhenShown(plot_);
 }
 
 void SurveyPlot::onClick(double t) {

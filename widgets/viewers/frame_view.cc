@@ -1,16 +1,20 @@
 #include "widgets/viewers/frame_view.h"
 
-#include <QImageReader>
 #include <QPainter>
+#include <algorithm>
 
 #include "widgets/common/survey_model.h"
 #include "widgets/common/time_cursor.h"
+#include "widgets/viewers/image_cache.h"
 
 namespace rivage {
 
 FrameView::FrameView(SurveyModel* model, TimeCursor* cursor, QWidget* parent)
-    : QWidget(parent), model_(model), cursor_(cursor) {
+    : QWidget(parent), model_(model), cursor_(cursor), cache_(new ImageCache(64ll << 20, this)) {
   setMinimumSize(176, 120);
+  connect(cache_, &ImageCache::ready, this, [this](const QString& path) {
+    if (path == path_ && image_.isNull()) load();
+  });
   connect(cursor_, &TimeCursor::changed, this, &FrameView::load);
   connect(model_, &SurveyModel::surveysChanged, this, &FrameView::load);
   load();
@@ -28,6 +32,7 @@ void FrameView::load() {
   }
   stale_ = false;
   image_ = QImage();
+  path_.clear();
   const int s = cursor_->survey(), f = cursor_->frame();
   if (s < 0 || s >= model_->count() || f < 0 ||
       f >= static_cast<int>(model_->survey(s).frames.size())) {
@@ -39,12 +44,20 @@ void FrameView::load() {
     if (!frame.has_image()) {
       status_ = tr("Image missing: %1").arg(path);
     } else {
-      QImageReader reader(path);
-      image_ = reader.read();
-      status_ =
-          image_.isNull()
-              ? tr("Cannot read %1: %2").arg(path, reader.errorString())
-              : tr("Survey %1, image %2").arg(QString::fromStdString(survey.id)).arg(frame.seq);
+      path_ = path;
+      image_ = cache_->image(path);
+      if (!cache_->error(path).isEmpty())
+        status_ = cache_->error(path);
+      else if (image_.isNull())
+        status_ = tr("Loading %1…").arg(path);  // ImageCache::ready comes back here
+      else
+        status_ = tr("Survey %1, image %2").arg(QString::fromStdString(survey.id)).arg(frame.seq);
+      // Stepping forward finds the next frames decoded.
+      QStringList ahead;
+      for (int k = f + 1; k < std::min<int>(f + 3, survey.frames.size()); ++k)
+        if (survey.frames[k].has_image())
+          ahead << QString::fromStdString(survey.ImagePath(survey.frames[k]));
+      cache_->prefetch(ahead);
     }
   }
   update();

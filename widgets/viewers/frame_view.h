@@ -5,10 +5,12 @@
 
 namespace rivage {
 
+class ImageCache;
 class SurveyModel;
 class TimeCursor;
 
-// Shows the current frame's image (loaded on demand, one at a time), or says why it cannot.
+// Shows the current frame's image, or says why it cannot. Images are decoded on the cache's
+// worker threads (never on the GUI thread), the next frames ahead, and only while shown.
 class FrameView : public QWidget {
   Q_OBJECT
 
@@ -28,6 +30,8 @@ class FrameView : public QWidget {
  private:
   SurveyModel* model_;
   TimeCursor* cursor_;
+  ImageCache* cache_;
+  QString path_;  // the image shown or awaited
   QImage image_;
   QString status_;
   bool stale_ = false;  // the cursor moved while hidden
