@@ -29,9 +29,10 @@ rivage_add_benchmark(viewset_bench SOURCES viewset_bench.cc LINK rivage_cover)
 if(RIVAGE_BUILD_GUI)
   rivage_add_executable(workstation_bench SOURCES workstation_bench.cc LINK rivage_gui)
   set_target_properties(workstation_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+  # The stored comparisons of a simulated project against the truth (docs/compare.md).
+  # --plot draws with the workstation's quality plot (Qt, offscreen).
+  rivage_add_executable(compare_truth
+    SOURCES compare_truth.cc
+    LINK rivage_compare rivage_project rivage_sim rivage_widgets Qt6::Widgets)
+  set_target_properties(compare_truth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endif()
-# The stored comparisons of a simulated project against the truth (docs/compare.md).
-rivage_add_executable(compare_truth
-  SOURCES compare_truth.cc
-  LINK rivage_compare rivage_project rivage_sim)
-set_target_properties(compare_truth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
