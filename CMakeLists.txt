@@ -17,6 +17,13 @@ option(RIVAGE_BUILD_TESTS "Build the test suite" ON)
 option(RIVAGE_BUILD_BENCH "Build the benchmarks" ON)
 option(RIVAGE_BUILD_GUI "Build the workstation (Qt6 + VTK)" ON)
 option(RIVAGE_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+# x86 SIMD builds (-mavx2, -mavx512*, target_clones) only on x86-64; portable code elsewhere.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|x64)$")
+  set(RIVAGE_X86_64 TRUE)
+else()
+  set(RIVAGE_X86_64 FALSE)
+endif()
+option(RIVAGE_PORTABLE_KERNELS "Build the portable SIMD kernels only, as off x86-64" OFF)
 option(RIVAGE_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 # A comma-separated list passed to -fsanitize=, e.g. address,undefined (scripts/ci-extra.sh).
 set(RIVAGE_SANITIZE "" CACHE STRING "Sanitizers to build everything with (e.g. address,undefined)")

@@ -13,6 +13,7 @@
 #include "core/util/error.h"
 #include "core/util/file.h"
 #include "core/util/image_io.h"
+#include "core/util/simd.h"
 
 namespace rivage::align {
 namespace {
@@ -128,9 +129,8 @@ class CnnScorer : public SceneScorer {
 }  // namespace
 
 // Hamming distances of 256-bit descriptors; popcnt where the CPU has it.
-__attribute__((target_clones("popcnt", "default"))) int CountCrossCheckedMatches(const cv::Mat& a,
-                                                                                 const cv::Mat& b,
-                                                                                 int max_distance) {
+RIVAGE_CLONES_POPCNT int CountCrossCheckedMatches(const cv::Mat& a, const cv::Mat& b,
+                                                  int max_distance) {
   if (a.empty() || b.empty()) return 0;
   RIVAGE_CHECK(a.cols == 32 && b.cols == 32 && a.type() == CV_8U && b.type() == CV_8U,
                "ORB descriptors must be 32-byte rows");

@@ -1,12 +1,13 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 // The inner loops of the dual-layer BP solver (dual_layer_bp.cc), on label planes: every
 // buffer holds n planes of `plane` floats, label l of pixel p at [l * plane + p], so SIMD
-// lanes run over neighbouring pixels. Each kernel exists three times, compiled for SSE2
-// (every x86-64), AVX2 and AVX-512 (chosen at run time); all perform the same float
-// operations in the same order per pixel, so they give bit-identical messages and labels.
+// lanes run over neighbouring pixels. Each kernel is compiled portably (generic vectors, any
+// processor) and on x86-64 for SSE2, AVX2 and AVX-512 (chosen at run time); all perform the same
+// float operations in the same order per pixel, so they give bit-identical messages and labels.
 namespace rivage::flow::bp_kernels {
 
 // The data term D (n·n planes, D(l_u, l_v) at plane l_v·n + l_u): weight_p · min(cost, cap).
@@ -114,14 +115,19 @@ struct Kernels {
   void (*describe_row)(const DescribeArgs&);
 };
 
+// Generic vectors only: every processor (bp_kernels_portable.cc).
+const Kernels& PortableKernels();
+// x86-64 only (CMake compiles them there alone): call them through RunnableKernels().
 const Kernels& Sse2Kernels();
 const Kernels& Avx2Kernels();
 const Kernels& Avx512Kernels();
-// Whether this CPU can run Avx2Kernels() / Avx512Kernels().
+// Whether this build and CPU can run Avx2Kernels() / Avx512Kernels() (false off x86-64).
 bool HasAvx2();
 bool HasAvx512();
-// The widest the CPU runs (AVX-512, AVX2, else SSE2); RIVAGE_FLOW_KERNELS=sse2|avx2 caps it
-// (to compare or time them).
+// Every build this processor runs, portable first (then SSE2, AVX2, AVX-512 on x86-64).
+std::vector<const Kernels*> RunnableKernels();
+// The widest the CPU runs (AVX-512, AVX2, SSE2, else portable);
+// RIVAGE_FLOW_KERNELS=portable|sse2|avx2 caps it (to compare or time them).
 const Kernels& BestKernels();
 
 }  // namespace rivage::flow::bp_kernels

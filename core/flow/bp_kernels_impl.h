@@ -1,8 +1,9 @@
 // The BP kernels of bp_kernels.h, written once on GCC vector types and compiled per
 // instruction set: included by bp_kernels_<isa>.cc inside its own namespace, with
-// RIVAGE_BP_LANES (4 or 8) defined. No inline function or template of the standard library
-// is used here: the linker keeps one copy of each such function for the whole program, and
-// the AVX2 copy must never run on a CPU without AVX2.
+// RIVAGE_BP_LANES (4, 8 or 16) defined, and RIVAGE_BP_PORTABLE where no x86 intrinsic may be
+// used (the portable build: GCC's generic vectors only, for any processor). No inline function or
+// template of the standard library is used here: the linker keeps one copy of each such function
+// for the whole program, and the AVX2 copy must never run on a CPU without AVX2.
 //
 // Every lane performs the float operations of the scalar definitions (dual_layer_bp.h) in
 // the same order, so both builds give the same bits.
@@ -282,7 +283,14 @@ void SweepT(const bp_kernels::SweepArgs& a, int x0, int x1) {
 
 // SAD of 128-byte descriptors: a's bytes stay in registers for the whole row.
 void DistancesEntry(const bp_kernels::DistanceArgs& args) {
-#if RIVAGE_BP_LANES >= 8
+#if defined(RIVAGE_BP_PORTABLE)
+  for (int k = 0; k < args.count; ++k) {
+    const unsigned char* b = args.b + k * 128;
+    int sum = 0;
+    for (int i = 0; i < 128; ++i) sum += args.a[i] > b[i] ? args.a[i] - b[i] : b[i] - args.a[i];
+    args.out[k * args.out_stride] = static_cast<unsigned short>(sum);
+  }
+#elif RIVAGE_BP_LANES >= 8
   __m256i a[4];
   for (int i = 0; i < 4; ++i)
     a[i] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(args.a) + i);
@@ -310,7 +318,7 @@ void DistancesEntry(const bp_kernels::DistanceArgs& args) {
 }
 
 // One tile in registers (AVX2 and AVX-512: 8 × 8 with unpacks, shuffles and lane swaps;
-// SSE2: 4 × 4), the edges element by element.
+// SSE2: 4 × 4; portable: element by element), the edges element by element.
 void TransposeEntry(const float* src, int w, int h, size_t ss, float* dst, size_t ds) {
   constexpr int kTile = RIVAGE_BP_LANES >= 8 ? 8 : 4;
   int y = 0;
@@ -319,7 +327,11 @@ void TransposeEntry(const float* src, int w, int h, size_t ss, float* dst, size_
     for (; x + kTile <= w; x += kTile) {
       const float* s = src + y * ss + x;
       float* d = dst + x * ds + y;
-#if RIVAGE_BP_LANES >= 8
+#if defined(RIVAGE_BP_PORTABLE)
+      for (int i = 0; i < kTile; ++i) {
+        for (int j = 0; j < kTile; ++j) d[j * ds + i] = s[i * ss + j];
+      }
+#elif RIVAGE_BP_LANES >= 8
       __m256 r[8], t[8], u[8];
       for (int i = 0; i < 8; ++i) r[i] = _mm256_loadu_ps(s + i * ss);
       for (int i = 0; i < 8; i += 2) {

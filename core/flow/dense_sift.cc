@@ -10,6 +10,7 @@
 #include "core/flow/bp_kernels.h"
 #include "core/flow/parallel.h"
 #include "core/util/error.h"
+#include "core/util/simd.h"
 
 namespace rivage::flow {
 namespace {
@@ -225,9 +226,8 @@ namespace {
 // the horizontal taps around 2x, each tap sum in one register. Cloned for AVX2 (8 floats per
 // vector instead of 4): the same multiplies and adds per element, in the same order, no FMA,
 // so the same bytes on every CPU.
-__attribute__((target_clones("avx2", "default"))) void DownsampleRow(const SiftImage& in,
-                                                                     const float* k, int y,
-                                                                     float* col, SiftImage* out) {
+RIVAGE_CLONES_AVX2 void DownsampleRow(const SiftImage& in, const float* k, int y, float* col,
+                                      SiftImage* out) {
   constexpr int kD = SiftImage::kDims;
   const size_t values = static_cast<size_t>(in.width) * kD;
   const uint8_t* src[5];

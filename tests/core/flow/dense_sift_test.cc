@@ -133,10 +133,7 @@ TEST(DenseSift, DescriptorKernelsMatchTheScalarDefinition) {
       expected[x * 128 + k] = static_cast<uint8_t>(std::min(255.0f, d[k] * out_scale + 0.5f));
     }
   }
-  std::vector<const flow::bp_kernels::Kernels*> kernels = {&flow::bp_kernels::Sse2Kernels()};
-  if (flow::bp_kernels::HasAvx2()) kernels.push_back(&flow::bp_kernels::Avx2Kernels());
-  if (flow::bp_kernels::HasAvx512()) kernels.push_back(&flow::bp_kernels::Avx512Kernels());
-  for (const flow::bp_kernels::Kernels* k : kernels) {
+  for (const flow::bp_kernels::Kernels* k : flow::bp_kernels::RunnableKernels()) {
     std::vector<uint8_t> out(expected.size(), 7);
     args.out = out.data();
     k->describe_row(args);

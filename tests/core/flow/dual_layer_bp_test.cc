@@ -211,7 +211,8 @@ TEST(DualLayerBp, WorkspaceReuseGivesTheSameResult) {
   EXPECT_DOUBLE_EQ(b1.energy, b2.energy);
 }
 
-// The SSE2, AVX2 and AVX-512 kernels, on one thread or two, must give the same bits: windows that
+// The portable, SSE2, AVX2 and AVX-512 kernels (those this CPU runs), on one thread or two,
+// must give the same bits: windows that
 // move per pixel (shifted distance transforms), rows that are not a multiple of the lanes, label
 // counts with a compiled kernel (7) and without one (15), plain and weighted, capped data.
 TEST(DualLayerBp, InstructionSetsAndThreadsAgreeBitForBit) {
@@ -238,18 +239,15 @@ TEST(DualLayerBp, InstructionSetsAndThreadsAgreeBitForBit) {
       pb.data_weight = weight.data();
       pb.data_cap = 33.5f;
     }
-    pb.kernels = &flow::bp_kernels::Sse2Kernels();
+    pb.kernels = &flow::bp_kernels::PortableKernels();
     const flow::BpSolution reference = flow::SolveDualLayerBp(pb);
     EXPECT_LT(reference.energy, WinnerTakeAll(pb));
     std::vector<std::pair<const flow::bp_kernels::Kernels*, int>> runs = {
-        {&flow::bp_kernels::Sse2Kernels(), 2}};
-    if (flow::bp_kernels::HasAvx2()) {
-      runs.push_back({&flow::bp_kernels::Avx2Kernels(), 1});
-      runs.push_back({&flow::bp_kernels::Avx2Kernels(), 2});
-    }
-    if (flow::bp_kernels::HasAvx512()) {
-      runs.push_back({&flow::bp_kernels::Avx512Kernels(), 1});
-      runs.push_back({&flow::bp_kernels::Avx512Kernels(), 2});
+        {&flow::bp_kernels::PortableKernels(), 2}};
+    for (const flow::bp_kernels::Kernels* k : flow::bp_kernels::RunnableKernels()) {
+      if (k == &flow::bp_kernels::PortableKernels()) continue;
+      runs.push_back({k, 1});
+      runs.push_back({k, 2});
     }
     for (const auto& [kernels, threads] : runs) {
       pb.kernels = kernels;
@@ -260,6 +258,33 @@ TEST(DualLayerBp, InstructionSetsAndThreadsAgreeBitForBit) {
       EXPECT_EQ(sol.energy_per_iteration, reference.energy_per_iteration) << kernels->name;
     }
   }
+}
+
+// Every build's descriptor SADs and block transposes equal the plain loops, including rows
+// and blocks that are not a multiple of the lanes (the portable build has no intrinsic).
+TEST(DualLayerBp, DistancesAndTransposesOfEveryBuildMatchPlainLoops) {
+  std::mt19937 rng(5);
+  std::vector<unsigned char> a(128), b(128 * 37);
+  for (auto& x : a) x = static_cast<unsigned char>(rng() % 256);
+  for (auto& x : b) x = static_cast<unsigned char>(rng() % 256);
+  std::vector<unsigned short> expected(37);
+  for (int k = 0; k < 37; ++k) {
+    for (int i = 0; i < 128; ++i) expected[k] += std::abs(a[i] - b[k * 128 + i]);
+  }
+  const int w = 29, h = 19;
+  std::vector<float> src(w * h);
+  for (auto& x : src) x = static_cast<float>(rng() % 1000) / 7.0f;
+  for (const flow::bp_kernels::Kernels* k : flow::bp_kernels::RunnableKernels()) {
+    std::vector<unsigned short> out(37 * 2, 9);
+    k->distances({a.data(), b.data(), 37, out.data(), 2});
+    for (int i = 0; i < 37; ++i) EXPECT_EQ(out[i * 2], expected[i]) << k->name << " " << i;
+    std::vector<float> dst(w * h, -1);
+    k->transpose(src.data(), w, h, w, dst.data(), h);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) ASSERT_EQ(dst[x * h + y], src[y * w + x]) << k->name;
+    }
+  }
+  EXPECT_STREQ(flow::bp_kernels::RunnableKernels().front()->name, "portable");
 }
 
 // With no iteration the labels are each pixel's own best: argmin of D + η(|u| + |v|).

@@ -1,0 +1,11 @@
+#pragma once
+
+// Function multi-versioning (one copy per instruction set, picked at load time) exists for
+// x86-64 only; elsewhere these expand to nothing and the plain code is compiled once.
+#if defined(__x86_64__)
+#define RIVAGE_CLONES_AVX2 __attribute__((target_clones("avx2", "default")))
+#define RIVAGE_CLONES_POPCNT __attribute__((target_clones("popcnt", "default")))
+#else
+#define RIVAGE_CLONES_AVX2
+#define RIVAGE_CLONES_POPCNT
+#endif
