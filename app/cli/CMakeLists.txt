@@ -15,7 +15,7 @@ rivage_add_library(rivage_cli_align
   PRIVATE_LINK rivage_slam_map rivage_image_io)
 
 # rivage-cli links no Ceres and no OpenCV video module: `slam` runs rivage-cli-slam (main.cc),
-# and register --bench opens OpenCV's flows with dlopen, so every start stays light.
+# and register --bench reaches OpenCV's flows through a plugin, so every start stays light.
 rivage_add_executable(rivage-cli
   SOURCES
     main.cc
@@ -33,7 +33,16 @@ rivage_add_executable(rivage-cli
     export_command.cc
   LINK rivage_cli_lib rivage_cli_align rivage_project_export rivage_survey rivage_sim rivage_flow
        rivage_cover rivage_project rivage_compare rivage_engine
-       rivage_image_io ${CMAKE_DL_LIBS})
+       rivage_image_io)
+
+# OpenCV's DIS, Farneback and DeepFlow for register --bench (opencv_flows.h), opened on use.
+add_library(rivage_opencv_flows MODULE opencv_flows_plugin.cc)
+target_include_directories(rivage_opencv_flows PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(rivage_opencv_flows PRIVATE ${RIVAGE_WARNINGS})
+target_link_libraries(rivage_opencv_flows PRIVATE opencv_video opencv_optflow opencv_core)
+set_target_properties(rivage_opencv_flows PROPERTIES LIBRARY_OUTPUT_DIRECTORY
+                      ${PROJECT_BINARY_DIR}/bin PREFIX "lib")
+add_dependencies(rivage-cli rivage_opencv_flows)
 
 rivage_add_executable(rivage-cli-slam
   SOURCES

@@ -7,15 +7,12 @@
 #include <string>
 #include <vector>
 
-#include <dlfcn.h>
-
-#include <opencv2/core/version.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/video/tracking.hpp>
 
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
 #include "app/cli/interrupt.h"
+#include "app/cli/opencv_flows.h"
 #include "app/cli/progress_bar.h"
 #include "core/flow/flicker_gif.h"
 #include "core/flow/flo_io.h"
@@ -28,6 +25,7 @@
 #include "core/util/file.h"
 #include "core/util/image_io.h"
 #include "core/util/json_writer.h"
+#include "core/util/plugin.h"
 #include "core/util/text.h"
 #include "core/util/timer.h"
 
@@ -48,40 +46,6 @@ void ParseSize(const std::string& text, int* w, int* h) {
   }
   *w = static_cast<int>(*pw);
   *h = static_cast<int>(*ph);
-}
-
-// OpenCV's own dense flows for --bench, loaded only then: linking their modules would put
-// them and their dependencies (opencv_optflow: imgcodecs and GDAL; opencv_video: dnn,
-// protobuf, ...) into every rivage-cli start-up. Null when the library is not installed.
-void* OpenCvSymbol(const char* module, const char* symbol) {
-  const std::string lib = std::string("libopencv_") + module + ".so." +
-                          std::to_string(CV_VERSION_MAJOR * 100 + CV_VERSION_MINOR);
-  // The handle stays open for the process's lifetime.
-  void* handle = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
-  return handle != nullptr ? dlsym(handle, symbol) : nullptr;
-}
-
-// cv::optflow::createOptFlow_DeepFlow()
-cv::Ptr<cv::DenseOpticalFlow> LoadDeepFlow() {
-  using Create = cv::Ptr<cv::DenseOpticalFlow> (*)();
-  void* f = OpenCvSymbol("optflow", "_ZN2cv7optflow22createOptFlow_DeepFlowEv");
-  return f != nullptr ? reinterpret_cast<Create>(f)() : nullptr;
-}
-
-// cv::DISOpticalFlow::create(preset)
-cv::Ptr<cv::DISOpticalFlow> LoadDis(int preset) {
-  using Create = cv::Ptr<cv::DISOpticalFlow> (*)(int);
-  void* f = OpenCvSymbol("video", "_ZN2cv14DISOpticalFlow6createEi");
-  return f != nullptr ? reinterpret_cast<Create>(f)(preset) : nullptr;
-}
-
-// cv::calcOpticalFlowFarneback
-using FarnebackFn = void (*)(cv::InputArray, cv::InputArray, cv::InputOutputArray, double, int, int,
-                             int, int, double, int);
-FarnebackFn LoadFarneback() {
-  return reinterpret_cast<FarnebackFn>(OpenCvSymbol(
-      "video",
-      "_ZN2cv24calcOpticalFlowFarnebackERKNS_11_InputArrayES2_RKNS_17_InputOutputArrayEdiiiidi"));
 }
 
 struct BenchRow {
@@ -250,30 +214,26 @@ int RunRegister(int argc, char** argv) {
     cv::Mat ga, gb;
     cv::cvtColor(a, ga, cv::COLOR_BGR2GRAY);
     cv::cvtColor(b, gb, cv::COLOR_BGR2GRAY);
-    // OpenCV's flows, each run from a fresh output (DIS refines a flow it is given instead of
-    // starting from zero); a row is left out, with a note, when its library is missing.
-    auto add_opencv_row = [&](const char* method, const char* library, bool available,
-                              auto&& calc) {
-      if (!available) {
-        std::fprintf(stderr, "note: OpenCV's %s not found; row left out\n", library);
-        return;
-      }
+    // OpenCV's flows (a plugin, opencv_flows.h), each run from a fresh output (DIS refines a
+    // flow it is given instead of starting from zero); left out, with a note, when the plugin
+    // is missing.
+    std::string tried;
+    const auto opencv_flow = reinterpret_cast<OpenCvFlowFn>(
+        OpenPluginSymbol(kOpenCvFlowsPlugin, "RivageOpenCvFlow", &tried));
+    if (opencv_flow == nullptr) {
+      std::fprintf(stderr, "note: %s not found (looked for %s); OpenCV's rows left out\n",
+                   kOpenCvFlowsPlugin, tried.c_str());
+    }
+    for (const char* method : kOpenCvFlows) {
+      if (opencv_flow == nullptr) break;
       cv::Mat flow;
+      std::string error;
       const double seconds = MedianSeconds(runs, [&] {
         flow = cv::Mat();
-        calc(flow);
+        if (!opencv_flow(method, &ga, &gb, &flow, &error)) throw Error(error);
       });
       add_row(method, seconds, flow);
-    };
-    const cv::Ptr<cv::DISOpticalFlow> dis = LoadDis(cv::DISOpticalFlow::PRESET_MEDIUM);
-    add_opencv_row("opencv-dis-medium", "video module (DIS)", dis != nullptr,
-                   [&](cv::Mat& flow) { dis->calc(ga, gb, flow); });
-    const FarnebackFn farneback = LoadFarneback();
-    add_opencv_row("opencv-farneback", "video module (Farneback)", farneback != nullptr,
-                   [&](cv::Mat& flow) { farneback(ga, gb, flow, 0.5, 5, 15, 5, 7, 1.5, 0); });
-    const cv::Ptr<cv::DenseOpticalFlow> deep = LoadDeepFlow();
-    add_opencv_row("opencv-deepflow", "optflow (DeepFlow)", deep != nullptr,
-                   [&](cv::Mat& flow) { deep->calc(ga, gb, flow); });
+    }
     std::printf("pair %s / %s at %dx%d, %d run(s) each (median)\n", path_a.c_str(), path_b.c_str(),
                 a.cols, a.rows, runs);
     std::printf("%-26s %10s %14s %10s %10s %10s\n", "method", "time_s", "siftflow_E", "med_EPE",

@@ -14,7 +14,7 @@ rivage_add_library(rivage_align
     sequence_path.cc
   PUBLIC_LINK rivage_survey rivage_util opencv_core
   PRIVATE_LINK rivage_geometry rivage_slam_map rivage_flow rivage_image_io opencv_imgproc
-               opencv_features2d ${CMAKE_DL_LIBS})
+               opencv_features2d)
 
 # The cnn method's network (OpenCV DNN, with protobuf) as a plugin that rivage_align loads on
 # first use (cnn_network.h): linked into rivage-cli, DNN cost every start ~12 ms of CPU.

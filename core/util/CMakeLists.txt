@@ -5,10 +5,12 @@ rivage_add_library(rivage_util
     feedback.cc
     file.cc
     json_writer.cc
+    plugin.cc
     staged_dir.cc
     text.cc
     text_file.cc
-  PUBLIC_LINK Threads::Threads)
+  PUBLIC_LINK Threads::Threads
+  PRIVATE_LINK ${CMAKE_DL_LIBS})
 
 # JPEG/PNG input and output without OpenCV's imgcodecs (see image_io.h).
 rivage_add_library(rivage_image_io

@@ -12,6 +12,10 @@ if(RIVAGE_BUILD_GUI)
   add_dependencies(cli_test rivage)  # rivage --help without a display
 endif()
 
+rivage_add_test(cli_startup_test
+  SOURCES cli_startup_test.cc)
+add_dependencies(cli_startup_test rivage-cli)
+
 rivage_add_test(cli_align_test
   SOURCES cli_align_test.cc
   LINK rivage_align rivage_sim
