@@ -91,6 +91,8 @@ struct Hit {
   Eigen::Vector3d local = Eigen::Vector3d::Zero();  // boxes: hit point in box coordinates
 };
 
+// Built in world.cc (shores, paths, terrain), world_authoring.cc (vegetation, structures),
+// world_changes.cc (the recorded changes); rays go through world_grid.cc and world_intersect.cc.
 class World {
  public:
   static constexpr int kNumChanges = 6;
@@ -152,7 +154,7 @@ class World {
   void BuildGrid();
   int Add(const Primitive& p);
   void AddTree(const Eigen::Vector3d& base, int kind, double height, uint64_t seed, long appear,
-               long vanish, std::vector<int>* ids = nullptr);
+               long vanish);
   Loop MakeLoop(const ShoreCurve& curve, bool main) const;
   bool IntersectPrimitive(int index, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                           double t_min, double t_max, const Appearance& app, Hit* hit) const;
