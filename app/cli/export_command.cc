@@ -19,6 +19,7 @@ int RunExport(int argc, char** argv) {
       "flicker GIF), map.png and report.html (one self-contained page).");
   args.AddPositional("P.rivage", "the project file");
   args.AddOption("out", "DIR", "output folder");
+  args.AddFlag("force", "replace DIR even if it holds files export did not write (deleted)");
   args.AddFlag("quiet", "no progress bar");
   if (const int code = HandleParse(args, argc, argv); code >= 0) return code;
   if (!args.Has("out")) {
@@ -32,7 +33,8 @@ int RunExport(int argc, char** argv) {
   Feedback feedback([&](double f, const std::string& m) {
     if (!quiet) bar.Update(f, m);
   });
-  const exports::ExportSummary s = exports::ExportProject(project, args.Get("out"), &feedback);
+  const exports::ExportSummary s =
+      exports::ExportProject(project, args.Get("out"), &feedback, args.Flag("force"));
   if (!quiet) bar.Finish();
   std::fprintf(stderr,
                "export: %d comparisons, %d pairs, %d labels, %d annotations; %d files in %s\n",

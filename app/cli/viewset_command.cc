@@ -10,9 +10,9 @@
 #include "core/cover/view_set_io.h"
 #include "core/slam/slam_result_reader.h"
 #include "core/survey/survey_loader.h"
+#include "core/util/atomic_output.h"
 #include "core/util/error.h"
 #include "core/util/file.h"
-#include "core/util/staged_dir.h"
 #include "core/util/text.h"
 
 namespace rivage::cli {
@@ -37,7 +37,10 @@ int RunViewSet(int argc, char** argv) {
   args.AddPositional("B", "the other survey folder");
   args.AddOption("alignment", "DIR",
                  "folder holding alignment.csv (rivage-cli align), or the file");
-  args.AddOption("out", "DIR2", "output folder (replaced as a whole)");
+  args.AddOption("out", "DIR2",
+                 "output folder: created whole at the end, or replaced whole if an earlier "
+                 "viewset made it");
+  args.AddFlag("force", "replace DIR2 even if it holds other files (they are deleted)");
   const cover::ViewSetOptions defaults;
   const auto num = [](double v) { return StringPrintf("%g", v); };
   args.AddOption("distance", "M", "d: the boat's distance to the shore, metres",
@@ -84,7 +87,7 @@ int RunViewSet(int argc, char** argv) {
   ProgressBar bar("viewset");
   Feedback feedback([&bar](double f, const std::string& m) { bar.Update(f, m); });
   const InterruptGuard interrupt(&feedback);  // Ctrl-C: exit 4, the staging folder removed
-  StagedDirectory out(args.Get("out"));
+  OutputFolder out(args.Get("out"), "viewset", args.Flag("force"));
   const cover::ViewSet vs =
       cover::SelectViewSet(a, slam_a.get(), b, slam_b.get(), alignment, options, &feedback);
   bar.Finish();

@@ -1,10 +1,5 @@
 #include "core/compare/pair_files.h"
 
-#include <unistd.h>
-
-#include <filesystem>
-#include <system_error>
-
 #include "core/flow/flo_io.h"
 #include "core/util/atomic_output.h"
 #include "core/util/error.h"
@@ -15,24 +10,14 @@
 namespace rivage::compare {
 
 void WritePairFiles(const std::string& dir, const RegisteredPair& pair) {
-  namespace fs = std::filesystem;
-  const fs::path target(dir);
-  const fs::path tmp = target.string() + ".tmp" + std::to_string(getpid());
-  std::error_code ec;
-  fs::remove_all(tmp, ec);
-  CreateDirectories(tmp.string());
-  rivage::flow::WriteFlo((tmp / kPairFlowFile).string(), pair.flow);
-  WriteImage((tmp / kPairWarpedFile).string(), pair.warped);
+  // Always replaced: the folder is the cache of a pair being (re)stored, never user data.
+  OutputFolder folder(dir, "compare", /*replace=*/true);
+  rivage::flow::WriteFlo(folder.File(kPairFlowFile), pair.flow);
+  WriteImage(folder.File(kPairWarpedFile), pair.warped);
   if (!pair.consistency_map.empty())
-    WriteImage((tmp / kPairConsistencyFile).string(), pair.consistency_map);
-  if (!pair.mask.empty()) WriteImage((tmp / kPairMaskFile).string(), pair.mask);
-  // rename() cannot replace a non-empty folder: an earlier attempt's goes first.
-  fs::remove_all(target, ec);
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove_all(tmp, ec);
-    throw Error(dir + ": cannot store the pair's files: " + ec.message());
-  }
+    WriteImage(folder.File(kPairConsistencyFile), pair.consistency_map);
+  if (!pair.mask.empty()) WriteImage(folder.File(kPairMaskFile), pair.mask);
+  folder.Commit();
 }
 
 std::string AlignmentFilesDir(int64_t alignment) {

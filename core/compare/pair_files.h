@@ -12,8 +12,8 @@ namespace rivage::compare {
 // The bulky results of one registered pair, in a folder of the project's cache: flow.flo
 // (Middlebury, A's pixels -> B), warped.png (B's frame warped onto A's), consistency.png
 // (255 = forward-backward consistent) and, when there was one, mask.png (the shore mask).
-// The folder appears whole or not at all: the files go to a temporary sibling folder that is
-// then renamed (a folder left by an earlier attempt is replaced).
+// The folder appears whole or not at all, synced before the pair's row is committed: an
+// OutputFolder of "compare" (a folder left by an earlier attempt is replaced).
 void WritePairFiles(const std::string& dir, const RegisteredPair& pair);
 
 // The file names inside a pair's folder.

@@ -17,11 +17,11 @@
 #include "core/project/project.h"
 #include "core/slam/slam_result_reader.h"
 #include "core/survey/survey_loader.h"
+#include "core/util/atomic_output.h"
 #include "core/util/error.h"
 #include "core/util/feedback.h"
 #include "core/util/file.h"
 #include "core/util/image_io.h"
-#include "core/util/staged_dir.h"
 #include "core/util/text.h"
 
 namespace rivage::exports {
@@ -36,7 +36,7 @@ const Frame& FrameOf(const Survey& survey, int64_t seq) {
 }
 
 // A file of the staged export, its folder created.
-std::string Out(const StagedDirectory& folder, const std::string& relative) {
+std::string Out(const OutputFolder& folder, const std::string& relative) {
   const std::string path = folder.File(relative);
   CreateDirectories(std::filesystem::path(path).parent_path().string());
   return path;
@@ -170,10 +170,10 @@ std::vector<rivage::changes::ChangeCandidate> SuggestComparisonChanges(
 }
 
 ExportSummary ExportProject(project::Project& project, const std::string& out_dir,
-                            Feedback* feedback) {
+                            Feedback* feedback, bool replace) {
   ExportSummary summary;
   rivage::labels::LabelStore store(&project);
-  StagedDirectory folder(out_dir);
+  OutputFolder folder(out_dir, "export", replace);
   const std::vector<rivage::labels::Label> labels = store.Labels();
   const std::vector<rivage::labels::Label> latest = rivage::labels::LatestLabels(labels);
   std::map<std::pair<int64_t, int>, std::string> labelled;

@@ -66,11 +66,12 @@ std::vector<changes::ChangeCandidate> SuggestComparisonChanges(
 // `rivage-cli export P.rivage --out DIR`: pairs.csv, labels.csv, labels.json,
 // changes.geojson, changes_coco.json, coarse_truth_A_B.csv per surveys labelled (for
 // align-eval --truth), changes/N/{a.png,b.png,flicker.gif}, map.png and report.html, all in
-// DIR written whole or not at all. Returns the number of files written.
+// DIR written whole or not at all (an OutputFolder of "export": an earlier export is replaced,
+// a folder of other files only when `replace`, --force). Returns the number of files written.
 struct ExportSummary {
   int comparisons = 0, pairs = 0, labels = 0, annotations = 0, files = 0;
 };
 ExportSummary ExportProject(project::Project& project, const std::string& out_dir,
-                            Feedback* feedback = nullptr);
+                            Feedback* feedback = nullptr, bool replace = false);
 
 }  // namespace rivage::exports

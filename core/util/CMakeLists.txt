@@ -6,7 +6,6 @@ rivage_add_library(rivage_util
     file.cc
     json_writer.cc
     plugin.cc
-    staged_dir.cc
     text.cc
     text_file.cc
   PUBLIC_LINK Threads::Threads

@@ -117,6 +117,27 @@ TEST(CliLabels, ExportedLabelsParseBack) {
   const auto geo = nlohmann::json::parse(ReadTextFile(dir / "ex/changes.geojson"));
   EXPECT_EQ(geo["type"], "FeatureCollection");
   EXPECT_TRUE(FileExists(dir / "ex/report.html"));
+  // A second export replaces the first whole; a folder export did not write is refused and
+  // kept (exit 3) unless --force.
+  dir.Write("ex/stale.txt", "old");
+  ASSERT_EQ(
+      RunProcess(BinaryPath("rivage-cli") + " export " + path + " --quiet --out " + (dir / "ex"))
+          .exit_code,
+      0);
+  EXPECT_FALSE(FileExists(dir / "ex/stale.txt"));
+  dir.Write("notes/keep.txt", "keep me");
+  const auto refused = RunProcess(BinaryPath("rivage-cli") + " export " + path + " --quiet --out " +
+                                  (dir / "notes"));
+  EXPECT_EQ(refused.exit_code, 3) << refused.output;
+  EXPECT_NE(refused.output.find("holds files that export did not write"), std::string::npos)
+      << refused.output;
+  EXPECT_EQ(ReadTextFile(dir / "notes/keep.txt"), "keep me");
+  EXPECT_EQ(RunProcess(BinaryPath("rivage-cli") + " export " + path + " --quiet --force --out " +
+                       (dir / "notes"))
+                .exit_code,
+            0);
+  EXPECT_FALSE(FileExists(dir / "notes/keep.txt"));
+  EXPECT_TRUE(FileExists(dir / "notes/report.html"));
   // An export that fails leaves no folder: a project that does not exist.
   const auto bad = RunProcess(BinaryPath("rivage-cli") + " export " + (dir / "none.rivage") +
                               " --quiet --out " + (dir / "ex2"));

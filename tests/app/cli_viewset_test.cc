@@ -93,6 +93,27 @@ TEST_F(CliViewSet, WritesTheViewSetAndTheReport) {
   EXPECT_FALSE(std::filesystem::exists(dir_ / "vs/stale.txt"));
 }
 
+// viewset writes through OutputFolder: a folder it did not write (here a survey) is refused
+// and left as it was, exit 3; --force replaces it.
+TEST_F(CliViewSet, RefusesAFolderItDidNotWriteUnlessForced) {
+  dir_.Write("mine/notes.txt", "keep me");
+  int code = 0;
+  std::string out = Run("--alignment " + dir_ / "al" + " --out " + dir_ / "mine", &code);
+  EXPECT_EQ(code, 3) << out;
+  EXPECT_NE(out.find(dir_ / "mine" + ": holds files that viewset did not write"), std::string::npos)
+      << out;
+  EXPECT_EQ(Read(dir_ / "mine/notes.txt"), "keep me");
+  out = Run("--alignment " + dir_ / "al" + " --out " + dir_ / "mine" + " --force", &code);
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_FALSE(FileExists(dir_ / "mine/notes.txt"));
+  EXPECT_EQ(Read(dir_ / "mine/.rivage-complete"), "viewset\n");
+  // Another command's complete output is not viewset's either.
+  dir_.Write("reg/.rivage-complete", "register\n");
+  Run("--alignment " + dir_ / "al" + " --out " + dir_ / "reg", &code);
+  EXPECT_EQ(code, 3);
+  EXPECT_EQ(Read(dir_ / "reg/.rivage-complete"), "register\n");
+}
+
 TEST_F(CliViewSet, UnknownFramesExitOne) {
   dir_.Write("al/alignment.csv", "a_seq,b_seq\n100,5100\n150,5150\n999,5101\n");
   int code = 0;

@@ -3,7 +3,6 @@ rivage_add_test(util_test
     atomic_output_test.cc
     feedback_test.cc
     json_writer_test.cc
-    staged_dir_test.cc
     text_test.cc
     text_file_test.cc
   LINK rivage_util)
