@@ -1,137 +1,111 @@
 #include "core/util/json_writer.h"
 
 #include <cmath>
-#include <cstdio>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/util/error.h"
 
 namespace rivage {
 
-std::string JsonWriter::Escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size() + 2);
-  for (char c : text) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof(buf), "\\u%04x", static_cast<unsigned>(c));
-          out += buf;
-        } else {
-          out += c;
-        }
+using Json = nlohmann::ordered_json;
+
+struct JsonWriter::Tree {
+  Json root;
+  bool has_root = false;
+  std::vector<Json*> open;  // the objects and arrays being filled, innermost last
+  std::string key;          // the key of the next value in an object
+  bool has_key = false;
+
+  // Where the next value goes: the root, after a key in an object, or the end of an array.
+  Json* Add(Json value) {
+    if (open.empty()) {
+      RIVAGE_CHECK(!has_root, "JsonWriter: a second value at the top level");
+      root = std::move(value);
+      has_root = true;
+      return &root;
     }
+    Json& parent = *open.back();
+    if (parent.is_object()) {
+      RIVAGE_CHECK(has_key, "JsonWriter: a value in an object needs a Key() first");
+      has_key = false;
+      Json& slot = parent[key];
+      slot = std::move(value);
+      return &slot;
+    }
+    parent.push_back(std::move(value));
+    return &parent.back();
   }
-  return out;
-}
+  void Close(bool object) {
+    RIVAGE_CHECK(!open.empty() && open.back()->is_object() == object && !has_key,
+                 "JsonWriter: End does not match Begin");
+    open.pop_back();
+  }
+};
 
-void JsonWriter::NewLine() {
-  if (!pretty_) return;
-  out_ += '\n';
-  out_.append(2 * has_items_.size(), ' ');
-}
+JsonWriter::JsonWriter(bool pretty) : tree_(std::make_unique<Tree>()), pretty_(pretty) {}
 
-void JsonWriter::BeforeValue() {
-  if (after_key_) {
-    after_key_ = false;
-    return;
-  }
-  if (!has_items_.empty()) {
-    if (has_items_.back()) out_ += ',';
-    has_items_.back() = true;
-    NewLine();
-  }
-}
+JsonWriter::~JsonWriter() = default;
 
 JsonWriter& JsonWriter::BeginObject() {
-  BeforeValue();
-  out_ += '{';
-  has_items_.push_back(false);
+  tree_->open.push_back(tree_->Add(Json::object()));
   return *this;
 }
 
 JsonWriter& JsonWriter::EndObject() {
-  const bool had = has_items_.back();
-  has_items_.pop_back();
-  if (had) NewLine();
-  out_ += '}';
-  if (has_items_.empty() && pretty_) out_ += '\n';
+  tree_->Close(true);
   return *this;
 }
 
 JsonWriter& JsonWriter::BeginArray() {
-  BeforeValue();
-  out_ += '[';
-  has_items_.push_back(false);
+  tree_->open.push_back(tree_->Add(Json::array()));
   return *this;
 }
 
 JsonWriter& JsonWriter::EndArray() {
-  const bool had = has_items_.back();
-  has_items_.pop_back();
-  if (had) NewLine();
-  out_ += ']';
+  tree_->Close(false);
   return *this;
 }
 
 JsonWriter& JsonWriter::Key(std::string_view key) {
-  BeforeValue();
-  out_ += '"';
-  out_ += Escape(key);
-  out_ += pretty_ ? "\": " : "\":";
-  after_key_ = true;
+  RIVAGE_CHECK(!tree_->open.empty() && tree_->open.back()->is_object() && !tree_->has_key,
+               "JsonWriter: Key() outside an object");
+  tree_->key = std::string(key);
+  tree_->has_key = true;
   return *this;
 }
 
 JsonWriter& JsonWriter::Value(std::string_view value) {
-  BeforeValue();
-  out_ += '"';
-  out_ += Escape(value);
-  out_ += '"';
+  tree_->Add(Json(std::string(value)));
   return *this;
 }
 
 JsonWriter& JsonWriter::Value(double value) {
-  BeforeValue();
-  if (!std::isfinite(value)) {
-    out_ += "null";
-    return *this;
-  }
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.15g", value);
-  out_ += buf;
+  tree_->Add(std::isfinite(value) ? Json(value) : Json(nullptr));
   return *this;
 }
 
 JsonWriter& JsonWriter::Value(int64_t value) {
-  BeforeValue();
-  out_ += std::to_string(value);
+  tree_->Add(Json(value));
   return *this;
 }
 
 JsonWriter& JsonWriter::Value(bool value) {
-  BeforeValue();
-  out_ += value ? "true" : "false";
+  tree_->Add(Json(value));
   return *this;
 }
 
 JsonWriter& JsonWriter::Null() {
-  BeforeValue();
-  out_ += "null";
+  tree_->Add(Json(nullptr));
   return *this;
+}
+
+const std::string& JsonWriter::str() const {
+  RIVAGE_CHECK(tree_->open.empty(), "JsonWriter: an object or array is still open");
+  out_ = tree_->root.dump(pretty_ ? 2 : -1, ' ', false, Json::error_handler_t::replace);
+  if (pretty_ && tree_->root.is_object()) out_ += '\n';
+  return out_;
 }
 
 }  // namespace rivage

@@ -1,18 +1,22 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
-#include <vector>
 
 namespace rivage {
 
-// A small streaming JSON writer for machine-readable CLI output and reports. Keys and values
-// are appended in order; commas and escaping are handled here. Non-finite numbers are written
-// as null (JSON has no NaN).
+// Builds a JSON document for machine-readable CLI output and reports, key by key in order,
+// on nlohmann-json (an ordered_json tree, kept out of this header: it costs every file that
+// includes it ~1 s of compile time). Non-finite numbers are written as null (JSON has no NaN),
+// bytes that are not UTF-8 as U+FFFD (a path or a CSV line quoted in a message may hold any).
 class JsonWriter {
  public:
-  explicit JsonWriter(bool pretty = true) : pretty_(pretty) {}
+  explicit JsonWriter(bool pretty = true);
+  ~JsonWriter();
+  JsonWriter(const JsonWriter&) = delete;
+  JsonWriter& operator=(const JsonWriter&) = delete;
 
   JsonWriter& BeginObject();
   JsonWriter& EndObject();
@@ -37,19 +41,15 @@ class JsonWriter {
     return Value(value);
   }
 
-  const std::string& str() const { return out_; }
-
-  static std::string Escape(std::string_view text);
+  // The document: pretty, two spaces per level and a final newline after an object; else
+  // compact. Throws rivage::Error while an object or array is still open.
+  const std::string& str() const;
 
  private:
-  void BeforeValue();
-  void NewLine();
-
+  struct Tree;
+  std::unique_ptr<Tree> tree_;
   bool pretty_;
-  std::string out_;
-  // Per nesting level: whether something was already written at that level.
-  std::vector<bool> has_items_;
-  bool after_key_ = false;
+  mutable std::string out_;
 };
 
 }  // namespace rivage

@@ -1,5 +1,6 @@
 // rivage-cli viewset, run as a user would: outputs, exit codes, all-or-nothing writing.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <sstream>
@@ -72,7 +73,7 @@ TEST_F(CliViewSet, WritesTheViewSetAndTheReport) {
   const std::string report = Read(dir_ / "vs/report.json");
   EXPECT_NE(report.find("\"candidates\": 101,"), std::string::npos) << report;
   EXPECT_NE(report.find("\"selected\": " + std::to_string(rows) + ","), std::string::npos);
-  EXPECT_NE(report.find("\"coverage\": 1,"), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(report)["coverage"].get<double>(), 1.0) << report;
   EXPECT_NE(report.find("\"time_s\": "), std::string::npos);
   EXPECT_NE(report.find("\"motion_blur\": 1,"), std::string::npos);
   EXPECT_NE(report.find("\"a\": \"poses\""), std::string::npos);  // no slam/ folder

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "core/cover/view_set_io.h"
 #include "core/util/error.h"
@@ -288,10 +289,12 @@ TEST(ViewSetIo, TheCsvReadsBackAsAnAlignmentAndTheReportNamesEveryCount) {
   EXPECT_EQ(shore.rfind("x,y,seen_by_a,seen_by_b,coverable,covered\n", 0), 0u);
   EXPECT_EQ(std::count(shore.begin(), shore.end(), '\n'), vs.shore_cells + 1);
   const std::string json = ViewSetReportJson(vs, ViewSetOptions(), a.id, b.id);
-  for (const char* key :
-       {"\"candidates\": 60,", "\"selected\": ", "\"coverage\": 1,",
-        "\"time_s\": ", "\"far_axes\": 0,", "\"a\": \"140616\"", "\"shore_distance_m\": 10,"})
+  for (const char* key : {"\"candidates\": 60,", "\"selected\": ", "\"time_s\": ",
+                          "\"far_axes\": 0,", "\"a\": \"140616\""})
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
+  const auto parsed = nlohmann::json::parse(json);
+  EXPECT_EQ(parsed["coverage"].get<double>(), 1.0) << json;
+  EXPECT_EQ(parsed["options"]["shore_distance_m"].get<double>(), 10.0) << json;
 }
 
 }  // namespace
