@@ -54,6 +54,7 @@ find_package(Ceres 2 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(PNG REQUIRED)
+find_package(GIF 5 REQUIRED)  # the flicker GIFs (core/flow/flicker_gif)
 if(RIVAGE_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent
                Sql PrintSupport Svg LinguistTools)

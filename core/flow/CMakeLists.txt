@@ -17,7 +17,7 @@ rivage_add_library(rivage_flow
     shore_mask.cc
     sift_flow.cc
   PUBLIC_LINK rivage_geometry rivage_util opencv_core opencv_imgproc
-  PRIVATE_LINK OpenMP::OpenMP_CXX)
+  PRIVATE_LINK OpenMP::OpenMP_CXX GIF::GIF)
 # The x86 kernels only on x86-64 (the portable ones everywhere, bp_kernels.h); AVX2 and
 # AVX-512 run only where the CPU has them. No fused multiply-adds (-ffp-contract=off; AVX-512
 # has them built in): they would change the bits. RIVAGE_PORTABLE_KERNELS builds as for

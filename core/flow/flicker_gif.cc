@@ -1,6 +1,8 @@
 #include "core/flow/flicker_gif.h"
 
-#include <fstream>
+#include <gif_lib.h>
+
+#include <memory>
 
 #include <opencv2/imgproc.hpp>
 
@@ -9,124 +11,100 @@
 namespace rivage::flow {
 namespace {
 
-class BitWriter {
- public:
-  void Put(int code, int bits) {
-    buffer_ |= static_cast<uint32_t>(code) << count_;
-    count_ += bits;
-    while (count_ >= 8) {
-      out_.push_back(static_cast<uint8_t>(buffer_ & 0xff));
-      buffer_ >>= 8;
-      count_ -= 8;
-    }
+// Closes the file on every path out (EGifCloseFile also frees the handle).
+struct GifCloser {
+  void operator()(GifFileType* gif) const {
+    int error = 0;
+    EGifCloseFile(gif, &error);
   }
-  std::vector<uint8_t> Finish() {
-    if (count_ > 0) out_.push_back(static_cast<uint8_t>(buffer_ & 0xff));
-    return std::move(out_);
-  }
-
- private:
-  std::vector<uint8_t> out_;
-  uint32_t buffer_ = 0;
-  int count_ = 0;
 };
 
-void Put16(std::ofstream& out, int v) {
-  out.put(static_cast<char>(v & 0xff));
-  out.put(static_cast<char>((v >> 8) & 0xff));
+void Check(int status, GifFileType* gif, const std::string& path, const char* what) {
+  if (status != GIF_OK)
+    throw Error(path + ": cannot write the GIF (" + what + "): " + GifErrorString(gif->Error));
 }
 
 }  // namespace
-
-std::vector<uint8_t> GifLzwEncode(const uint8_t* idx, size_t count) {
-  constexpr int kMinBits = 8, kClear = 256, kEnd = 257, kMaxCode = 4095;
-  // child[code * 256 + byte]: the code of string(code) + byte, or 0 when not in the table.
-  std::vector<uint16_t> child(static_cast<size_t>(kMaxCode + 1) * 256, 0);
-  BitWriter bits;
-  int code_size = kMinBits + 1;
-  int last_code = kEnd;
-  bits.Put(kClear, code_size);
-  if (count == 0) {
-    bits.Put(kEnd, code_size);
-    return bits.Finish();
-  }
-  int prefix = idx[0];
-  for (size_t i = 1; i < count; ++i) {
-    const int c = idx[i];
-    const int next = child[static_cast<size_t>(prefix) * 256 + c];
-    if (next != 0) {
-      prefix = next;
-      continue;
-    }
-    bits.Put(prefix, code_size);
-    child[static_cast<size_t>(prefix) * 256 + c] = static_cast<uint16_t>(++last_code);
-    // The decoder lags one entry behind, so widen once the newest code needs the extra bit.
-    if (last_code >= (1 << code_size) && code_size < 12) ++code_size;
-    if (last_code == kMaxCode) {
-      bits.Put(kClear, code_size);
-      std::fill(child.begin(), child.end(), 0);
-      code_size = kMinBits + 1;
-      last_code = kEnd;
-    }
-    prefix = c;
-  }
-  bits.Put(prefix, code_size);
-  bits.Put(kEnd, code_size);
-  return bits.Finish();
-}
 
 void WriteFlickerGif(const std::string& path, const std::vector<cv::Mat>& frames, int delay_cs) {
   RIVAGE_CHECK(!frames.empty(), path + ": no frames for the GIF");
   const int w = frames[0].cols, h = frames[0].rows;
   RIVAGE_CHECK(w > 0 && h > 0 && w < 65536 && h < 65536, path + ": bad GIF size");
-  std::ofstream out(path, std::ios::binary);
-  RIVAGE_CHECK(out.good(), path + ": cannot open for writing");
-  out.write("GIF89a", 6);
-  Put16(out, w);
-  Put16(out, h);
-  out.put(static_cast<char>(0xF7));  // global 256-entry colour table, 8-bit resolution
-  out.put(0);
-  out.put(0);
-  for (int i = 0; i < 256; ++i) {
-    for (int k = 0; k < 3; ++k) out.put(static_cast<char>(i));
-  }
-  // NETSCAPE2.0 application extension: loop forever.
-  const char loop[] = {'\x21', '\xFF', '\x0B', 'N', 'E',    'T',    'S',    'C',    'A',   'P',
-                       'E',    '2',    '.',    '0', '\x03', '\x01', '\x00', '\x00', '\x00'};
-  out.write(loop, sizeof(loop));
+  bool colour = false;
   for (const cv::Mat& frame : frames) {
-    RIVAGE_CHECK(frame.cols == w && frame.rows == h && frame.depth() == CV_8U,
-                 path + ": GIF frames must be 8-bit and the same size");
-    cv::Mat gray;
-    if (frame.channels() == 3) {
-      cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
-    } else {
-      gray = frame.isContinuous() ? frame : frame.clone();
-    }
-    if (!gray.isContinuous()) gray = gray.clone();
-    const char gce[] = {'\x21', '\xF9', '\x04', '\x00'};
-    out.write(gce, sizeof(gce));
-    Put16(out, delay_cs);
-    out.put(0);
-    out.put(0);
-    out.put(0x2C);
-    Put16(out, 0);
-    Put16(out, 0);
-    Put16(out, w);
-    Put16(out, h);
-    out.put(0);
-    out.put(8);
-    const std::vector<uint8_t> data =
-        GifLzwEncode(gray.ptr<uint8_t>(0), static_cast<size_t>(w) * h);
-    for (size_t i = 0; i < data.size(); i += 255) {
-      const size_t n = std::min<size_t>(255, data.size() - i);
-      out.put(static_cast<char>(n));
-      out.write(reinterpret_cast<const char*>(data.data() + i), static_cast<std::streamsize>(n));
-    }
-    out.put(0);
+    RIVAGE_CHECK(frame.cols == w && frame.rows == h && frame.depth() == CV_8U &&
+                     (frame.channels() == 1 || frame.channels() == 3),
+                 path + ": GIF frames must be 8-bit gray or BGR and the same size");
+    colour = colour || frame.channels() == 3;
   }
-  out.put(0x3B);
-  RIVAGE_CHECK(out.good(), path + ": write failed");
+  // Every frame's palette indices, one frame after the other, and the one palette.
+  const size_t pixels = static_cast<size_t>(w) * h;
+  std::vector<GifByteType> indices(pixels * frames.size());
+  std::vector<GifColorType> palette(256);
+  int palette_size = 256;
+  if (!colour) {
+    for (int i = 0; i < 256; ++i)
+      palette[i] = {static_cast<GifByteType>(i), static_cast<GifByteType>(i),
+                    static_cast<GifByteType>(i)};
+    for (size_t f = 0; f < frames.size(); ++f) {
+      cv::Mat index(h, w, CV_8U, indices.data() + f * pixels);
+      frames[f].copyTo(index);
+    }
+  } else {
+    // All frames stacked into one image, so that the median cut sees every colour.
+    std::vector<GifByteType> red(indices.size()), green(indices.size()), blue(indices.size());
+    for (size_t f = 0; f < frames.size(); ++f) {
+      cv::Mat bgr;
+      if (frames[f].channels() == 3) {
+        bgr = frames[f];
+      } else {
+        cv::cvtColor(frames[f], bgr, cv::COLOR_GRAY2BGR);
+      }
+      cv::Mat planes[3] = {cv::Mat(h, w, CV_8U, blue.data() + f * pixels),
+                           cv::Mat(h, w, CV_8U, green.data() + f * pixels),
+                           cv::Mat(h, w, CV_8U, red.data() + f * pixels)};
+      cv::split(bgr, planes);
+    }
+    if (GifQuantizeBuffer(static_cast<unsigned>(w), static_cast<unsigned>(h * frames.size()),
+                          &palette_size, red.data(), green.data(), blue.data(), indices.data(),
+                          palette.data()) != GIF_OK)
+      throw Error(path + ": cannot reduce the frames to 256 colours");
+  }
+
+  int error = 0;
+  std::unique_ptr<GifFileType, GifCloser> gif(EGifOpenFileName(path.c_str(), false, &error));
+  if (!gif) throw Error(path + ": cannot open for writing: " + GifErrorString(error));
+  EGifSetGifVersion(gif.get(), true);
+  ColorMapObject* map = GifMakeMapObject(256, palette.data());
+  if (map == nullptr) throw Error(path + ": out of memory for the GIF palette");
+  const int screen = EGifPutScreenDesc(gif.get(), w, h, 8, 0, map);
+  GifFreeMapObject(map);
+  Check(screen, gif.get(), path, "screen");
+  // NETSCAPE2.0 application extension: loop forever.
+  const GifByteType loop[3] = {1, 0, 0};
+  Check(EGifPutExtensionLeader(gif.get(), APPLICATION_EXT_FUNC_CODE), gif.get(), path, "loop");
+  Check(EGifPutExtensionBlock(gif.get(), 11, "NETSCAPE2.0"), gif.get(), path, "loop");
+  Check(EGifPutExtensionBlock(gif.get(), 3, loop), gif.get(), path, "loop");
+  Check(EGifPutExtensionTrailer(gif.get()), gif.get(), path, "loop");
+  for (size_t f = 0; f < frames.size(); ++f) {
+    GraphicsControlBlock gcb;
+    gcb.DisposalMode = DISPOSAL_UNSPECIFIED;
+    gcb.UserInputFlag = false;
+    gcb.DelayTime = delay_cs;
+    gcb.TransparentColor = NO_TRANSPARENT_COLOR;
+    GifByteType extension[4];
+    EGifGCBToExtension(&gcb, extension);
+    Check(EGifPutExtension(gif.get(), GRAPHICS_EXT_FUNC_CODE, 4, extension), gif.get(), path,
+          "frame delay");
+    Check(EGifPutImageDesc(gif.get(), 0, 0, w, h, false, nullptr), gif.get(), path, "frame");
+    for (int y = 0; y < h; ++y) {
+      Check(EGifPutLine(gif.get(), indices.data() + f * pixels + static_cast<size_t>(y) * w, w),
+            gif.get(), path, "pixels");
+    }
+  }
+  GifFileType* raw = gif.release();
+  if (EGifCloseFile(raw, &error) != GIF_OK)
+    throw Error(path + ": cannot write the GIF: " + GifErrorString(error));
 }
 
 }  // namespace rivage::flow

@@ -9,7 +9,7 @@ rivage_add_test(rivage_flow_tests
     local_search_test.cc
     shore_mask_test.cc
     sift_flow_test.cc
-  LINK rivage_flow
+  LINK rivage_flow GIF::GIF
   LABELS flow)
 
 rivage_add_test(rivage_flow_aloe_test

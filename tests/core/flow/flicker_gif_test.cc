@@ -1,8 +1,8 @@
 #include "core/flow/flicker_gif.h"
 
-#include <fstream>
-#include <iterator>
-#include <random>
+#include <gif_lib.h>
+
+#include <cstdlib>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -13,83 +13,110 @@
 namespace rivage {
 namespace {
 
-// A plain GIF LZW decoder (minimum code size 8), written from the GIF89a spec, to check the
-// encoder by round trip.
-std::vector<uint8_t> Decode(const std::vector<uint8_t>& data) {
-  std::vector<std::vector<uint8_t>> table;
-  auto reset = [&] {
-    table.assign(258, {});
-    for (int i = 0; i < 256; ++i) table[i] = {static_cast<uint8_t>(i)};
-  };
-  reset();
-  std::vector<uint8_t> out;
-  size_t bitpos = 0;
-  int size = 9, prev = -1;
-  auto read = [&]() {
-    int code = 0;
-    for (int i = 0; i < size; ++i, ++bitpos)
-      code |= ((data.at(bitpos / 8) >> (bitpos % 8)) & 1) << i;
-    return code;
-  };
-  while (true) {
-    const int code = read();
-    if (code == 256) {
-      reset();
-      size = 9;
-      prev = -1;
-      continue;
-    }
-    if (code == 257) break;
-    std::vector<uint8_t> entry;
-    if (code < static_cast<int>(table.size())) {
-      entry = table[code];
-      if (prev >= 0) {
-        std::vector<uint8_t> add = table[prev];
-        add.push_back(entry[0]);
-        table.push_back(add);
-      }
-    } else {  // the KwKwK case
-      entry = table.at(prev);
-      entry.push_back(entry[0]);
-      table.push_back(entry);
-    }
-    out.insert(out.end(), entry.begin(), entry.end());
-    prev = code;
-    if (table.size() == (1u << size) && size < 12) ++size;
+// A GIF decoded by giflib: each frame as BGR, its delay, and whether it loops.
+struct DecodedGif {
+  int width = 0, height = 0;
+  std::vector<cv::Mat> frames;
+  std::vector<int> delays;
+  bool loops = false;
+};
+
+DecodedGif Decode(const std::string& path) {
+  int error = 0;
+  GifFileType* gif = DGifOpenFileName(path.c_str(), &error);
+  if (gif == nullptr) throw Error(path + ": " + GifErrorString(error));
+  DecodedGif out;
+  if (DGifSlurp(gif) != GIF_OK) {
+    DGifCloseFile(gif, &error);
+    throw Error(path + ": cannot decode");
   }
+  out.width = gif->SWidth;
+  out.height = gif->SHeight;
+  for (int i = 0; i < gif->ImageCount; ++i) {
+    const SavedImage& image = gif->SavedImages[i];
+    const ColorMapObject* map =
+        image.ImageDesc.ColorMap ? image.ImageDesc.ColorMap : gif->SColorMap;
+    cv::Mat bgr(image.ImageDesc.Height, image.ImageDesc.Width, CV_8UC3);
+    for (int p = 0; p < bgr.rows * bgr.cols; ++p) {
+      const GifColorType c = map->Colors[image.RasterBits[p]];
+      bgr.at<cv::Vec3b>(p / bgr.cols, p % bgr.cols) = cv::Vec3b(c.Blue, c.Green, c.Red);
+    }
+    out.frames.push_back(bgr);
+    GraphicsControlBlock gcb;
+    out.delays.push_back(DGifSavedExtensionToGCB(gif, i, &gcb) == GIF_OK ? gcb.DelayTime : -1);
+    for (int e = 0; e < image.ExtensionBlockCount; ++e) {
+      const ExtensionBlock& block = image.ExtensionBlocks[e];
+      if (block.Function == APPLICATION_EXT_FUNC_CODE && block.ByteCount == 11 &&
+          std::string(reinterpret_cast<const char*>(block.Bytes), 11) == "NETSCAPE2.0")
+        out.loops = true;
+    }
+  }
+  DGifCloseFile(gif, &error);
   return out;
 }
 
-TEST(FlickerGif, LzwRoundTrip) {
-  std::mt19937 rng(3);
-  for (const size_t n : {size_t{0}, size_t{1}, size_t{700}, size_t{100000}}) {
-    std::vector<uint8_t> in(n);
-    // Runs and noise: exercises long strings, code-size growth and table resets.
-    for (size_t i = 0; i < n; ++i)
-      in[i] = (i / 300) % 2 ? static_cast<uint8_t>(rng() % 256) : static_cast<uint8_t>(i / 1000);
-    EXPECT_EQ(Decode(flow::GifLzwEncode(in.data(), in.size())), in) << n;
-  }
+int MaxDifference(const cv::Mat& a, const cv::Mat& b) {
+  return static_cast<int>(cv::norm(a, b, cv::NORM_INF));
 }
 
-TEST(FlickerGif, WritesALoopingTwoFrameGif) {
-  cv::Mat a(30, 40, CV_8U), b(30, 40, CV_8UC3, cv::Scalar(10, 200, 30));
-  cv::randu(a, 0, 256);
+// The flicker GIF keeps the registered pair's colours (the hand-written encoder it replaced
+// wrote grey only): a colour image and a grey one share one palette.
+TEST(FlickerGif, KeepsColoursAndLoopsThroughGiflib) {
+  cv::Mat a(30, 40, CV_8UC3);
+  const cv::Vec3b colours[] = {{0, 0, 255}, {0, 200, 0}, {255, 0, 0}, {40, 180, 230}};
+  for (int y = 0; y < a.rows; ++y)
+    for (int x = 0; x < a.cols; ++x) a.at<cv::Vec3b>(y, x) = colours[x / 10];
+  cv::Mat b(30, 40, CV_8U);
+  for (int y = 0; y < b.rows; ++y)
+    for (int x = 0; x < b.cols; ++x) b.at<uint8_t>(y, x) = static_cast<uint8_t>(x * 6);
   const std::string path = ::testing::TempDir() + "/flicker.gif";
   flow::WriteFlickerGif(path, {a, b}, 50);
-  std::ifstream in(path, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-  ASSERT_GT(bytes.size(), 800u);
-  EXPECT_EQ(bytes.substr(0, 6), "GIF89a");
-  EXPECT_EQ(static_cast<uint8_t>(bytes[6]), 40);
-  EXPECT_EQ(static_cast<uint8_t>(bytes[8]), 30);
-  EXPECT_NE(bytes.find("NETSCAPE2.0"), std::string::npos);
-  EXPECT_EQ(bytes.back(), '\x3B');
-  // Two image descriptors follow two graphic-control extensions.
-  size_t frames = 0;
-  for (size_t pos = 0; (pos = bytes.find("\x21\xF9\x04", pos)) != std::string::npos; ++pos)
-    ++frames;
-  EXPECT_EQ(frames, 2u);
+  const DecodedGif gif = Decode(path);
+  EXPECT_EQ(gif.width, 40);
+  EXPECT_EQ(gif.height, 30);
+  ASSERT_EQ(gif.frames.size(), 2u);
+  EXPECT_EQ(gif.delays, (std::vector<int>{50, 50}));
+  EXPECT_TRUE(gif.loops);
+  // Median cut on 5 bits per channel: within 8 levels.
+  EXPECT_LE(MaxDifference(gif.frames[0], a), 8);
+  cv::Mat b_bgr;
+  cv::merge(std::vector<cv::Mat>{b, b, b}, b_bgr);
+  EXPECT_LE(MaxDifference(gif.frames[1], b_bgr), 8);
+  EXPECT_EQ(gif.frames[0].at<cv::Vec3b>(5, 5)[2] > 240 && gif.frames[0].at<cv::Vec3b>(5, 5)[0] < 8,
+            true)
+      << "the red stripe is red";
+}
+
+TEST(FlickerGif, GreyFramesKeepEveryLevel) {
+  cv::Mat a(16, 16, CV_8U), b(16, 16, CV_8U);
+  for (int p = 0; p < 256; ++p) {
+    a.at<uint8_t>(p / 16, p % 16) = static_cast<uint8_t>(p);
+    b.at<uint8_t>(p / 16, p % 16) = static_cast<uint8_t>(255 - p);
+  }
+  const std::string path = ::testing::TempDir() + "/grey.gif";
+  flow::WriteFlickerGif(path, {a, b}, 20);
+  const DecodedGif gif = Decode(path);
+  ASSERT_EQ(gif.frames.size(), 2u);
+  cv::Mat a_bgr, b_bgr;
+  cv::merge(std::vector<cv::Mat>{a, a, a}, a_bgr);
+  cv::merge(std::vector<cv::Mat>{b, b, b}, b_bgr);
+  EXPECT_EQ(MaxDifference(gif.frames[0], a_bgr), 0);
+  EXPECT_EQ(MaxDifference(gif.frames[1], b_bgr), 0);
+  EXPECT_EQ(gif.delays, (std::vector<int>{20, 20}));
+}
+
+TEST(FlickerGif, RefusesMismatchedFramesAndUnwritablePaths) {
+  const cv::Mat a(10, 12, CV_8U, cv::Scalar(3));
+  const std::string path = ::testing::TempDir() + "/bad.gif";
   EXPECT_THROW(flow::WriteFlickerGif(path, {a, cv::Mat(10, 10, CV_8U)}), Error);
+  EXPECT_THROW(flow::WriteFlickerGif(path, {}), Error);
+  try {
+    flow::WriteFlickerGif("/nonexistent/dir/f.gif", {a});
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent/dir/f.gif: cannot open for writing", 0), 0u)
+        << e.what();
+  }
 }
 
 }  // namespace
