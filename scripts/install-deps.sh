@@ -8,7 +8,7 @@ packages=(
   qt6-base-dev libqt6opengl6-dev qt6-svg-dev qt6-tools-dev qt6-l10n-tools libqt6sql6-sqlite
   libvtk9-dev libqcustomplot-dev libceres-dev libopencv-dev libopencv-contrib-dev
   libeigen3-dev libsqlite3-dev libjpeg-dev libpng-dev libgtest-dev libgmock-dev libbenchmark-dev
-  nlohmann-json3-dev libproj-dev proj-data libgif-dev
+  nlohmann-json3-dev libproj-dev proj-data libgif-dev libcli11-dev
   clang libclang-rt-14-dev libomp-dev clang-format
   xvfb xauth
 )

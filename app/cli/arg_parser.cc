@@ -1,8 +1,11 @@
 #include "app/cli/arg_parser.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
+
+#include <CLI/CLI.hpp>
 
 #include "app/cli/interrupt.h"
 
@@ -28,40 +31,60 @@ void ArgParser::AddOption(const std::string& name, const std::string& value_name
 }
 
 bool ArgParser::Parse(int argc, char** argv) {
-  for (int i = 0; i < argc; ++i) {
-    std::string arg = argv[i];
+  std::vector<std::string> args(argv, argv + argc);
+  for (const std::string& arg : args) {
+    if (arg == "--") break;
     if (arg == "--help" || arg == "-h") {
       help_requested_ = true;
       return false;
     }
-    if (StartsWith(arg, "--") && arg.size() > 2) {
-      std::string name = arg.substr(2), value;
-      bool inline_value = false;
-      if (const size_t eq = name.find('='); eq != std::string::npos) {
-        value = name.substr(eq + 1);
-        name = name.substr(0, eq);
-        inline_value = true;
-      }
-      auto it = options_.find(name);
-      if (it == options_.end()) {
-        error_ = "unknown option --" + name;
-        return false;
-      }
-      if (it->second.is_flag) {
-        values_[name] = "1";
-        continue;
-      }
-      if (!inline_value) {
-        if (i + 1 >= argc) {
-          error_ = "option --" + name + " needs a value (" + it->second.value_name + ")";
-          return false;
-        }
-        value = argv[++i];
-      }
-      values_[name] = value;
-      continue;
+  }
+  // CLI11 does the parsing (--name value, --name=value, flags, "--" before positionals); the
+  // messages, the usage text and the range-checked getters stay this class's, so that every
+  // command and its tests keep their words.
+  CLI::App app(summary_, command_);
+  app.set_help_flag();
+  app.allow_extras();
+  std::map<std::string, std::string> given;
+  std::map<std::string, CLI::Option*> flags;
+  for (const std::string& name : option_order_) {
+    const Option& o = options_.at(name);
+    if (o.is_flag) {
+      flags[name] = app.add_flag("--" + name, o.help);
+    } else {
+      app.add_option("--" + name, given[name], o.help)
+          ->type_name(o.value_name)
+          ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     }
-    positional_values_.push_back(arg);
+  }
+  app.add_option("positionals", positional_values_)->expected(0, CLI::detail::expected_max_vector_size);
+  try {
+    std::reverse(args.begin(), args.end());  // CLI11 consumes from the back
+    app.parse(args);
+  } catch (const CLI::ArgumentMismatch& e) {
+    // "--size: 1 required WxH missing": the option's value is missing.
+    const std::string what = e.what();
+    const std::string name = what.substr(0, what.find(':'));
+    const auto it = options_.find(name.size() > 2 ? name.substr(2) : name);
+    error_ = it == options_.end() ? what
+                                  : "option " + name + " needs a value (" + it->second.value_name + ")";
+    return false;
+  } catch (const CLI::ParseError& e) {
+    error_ = e.what();
+    return false;
+  }
+  for (const std::string& extra : app.remaining()) {
+    if (StartsWith(extra, "-") && extra.size() > 1 && !ParseDouble(extra)) {
+      error_ = "unknown option " + extra.substr(0, extra.find('='));
+      return false;
+    }
+    positional_values_.push_back(extra);
+  }
+  for (const auto& [name, flag] : flags) {
+    if (flag->count() > 0) values_[name] = "1";
+  }
+  for (const auto& [name, value] : given) {
+    if (app.get_option("--" + name)->count() > 0) values_[name] = value;
   }
   size_t required = 0;
   for (const auto& p : positionals_) required += p.required;

@@ -15,8 +15,10 @@ class UsageError : public Error {
   explicit UsageError(const std::string& message) : Error(message) {}
 };
 
-// A small declarative command-line parser: declare flags and options, then Parse().
-// Unknown options and missing values are usage errors (exit code kExitUsage).
+// Declarative command-line parsing on CLI11: declare flags and options, then Parse(); read
+// them with the range-checked getters. Unknown options and missing values are usage errors
+// (exit code kExitUsage). CLI11 stays out of this header (its ~10k lines would cost every
+// command's file), so commands keep this small interface.
 class ArgParser {
  public:
   ArgParser(std::string command, std::string summary)
