@@ -57,7 +57,8 @@ bool ArgParser::Parse(int argc, char** argv) {
           ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     }
   }
-  app.add_option("positionals", positional_values_)->expected(0, CLI::detail::expected_max_vector_size);
+  app.add_option("positionals", positional_values_)
+      ->expected(0, CLI::detail::expected_max_vector_size);
   try {
     std::reverse(args.begin(), args.end());  // CLI11 consumes from the back
     app.parse(args);
@@ -66,8 +67,9 @@ bool ArgParser::Parse(int argc, char** argv) {
     const std::string what = e.what();
     const std::string name = what.substr(0, what.find(':'));
     const auto it = options_.find(name.size() > 2 ? name.substr(2) : name);
-    error_ = it == options_.end() ? what
-                                  : "option " + name + " needs a value (" + it->second.value_name + ")";
+    error_ = it == options_.end()
+                 ? what
+                 : "option " + name + " needs a value (" + it->second.value_name + ")";
     return false;
   } catch (const CLI::ParseError& e) {
     error_ = e.what();
