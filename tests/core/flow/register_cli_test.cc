@@ -1,5 +1,6 @@
 // rivage-cli register end to end: outputs, the --size contract and clear errors.
 #include <sys/wait.h>
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -22,7 +23,9 @@ struct CliRun {
 };
 
 CliRun Cli(const std::string& args) {
-  const std::string log = ::testing::TempDir() + "/register_cli.log";
+  // One log per process: ctest runs this file's tests at once, and a shared log mixed them.
+  const std::string log =
+      ::testing::TempDir() + "/register_cli." + std::to_string(::getpid()) + ".log";
   const std::string cmd =
       std::string(RIVAGE_BINARY_DIR) + "/bin/rivage-cli register " + args + " >" + log + " 2>&1";
   const int status = std::system(cmd.c_str());
