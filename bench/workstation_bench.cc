@@ -104,8 +104,8 @@ int main(int argc, char** argv) {
   cold.Print("not cached, window repainted");
   warm_set.Print("cached, in the viewers");
   warm.Print("cached, window repainted");
-  std::printf("\nmap: %d VTK renders in all (stepping re-renders none)\n",
-              window.mapView()->framesRendered());
+  std::printf("\nmap: %d paints, %d VTK renders in all\n", window.mapView()->framesRendered(),
+              window.mapView()->vtkRenders());
   std::printf("peak RSS: %.0f MiB\n", PeakRssMiB());
   return 0;
 }

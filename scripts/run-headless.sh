@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Runs a GUI program under a private Xvfb server (Qt's offscreen platform crashes with a
-# QOpenGLWidget, and Debian's VTK renders through GLX only).
+# Runs a GUI program under a private Xvfb server (Debian's VTK renders through GLX only, which
+# Qt's offscreen platform does not offer).
 set -eu
 export XDG_RUNTIME_DIR=$(mktemp -d /tmp/rivage-xdg.XXXXXX)
 trap 'rm -rf "$XDG_RUNTIME_DIR"' EXIT

@@ -48,7 +48,7 @@ QImage RenderAndGrab(TrajectoryMapView& view) {
     view.update();
     QApplication::processEvents(QEventLoop::AllEvents, 50);
   }
-  // grab(), not grabFramebuffer(): the cursor ray is a child widget over the VTK view.
+  // The widget paints VTK's image and, over it, the cursor ray.
   return view.grab().toImage();
 }
 

@@ -101,45 +101,8 @@ struct TrajectoryMapView::Scene {
   vtkNew<vtkTextActor> legend;
 };
 
-// Paints the cursor's ray over the VTK view; transparent to the mouse.
-class TrajectoryMapView::CursorOverlay : public QWidget {
- public:
-  explicit CursorOverlay(TrajectoryMapView* map) : QWidget(map), map_(map) {
-    setAttribute(Qt::WA_TransparentForMouseEvents);
-    setAttribute(Qt::WA_NoSystemBackground);
-    setAttribute(Qt::WA_TranslucentBackground);
-  }
-
- protected:
-  void paintEvent(QPaintEvent*) override {
-    map_->overlay_camera_mtime_ = map_->renderer()->GetActiveCamera()->GetMTime();
-    QPointF from, to;
-    if (!map_->cursorRay(&from, &to)) return;
-    QPainter painter(this);
-    painter.setRenderHint(QPainter::Antialiasing);
-    const QPointF a = map_->toWidget(from.x(), from.y()), b = map_->toWidget(to.x(), to.y());
-    painter.setPen(QPen(QColor(0, 0, 0, 160), 4.0, Qt::SolidLine, Qt::RoundCap));
-    painter.drawLine(a, b);
-    painter.setPen(QPen(QColor(255, 255, 255), 2.0, Qt::SolidLine, Qt::RoundCap));
-    painter.drawLine(a, b);
-    painter.setBrush(QColor(255, 255, 255));
-    painter.drawEllipse(a, 3.0, 3.0);
-  }
-
- private:
-  TrajectoryMapView* map_;
-};
-
 TrajectoryMapView::TrajectoryMapView(SurveyModel* model, TimeCursor* cursor, QWidget* parent)
-    : VtkOpenGLWidget(parent),
-      model_(model),
-      cursor_(cursor),
-      scene_(std::make_unique<Scene>()),
-      overlay_(new CursorOverlay(this)) {
-  // The camera moved (zoom, pan, fit): the ray follows once the scene has been drawn.
-  connect(this, &VtkOpenGLWidget::frameRendered, this, [this] {
-    if (renderer()->GetActiveCamera()->GetMTime() != overlay_camera_mtime_) overlay_->update();
-  });
+    : VtkOpenGLWidget(parent), model_(model), cursor_(cursor), scene_(std::make_unique<Scene>()) {
   renderer()->SetBackground(0.08, 0.11, 0.16);
   scene_->legend->GetTextProperty()->SetFontSize(14);
   scene_->legend->GetTextProperty()->SetColor(0.9, 0.9, 0.9);
@@ -371,9 +334,17 @@ void TrajectoryMapView::resizeGL(int w, int h) {
   if (!user_moved_) resetView();
 }
 
-void TrajectoryMapView::resizeEvent(QResizeEvent* event) {
-  VtkOpenGLWidget::resizeEvent(event);
-  overlay_->setGeometry(rect());
+void TrajectoryMapView::paintOverlay(QPainter& painter) {
+  QPointF from, to;
+  if (!cursorRay(&from, &to)) return;
+  painter.setRenderHint(QPainter::Antialiasing);
+  const QPointF a = toWidget(from.x(), from.y()), b = toWidget(to.x(), to.y());
+  painter.setPen(QPen(QColor(0, 0, 0, 160), 4.0, Qt::SolidLine, Qt::RoundCap));
+  painter.drawLine(a, b);
+  painter.setPen(QPen(QColor(255, 255, 255), 2.0, Qt::SolidLine, Qt::RoundCap));
+  painter.drawLine(a, b);
+  painter.setBrush(QColor(255, 255, 255));
+  painter.drawEllipse(a, 3.0, 3.0);
 }
 
 bool TrajectoryMapView::cursorRay(QPointF* from, QPointF* to) const {
@@ -398,7 +369,7 @@ void TrajectoryMapView::updateCursor() {
     ray_from_ = QPointF(frame.x, frame.y);
     ray_to_ = QPointF(frame.x + 15.0 * dir.x(), frame.y + 15.0 * dir.y());
   }
-  overlay_->update();  // the overlay only: the scene stays as rendered
+  update();  // a repaint over the image: VTK's scene is unchanged
 }
 
 }  // namespace rivage

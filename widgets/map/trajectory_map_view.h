@@ -12,9 +12,8 @@ class TimeCursor;
 
 // The map: every survey's trajectory seen from above (north up), coloured per survey, and
 // the current frame's camera position and viewing direction. Follows the TimeCursor: the
-// cursor's ray is painted by a child widget over the VTK view, so moving it repaints that
-// widget only, never re-renders the VTK scene (seconds of software OpenGL per minute of
-// stepping through pairs).
+// cursor's ray is painted over VTK's image (paintOverlay), so moving it never re-renders the
+// VTK scene (seconds of software OpenGL per minute of stepping through pairs).
 class TrajectoryMapView : public VtkOpenGLWidget {
   Q_OBJECT
 
@@ -39,7 +38,7 @@ class TrajectoryMapView : public VtkOpenGLWidget {
 
  protected:
   void resizeGL(int w, int h) override;
-  void resizeEvent(QResizeEvent* event) override;
+  void paintOverlay(QPainter& painter) override;
   void mousePressEvent(QMouseEvent* event) override;
   // A click (not a drag) on a trajectory moves the cursor to the nearest frame; hovering
   // names the survey and time.
@@ -55,7 +54,6 @@ class TrajectoryMapView : public VtkOpenGLWidget {
 
  private:
   struct Scene;
-  class CursorOverlay;
   // The scene changed: VTK renders it at the next paint.
   void renderScene();
   SurveyModel* model_;
@@ -66,11 +64,9 @@ class TrajectoryMapView : public VtkOpenGLWidget {
   std::vector<int> viewset_frames_;
   bool user_moved_ = false;  // keeps the user's zoom/pan across resizes
   QPointF press_at_;
-  CursorOverlay* overlay_;
   bool has_ray_ = false;
   QPointF ray_from_;
   QPointF ray_to_;
-  unsigned long overlay_camera_mtime_ = 0;  // the camera the overlay was last painted for
 };
 
 }  // namespace rivage
