@@ -10,6 +10,11 @@ rivage_add_benchmark(flow_bench
   LINK rivage_flow opencv_imgcodecs opencv_video opencv_optflow)
 target_compile_definitions(flow_bench PRIVATE RIVAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The exact pixels `register --size` registers, for the side-by-side script
+# (siftflow_vs_original.sh) to give the original release.
+rivage_add_executable(resize_image SOURCES resize_image.cc LINK rivage_flow)
+set_target_properties(resize_image PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
 # Not a Google Benchmark: the data behind compare's quality thresholds (docs/compare.md).
 rivage_add_executable(compare_calibration
   SOURCES compare_calibration.cc

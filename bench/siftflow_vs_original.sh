@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# Speed side by side, as whole processes: the original SIFT Flow release (Ce Liu, 2010, one
+# thread; ../shared/reference/siftflow-original, built outside the project) against Rivage's
+# default `rivage-cli register` (both flows, the consistency map, every output file) on the same
+# frames (shipped in resources/) at 320x240 and 704x480, runs alternating (original, Rivage).
+# Prints wall and CPU (user + sys) medians, peak RSS and the ratios, as a Markdown table.
+#
+#   nice bench/siftflow_vs_original.sh [RUNS]          (default 5 runs of each, per size)
+#
+# Environment: RIVAGE_BUILD (default build; needs rivage-cli and bench/resize_image), RIVAGE_CLI
+# (the rivage-cli to time), RIVAGE_BASELINE_CLI (optional: an earlier build, timed in the same
+# rotation as "baseline"),
+# ORIGINAL (a built siftflow_ref; default: built from $SHARED/reference/siftflow-original into
+# ORIGINAL_BUILD, default /tmp/siftflow-original, unless already there), SHARED (default
+# ../shared), RIVAGE_ARGS (extra register options, e.g. "--no-multigrid"), PAIR (two frame
+# names in the Symphony sample, default "0783 0785").
+set -euo pipefail
+RUNS=${1:-5}
+BUILD=${RIVAGE_BUILD:-build}
+CLI=${RIVAGE_CLI:-$BUILD/bin/rivage-cli}
+RESIZE=$BUILD/bench/resize_image
+SHARED=${SHARED:-../shared}
+ORIGINAL_BUILD=${ORIGINAL_BUILD:-/tmp/siftflow-original}
+ORIGINAL=${ORIGINAL:-$ORIGINAL_BUILD/siftflow_ref}
+SYM=resources/data/symphony-sample/140106/0005
+read -r FA FB <<<"${PAIR:-0783 0785}"
+for f in "$CLI" "$RESIZE"; do [ -x "$f" ] || { echo "missing $f: build rivage-cli and resize_image" >&2; exit 2; }; done
+if [ ! -x "$ORIGINAL" ]; then
+  src=$SHARED/reference/siftflow-original
+  [ -f "$src/build.sh" ] || { echo "no original release: set ORIGINAL or SHARED ($src/build.sh missing)" >&2; exit 2; }
+  bash "$src/build.sh" "$ORIGINAL_BUILD" >&2
+  ORIGINAL=$ORIGINAL_BUILD/siftflow_ref
+fi
+OUT=$(mktemp -d /tmp/rivage-vs-original.XXXXXX)
+trap 'rm -rf "$OUT"' EXIT
+
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), load average at start $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "pair: $SYM/$FA.jpg -> $FB.jpg (PNG inputs, area-resized by resize_image), $RUNS runs each, alternating"
+echo "rivage: $CLI register A B --out DIR --quiet ${RIVAGE_ARGS:-}; original: $ORIGINAL --quiet --out PREFIX A B"
+for size in 320x240 704x480; do
+  "$RESIZE" "$SYM/$FA.jpg" "$OUT/a$size.png" "$size"
+  "$RESIZE" "$SYM/$FB.jpg" "$OUT/b$size.png" "$size"
+  for ((i = 0; i < RUNS; ++i)); do
+    /usr/bin/time -a -o "$OUT/times" -f "$size original %e %U %S %M" \
+      "$ORIGINAL" --quiet --out "$OUT/ref" "$OUT/a$size.png" "$OUT/b$size.png" >/dev/null
+    # shellcheck disable=SC2086  # RIVAGE_ARGS is a list of options
+    /usr/bin/time -a -o "$OUT/times" -f "$size rivage %e %U %S %M" \
+      "$CLI" register "$OUT/a$size.png" "$OUT/b$size.png" --out "$OUT/reg" --quiet ${RIVAGE_ARGS:-} >/dev/null
+    if [ -n "${RIVAGE_BASELINE_CLI:-}" ]; then
+      /usr/bin/time -a -o "$OUT/times" -f "$size baseline %e %U %S %M" \
+        "$RIVAGE_BASELINE_CLI" register "$OUT/a$size.png" "$OUT/b$size.png" --out "$OUT/base" --quiet >/dev/null
+    fi
+  done
+done
+echo "load average at end $(cut -d' ' -f1-3 /proc/loadavg)"
+python3 - "$OUT/times" <<'PY'
+import collections, statistics, sys
+runs = collections.defaultdict(list)
+for line in open(sys.argv[1]):
+    f = line.split()
+    if len(f) == 6:
+        runs[(f[0], f[1])].append((float(f[2]), float(f[3]) + float(f[4]), int(f[5]) / 1024))
+print("| size | program | wall median (min–max) | CPU median (min–max) | peak RSS median |")
+print("| --- | --- | --- | --- | --- |")
+med = {}
+progs = [p for p in ("original", "rivage", "baseline") if ("320x240", p) in runs]
+for size in ("320x240", "704x480"):
+    for prog in progs:
+        r = runs[(size, prog)]
+        cols = [[x[i] for x in r] for i in range(3)]
+        med[(size, prog)] = [statistics.median(c) for c in cols]
+        print("| %s | %s | %.3f s (%.3f–%.3f) | %.3f s (%.3f–%.3f) | %.0f MB |" % (
+            size, prog, med[(size, prog)][0], min(cols[0]), max(cols[0]), med[(size, prog)][1],
+            min(cols[1]), max(cols[1]), med[(size, prog)][2]))
+print()
+print("| size | program | wall: original / it | CPU: original / it | peak RSS: it / original |")
+print("| --- | --- | --- | --- | --- |")
+for size in ("320x240", "704x480"):
+    o = med[(size, "original")]
+    for prog in progs[1:]:
+        r = med[(size, prog)]
+        print("| %s | %s | %.1f× | %.1f× | %.2f |" % (size, prog, o[0] / r[0], o[1] / r[1], r[2] / o[2]))
+PY
