@@ -12,7 +12,7 @@ target_compile_definitions(flow_bench PRIVATE RIVAGE_SOURCE_DIR="${PROJECT_SOURC
 
 # The exact pixels `register --size` registers, for the side-by-side script
 # (siftflow_vs_original.sh) to give the original release.
-rivage_add_executable(resize_image SOURCES resize_image.cc LINK rivage_flow)
+rivage_add_executable(resize_image SOURCES resize_image.cc LINK rivage_flow rivage_image_io)
 set_target_properties(resize_image PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 
 # Not a Google Benchmark: the data behind compare's quality thresholds (docs/compare.md).

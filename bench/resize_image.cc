@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
   }
   try {
     const cv::Mat image = rivage::ReadImage(argv[1], rivage::ImageMode::kColor);
-    rivage::WriteImage(argv[2], rivage::ResizeArea(image, static_cast<int>(*w), static_cast<int>(*h)));
+    rivage::WriteImage(argv[2],
+                       rivage::flow::ResizeArea(image, static_cast<int>(*w), static_cast<int>(*h)));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "resize_image: %s\n", e.what());
     return 3;

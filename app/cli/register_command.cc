@@ -99,6 +99,10 @@ int RunRegister(int argc, char** argv) {
                "cost, and --multigrid");
   args.AddOption("grid-iterations", "N", "BP iterations of each grouped problem", "2");
   args.AddFlag("no-consistency", "skip the backward flow and the forward-backward check");
+  args.AddOption("consistency-level", "K",
+                 "the backward flow of the check stops at pyramid level K: 0 = full resolution "
+                 "(threshold 1 px), 1 = half, doubled (1.5 px)",
+                 "1");
   args.AddFlag("bench",
                "also time OpenCV's DIS, Farneback and DeepFlow on the pair and print a table");
   args.AddOption("runs", "N", "with --bench: timed runs per method (median)", "3");
@@ -150,6 +154,7 @@ int RunRegister(int argc, char** argv) {
   options.tolerance = args.GetDouble("tolerance", 0.0, 1.0);
   options.patience = args.GetInt("patience", 0, 1000);
   if (args.Flag("no-consistency")) options.consistency_threshold = 0;
+  options.consistency_level = args.GetInt("consistency-level", 0, 7);
   if (args.Flag("multigrid")) options.multigrid = true;
   if (args.Flag("release-model")) options.UseReleaseModel();
   options.grid_iterations = args.GetInt("grid-iterations", 0, 1000);

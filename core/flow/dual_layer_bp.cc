@@ -24,7 +24,8 @@ using Buffer = std::vector<float, HugePageAllocator<float>>;
 // run over pixels that lie side by side in memory.
 class DualLayerSolver {
  public:
-  DualLayerSolver(const BpProblem& pb, BpWorkspace* ws)
+  // started: StartFrom() will overwrite every message, so none is zeroed here.
+  DualLayerSolver(const BpProblem& pb, BpWorkspace* ws, bool started = false)
       : pb_(pb),
         k_(pb.kernels != nullptr ? *pb.kernels : bp_kernels::BestKernels()),
         n_(pb.num_labels()),
@@ -42,7 +43,7 @@ class DualLayerSolver {
         // Read before they are first written: every message of v (the first cross message
         // reads them), u's vertical ones (u's first horizontal sweep reads them) and, with no
         // iteration at all, u's horizontal ones too (the decode reads them).
-        if (layer == 1 || d == kFromUp || d == kFromDown || pb.iterations <= 0) {
+        if (!started && (layer == 1 || d == kFromUp || d == kFromDown || pb.iterations <= 0)) {
           msg_[layer][d]->assign(size, 0.0f);
         } else {
           msg_[layer][d]->resize(size);
@@ -295,12 +296,13 @@ struct GroupedProblem {
 
 void GroupProblem(const BpProblem& f, GroupedProblem* g) {
   const int w = (f.width + 1) / 2, h = (f.height + 1) / 2, n = f.num_labels();
-  const size_t plane = static_cast<size_t>(w) * h;
+  const size_t plane = static_cast<size_t>(w) * h,
+               fine_plane = static_cast<size_t>(f.width) * f.height;
   g->weight.assign(plane, 0.0f);
   g->centre_u.assign(plane, 0);
   g->centre_v.assign(plane, 0);
-  // children[p]: the fine pixels of group p (2, 3 or 4 of them at odd edges), -1 = none.
-  std::vector<long> children(plane * 4, -1);
+  // The fine pixels of group (x, y): (2x + j, 2y + i) for i, j in {0, 1} inside the image (2,
+  // 3 or 4 of them at odd edges), always visited in this order.
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const size_t p = static_cast<size_t>(y) * w + x;
@@ -310,7 +312,6 @@ void GroupProblem(const BpProblem& f, GroupedProblem* g) {
           const int fy = 2 * y + i, fx = 2 * x + j;
           if (fy >= f.height || fx >= f.width) continue;
           const size_t q = static_cast<size_t>(fy) * f.width + fx;
-          children[p * 4 + count] = static_cast<long>(q);
           g->weight[p] += f.data_weight != nullptr ? f.data_weight[q] : 1.0f;
           su += f.centre_u != nullptr ? f.centre_u[q] : 0;
           sv += f.centre_v != nullptr ? f.centre_v[q] : 0;
@@ -323,14 +324,35 @@ void GroupProblem(const BpProblem& f, GroupedProblem* g) {
   }
   const int nn = n * n;
   g->cost.resize(plane * nn);
+  // D of a fine pixel, as BpProblem::DataCost computes it (the same float operations).
+  const float cap = f.data_cap;
+  const float* fw = f.data_weight;
+  auto fine = [&](const uint16_t* src, size_t q) {
+    float c = src[q];
+    if (cap > 0) c = std::min(c, cap);
+    return fw != nullptr ? fw[q] * c : c;
+  };
+  const int threads = plane * nn >= 200000 ? internal::ResolveThreads(f.num_threads) : 1;
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (int k = 0; k < nn; ++k) {
+    const uint16_t* src = f.data_cost + static_cast<size_t>(k) * fine_plane;
     uint16_t* out = g->cost.data() + static_cast<size_t>(k) * plane;
-    for (size_t p = 0; p < plane; ++p) {
-      float sum = 0.0f;
-      for (int c = 0; c < 4 && children[p * 4 + c] >= 0; ++c) {
-        sum += f.DataCost(static_cast<size_t>(children[p * 4 + c]), k);
+    for (int y = 0; y < h; ++y) {
+      const size_t r0 = static_cast<size_t>(2 * y) * f.width;
+      const bool two_rows = 2 * y + 1 < f.height;
+      for (int x = 0; x < w; ++x) {
+        const size_t q = r0 + 2 * x;
+        const bool two_cols = 2 * x + 1 < f.width;
+        float sum = 0.0f;
+        sum += fine(src, q);
+        if (two_cols) sum += fine(src, q + 1);
+        if (two_rows) {
+          sum += fine(src, q + f.width);
+          if (two_cols) sum += fine(src, q + f.width + 1);
+        }
+        const size_t p = static_cast<size_t>(y) * w + x;
+        out[p] = static_cast<uint16_t>(std::min(65535.0f, std::floor(sum / g->weight[p] + 0.5f)));
       }
-      out[p] = static_cast<uint16_t>(std::min(65535.0f, std::floor(sum / g->weight[p] + 0.5f)));
     }
   }
   BpProblem& c = g->pb;
@@ -360,8 +382,9 @@ BpSolution SolveDualLayerBp(const BpProblem& pb, Feedback* stage, double begin, 
   RIVAGE_CHECK(pb.data_cap >= 0, "dual-layer BP: the data cap must be >= 0");
   RIVAGE_CHECK(pb.grids >= 0 && pb.grid_iterations >= 0,
                "dual-layer BP: grids and grid_iterations must be >= 0");
-  DualLayerSolver solver(pb, ws);
-  if (pb.grids > 0 && pb.width > 1 && pb.height > 1) {
+  const bool grouped = pb.grids > 0 && pb.width > 1 && pb.height > 1;
+  DualLayerSolver solver(pb, ws, grouped);
+  if (grouped) {
     GroupedProblem grouped;
     GroupProblem(pb, &grouped);
     BpWorkspace coarse;
@@ -381,40 +404,51 @@ float BpProblem::DataCost(size_t p, int k) const {
 double DualLayerEnergy(const BpProblem& pb, const int* lu, const int* lv) {
   const int w = pb.width, h = pb.height, n = pb.num_labels(), r = pb.radius;
   const size_t plane = static_cast<size_t>(w) * h;
-  // Displacements of two rows at a time (this one and the next), for the neighbour terms.
-  std::vector<int> u(2 * static_cast<size_t>(w)), v(u.size());
-  auto fill = [&](int y, int* ru, int* rv) {
-    for (int x = 0; x < w; ++x) {
-      const size_t p = static_cast<size_t>(y) * w + x;
-      ru[x] = (pb.centre_u ? pb.centre_u[p] : 0) + lu[p] - r;
-      rv[x] = (pb.centre_v ? pb.centre_v[p] : 0) + lv[p] - r;
-    }
-  };
   auto smooth = [&](int a, int b) {
     return std::min(pb.alpha * static_cast<float>(std::abs(a - b)), pb.truncation);
   };
   // Every term is a float and, for the energies SIFT Flow meets, every partial sum is exact in
-  // double, so four accumulators (no chain of dependent adds) give the plain sum's value.
-  double acc[4] = {0, 0, 0, 0};
-  fill(0, u.data(), v.data());
-  for (int y = 0; y < h; ++y) {
-    int* ru = u.data() + (y % 2) * w;
-    int* rv = v.data() + (y % 2) * w;
-    int* du = u.data() + ((y + 1) % 2) * w;
-    int* dv = v.data() + ((y + 1) % 2) * w;
-    if (y + 1 < h) fill(y + 1, du, dv);
-    for (int x = 0; x < w; ++x) {
-      const size_t p = static_cast<size_t>(y) * w + x;
-      float c = pb.data_cost[static_cast<size_t>(lv[p] * n + lu[p]) * plane + p];
-      if (pb.data_cap > 0) c = std::min(c, pb.data_cap);
-      if (pb.data_weight != nullptr) c = pb.data_weight[p] * c;
-      acc[0] += c;
-      acc[1] += pb.eta * static_cast<float>(std::abs(ru[x]) + std::abs(rv[x]));
-      if (x + 1 < w) acc[2] += smooth(ru[x], ru[x + 1]) + smooth(rv[x], rv[x + 1]);
-      if (y + 1 < h) acc[3] += smooth(ru[x], du[x]) + smooth(rv[x], dv[x]);
+  // double, so any grouping of the sum (four accumulators, then row chunks on threads) gives
+  // the plain sum's value.
+  auto rows = [&](int y_begin, int y_end, double acc[4]) {
+    // Displacements of two rows at a time (this one and the next), for the neighbour terms.
+    std::vector<int> u(2 * static_cast<size_t>(w)), v(u.size());
+    auto fill = [&](int y, int* ru, int* rv) {
+      for (int x = 0; x < w; ++x) {
+        const size_t p = static_cast<size_t>(y) * w + x;
+        ru[x] = (pb.centre_u ? pb.centre_u[p] : 0) + lu[p] - r;
+        rv[x] = (pb.centre_v ? pb.centre_v[p] : 0) + lv[p] - r;
+      }
+    };
+    fill(y_begin, u.data() + (y_begin % 2) * w, v.data() + (y_begin % 2) * w);
+    for (int y = y_begin; y < y_end; ++y) {
+      int* ru = u.data() + (y % 2) * w;
+      int* rv = v.data() + (y % 2) * w;
+      int* du = u.data() + ((y + 1) % 2) * w;
+      int* dv = v.data() + ((y + 1) % 2) * w;
+      if (y + 1 < h) fill(y + 1, du, dv);
+      for (int x = 0; x < w; ++x) {
+        const size_t p = static_cast<size_t>(y) * w + x;
+        float c = pb.data_cost[static_cast<size_t>(lv[p] * n + lu[p]) * plane + p];
+        if (pb.data_cap > 0) c = std::min(c, pb.data_cap);
+        if (pb.data_weight != nullptr) c = pb.data_weight[p] * c;
+        acc[0] += c;
+        acc[1] += pb.eta * static_cast<float>(std::abs(ru[x]) + std::abs(rv[x]));
+        if (x + 1 < w) acc[2] += smooth(ru[x], ru[x + 1]) + smooth(rv[x], rv[x + 1]);
+        if (y + 1 < h) acc[3] += smooth(ru[x], du[x]) + smooth(rv[x], dv[x]);
+      }
     }
+  };
+  // A pass over the level per BP iteration: on the threads for large levels.
+  const int chunks = plane >= 100000 ? std::min(internal::ResolveThreads(pb.num_threads), h) : 1;
+  std::vector<double> acc(4 * static_cast<size_t>(chunks), 0.0);
+#pragma omp parallel for schedule(static) num_threads(chunks) if (chunks > 1)
+  for (int k = 0; k < chunks; ++k) rows(h * k / chunks, h * (k + 1) / chunks, &acc[4 * k]);
+  double a[4] = {0, 0, 0, 0};
+  for (int k = 0; k < chunks; ++k) {
+    for (int i = 0; i < 4; ++i) a[i] += acc[4 * k + i];
   }
-  return (acc[0] + acc[1]) + (acc[2] + acc[3]);
+  return (a[0] + a[1]) + (a[2] + a[3]);
 }
 
 }  // namespace rivage::flow

@@ -28,6 +28,7 @@ cv::Mat ConsistencyMap(const cv::Mat& fwd, const cv::Mat& bwd, float threshold, 
                "consistency: flows must be CV_32FC2");
   cv::Mat out = cv::Mat::zeros(fwd.size(), CV_8U);
   int64_t inside = 0, good = 0;
+  const double t2 = static_cast<double>(threshold) * threshold;
   for (int y = 0; y < fwd.rows; ++y) {
     const cv::Vec2f* f = fwd.ptr<cv::Vec2f>(y);
     uint8_t* o = out.ptr<uint8_t>(y);
@@ -37,7 +38,11 @@ cv::Mat ConsistencyMap(const cv::Mat& fwd, const cv::Mat& bwd, float threshold, 
       if (qx < 0 || qy < 0 || qx >= bwd.cols || qy >= bwd.rows) continue;
       ++inside;
       const cv::Vec2f b = bwd.at<cv::Vec2f>(qy, qx);
-      if (std::hypot(f[x][0] + b[0], f[x][1] + b[1]) <= threshold) {
+      // Squared lengths in double (exact for the integer flows SIFT Flow makes): hypot per
+      // pixel cost more than the rest of the check.
+      const double du = static_cast<double>(f[x][0]) + b[0],
+                   dv = static_cast<double>(f[x][1]) + b[1];
+      if (du * du + dv * dv <= t2) {
         o[x] = 255;
         ++good;
       }

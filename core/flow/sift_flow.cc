@@ -230,7 +230,34 @@ BpProblem LevelProblem(const SiftFlowOptions& options, int w, int h, int radius,
   return pb;
 }
 
+// Nearest-neighbour upsampling of a flow made at 1/scale of width × height: each pixel takes
+// the flow of the coarse pixel it lies in, times scale.
+cv::Mat UpsampleFlowNearest(const cv::Mat& coarse, int width, int height, int scale) {
+  cv::Mat out(height, width, CV_32FC2);
+  const float s = static_cast<float>(scale);
+  for (int y = 0; y < height; ++y) {
+    const cv::Vec2f* c = coarse.ptr<cv::Vec2f>(std::min(y / scale, coarse.rows - 1));
+    cv::Vec2f* o = out.ptr<cv::Vec2f>(y);
+    for (int x = 0; x < width; ++x) o[x] = s * c[std::min(x / scale, coarse.cols - 1)];
+  }
+  return out;
+}
+
 }  // namespace
+
+void ReserveWorkspace(const SiftPyramid& a, const SiftFlowOptions& options, int first_level,
+                      BpWorkspace* workspace) {
+  const int levels = static_cast<int>(a.levels.size());
+  size_t max_values = 0, max_cost = 0;
+  for (int k = levels - 1; k >= std::max(0, first_level); --k) {
+    const size_t pixels = static_cast<size_t>(a.levels[k].width) * a.levels[k].height;
+    const size_t n = 2 * options.RadiusAt(k, levels) + 1;
+    max_values = std::max(max_values, pixels * n);
+    max_cost = std::max(max_cost, pixels * n * n);
+  }
+  workspace->Reserve(max_values);
+  workspace->data_cost.reserve(max_cost);
+}
 
 void SiftFlowOptions::Check() const {
   sift.Check();
@@ -248,6 +275,8 @@ void SiftFlowOptions::Check() const {
                "SIFT Flow: top_grids must be in [0, 8] and grid_iterations >= 0");
   RIVAGE_CHECK(mask_weight > 0, "SIFT Flow: mask_weight must be > 0");
   RIVAGE_CHECK(consistency_threshold >= 0, "SIFT Flow: consistency_threshold must be >= 0");
+  RIVAGE_CHECK(consistency_level >= 0 && consistency_level <= 7,
+               "SIFT Flow: consistency_level must be in [0, 7]");
 }
 
 SiftPyramid BuildSiftPyramid(const cv::Mat& image, const SiftFlowOptions& options) {
@@ -292,16 +321,8 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
   // One allocation per buffer for the whole pyramid, sized for its largest level.
   BpWorkspace own_workspace;
   BpWorkspace& workspace = caller_workspace != nullptr ? *caller_workspace : own_workspace;
-  size_t max_values = 0, max_cost = 0;
-  for (int k = levels - 1; k >= first_level; --k) {
-    const size_t pixels = static_cast<size_t>(a.levels[k].width) * a.levels[k].height;
-    const size_t n = 2 * options.RadiusAt(k, levels) + 1;
-    max_values = std::max(max_values, pixels * n);
-    max_cost = std::max(max_cost, pixels * n * n);
-  }
-  workspace.Reserve(max_values);
+  ReserveWorkspace(a, options, first_level, &workspace);
   std::vector<uint16_t, HugePageAllocator<uint16_t>>& cost = workspace.data_cost;
-  cost.reserve(max_cost);
   for (int k = levels - 1; k >= first_level; --k) {
     Timer level_timer;
     const SiftImage& sa = a.levels[k];
@@ -390,8 +411,7 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
                    std::to_string(image2.rows) + ")");
   Timer timer;
   const bool backward = options.consistency_threshold > 0;
-  // Two independent jobs per stage (both pyramids, then forward and backward flows): with two
-  // or more cores each job gets half of them, which scales better than splitting sweeps.
+  // The two pyramids are independent jobs: with two or more cores each gets half of them.
   const int threads = internal::ResolveThreads(options.num_threads);
   const bool split = threads >= 2;
   SiftFlowOptions half = options;
@@ -406,15 +426,29 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
   Feedback fwd_stage(feedback, 0.1, 1.0);
   const SiftFlowOptions& job = split ? half : options;
   if (backward) {
-    // Progress and cancellation go through the forward job (a Feedback listener runs on the
-    // worker's thread); a cancel is raised once the backward job is done too.
+    const int back_level =
+        std::min(options.consistency_level, static_cast<int>(pb.levels.size()) - 1);
+    // The two flows side by side, each on its own share of the cores: inside one flow, two
+    // threads meet at a barrier per sweep, where OpenMP's waiting threads spin (measured: most
+    // of the process's CPU time on a loaded machine). Progress and cancellation go through the
+    // forward job (a Feedback listener runs on the worker's thread); a cancel is raised once
+    // the backward job is done too.
     RunBoth(
         split, [&] { result = SiftFlowOnPyramids(pa, pb, mask, job, 0, &fwd_stage); },
         // The shore mask lives in image 1; the backward flow runs unbiased.
-        [&] { back = SiftFlowOnPyramids(pb, pa, cv::Mat(), job, 0, nullptr); });
+        [&] { back = SiftFlowOnPyramids(pb, pa, cv::Mat(), job, back_level, nullptr); });
     if (feedback != nullptr) feedback->ThrowIfCancelled();
-    result.consistency = ConsistencyMap(result.flow, back.flow, options.consistency_threshold,
-                                        &result.consistent_fraction);
+    const cv::Mat back_flow =
+        back_level > 0 ? UpsampleFlowNearest(back.flow, image1.cols, image1.rows, 1 << back_level)
+                       : back.flow;
+    // The doubled coarse flow is off by up to 2^k - 1 px per component where the full one
+    // would cancel: half of that on top of the threshold gives the full-resolution check's
+    // shares (aloe 0.799 vs 0.803, a Symphony pair at 704x480 0.927 vs 0.915, graffiti 0.288
+    // vs 0.274; without it 0.760, 0.715, 0.199).
+    const float threshold =
+        options.consistency_threshold + 0.5f * static_cast<float>((1 << back_level) - 1);
+    result.consistency =
+        ConsistencyMap(result.flow, back_flow, threshold, &result.consistent_fraction);
   } else {
     result = SiftFlowOnPyramids(pa, pb, mask, options, 0, &fwd_stage);
   }

@@ -65,6 +65,12 @@ struct SiftFlowOptions {
   // Forward–backward check: a second flow from image 2 to image 1; a pixel is consistent when
   // the two flows cancel within this many pixels. 0 skips the backward flow.
   float consistency_threshold = 1.0f;
+  // The backward flow stops at this pyramid level k (0 = full resolution; at most the top level)
+  // and is upsampled to full resolution (nearest, times 2^k) for the check, whose threshold then
+  // grows by (2^k − 1) / 2 px for the coarse flow's rounding. At 1 (half resolution) the backward
+  // flow costs about a third of the forward one and the check passes nearly the same pixels
+  // (docs/benchmarks.md).
+  int consistency_level = 1;
   int num_threads = 0;  // 0 = all cores
 
   // Everything above as the original release defines it: its descriptor, pyramid, window
@@ -128,6 +134,11 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
 SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, const cv::Mat& mask,
                                   const SiftFlowOptions& options, int first_level, Feedback* stage,
                                   BpWorkspace* workspace = nullptr);
+
+// Reserves `workspace` for SiftFlowOnPyramids(a, ·, first_level): once, before flows of the same
+// size reuse it.
+void ReserveWorkspace(const SiftPyramid& a, const SiftFlowOptions& options, int first_level,
+                      BpWorkspace* workspace);
 
 // The SIFT Flow energy of any integer flow (e.g. another method's, rounded) between two
 // descriptor images, with the options' parameters at level 0: lets baselines be compared on

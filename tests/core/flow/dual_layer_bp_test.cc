@@ -287,6 +287,34 @@ TEST(DualLayerBp, DistancesAndTransposesOfEveryBuildMatchPlainLoops) {
   EXPECT_STREQ(flow::bp_kernels::RunnableKernels().front()->name, "portable");
 }
 
+// Levels large enough for the threaded energy sum and grouping of the multigrid start: one
+// thread and two give the same bits, with and without mask weights.
+TEST(DualLayerBp, MultigridOnLargeLevelsAgreesAcrossThreads) {
+  const int w = 400, h = 260, radius = 2, pixels = w * h;
+  const std::vector<uint16_t> cost = RandomCosts(pixels, 2 * radius + 1, false, 91, 60.0f);
+  std::vector<float> weight(pixels);
+  std::mt19937 rng(92);
+  for (auto& wt : weight) wt = rng() % 3 == 0 ? 1.5f : 1.0f;
+  for (const bool weighted : {false, true}) {
+    flow::BpProblem pb = Problem(w, h, radius, cost);
+    if (weighted) pb.data_weight = weight.data();
+    pb.iterations = 4;
+    pb.grids = 2;
+    pb.num_threads = 1;
+    const flow::BpSolution one = flow::SolveDualLayerBp(pb);
+    pb.num_threads = 2;
+    const flow::BpSolution two = flow::SolveDualLayerBp(pb);
+    EXPECT_EQ(one.label_u, two.label_u) << weighted;
+    EXPECT_EQ(one.label_v, two.label_v) << weighted;
+    EXPECT_EQ(one.energy_per_iteration, two.energy_per_iteration) << weighted;
+    pb.num_threads = 1;
+    const double e1 = flow::DualLayerEnergy(pb, one.label_u.data(), one.label_v.data());
+    pb.num_threads = 2;
+    EXPECT_EQ(flow::DualLayerEnergy(pb, one.label_u.data(), one.label_v.data()), e1);
+    EXPECT_EQ(e1, one.energy);
+  }
+}
+
 // With no iteration the labels are each pixel's own best: argmin of D + η(|u| + |v|).
 TEST(DualLayerBp, ZeroIterationsDecodeEachPixelAlone) {
   const int w = 9, h = 5, radius = 2, n = 2 * radius + 1;

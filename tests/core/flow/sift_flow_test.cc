@@ -52,6 +52,28 @@ TEST(SiftFlow, RecoversATranslation) {
   EXPECT_LT(cv::mean(diff)[0], 2.0);
 }
 
+// The check's backward flow at half resolution (the default, consistency_level 1) against the
+// full-resolution one: on a smooth warp both find the same consistent pixels, the half-size one
+// to within a few percent of them.
+TEST(SiftFlow, HalfResolutionBackwardFlowKeepsTheCheck) {
+  const cv::Mat a = testing::Texture(112, 84, 8, 2.0);
+  const cv::Mat m = cv::getRotationMatrix2D(cv::Point2f(56, 42), 2.0, 1.04);
+  cv::Mat b;
+  cv::warpAffine(a, b, m, a.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+  rivage::flow::SiftFlowOptions full = SmallOptions();
+  full.consistency_level = 0;
+  const rivage::flow::SiftFlowResult r0 = rivage::flow::ComputeSiftFlow(a, b, cv::Mat(), full);
+  const rivage::flow::SiftFlowResult r1 =
+      rivage::flow::ComputeSiftFlow(a, b, cv::Mat(), SmallOptions());
+  EXPECT_EQ(cv::norm(r0.flow, r1.flow, cv::NORM_INF), 0.0);  // the forward flow is the same
+  EXPECT_GT(r0.consistent_fraction, 0.9);
+  EXPECT_GT(r1.consistent_fraction, 0.9);
+  EXPECT_NEAR(r1.consistent_fraction, r0.consistent_fraction, 0.05);
+  rivage::flow::SiftFlowOptions bad = SmallOptions();
+  bad.consistency_level = -1;
+  EXPECT_THROW(rivage::flow::ComputeSiftFlow(a, b, cv::Mat(), bad), Error);
+}
+
 TEST(SiftFlow, RecoversASmoothWarp) {
   // b = a zoomed by 4 % and rotated 2° about the centre: true flow varies per pixel.
   const cv::Mat a = testing::Texture(112, 84, 8, 2.0);
