@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <thread>
 
 #include <opencv2/imgproc.hpp>
 
@@ -180,29 +181,27 @@ void UpsampleCentresRelease(const std::vector<int>& fu, const std::vector<int>& 
   }
 }
 
-// Runs two jobs, concurrently when `parallel`; an exception of either is rethrown here
-// (exceptions must not escape an OpenMP section).
+// Runs two jobs, concurrently when `parallel` (the second on a thread of its own); an exception
+// of either is rethrown here once both are done. A plain thread, not an OpenMP section: when one
+// job ends first, OpenMP's idle thread would spin at the barrier (measured with perf: ~7 % of a
+// 320x240 registration's CPU while the short backward flow waited for the forward one).
 template <typename F1, typename F2>
 void RunBoth(bool parallel, F1&& f1, F2&& f2) {
   std::exception_ptr error[2];
-#pragma omp parallel sections num_threads(2) if (parallel)
-  {
-#pragma omp section
-    {
-      try {
-        f1();
-      } catch (...) {
-        error[0] = std::current_exception();
-      }
+  auto run = [&](auto& f, std::exception_ptr* e) {
+    try {
+      f();
+    } catch (...) {
+      *e = std::current_exception();
     }
-#pragma omp section
-    {
-      try {
-        f2();
-      } catch (...) {
-        error[1] = std::current_exception();
-      }
-    }
+  };
+  if (parallel) {
+    std::thread second([&] { run(f2, &error[1]); });
+    run(f1, &error[0]);
+    second.join();
+  } else {
+    run(f1, &error[0]);
+    run(f2, &error[1]);
   }
   for (const auto& e : error) {
     if (e) std::rethrow_exception(e);
