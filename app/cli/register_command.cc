@@ -92,8 +92,9 @@ int RunRegister(int argc, char** argv) {
   args.AddOption("patience", "K", "for K iterations in a row; 0 = every iteration, as the original",
                  "3");
   args.AddFlag("multigrid",
-               "start each level's BP from its 2x2-grouped problem (the release's hierarchy), "
-               "not from zero messages: finds large displacements");
+               "start each level's BP from its 2x2-grouped problem (the release's hierarchy): "
+               "the default");
+  args.AddFlag("no-multigrid", "start each level's BP from zero messages (before 2026-12-15)");
   args.AddFlag("release-model",
                "the original release's model: its descriptor, pyramid, window seeding, outside "
                "cost, and --multigrid");
@@ -155,7 +156,11 @@ int RunRegister(int argc, char** argv) {
   options.patience = args.GetInt("patience", 0, 1000);
   if (args.Flag("no-consistency")) options.consistency_threshold = 0;
   options.consistency_level = args.GetInt("consistency-level", 0, 7);
-  if (args.Flag("multigrid")) options.multigrid = true;
+  if (args.Flag("multigrid") && args.Flag("no-multigrid")) {
+    std::fprintf(stderr, "rivage-cli: --multigrid and --no-multigrid exclude each other\n");
+    return kExitUsage;
+  }
+  if (args.Flag("no-multigrid")) options.multigrid = false;
   if (args.Flag("release-model")) options.UseReleaseModel();
   options.grid_iterations = args.GetInt("grid-iterations", 0, 1000);
   CheckOptions(options);

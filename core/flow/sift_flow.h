@@ -55,9 +55,9 @@ struct SiftFlowOptions {
   // nested groupings at the top level and levels − 1 − k at finer level k (1, 2, 3 for 4
   // levels), each for grid_iterations. Without it BP misses large displacements (graffiti
   // graf1 -> graf3: 38.5 % of the pixels within 3 px, with it 72.8 %, the release 62.2 %;
-  // docs/benchmarks.md). Off by default only so that energies calibrated on the previous
-  // default (compare's quality guess) hold until they are recalibrated: turn it on.
-  bool multigrid = false;
+  // docs/benchmarks.md). The default since 2026-12-15 (compare's quality guess was refitted
+  // with it); false gives the earlier zero start (`register --no-multigrid`).
+  bool multigrid = true;
   int top_grids = 2;
   int grid_iterations = 2;
   // §6.2 shore bias: the data term at mask pixels is multiplied by this.

@@ -119,7 +119,7 @@ TEST(RegisterPair, AnotherPlaceIsMisaligned) {
   const Surveys s(true);
   const RegisteredPair p =
       RegisterPair({&s.a, nullptr}, {&s.b, nullptr}, 1050, 1040, SmallImageOptions());
-  EXPECT_LT(p.consistency, 0.12);
+  EXPECT_LT(p.consistency, 0.12) << p.consistency;
   EXPECT_EQ(p.quality, PairQuality::kMisaligned);
 }
 
