@@ -122,6 +122,10 @@ int RunRegister(int argc, char** argv) {
   // pages are costly to fault in on this project's VMs.
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  // One heap for every thread: what the second image's pyramid and the (shorter) backward
+  // flow free on their thread is then reused by the forward flow instead of staying in a
+  // thread's own arena (peak RSS, measured in docs/benchmarks.md).
+  mallopt(M_ARENA_MAX, 1);
   const std::string path_a = args.positional()[0], path_b = args.positional()[1];
   int w = 0, h = 0;
   if (args.Has("size")) ParseSize(args.Get("size"), &w, &h);
