@@ -24,7 +24,8 @@ using Buffer = std::vector<float, HugePageAllocator<float>>;
 // run over pixels that lie side by side in memory.
 class DualLayerSolver {
  public:
-  // started: StartFrom() will overwrite every message, so none is zeroed here.
+  // started: StartFromGrouped() will overwrite every message, so none is zeroed here (and
+  // the buffers keep what the grouped solve left in them).
   DualLayerSolver(const BpProblem& pb, BpWorkspace* ws, bool started = false)
       : pb_(pb),
         k_(pb.kernels != nullptr ? *pb.kernels : bp_kernels::BestKernels()),
@@ -67,19 +68,22 @@ class DualLayerSolver {
     ws_->bands.resize(threads_);
   }
 
-  // Starts from the messages of the 2×2-grouped problem (BpProblem::grids), solved in
-  // `coarse`: each pixel takes its group's messages; messages from beyond the image stay 0.
-  void StartFrom(const BpWorkspace& coarse, int cw) {
+  // Starts from the messages of the 2×2-grouped problem (BpProblem::grids), solved in this
+  // solver's own workspace just before (its cw-wide planes fill the start of each buffer):
+  // each pixel takes its group's messages, in place, from the last value down, so that no
+  // group's message is overwritten before its last pixel has read it (a pixel's value lies at
+  // or after its group's); messages from beyond the image are 0. Solving the grouped problem
+  // in the same memory spares the fresh pages of a workspace of its own.
+  void StartFromGrouped(int cw) {
+    const size_t cp = static_cast<size_t>(cw) * ((h_ + 1) / 2);
     for (int layer = 0; layer < 2; ++layer) {
       for (int d = 0; d < 4; ++d) {
-        const float* src = coarse.buffers[layer * 4 + d].data();
-        float* dst = msg_[layer][d]->data();
-        const size_t cp = static_cast<size_t>(cw) * ((h_ + 1) / 2);
-        for (int l = 0; l < n_; ++l) {
-          for (int y = 0; y < h_; ++y) {
-            const float* s = src + l * cp + static_cast<size_t>(y / 2) * cw;
-            float* o = dst + l * p_ + static_cast<size_t>(y) * w_;
-            for (int x = 0; x < w_; ++x) o[x] = s[x / 2];
+        float* buffer = msg_[layer][d]->data();
+        for (int l = n_ - 1; l >= 0; --l) {
+          for (int y = h_ - 1; y >= 0; --y) {
+            const float* s = buffer + l * cp + static_cast<size_t>(y / 2) * cw;
+            float* o = buffer + l * p_ + static_cast<size_t>(y) * w_;
+            for (int x = w_ - 1; x >= 0; --x) o[x] = s[x / 2];
             if (d == kFromLeft) o[0] = 0.0f;
             if (d == kFromRight) o[w_ - 1] = 0.0f;
             if ((d == kFromUp && y == 0) || (d == kFromDown && y == h_ - 1)) {
@@ -383,15 +387,21 @@ BpSolution SolveDualLayerBp(const BpProblem& pb, Feedback* stage, double begin, 
   RIVAGE_CHECK(pb.grids >= 0 && pb.grid_iterations >= 0,
                "dual-layer BP: grids and grid_iterations must be >= 0");
   const bool grouped = pb.grids > 0 && pb.width > 1 && pb.height > 1;
-  DualLayerSolver solver(pb, ws, grouped);
-  if (grouped) {
-    GroupedProblem grouped;
-    GroupProblem(pb, &grouped);
-    BpWorkspace coarse;
-    // Cancellation only: the grouped solve's share of the time is small.
-    SolveDualLayerBp(grouped.pb, stage, begin, begin, &coarse);
-    solver.StartFrom(coarse, grouped.pb.width);
+  if (!grouped) {
+    DualLayerSolver solver(pb, ws);
+    return solver.Solve(stage, begin, end);
   }
+  BpWorkspace own;
+  BpWorkspace* shared = ws != nullptr ? ws : &own;
+  {
+    GroupedProblem g;
+    GroupProblem(pb, &g);
+    // In the same workspace (StartFromGrouped). Cancellation only: its share of the time is
+    // small.
+    SolveDualLayerBp(g.pb, stage, begin, begin, shared);
+  }
+  DualLayerSolver solver(pb, shared, /*started=*/true);  // keeps the buffers' contents
+  solver.StartFromGrouped((pb.width + 1) / 2);
   return solver.Solve(stage, begin, end);
 }
 
