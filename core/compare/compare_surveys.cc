@@ -38,7 +38,11 @@ std::string SiftFlowText(const rivage::flow::SiftFlowOptions& o) {
   return G(o.sift.cell_size) + G(o.sift.blur_sigma) + G(o.pyramid_levels) + G(o.alpha) +
          G(o.truncation) + G(o.eta) + G(o.data_truncation) + G(o.top_radius) + G(o.lower_radius) +
          G(o.top_iterations) + G(o.lower_iterations) + G(o.tolerance) + G(o.patience) +
-         G(o.mask_weight) + G(o.consistency_threshold);
+         G(o.mask_weight) + G(o.consistency_threshold) +
+         // Model choices: a stored pair made under another model must be redone.
+         G(static_cast<int>(o.sift.descriptor)) + G(static_cast<int>(o.pyramid)) +
+         G(o.release_outside_cost) + G(o.multigrid) + G(o.top_grids) + G(o.grid_iterations) +
+         G(o.consistency_level);
 }
 
 std::string RegistrationText(const PairRegistrationOptions& o) {

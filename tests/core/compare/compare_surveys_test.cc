@@ -20,6 +20,26 @@
 namespace rivage::compare {
 namespace {
 
+// A stored pair is reused only under the same registration model: each model switch of SIFT
+// Flow changes the comparison's key (a pair registered with the zero start must not be
+// reused once multigrid is the default, nor the reverse).
+TEST(CompareKeys, EverySiftFlowModelChoiceChangesTheComparisonKey) {
+  const CompareOptions base;
+  const std::string key = ComparisonKey(base);
+  EXPECT_EQ(ComparisonKey(base), key);
+  const auto changed = [&](auto edit) {
+    CompareOptions o = base;
+    edit(o.registration.flow);
+    return ComparisonKey(o) != key;
+  };
+  EXPECT_TRUE(changed([](flow::SiftFlowOptions& f) { f.multigrid = !f.multigrid; }));
+  EXPECT_TRUE(changed([](flow::SiftFlowOptions& f) { f.consistency_level += 1; }));
+  EXPECT_TRUE(changed([](flow::SiftFlowOptions& f) { f.top_grids += 1; }));
+  EXPECT_TRUE(changed([](flow::SiftFlowOptions& f) { f.grid_iterations += 1; }));
+  EXPECT_TRUE(changed([](flow::SiftFlowOptions& f) { f.UseReleaseModel(); }));
+  EXPECT_FALSE(changed([](flow::SiftFlowOptions& f) { f.num_threads = 7; }));  // not a result
+}
+
 // Two small simulated surveys three weeks apart (24 m of shore, 1 frame/s, 176 x 120: shorter
 // than align_test_util.h's 40 m, so the three comparisons of a test stay quick), made
 // once per test binary; GPS alignment (no SLAM here: core tests do not run Ceres).
