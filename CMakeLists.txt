@@ -29,7 +29,14 @@ option(RIVAGE_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF
 set(RIVAGE_SANITIZE "" CACHE STRING "Sanitizers to build everything with (e.g. address,undefined)")
 if(RIVAGE_SANITIZE)
   # Every UBSan finding stops the program, so a test cannot pass over one.
-  add_compile_options(-fsanitize=${RIVAGE_SANITIZE} -fno-omit-frame-pointer -g)
+  # Line tables are enough for symbolised reports and compile much faster than full -g.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    set(rivage_sanitize_debug -gline-tables-only)
+  else()
+    set(rivage_sanitize_debug -g1)
+  endif()
+  add_compile_options(-fsanitize=${RIVAGE_SANITIZE} -fno-omit-frame-pointer
+                      ${rivage_sanitize_debug})
   add_link_options(-fsanitize=${RIVAGE_SANITIZE})
   if(RIVAGE_SANITIZE MATCHES "undefined")
     add_compile_options(-fno-sanitize-recover=undefined)
@@ -40,6 +47,9 @@ if(RIVAGE_FUZZ)
     message(FATAL_ERROR "RIVAGE_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
   endif()
   # Coverage for libFuzzer in every library the targets reach; the targets add the driver.
+  # With RIVAGE_SANITIZE this one build serves both the sanitizer suite and the fuzzers
+  # (scripts/ci-extra.sh): the other executables link the sanitizer runtime, which defines
+  # the coverage callbacks.
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
