@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QListWidget>
 #include <QLocale>
 #include <QTimer>
 #include <cstdio>
@@ -144,6 +145,10 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   QObject::connect(&window, &rivage::MainWindow::surveysOpened, [&](bool success) {
     opened = success;
+    // The window lists why; a script (or a screenshot run) reads it on stderr too.
+    if (!success)
+      for (int i = 0; i < window.problems()->count(); ++i)
+        std::fprintf(stderr, "rivage: %s\n", qPrintable(window.problems()->item(i)->text()));
     if (!success || compare_a.isEmpty()) return;
     const QString error = comparisons->showComparison(compare_a, compare_b, pair_index);
     if (!error.isEmpty()) {

@@ -55,3 +55,9 @@ rivage_add_test(cli_compare_test
   SOURCES cli_compare_test.cc
   LINK rivage_util)
 add_dependencies(cli_compare_test rivage-cli)
+
+rivage_add_test(cli_end_to_end_test
+  SOURCES cli_end_to_end_test.cc
+  LINK rivage_sim rivage_slam_map rivage_flow rivage_survey
+  LABELS sim)
+add_dependencies(cli_end_to_end_test rivage-cli)

@@ -64,6 +64,9 @@ TEST(GuiApp, UnreadableFolderStillOpensAndSaysWhy) {
       RunProcess(BinaryPath("rivage") + " " + (dir / "missing") + " --screenshot " + shot);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_FALSE(QImage(QString::fromStdString(shot)).isNull());
+  // The why: the folder, and what is wrong with it.
+  EXPECT_NE(r.output.find("rivage: " + (dir / "missing") + ": no such folder"), std::string::npos)
+      << r.output;
 }
 
 }  // namespace

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <utility>
+#include <vector>
+
 #include <QElapsedTimer>
 #include <QImage>
 #include <QMouseEvent>
@@ -79,6 +83,57 @@ TEST(TrajectoryMapView, DrawsTheTrajectoryWhereItIs) {
   EXPECT_GT(middle, 400);
   EXPECT_EQ(top, 0);
   EXPECT_GT(rightmost - leftmost, image.width() * 0.7) << "track should span the view";
+}
+
+// The SLAM overlay: the optimised trajectory in the survey's colour over the dimmed GPS
+// track, and the landmarks coloured by class, each where its coordinates put it (north up).
+TEST(TrajectoryMapView, SlamOverlayDrawsTheOptimisedTrackAndLandmarksWhereTheyAre) {
+  testing::App();
+  SurveyModel model;
+  TimeCursor cursor;
+  TrajectoryMapView view(&model, &cursor);
+  auto slam = std::make_unique<slam::SlamMap>();
+  for (int i = 0; i <= 100; i += 2) {
+    slam::SlamPoseRow pose;
+    pose.seq = i;
+    pose.position = Eigen::Vector3d(i - 50.0, 8.0, 0.0);  // 8 m north of the GPS track
+    slam->poses.push_back(pose);
+    slam->landmarks.push_back({i, Eigen::Vector3d(i - 50.0, 20.0, 0.0), LandmarkClass::kWater});
+    slam->landmarks.push_back(
+        {1000 + i, Eigen::Vector3d(i - 50.0, -18.0, 1.0), LandmarkClass::kShore});
+  }
+  std::vector<std::unique_ptr<slam::SlamMap>> maps;
+  maps.push_back(std::move(slam));
+  model.setSurveys(EastwardSurvey(), "test", std::move(maps));
+  const QImage image = RenderAndGrab(view);
+  ASSERT_FALSE(image.isNull());
+  // The mean row of each colour's pixels in the view's middle half (away from the legend).
+  auto mean_row = [&](const QColor& colour, int tolerance, int* count) {
+    double sum = 0;
+    *count = 0;
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = image.width() / 4; x < image.width() * 3 / 4; ++x)
+        if (Near(image.pixelColor(x, y), colour, tolerance)) {
+          sum += y;
+          ++*count;
+        }
+    return *count ? sum / *count : -1.0;
+  };
+  int optimised = 0, gps = 0, water = 0, shore = 0;
+  const double y_optimised = mean_row(SurveyColor(0), 30, &optimised);
+  const double y_gps = mean_row(SurveyColor(0).darker(220), 12, &gps);
+  const double y_water = mean_row(QColor(70, 130, 230), 12, &water);
+  const double y_shore = mean_row(QColor(110, 210, 90), 12, &shore);
+  ASSERT_GT(optimised, 100) << "no optimised trajectory drawn";
+  ASSERT_GT(gps, 20) << "no dimmed GPS track drawn";
+  ASSERT_GT(water, 10) << "no water landmarks drawn";
+  ASSERT_GT(shore, 10) << "no shore landmarks drawn";
+  // North up: water (20 m) above the optimised track (8 m) above GPS (0 m) above shore.
+  EXPECT_LT(y_water, y_optimised);
+  EXPECT_LT(y_optimised, y_gps);
+  EXPECT_LT(y_gps, y_shore);
+  // Distances in proportion: 8 m between the tracks, 18 m from GPS to the shore points.
+  EXPECT_NEAR((y_shore - y_gps) / (y_gps - y_optimised), 18.0 / 8.0, 0.35);
 }
 
 TEST(TrajectoryMapView, CursorRayFollowsTheTimeCursor) {

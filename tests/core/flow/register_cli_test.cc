@@ -1,6 +1,8 @@
 // rivage-cli register end to end: outputs, the --size contract and clear errors.
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/flow/flo_io.h"
+#include "core/flow/flow_tools.h"
 #include "core/util/file.h"
 #include "tests/core/flow/test_images.h"
 
@@ -59,6 +62,76 @@ TEST(RegisterCli, WritesEveryOutputAtTheRequestedSize) {
        {"\"energy\"", "\"time_s\"", "\"consistency\"", "\"width\": 75", "\"height\": 55"}) {
     EXPECT_NE(report.find(key), std::string::npos) << key << " in " << report;
   }
+}
+
+// What register writes, each file against its own truth: warped.png is B warped by the
+// written flow, consistency.png agrees with the report's fraction, cost.png is dark where
+// the match is exact and bright where B hides what A shows, and a
+// full-size --mask is resized to --size (the same flow as the mask given at that size).
+TEST(RegisterCli, OutputsAreWhatTheFlowSays) {
+  const std::string dir = ::testing::TempDir() + "/register_what";
+  const cv::Mat big = testing::Texture(200, 150, 41);
+  const cv::Mat a = testing::Crop(big, 10, 10, 160, 120);
+  cv::Mat b = testing::Crop(big, 2, 10, 160, 120);  // a(p) = b(p + (8, 0)): (4, 0) at half size
+  // Something moved in front: B's block [80, 120) shows what A has at [64, 104) (so the
+  // backward flow there is (-16, 0)) and hides what A's pixels [72, 112) saw.
+  a(cv::Rect(64, 40, 40, 40)).copyTo(b(cv::Rect(80, 40, 40, 40)));
+  cv::imwrite(dir + "_a.png", a);
+  cv::imwrite(dir + "_b.png", b);
+  cv::Mat mask = cv::Mat::zeros(a.size(), CV_8U);
+  mask(cv::Rect(0, 60, 160, 60)).setTo(255);
+  cv::imwrite(dir + "_mask.png", mask);
+  cv::Mat half_mask;
+  cv::resize(mask, half_mask, cv::Size(80, 60), 0, 0, cv::INTER_NEAREST);
+  cv::imwrite(dir + "_mask_half.png", half_mask);
+  const std::string common = dir + "_a.png " + dir + "_b.png --size 80x60 --quiet ";
+  CliRun r = Cli(common + "--mask " + dir + "_mask.png --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const cv::Mat flow = flow::ReadFlo(dir + "/flow.flo");
+  ASSERT_EQ(flow.size(), cv::Size(80, 60));
+
+  // warped.png: B at --size, warped by flow.flo.
+  const cv::Mat b_small = flow::ResizeArea(cv::imread(dir + "_b.png", cv::IMREAD_COLOR), 80, 60);
+  cv::Mat diff;
+  cv::absdiff(cv::imread(dir + "/warped.png", cv::IMREAD_COLOR), flow::WarpByFlow(b_small, flow),
+              diff);
+  EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0);
+
+  // consistency.png: 0/255 only, keeps the clear part (rejection itself is checked exactly in
+  // sift_flow_test); its share of 255 among pixels matched inside B is the report's
+  // "consistency".
+  const cv::Mat consistency = cv::imread(dir + "/consistency.png", cv::IMREAD_GRAYSCALE);
+  ASSERT_EQ(consistency.size(), flow.size());
+  int zero_or_full = 0, inside = 0, good = 0;
+  for (int y = 0; y < flow.rows; ++y)
+    for (int x = 0; x < flow.cols; ++x) {
+      const uint8_t c = consistency.at<uint8_t>(y, x);
+      zero_or_full += c == 0 || c == 255;
+      const cv::Vec2f f = flow.at<cv::Vec2f>(y, x);
+      const int qx = static_cast<int>(std::lround(x + f[0]));
+      const int qy = static_cast<int>(std::lround(y + f[1]));
+      if (qx < 0 || qy < 0 || qx >= flow.cols || qy >= flow.rows) continue;
+      ++inside;
+      good += c == 255;
+    }
+  EXPECT_EQ(zero_or_full, static_cast<int>(flow.total()));
+  const cv::Rect occluded(38, 22, 14, 16), clear(4, 4, 28, 12);  // at half size: A's [36, 56)
+  EXPECT_GT(cv::countNonZero(consistency(clear)), clear.area() * 9 / 10);
+  const std::string report = Slurp(dir + "/report.json");
+  const size_t at = report.find("\"consistency\": ");
+  ASSERT_NE(at, std::string::npos) << report;
+  EXPECT_NEAR(std::stod(report.substr(at + 15)), static_cast<double>(good) / inside, 1e-4);
+  EXPECT_NE(report.find("_mask.png"), std::string::npos) << "the report names the mask";
+
+  // cost.png: the exact match is darker than the occlusion.
+  const cv::Mat cost = cv::imread(dir + "/cost.png", cv::IMREAD_GRAYSCALE);
+  ASSERT_EQ(cost.size(), flow.size());
+  EXPECT_LT(cv::mean(cost(clear))[0] + 20, cv::mean(cost(occluded))[0]);
+
+  // The full-size mask was resized to --size: the same flow as with the mask at that size.
+  r = Cli(common + "--mask " + dir + "_mask_half.png --out " + dir + "_h");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(Slurp(dir + "_h/flow.flo"), Slurp(dir + "/flow.flo"));
 }
 
 TEST(RegisterCli, ClearErrors) {

@@ -144,20 +144,89 @@ TEST(SiftFlow, EnergyNoWorseThanNaiveReference) {
 }
 
 TEST(SiftFlow, MaskChangesTheResult) {
+  // Two motions: B's upper half is A moved by (2, 0), its lower half A moved by (-2, 0), and
+  // noise makes the data ambiguous; where the halves meet, smoothness must pick a side. The
+  // mask weighs the lower half up, so its motion should win more of the seam.
   const cv::Mat big = testing::Texture(120, 100, 10);
   const cv::Mat a = testing::Crop(big, 10, 10, 64, 48);
   cv::Mat b = testing::Crop(big, 12, 10, 64, 48);
+  testing::Crop(big, 8, 34, 64, 24).copyTo(b(cv::Rect(0, 24, 64, 24)));
   cv::Mat noise(b.size(), CV_8U);
   cv::randu(noise, 0, 60);
   b = b + noise;
   cv::Mat mask = cv::Mat::zeros(a.size(), CV_8U);
   mask(cv::Rect(0, 24, 64, 24)).setTo(255);
-  rivage::flow::SiftFlowOptions o = SmallOptions();
+  flow::SiftFlowOptions o;
+  o.pyramid_levels = 1;  // one level: the energies below are the solver's own objective
   o.consistency_threshold = 0;
-  const rivage::flow::SiftFlowResult plain = rivage::flow::ComputeSiftFlow(a, b, cv::Mat(), o);
-  const rivage::flow::SiftFlowResult masked = rivage::flow::ComputeSiftFlow(a, b, mask, o);
-  EXPECT_GT(masked.data_energy, plain.data_energy);  // the bias weighs the data term up
-  EXPECT_THROW(rivage::flow::ComputeSiftFlow(a, b, cv::Mat::zeros(10, 10, CV_8U), o), Error);
+  const flow::SiftPyramid pa = flow::BuildSiftPyramid(a, o), pb = flow::BuildSiftPyramid(b, o);
+  const flow::SiftFlowResult plain = flow::SiftFlowOnPyramids(pa, pb, cv::Mat(), o, 0, nullptr);
+  const flow::SiftFlowResult masked = flow::SiftFlowOnPyramids(pa, pb, mask, o, 0, nullptr);
+  // The mask changes the solution itself (not only how it is scored): some pixels move...
+  cv::Mat moved;
+  cv::compare(plain.flow.reshape(1), masked.flow.reshape(1), moved, cv::CMP_NE);
+  EXPECT_GT(cv::countNonZero(moved), 0) << "the mask left the flow as it was";
+  // ...towards what the masked objective asks: the masked solution scores better under the
+  // masked energy than the unmasked solution does, and worse under the unmasked one.
+  const double masked_on_masked =
+      flow::SiftFlowEnergyOf(pa.levels[0], pb.levels[0], masked.flow, mask, o);
+  const double plain_on_masked =
+      flow::SiftFlowEnergyOf(pa.levels[0], pb.levels[0], plain.flow, mask, o);
+  EXPECT_LT(masked_on_masked, plain_on_masked);
+  EXPECT_GT(flow::SiftFlowEnergyOf(pa.levels[0], pb.levels[0], masked.flow, cv::Mat(), o),
+            flow::SiftFlowEnergyOf(pa.levels[0], pb.levels[0], plain.flow, cv::Mat(), o));
+  EXPECT_THROW(flow::ComputeSiftFlow(a, b, cv::Mat::zeros(10, 10, CV_8U), SmallOptions()), Error);
+}
+
+// The forward-backward check against flows whose consistency is known by construction:
+// forward (2, 0) everywhere, backward (-2, 0) except in a block where it disagrees.
+TEST(SiftFlow, ConsistencyMapRejectsExactlyTheInconsistentPixels) {
+  const cv::Mat forward(30, 40, CV_32FC2, cv::Scalar(2, 0));
+  cv::Mat backward(30, 40, CV_32FC2, cv::Scalar(-2, 0));
+  backward(cv::Rect(20, 10, 8, 6)).setTo(cv::Scalar(3, 3));  // B's block points elsewhere
+  double fraction = -1;
+  const cv::Mat map = flow::ConsistencyMap(forward, backward, 1.0f, &fraction);
+  int inside = 0, good = 0;
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) {
+      const int bx = x + 2;  // where A's pixel lands in B
+      const bool lands_inside = bx < 40;
+      const bool lands_in_block = bx >= 20 && bx < 28 && y >= 10 && y < 16;
+      const uint8_t want = lands_inside && !lands_in_block ? 255 : 0;
+      EXPECT_EQ(map.at<uint8_t>(y, x), want) << "(" << x << ", " << y << ")";
+      inside += lands_inside;
+      good += want == 255;
+    }
+  EXPECT_DOUBLE_EQ(fraction, static_cast<double>(good) / inside);
+  // Within the threshold still counts: a backward flow off by 0.9 px is consistent.
+  const cv::Mat close =
+      flow::ConsistencyMap(forward, cv::Mat(30, 40, CV_32FC2, cv::Scalar(-2.9, 0)), 1.0f, nullptr);
+  EXPECT_EQ(cv::countNonZero(close), 38 * 30);
+}
+
+// End to end through flow::ComputeSiftFlow: a block of B covered by something that moved (an
+// occlusion) sends the backward flow elsewhere, so the check must reject most of A's pixels
+// hidden behind it and keep most of the rest.
+TEST(SiftFlow, ConsistencyRejectsAnOccludedBlock) {
+  const cv::Mat big = testing::Texture(140, 110, 21);
+  const cv::Mat a = testing::Crop(big, 20, 20, 96, 72);
+  cv::Mat b = testing::Crop(big, 16, 20, 96, 72);  // a(p) = b(p + (4, 0))
+  const cv::Rect block(40, 20, 24, 24);            // in B
+  // The block shows what A has 12 px to the left (a repeated structure moved in front):
+  // B's block matches back 12 px left, while A's pixels there are hidden in B.
+  a(cv::Rect(block.x - 12, block.y, block.width, block.height)).copyTo(b(block));
+  flow::SiftFlowOptions o = SmallOptions();
+  const flow::SiftFlowResult r = flow::ComputeSiftFlow(a, b, cv::Mat(), o);
+  ASSERT_EQ(r.consistency.size(), a.size());
+  // A's pixels that see the block's inside (x + 4 in [44, 60)), 4 px clear of its edges.
+  const cv::Rect occluded(block.x, block.y + 4, block.width - 8, block.height - 8);
+  const cv::Rect clear(8, 50, 80, 14);  // far from the block and the borders
+  const double rejected =
+      1.0 - cv::countNonZero(r.consistency(occluded)) / static_cast<double>(occluded.area());
+  const double kept = cv::countNonZero(r.consistency(clear)) / static_cast<double>(clear.area());
+  EXPECT_GT(rejected, 0.5) << "an occluded block passed the forward-backward check";
+  EXPECT_GT(kept, 0.95);
+  EXPECT_LT(r.consistent_fraction, 0.97);
 }
 
 TEST(SiftFlow, RejectsBadInputAndCancels) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <opencv2/calib3d.hpp>
 
 #include "core/sim/renderer.h"
 #include "core/sim/truth_flow.h"
@@ -158,6 +159,63 @@ TEST(SimGeometry, TrueCorrespondenceRoundTripsAcrossDates) {
       MakeAppearance(7, Day(2014, 3, 14), 14.0, 0.8);  // bare trees, lower water
   const double s = world.tiny_start() + 60.0;
   ExpectRoundTrip(june, ShorePose(world, s), march, ShorePose(world, s - 0.8, -0.6), 0.05);
+}
+
+// An independent truth, not the renderer's depth nor the simulator's projection: turning the
+// camera about its centre moves every pixel by the rotation's homography, whatever the depth
+// (no parallax, nothing newly hidden). The expected match is computed with OpenCV's own lens
+// model: cv::undistortPoints to a ray of A, the rotation, cv::projectPoints into B.
+TEST(SimGeometry, PureRotationFlowIsTheHomographyOfOpenCvsLensModel) {
+  const World& world = TestWorld();
+  const Appearance app = MakeAppearance(7, Day(2014, 6, 16), 11.0, 0.1);
+  const Rigid3d pose_a = ShorePose(world, world.tiny_start() + 40.0);
+  const Eigen::Matrix3d turn =  // 4° about the camera's y (pan) then 1.5° about its x (tilt)
+      (Eigen::AngleAxisd(4.0 * M_PI / 180, Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(1.5 * M_PI / 180, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
+  const Rigid3d pose_b(pose_a.RotationMatrix() * turn, pose_a.translation);
+  const cv::Mat flow = TrueCorrespondence(world, kCamera, app, pose_a, app, pose_b);
+
+  const cv::Matx33d k(kCamera.fx, 0, kCamera.cx, 0, kCamera.fy, kCamera.cy, 0, 0, 1);
+  const std::vector<double> dist = {kCamera.k1, kCamera.k2, kCamera.p1, kCamera.p2, kCamera.k3};
+  std::vector<cv::Point2d> pixels_a;
+  for (int y = 0; y < kCamera.height; y += 2)
+    for (int x = 0; x < kCamera.width; x += 2) pixels_a.emplace_back(x, y);
+  std::vector<cv::Point2d> rays_a;
+  cv::undistortPoints(
+      pixels_a, rays_a, k, dist, cv::noArray(), cv::noArray(),
+      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 200, 1e-14));
+  // A point X_a in A's frame is turn^T X_a in B's.
+  std::vector<cv::Point3d> in_b;
+  for (const cv::Point2d& r : rays_a) {
+    const Eigen::Vector3d p = turn.transpose() * Eigen::Vector3d(r.x, r.y, 1.0);
+    in_b.emplace_back(p.x(), p.y(), p.z());
+  }
+  std::vector<cv::Point2d> pixels_b;
+  cv::projectPoints(in_b, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), k, dist, pixels_b);
+
+  const cv::Mat depth_a = RenderDepth(world, app, CameraRays(kCamera), pose_a, 2);
+  int matched = 0;
+  for (size_t i = 0; i < pixels_a.size(); ++i) {
+    const int x = static_cast<int>(pixels_a[i].x), y = static_cast<int>(pixels_a[i].y);
+    const cv::Vec2f f = flow.at<cv::Vec2f>(y, x);
+    const cv::Point2d& b = pixels_b[i];
+    const bool inside = b.x >= 0.5 && b.y >= 0.5 && b.x < kCamera.width - 1.5 &&
+                        b.y < kCamera.height - 1.5;  // clear of the border by a pixel
+    if (std::isnan(f[0])) {
+      // Only sky and water (nothing to see) or a match outside B have no correspondence.
+      if (inside) {
+        EXPECT_LE(depth_a.at<float>(y, x), 0.0f)
+            << "(" << x << ", " << y << ") is a surface seen in both images";
+      }
+      continue;
+    }
+    if (!inside) continue;
+    EXPECT_NEAR(x + f[0], b.x, 2e-3) << "(" << x << ", " << y << ")";
+    EXPECT_NEAR(y + f[1], b.y, 2e-3) << "(" << x << ", " << y << ")";
+    ++matched;
+  }
+  EXPECT_GT(matched, static_cast<int>(pixels_a.size()) / 5);  // the shore fills the view
 }
 
 }  // namespace

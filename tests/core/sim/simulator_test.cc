@@ -85,15 +85,54 @@ TEST(Simulator, WritesSurveysTheImporterReadsWithTruePoses) {
   EXPECT_FALSE(LoadSurveyTruth(result.survey_dirs[0]).changes[0].in_effect);
   EXPECT_TRUE(LoadSurveyTruth(result.survey_dirs[1]).changes[0].in_effect);
 
-  // Truth flow from the folders: same answer as from the world.
+  // Truth flow from the folders: the same answer as TrueCorrespondence on the world the
+  // simulator was given (rebuilt here from the options, not from the folders), within a
+  // survey and across the two dates (different appearance, a change in between).
+  SimulateOptions given = Small(3);
+  given.ApplyPreset();
+  WorldOptions world_options;
+  world_options.seed = given.seed;
+  world_options.change_days = ChangeDays(given.dates);
+  const World world(world_options);
+  auto appearance = [&](const Date& date) {
+    double hour = 0, overcast = 0;
+    SurveyWeather(given.seed, date.DaysSinceEpoch(), &hour, &overcast);
+    return MakeAppearance(given.seed, date.DaysSinceEpoch(), hour, overcast);
+  };
   const SurveyTruth a = LoadSurveyTruth(result.survey_dirs[0]);
-  const cv::Mat flow = TrueFlowBetweenSurveys(result.survey_dirs[0], a.poses[20].seq,
-                                              result.survey_dirs[0], a.poses[21].seq);
-  ASSERT_EQ(flow.cols, 176);
-  int known = 0;
-  for (int y = 0; y < flow.rows; ++y)
-    for (int x = 0; x < flow.cols; ++x) known += !std::isnan(flow.at<cv::Vec2f>(y, x)[0]);
-  EXPECT_GT(known, flow.rows * flow.cols / 5);
+  const SurveyTruth b = LoadSurveyTruth(result.survey_dirs[1]);
+  ImportReport import_report;
+  const CameraModel camera =
+      ImportSymphonySurvey(result.survey_dirs[0], SymphonyImportOptions(), &import_report).camera;
+  struct Case {
+    const SurveyTruth* truth_b;
+    std::string dir_b;
+    Date date_b;
+    int ia, ib;
+  };
+  for (const Case& c : {Case{&a, result.survey_dirs[0], given.dates[0], 20, 21},
+                        Case{&b, result.survey_dirs[1], given.dates[1], 20, 20}}) {
+    const cv::Mat flow = TrueFlowBetweenSurveys(result.survey_dirs[0], a.poses[c.ia].seq, c.dir_b,
+                                                c.truth_b->poses[c.ib].seq);
+    const cv::Mat expected = TrueCorrespondence(
+        world, camera, appearance(given.dates[0]), a.poses[c.ia].world_from_camera,
+        appearance(c.date_b), c.truth_b->poses[c.ib].world_from_camera);
+    ASSERT_EQ(flow.size(), expected.size());
+    ASSERT_EQ(flow.cols, 176);
+    int known = 0, disagree = 0;
+    for (int y = 0; y < flow.rows; ++y)
+      for (int x = 0; x < flow.cols; ++x) {
+        const cv::Vec2f f = flow.at<cv::Vec2f>(y, x), e = expected.at<cv::Vec2f>(y, x);
+        if (std::isnan(f[0]) != std::isnan(e[0])) {
+          ++disagree;
+        } else if (!std::isnan(f[0])) {
+          ++known;
+          disagree += std::abs(f[0] - e[0]) > 1e-3f || std::abs(f[1] - e[1]) > 1e-3f;
+        }
+      }
+    EXPECT_EQ(disagree, 0) << c.dir_b;
+    EXPECT_GT(known, flow.rows * flow.cols / 10) << c.dir_b;  // the surveys overlap
+  }
   EXPECT_THROW(
       TrueFlowBetweenSurveys(result.survey_dirs[0], 999999, result.survey_dirs[1], a.poses[0].seq),
       Error);

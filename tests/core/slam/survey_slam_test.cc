@@ -1,5 +1,9 @@
 #include "core/slam/survey_slam.h"
 
+#include <set>
+#include <utility>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "core/slam/shore_map.h"
@@ -62,6 +66,60 @@ TEST(OptimiseSlam, WindowedSolveMatchesTheSensorBeatingResult) {
       EXPECT_LT(result.frame_error_after[i], result.frame_error_before[i] + 1.0);
     }
   }
+}
+
+// Mistracked features (KLT jumping to another corner for one frame, or a track that slides
+// onto another point half-way): the outlier rejection must drop exactly those observations
+// (or the landmark), keep the clean ones, and the result must still beat the sensors.
+TEST(slam::OptimiseSlam, MistrackedObservationsAreRejected) {
+  slam::synthetic::SyntheticSurveyOptions scene;
+  scene.frames = 80;
+  scene.points = 800;
+  scene.seed = 5;
+  slam::synthetic::SyntheticSurvey survey = slam::synthetic::MakeSyntheticSurvey(scene);
+  std::set<std::pair<size_t, size_t>> bad;  // (track, observation)
+  size_t corrupted_tracks = 0, clean_observations = 0;
+  for (size_t j = 0; j < survey.tracks.size(); ++j) {
+    std::vector<slam::TrackObservation>& obs = survey.tracks[j].observations;
+    if (obs.size() >= 8 && j % 10 == 3) {  // one observation jumps 25-40 px
+      const size_t k = obs.size() / 2;
+      obs[k].pixel += Eigen::Vector2d(25.0 + static_cast<double>(j % 16), -12.0);
+      bad.insert({j, k});
+      ++corrupted_tracks;
+    } else if (obs.size() >= 10 && j % 10 == 7) {  // the last 3 slide onto another point
+      for (size_t k = obs.size() - 3; k < obs.size(); ++k) {
+        obs[k].pixel += Eigen::Vector2d(0.0, 18.0 + 6.0 * static_cast<double>(k + 3 - obs.size()));
+        bad.insert({j, k});
+      }
+      ++corrupted_tracks;
+    } else {
+      clean_observations += obs.size();
+    }
+  }
+  ASSERT_GT(corrupted_tracks, 40u);
+  const slam::SlamResult result =
+      slam::OptimiseSlam(survey.camera, survey.frames, survey.tracks, slam::SlamOptions(), nullptr);
+  int bad_kept = 0, bad_dropped = 0, clean_dropped = 0;
+  for (size_t j = 0; j < survey.tracks.size(); ++j) {
+    const slam::Landmark& l = result.graph.landmarks[j];
+    for (size_t k = 0; k < survey.tracks[j].observations.size(); ++k) {
+      const bool is_bad = bad.count({j, k}) > 0;
+      const bool used = l.status == slam::LandmarkStatus::kValid && l.inlier[k];
+      if (is_bad) {
+        used ? ++bad_kept : ++bad_dropped;
+      } else if (l.status == slam::LandmarkStatus::kValid && !l.inlier[k]) {
+        ++clean_dropped;
+      }
+    }
+  }
+  EXPECT_EQ(bad_kept, 0) << "mistracked observations used by the map";
+  EXPECT_GT(bad_dropped, 0);
+  EXPECT_GT(result.outlier_observations, 0) << "the rejection itself was exercised";
+  EXPECT_LT(clean_dropped, static_cast<int>(clean_observations / 100));
+  const slam::TruthMetrics truth = slam::EvaluateAgainstTruth(result, survey.truth);
+  EXPECT_LT(result.reproj_after_px, 1.0);
+  EXPECT_LT(truth.position_rmse_m, 0.6 * truth.gps_rmse_m);
+  EXPECT_LT(truth.heading_rmse_deg, 1.0);
 }
 
 TEST(OptimiseSlam, CancelsThroughFeedback) {
