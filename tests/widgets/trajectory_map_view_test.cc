@@ -92,18 +92,18 @@ TEST(TrajectoryMapView, SlamOverlayDrawsTheOptimisedTrackAndLandmarksWhereTheyAr
   SurveyModel model;
   TimeCursor cursor;
   TrajectoryMapView view(&model, &cursor);
-  auto slam = std::make_unique<slam::SlamMap>();
+  auto map = std::make_unique<slam::SlamMap>();
   for (int i = 0; i <= 100; i += 2) {
     slam::SlamPoseRow pose;
     pose.seq = i;
     pose.position = Eigen::Vector3d(i - 50.0, 8.0, 0.0);  // 8 m north of the GPS track
-    slam->poses.push_back(pose);
-    slam->landmarks.push_back({i, Eigen::Vector3d(i - 50.0, 20.0, 0.0), LandmarkClass::kWater});
-    slam->landmarks.push_back(
+    map->poses.push_back(pose);
+    map->landmarks.push_back({i, Eigen::Vector3d(i - 50.0, 20.0, 0.0), LandmarkClass::kWater});
+    map->landmarks.push_back(
         {1000 + i, Eigen::Vector3d(i - 50.0, -18.0, 1.0), LandmarkClass::kShore});
   }
   std::vector<std::unique_ptr<slam::SlamMap>> maps;
-  maps.push_back(std::move(slam));
+  maps.push_back(std::move(map));
   model.setSurveys(EastwardSurvey(), "test", std::move(maps));
   const QImage image = RenderAndGrab(view);
   ASSERT_FALSE(image.isNull());
