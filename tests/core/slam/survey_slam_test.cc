@@ -71,7 +71,7 @@ TEST(OptimiseSlam, WindowedSolveMatchesTheSensorBeatingResult) {
 // Mistracked features (KLT jumping to another corner for one frame, or a track that slides
 // onto another point half-way): the outlier rejection must drop exactly those observations
 // (or the landmark), keep the clean ones, and the result must still beat the sensors.
-TEST(slam::OptimiseSlam, MistrackedObservationsAreRejected) {
+TEST(OptimiseSlam, MistrackedObservationsAreRejected) {
   slam::synthetic::SyntheticSurveyOptions scene;
   scene.frames = 80;
   scene.points = 800;
