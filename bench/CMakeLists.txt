@@ -24,7 +24,7 @@ set_target_properties(compare_calibration PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${
 # Recall and precision of the suggested change candidates on the simulator (docs/changes.md).
 rivage_add_executable(change_eval
   SOURCES change_eval.cc
-  LINK rivage_changes rivage_flow rivage_sim rivage_survey)
+  LINK rivage_changes rivage_flow rivage_sim rivage_survey rivage_project_export)
 set_target_properties(change_eval PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 
 rivage_add_benchmark(viewset_bench SOURCES viewset_bench.cc LINK rivage_cover)

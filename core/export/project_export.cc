@@ -111,6 +111,20 @@ Eigen::Vector3d ComparisonScene::PlaceOf(char image, int64_t seq,
   return rivage::changes::PlaceOfPixel(pixel, pose, s.camera, own.empty() ? other : own);
 }
 
+std::optional<Eigen::Vector2d> ComparisonScene::PixelOf(char image, int64_t seq,
+                                                        const Eigen::Vector3d& place,
+                                                        double max_depth_m) const {
+  const Survey& s = survey(image);
+  const std::optional<rivage::slam::SlamMap>& slam = image == 'b' ? state_->slam_b : state_->slam_a;
+  const Rigid3d pose = compare::WorldFromCameraBySlam(s, FrameOf(s, seq), slam ? &*slam : nullptr);
+  const Eigen::Vector3d in_camera = pose.Inverse() * place;
+  Eigen::Vector2d pixel;
+  if (!place.allFinite() || in_camera.norm() > max_depth_m ||
+      !s.camera.Project(in_camera, &pixel) || !s.camera.InImage(pixel))
+    return std::nullopt;
+  return pixel;
+}
+
 Eigen::Vector2d ComparisonScene::LonLat(const Eigen::Vector3d& place) const {
   return state_->geo->LonLat(place.x(), place.y());
 }
@@ -120,7 +134,7 @@ void ComparisonChangesOptions::Check() const {
   RIVAGE_CHECK(merge_distance_m >= 0, "ComparisonChangesOptions.merge_distance_m must be >= 0");
 }
 
-std::vector<rivage::changes::ChangeCandidate> SuggestComparisonChanges(
+std::vector<rivage::changes::ChangeCandidate> ComputeComparisonChanges(
     project::Project& project, int64_t comparison, const ComparisonChangesOptions& options,
     Feedback* feedback) {
   options.Check();
@@ -162,11 +176,69 @@ std::vector<rivage::changes::ChangeCandidate> SuggestComparisonChanges(
       all.push_back(c);
     }
   }
+  if (feedback != nullptr) feedback->SetProgress(1.0);
+  return rivage::changes::RankCandidates(all, options.merge_distance_m, 0);
+}
+
+std::vector<rivage::changes::ChangeCandidate> SuggestComparisonChanges(
+    project::Project& project, int64_t comparison, const ComparisonChangesOptions& options,
+    Feedback* feedback) {
   rivage::labels::LabelStore store(&project);
   store.StoreCandidates(comparison,
-                        rivage::changes::RankCandidates(all, options.merge_distance_m, 0));
-  if (feedback != nullptr) feedback->SetProgress(1.0);
+                        ComputeComparisonChanges(project, comparison, options, feedback));
   return store.Candidates(comparison);
+}
+
+int64_t AnnotatePair(project::Project& project, rivage::changes::Annotation a,
+                     const ComparisonScene* scene) {
+  const auto pair = project.FindPair(a.comparison, a.pair);
+  if (!pair) {
+    throw Error(StringPrintf("%s: comparison %lld has no pair %d", project.path().c_str(),
+                             static_cast<long long>(a.comparison), a.pair));
+  }
+  std::unique_ptr<ComparisonScene> own;
+  if (scene == nullptr) {
+    own = std::make_unique<ComparisonScene>(project, a.comparison);
+    scene = own.get();
+  }
+  a.frame_seq = a.image == 'b' ? pair->b_seq : pair->a_seq;
+  const Survey& survey = scene->survey(a.image);
+  a.survey = survey.id;
+  if (a.image_width <= 0 || a.image_height <= 0) {
+    const cv::Size size = ReadImageSize(survey.ImagePath(FrameOf(survey, a.frame_seq)));
+    a.image_width = size.width;
+    a.image_height = size.height;
+  }
+  rivage::changes::ValidateAnnotation(a);
+  const cv::Rect2d box = a.BoundingBox();
+  a.place = scene->PlaceOf(a.image, a.frame_seq, {box.x + box.width / 2, box.y + box.height / 2});
+  return rivage::labels::LabelStore(&project).AddAnnotation(a);
+}
+
+int64_t AcceptCandidate(project::Project& project, int64_t comparison, int64_t candidate,
+                        rivage::changes::Annotation details, const ComparisonScene* scene) {
+  rivage::labels::LabelStore store(&project);
+  for (const rivage::changes::ChangeCandidate& c : store.Candidates(comparison)) {
+    if (c.id != candidate) continue;
+    details.comparison = comparison;
+    details.pair = c.pair;
+    details.image = c.image;
+    details.candidate = c.id;
+    const cv::Rect& r = c.bbox;
+    details.polygon = {
+        {r.x, r.y}, {r.x + r.width, r.y}, {r.x + r.width, r.y + r.height}, {r.x, r.y + r.height}};
+    int64_t id = 0;
+    project.Write([&](sql::Database&) {
+      id = AnnotatePair(project, details, scene);
+      store.SetCandidateStatus(c.id, "accepted");
+    });
+    return id;
+  }
+  throw Error(
+      StringPrintf("%s: comparison %lld has no change candidate %lld (see rivage-cli "
+                   "changes --json)",
+                   project.path().c_str(), static_cast<long long>(comparison),
+                   static_cast<long long>(candidate)));
 }
 
 ExportSummary ExportProject(project::Project& project, const std::string& out_dir,

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,11 @@ class ComparisonScene {
   // The 3D place (local metres) of a pixel of frame `seq` of image 'a' or 'b' (PlaceOfPixel
   // with the SLAM pose and shore map; GPS/compass pose and a 12 m depth without SLAM).
   Eigen::Vector3d PlaceOf(char image, int64_t seq, const Eigen::Vector2d& pixel) const;
+  // Where a local point appears in frame `seq` of image 'a' or 'b' (pixels), the same pose as
+  // PlaceOf; nullopt when it is behind the camera, outside the image or further than
+  // max_depth_m (the shore beyond is hidden by what is nearer).
+  std::optional<Eigen::Vector2d> PixelOf(char image, int64_t seq, const Eigen::Vector3d& place,
+                                         double max_depth_m = 60.0) const;
   // (lon, lat) of a local point.
   Eigen::Vector2d LonLat(const Eigen::Vector3d& place) const;
 
@@ -62,6 +68,28 @@ struct ComparisonChangesOptions {
 std::vector<changes::ChangeCandidate> SuggestComparisonChanges(
     project::Project& project, int64_t comparison, const ComparisonChangesOptions& options,
     Feedback* feedback = nullptr);
+// The same candidates, ranked with one per place (ids 0), without storing them: works on a
+// read-only project (for evaluations).
+std::vector<changes::ChangeCandidate> ComputeComparisonChanges(
+    project::Project& project, int64_t comparison, const ComparisonChangesOptions& options,
+    Feedback* feedback = nullptr);
+
+// Stores a change annotation of a registered pair, as `rivage-cli annotate` and the
+// workstation make it: its frame (the pair's a_seq or b_seq by `image`), the frame image's
+// size when not given, and its 3D place (ComparisonScene::PlaceOf the polygon's bounding box
+// centre). `scene` (of annotation.comparison) saves loading the surveys again; null loads
+// them. Validates (ValidateAnnotation); returns the id. Throws rivage::Error naming what is
+// wrong (unknown pair, point outside the image, ...).
+int64_t AnnotatePair(project::Project& project, changes::Annotation annotation,
+                     const ComparisonScene* scene = nullptr);
+
+// Accepts suggested candidate `candidate` (its id, as `changes --json` prints it) of
+// `comparison`: an annotation of its box (a rectangle on its image of its pair) with the
+// category, note, severity and author of `details`, and the candidate marked accepted, in one
+// transaction. Returns the annotation's id. Throws rivage::Error when the comparison has no
+// such candidate.
+int64_t AcceptCandidate(project::Project& project, int64_t comparison, int64_t candidate,
+                        changes::Annotation details, const ComparisonScene* scene = nullptr);
 
 // `rivage-cli export P.rivage --out DIR`: pairs.csv, labels.csv, labels.json,
 // changes.geojson, changes_coco.json, coarse_truth_A_B.csv per surveys labelled (for

@@ -1,9 +1,10 @@
 rivage_add_library(rivage_labels
   SOURCES
+    coarse_truth.cc
     label.cc
     label_io.cc
     label_journal.cc
-  PUBLIC_LINK rivage_util)
+  PUBLIC_LINK rivage_survey rivage_util)
 
 # The labels' tables in the project file (schema module "labels").
 rivage_add_library(rivage_label_store

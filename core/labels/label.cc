@@ -166,6 +166,20 @@ std::vector<double> StudyTimes(const std::vector<Label>& labels, LabelKind kind,
   return times;
 }
 
+std::vector<double> StudyDisplacements(const std::vector<Label>& latest) {
+  std::vector<double> out;
+  for (const Label& l : latest) {
+    if (l.kind != LabelKind::kCorrespondence || l.value != "matched") continue;
+    const double sx =
+        l.b_width > 0 && l.a_width > 0 ? static_cast<double>(l.a_width) / l.b_width : 1;
+    const double sy =
+        l.b_height > 0 && l.a_height > 0 ? static_cast<double>(l.a_height) / l.b_height : 1;
+    for (const PointMatch& m : l.points)
+      out.push_back(std::hypot(m.b_x * sx - m.a_x, m.b_y * sy - m.a_y));
+  }
+  return out;
+}
+
 std::string NowIso8601() {
   const auto now = std::chrono::system_clock::now();
   const std::time_t t = std::chrono::system_clock::to_time_t(now);

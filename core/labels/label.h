@@ -88,6 +88,11 @@ struct LabelTimeOptions {
 std::vector<double> StudyTimes(const std::vector<Label>& labels, LabelKind kind,
                                const LabelTimeOptions& options, int* interrupted = nullptr);
 
+// The displacement of every clicked correspondence (|b - a|, pixels, the images taken at one
+// size: b's point scaled to a's image when the sizes differ) of the latest correspondence
+// labels; the study's histogram of how far the same physical point moves between surveys.
+std::vector<double> StudyDisplacements(const std::vector<Label>& latest);
+
 // The current time as ISO 8601 UTC with milliseconds.
 std::string NowIso8601();
 

@@ -195,17 +195,22 @@ int64_t LabelStore::AddLabel(Label label) {
 std::vector<Label> LabelStore::Labels(int64_t comparison) {
   std::vector<Label> out;
   if (!HasTables()) return out;
-  sql::Statement s =
-      project_->db().Prepare(std::string("SELECT ") + kLabelColumns + " FROM labels" +
-                             (comparison > 0 ? " WHERE comparison = ?" : "") + " ORDER BY id");
-  if (comparison > 0) s.Bind(1, comparison);
-  while (s.Step()) out.push_back(LabelFromRow(s));
+  // Under the project's lock: the connection may be shared with an engine's threads.
+  project_->Read([&] {
+    sql::Statement s =
+        project_->db().Prepare(std::string("SELECT ") + kLabelColumns + " FROM labels" +
+                               (comparison > 0 ? " WHERE comparison = ?" : "") + " ORDER BY id");
+    if (comparison > 0) s.Bind(1, comparison);
+    while (s.Step()) out.push_back(LabelFromRow(s));
+  });
   return out;
 }
 
 int64_t LabelStore::CountLabels() {
   if (!HasTables()) return 0;
-  return project_->db().QueryInt("SELECT count(*) FROM labels").value_or(0);
+  int64_t n = 0;
+  project_->Read([&] { n = project_->db().QueryInt("SELECT count(*) FROM labels").value_or(0); });
+  return n;
 }
 
 Label LabelStore::PushAction(const std::string& stack, LabelAction action) {
@@ -280,17 +285,20 @@ Label LabelStore::RedoAction(const std::string& stack, int position) {
 PersistedStack LabelStore::LoadStack(const std::string& stack) {
   PersistedStack out;
   if (!HasTables()) return out;
-  sql::Database& db = project_->db();
-  sql::Statement s =
-      db.Prepare("SELECT position FROM label_actions WHERE stack = ? ORDER BY position");
-  s.Bind(1, stack);
-  std::vector<int> positions;
-  while (s.Step()) positions.push_back(static_cast<int>(s.Int(0)));
-  for (int p : positions) out.actions.push_back(ReadAction(db, stack, p));
-  sql::Statement i = db.Prepare("SELECT idx FROM label_stacks WHERE stack = ?");
-  i.Bind(1, stack);
-  out.index = i.Step() ? static_cast<int>(i.Int(0)) : 0;
-  out.index = std::clamp(out.index, 0, static_cast<int>(out.actions.size()));
+  // Under the project's lock: the connection may be shared with an engine's threads.
+  project_->Read([&] {
+    sql::Database& db = project_->db();
+    sql::Statement s =
+        db.Prepare("SELECT position FROM label_actions WHERE stack = ? ORDER BY position");
+    s.Bind(1, stack);
+    std::vector<int> positions;
+    while (s.Step()) positions.push_back(static_cast<int>(s.Int(0)));
+    for (int p : positions) out.actions.push_back(ReadAction(db, stack, p));
+    sql::Statement i = db.Prepare("SELECT idx FROM label_stacks WHERE stack = ?");
+    i.Bind(1, stack);
+    out.index = i.Step() ? static_cast<int>(i.Int(0)) : 0;
+    out.index = std::clamp(out.index, 0, static_cast<int>(out.actions.size()));
+  });
   return out;
 }
 
@@ -311,9 +319,12 @@ void LabelStore::AddCategory(const std::string& name) {
 std::vector<std::string> LabelStore::Categories() {
   std::vector<std::string> out = changes::DefaultChangeCategories();
   if (!HasTables()) return out;
-  sql::Statement s =
-      project_->db().Prepare("SELECT name FROM change_categories ORDER BY created_at, name");
-  while (s.Step()) out.push_back(s.Text(0));
+  // Under the project's lock: the connection may be shared with an engine's threads.
+  project_->Read([&] {
+    sql::Statement s =
+        project_->db().Prepare("SELECT name FROM change_categories ORDER BY created_at, name");
+    while (s.Step()) out.push_back(s.Text(0));
+  });
   return out;
 }
 
@@ -376,39 +387,45 @@ int64_t LabelStore::AddAnnotation(changes::Annotation a, bool add_category) {
 std::vector<changes::Annotation> LabelStore::Annotations(int64_t comparison) {
   std::vector<changes::Annotation> out;
   if (!HasTables()) return out;
-  sql::Statement s = project_->db().Prepare(
-      std::string(
-          "SELECT id, comparison, pair, image, polygon, image_width, image_height, category, "
-          "note, severity, x, y, z, survey, frame_seq, candidate, author, created_at "
-          "FROM annotations") +
-      (comparison > 0 ? " WHERE comparison = ?" : "") + " ORDER BY id");
-  if (comparison > 0) s.Bind(1, comparison);
-  while (s.Step()) {
-    changes::Annotation a;
-    a.id = s.Int(0);
-    a.comparison = s.Int(1);
-    a.pair = static_cast<int>(s.Int(2));
-    a.image = s.Text(3).empty() ? 'a' : s.Text(3)[0];
-    a.polygon = changes::ParsePolygon(s.Text(4));
-    a.image_width = static_cast<int>(s.Int(5));
-    a.image_height = static_cast<int>(s.Int(6));
-    a.category = s.Text(7);
-    a.note = s.Text(8);
-    a.severity = static_cast<int>(s.Int(9));
-    a.place = {OrNan(s, 10), OrNan(s, 11), OrNan(s, 12)};
-    a.survey = s.Text(13);
-    a.frame_seq = s.Int(14);
-    a.candidate = s.Int(15);
-    a.author = s.Text(16);
-    a.created_at = s.Text(17);
-    out.push_back(std::move(a));
-  }
+  // Under the project's lock: the connection may be shared with an engine's threads.
+  project_->Read([&] {
+    sql::Statement s = project_->db().Prepare(
+        std::string(
+            "SELECT id, comparison, pair, image, polygon, image_width, image_height, category, "
+            "note, severity, x, y, z, survey, frame_seq, candidate, author, created_at "
+            "FROM annotations") +
+        (comparison > 0 ? " WHERE comparison = ?" : "") + " ORDER BY id");
+    if (comparison > 0) s.Bind(1, comparison);
+    while (s.Step()) {
+      changes::Annotation a;
+      a.id = s.Int(0);
+      a.comparison = s.Int(1);
+      a.pair = static_cast<int>(s.Int(2));
+      a.image = s.Text(3).empty() ? 'a' : s.Text(3)[0];
+      a.polygon = changes::ParsePolygon(s.Text(4));
+      a.image_width = static_cast<int>(s.Int(5));
+      a.image_height = static_cast<int>(s.Int(6));
+      a.category = s.Text(7);
+      a.note = s.Text(8);
+      a.severity = static_cast<int>(s.Int(9));
+      a.place = {OrNan(s, 10), OrNan(s, 11), OrNan(s, 12)};
+      a.survey = s.Text(13);
+      a.frame_seq = s.Int(14);
+      a.candidate = s.Int(15);
+      a.author = s.Text(16);
+      a.created_at = s.Text(17);
+      out.push_back(std::move(a));
+    }
+  });
   return out;
 }
 
 int64_t LabelStore::CountAnnotations() {
   if (!HasTables()) return 0;
-  return project_->db().QueryInt("SELECT count(*) FROM annotations").value_or(0);
+  int64_t n = 0;
+  project_->Read(
+      [&] { n = project_->db().QueryInt("SELECT count(*) FROM annotations").value_or(0); });
+  return n;
 }
 
 void LabelStore::StoreCandidates(int64_t comparison,
@@ -446,32 +463,40 @@ void LabelStore::StoreCandidates(int64_t comparison,
 std::vector<changes::ChangeCandidate> LabelStore::Candidates(int64_t comparison) {
   std::vector<changes::ChangeCandidate> out;
   if (!HasTables()) return out;
-  sql::Statement s = project_->db().Prepare(
-      "SELECT id, pair, image, x, y, w, h, score, cells, px, py, pz, status FROM change_candidates "
-      "WHERE comparison = ? ORDER BY score DESC, id");
-  s.Bind(1, comparison);
-  while (s.Step()) {
-    changes::ChangeCandidate c;
-    c.id = s.Int(0);
-    c.pair = static_cast<int>(s.Int(1));
-    c.image = s.Text(2).empty() ? 'a' : s.Text(2)[0];
-    c.bbox = cv::Rect(static_cast<int>(s.Int(3)), static_cast<int>(s.Int(4)),
-                      static_cast<int>(s.Int(5)), static_cast<int>(s.Int(6)));
-    c.score = s.Double(7);
-    c.cells = static_cast<int>(s.Int(8));
-    c.place = {OrNan(s, 9), OrNan(s, 10), OrNan(s, 11)};
-    c.status = s.Text(12);
-    out.push_back(c);
-  }
+  // Under the project's lock: the connection may be shared with an engine's threads.
+  project_->Read([&] {
+    sql::Statement s = project_->db().Prepare(
+        "SELECT id, pair, image, x, y, w, h, score, cells, px, py, pz, status FROM "
+        "change_candidates "
+        "WHERE comparison = ? ORDER BY score DESC, id");
+    s.Bind(1, comparison);
+    while (s.Step()) {
+      changes::ChangeCandidate c;
+      c.id = s.Int(0);
+      c.pair = static_cast<int>(s.Int(1));
+      c.image = s.Text(2).empty() ? 'a' : s.Text(2)[0];
+      c.bbox = cv::Rect(static_cast<int>(s.Int(3)), static_cast<int>(s.Int(4)),
+                        static_cast<int>(s.Int(5)), static_cast<int>(s.Int(6)));
+      c.score = s.Double(7);
+      c.cells = static_cast<int>(s.Int(8));
+      c.place = {OrNan(s, 9), OrNan(s, 10), OrNan(s, 11)};
+      c.status = s.Text(12);
+      out.push_back(c);
+    }
+  });
   return out;
 }
 
 bool LabelStore::HasCandidates(int64_t comparison) {
   if (!HasTables()) return false;
-  sql::Statement s =
-      project_->db().Prepare("SELECT 1 FROM change_candidates WHERE comparison = ? LIMIT 1");
-  s.Bind(1, comparison);
-  return s.Step();
+  bool found = false;
+  project_->Read([&] {
+    sql::Statement s =
+        project_->db().Prepare("SELECT 1 FROM change_candidates WHERE comparison = ? LIMIT 1");
+    s.Bind(1, comparison);
+    found = s.Step();
+  });
+  return found;
 }
 
 void LabelStore::SetCandidateStatus(int64_t candidate, const std::string& status) {

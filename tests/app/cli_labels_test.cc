@@ -145,5 +145,46 @@ TEST(CliLabels, ExportedLabelsParseBack) {
   EXPECT_FALSE(IsDirectory(dir / "ex2"));
 }
 
+TEST(CliLabels, AnnotateAcceptsASuggestedCandidate) {
+  TempDir dir;
+  const std::string path = dir / "p.rivage";
+  int64_t c = 0, candidate = 0;
+  {
+    project::Project p = project::Project::Create(path);
+    c = testing::PopulateSampleProject(&p, dir, 2);
+    labels::LabelStore store(&p);
+    changes::ChangeCandidate k;
+    k.pair = 1;
+    k.bbox = cv::Rect(40, 60, 100, 50);
+    k.score = 6;
+    store.StoreCandidates(c, {k});
+    candidate = store.Candidates(c).at(0).id;
+  }
+  const std::string cli = BinaryPath("rivage-cli") + " annotate " + path + " --comparison " +
+                          std::to_string(c) + " --category erosion --severity 2 --candidate ";
+  const auto r = RunProcess(cli + std::to_string(candidate));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  {
+    project::Project p = project::Project::Open(path, project::OpenMode::kReadOnly);
+    labels::LabelStore store(&p);
+    const auto annotations = store.Annotations(c);
+    ASSERT_EQ(annotations.size(), 1u);
+    EXPECT_EQ(r.output, std::to_string(annotations[0].id) + "\n");
+    EXPECT_EQ(annotations[0].candidate, candidate);
+    EXPECT_EQ(annotations[0].pair, 1);
+    EXPECT_EQ(annotations[0].category, "erosion");
+    EXPECT_EQ(annotations[0].BoundingBox(), cv::Rect2d(40, 60, 100, 50));
+    EXPECT_EQ(store.Candidates(c).at(0).status, "accepted");
+  }
+  // Not with a polygon of its own (usage); an unknown candidate is a failure naming it.
+  EXPECT_EQ(RunProcess(cli + std::to_string(candidate) + " --polygon \"1,1 5,1 5,5\"").exit_code,
+            2);
+  const auto unknown = RunProcess(cli + std::to_string(candidate + 9));
+  EXPECT_EQ(unknown.exit_code, 3) << unknown.output;
+  EXPECT_NE(unknown.output.find("no change candidate " + std::to_string(candidate + 9)),
+            std::string::npos)
+      << unknown.output;
+}
+
 }  // namespace
 }  // namespace rivage

@@ -1,9 +1,11 @@
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include "core/project/project.h"
 #include "core/util/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace rivage::testing {
 
@@ -39,6 +41,37 @@ inline int64_t PopulateLabelProject(project::Project* p, int pairs) {
     r.warp = "w.png";
     r.key = "k";
     p->StorePair(r);
+  }
+  return c.id;
+}
+
+// Surveys 140106 and 140120, both copies of the Symphony sample (under dir/data/), and one
+// finished comparison of `pairs` pairs: pair k is frame 5783 + k of the first onto 5784 + k
+// of the second (frames with images for k < 6), its warp "warped.png" in the cache (not
+// written here). Returns the comparison's id.
+inline int64_t PopulateSampleProject(project::Project* p, const TempDir& dir, int pairs) {
+  for (const char* id : {"140106", "140120"}) {
+    const std::string root = dir / (std::string("data/") + id);
+    std::filesystem::create_directories(root);
+    std::filesystem::copy(SymphonySample(), root, std::filesystem::copy_options::recursive);
+    project::SurveyRecord record;
+    record.id = id;
+    record.root = root;
+    record.date = std::string("2014-") + std::string(id + 2, 2) + "-" + (id + 4);
+    p->StoreSurvey(record);
+  }
+  project::ComparisonRecord c = p->FindOrCreateComparison("140106", "140120", "gps", "test");
+  c.status = project::ComparisonStatus::kDone;
+  p->UpdateComparison(c);
+  for (int k = 0; k < pairs; ++k) {
+    project::PairRecord pair;
+    pair.comparison = c.id;
+    pair.index = k;
+    pair.a_seq = 5783 + k;
+    pair.b_seq = 5784 + k;
+    pair.warp = "warped.png";
+    pair.key = "k" + std::to_string(k);
+    p->StorePair(pair);
   }
   return c.id;
 }

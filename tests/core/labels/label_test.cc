@@ -108,6 +108,20 @@ TEST(Label, StudyTimesDropInterruptedLabelsPastThreeMinutes) {
                   .empty());
 }
 
+TEST(Label, StudyDisplacementsOfMatchedPointsAtOneScale) {
+  labels::Label matched;
+  matched.kind = labels::LabelKind::kCorrespondence;
+  matched.value = "matched";
+  matched.a_width = 704, matched.a_height = 480, matched.b_width = 352, matched.b_height = 240;
+  matched.points = {{10, 10, 8, 5}, {100, 50, 50, 25}};  // b at half size: (16, 10), (100, 50)
+  labels::Label failed = matched;
+  failed.value = "failed";
+  const std::vector<double> d = labels::StudyDisplacements({matched, failed});
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_DOUBLE_EQ(d[0], 6.0);
+  EXPECT_DOUBLE_EQ(d[1], 0.0);
+}
+
 TEST(Label, NowIsIso8601Utc) {
   const std::string now = rivage::labels::NowIso8601();
   ASSERT_EQ(now.size(), 24u) << now;

@@ -1,0 +1,157 @@
+// Annotations of a project's pairs as the CLI and the workstation store them: frame, image
+// size and 3D place filled in; a suggested candidate accepted into an annotation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/align/align_eval.h"
+#include "core/export/project_export.h"
+#include "core/labels/coarse_truth.h"
+#include "core/labels/label_store.h"
+#include "core/project/project.h"
+#include "core/survey/survey_loader.h"
+#include "tests/support/label_project.h"
+#include "tests/support/temp_dir.h"
+
+namespace rivage {
+namespace {
+
+using changes::Annotation;
+using changes::ChangeCandidate;
+using exports::AcceptCandidate;
+using exports::AnnotatePair;
+using exports::ComparisonScene;
+using exports::ExportProject;
+using labels::CoarseStartFrame;
+using labels::CoarseStartOptions;
+using labels::Label;
+using labels::LabelKind;
+using labels::LabelStore;
+
+int64_t MakeProject(project::Project* p, const testing::TempDir& dir) {
+  return testing::PopulateSampleProject(p, dir, 2);
+}
+
+TEST(AnnotatePair, FillsFrameSizeAndPlace) {
+  testing::TempDir dir;
+  project::Project p = project::Project::Create(dir / "p.rivage");
+  const int64_t c = MakeProject(&p, dir);
+  Annotation a;
+  a.comparison = c;
+  a.pair = 1;
+  a.image = 'b';
+  a.polygon = {{100, 100}, {200, 100}, {200, 180}};
+  a.category = "fallen_tree";
+  const int64_t id = AnnotatePair(p, a);
+  const std::vector<Annotation> stored = LabelStore(&p).Annotations(c);
+  ASSERT_EQ(stored.size(), 1u);
+  EXPECT_EQ(stored[0].id, id);
+  EXPECT_EQ(stored[0].frame_seq, 5785);  // image b of pair 1
+  EXPECT_EQ(stored[0].survey, "140120");
+  EXPECT_EQ(stored[0].image_width, 704);
+  EXPECT_EQ(stored[0].image_height, 480);
+  ASSERT_TRUE(stored[0].place.allFinite());
+  // The place projects back onto the polygon's centre in its own frame, and is not seen
+  // from behind (another frame of the same place sees it; a far point is hidden).
+  const ComparisonScene scene(p, c);
+  const auto pixel = scene.PixelOf('b', 5785, stored[0].place);
+  ASSERT_TRUE(pixel.has_value());
+  EXPECT_NEAR(pixel->x(), 150, 1.0);
+  EXPECT_NEAR(pixel->y(), 140, 1.0);
+  EXPECT_FALSE(scene.PixelOf('b', 5785, stored[0].place, 0.5).has_value());
+
+  a.pair = 2;
+  EXPECT_NE(testing::ErrorMessageOf([&] { AnnotatePair(p, a); }).find("has no pair 2"),
+            std::string::npos);
+  a.pair = 0;
+  a.polygon = {{100, 100}, {800, 100}, {200, 180}};  // outside the 704-pixel-wide image
+  EXPECT_FALSE(testing::ErrorMessageOf([&] { AnnotatePair(p, a); }).empty());
+  EXPECT_EQ(LabelStore(&p).CountAnnotations(), 1);
+}
+
+TEST(AcceptCandidate, MakesAnAnnotationOfItsBoxAndMarksItAccepted) {
+  testing::TempDir dir;
+  project::Project p = project::Project::Create(dir / "p.rivage");
+  const int64_t c = MakeProject(&p, dir);
+  LabelStore store(&p);
+  ChangeCandidate candidate;
+  candidate.pair = 1;
+  candidate.bbox = cv::Rect(40, 50, 30, 20);
+  candidate.score = 7;
+  store.StoreCandidates(c, {candidate});
+  const int64_t candidate_id = store.Candidates(c).at(0).id;
+
+  Annotation details;
+  details.category = "object_added";
+  details.note = "a buoy";
+  details.severity = 2;
+  const int64_t id = AcceptCandidate(p, c, candidate_id, details);
+  const std::vector<Annotation> stored = store.Annotations(c);
+  ASSERT_EQ(stored.size(), 1u);
+  EXPECT_EQ(stored[0].id, id);
+  EXPECT_EQ(stored[0].candidate, candidate_id);
+  EXPECT_EQ(stored[0].pair, 1);
+  EXPECT_EQ(stored[0].frame_seq, 5784);
+  EXPECT_EQ(stored[0].note, "a buoy");
+  EXPECT_EQ(stored[0].severity, 2);
+  EXPECT_EQ(stored[0].BoundingBox(), cv::Rect2d(40, 50, 30, 20));
+  EXPECT_EQ(store.Candidates(c).at(0).status, "accepted");
+
+  EXPECT_NE(testing::ErrorMessageOf([&] {
+              AcceptCandidate(p, c, candidate_id + 5, details);
+            }).find("no change candidate"),
+            std::string::npos);
+  EXPECT_EQ(store.CountAnnotations(), 1);
+}
+
+TEST(CoarseTruth, StartsClosestByGpsAndCompassAndExportsForAlignEval) {
+  testing::TempDir dir;
+  project::Project p = project::Project::Create(dir / "p.rivage");
+  MakeProject(&p, dir);
+  ImportReport report;
+  const Survey a = LoadSurvey(dir / "data/140106", &report);
+  Survey b = LoadSurvey(dir / "data/140120", &report);
+  // The same track: each frame starts at a frame of the same place.
+  for (const int i : {0, 200, 420}) {
+    const int start = CoarseStartFrame(a, a.frames[i], b);
+    ASSERT_GE(start, 0);
+    EXPECT_DOUBLE_EQ(b.frames[start].x, a.frames[i].x);
+    EXPECT_DOUBLE_EQ(b.frames[start].y, a.frames[i].y);
+  }
+  // The compass counts: with every other frame looking the other way, the one frame looking
+  // the same way wins, however far.
+  Survey reversed = b;
+  for (size_t f = 0; f < reversed.frames.size(); ++f)
+    if (f != 50) reversed.frames[f].theta += M_PI;
+  EXPECT_EQ(CoarseStartFrame(a, a.frames[400], reversed), 50);
+  EXPECT_NE(testing::ErrorMessageOf([&] {
+              CoarseStartOptions bad;
+              bad.max_angle_deg = 0;
+              CoarseStartFrame(a, a.frames[0], b, bad);
+            }).find("max_angle_deg"),
+            std::string::npos);
+
+  // Confirmed labels (the latest per reference frame counts) export in align-eval's format.
+  LabelStore store(&p);
+  for (const auto& [fa, fb] : {std::pair{10, 12}, {20, 25}, {10, 11}}) {
+    Label l;
+    l.kind = LabelKind::kCoarseTruth;
+    l.a_survey = "140106";
+    l.b_survey = "140120";
+    l.a_seq = a.frames[fa].seq;
+    l.b_seq = b.frames[fb].seq;
+    l.start_b_seq = b.frames[fa].seq;
+    l.value = "confirmed";
+    l.seconds = 4.5;
+    store.AddLabel(l);
+  }
+  ExportProject(p, dir / "ex");
+  const align::Reference reference =
+      align::ReadReferenceLabels(dir / "ex/coarse_truth_140106_140120.csv", a, b);
+  ASSERT_EQ(reference.size(), 2u);
+  EXPECT_EQ(reference.at(a.frames[10].seq), b.frames[11].seq);
+  EXPECT_EQ(reference.at(a.frames[20].seq), b.frames[25].seq);
+}
+
+}  // namespace
+}  // namespace rivage
