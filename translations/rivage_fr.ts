@@ -31,6 +31,146 @@
     </message>
 </context>
 <context>
+    <name>rivage::ChangesPanel</name>
+    <message>
+        <location filename="../widgets/labels/changes_panel.cc" line="+22"/>
+        <source>accepted</source>
+        <translation>acceptée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rejected</source>
+        <translation>rejetée</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>open</source>
+        <translation>ouverte</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Suggested changes (strongest first)</source>
+        <translation>Changements suggérés (les plus forts d&apos;abord)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Suggest</source>
+        <translation>Suggérer</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Find the regions that differ beyond the season (as rivage-cli changes)</source>
+        <translation>Trouver les régions qui diffèrent au-delà de la saison (comme rivage-cli changes)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Accept</source>
+        <translation>Accepter</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Make an annotation of the selected suggestion, with the category below</source>
+        <translation>Faire une annotation de la suggestion choisie, avec la catégorie ci-dessous</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reject</source>
+        <translation>Rejeter</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>1 minor, 2 notable, 3 major</source>
+        <translation>1 mineure, 2 notable, 3 majeure</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Category</source>
+        <translation>Catégorie</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Note</source>
+        <translation>Note</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Severity</source>
+        <translation>Gravité</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Draw rectangle</source>
+        <translation>Tracer un rectangle</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Draw polygon</source>
+        <translation>Tracer un polygone</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Click each corner on a viewer; double-click or Enter closes it</source>
+        <translation>Cliquez chaque sommet sur une visionneuse ; double-clic ou Entrée le ferme</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Annotations of this comparison</source>
+        <translation>Annotations de cette comparaison</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>#%1 · pair %2 · score %3 · %4</source>
+        <translation>n° %1 · paire %2 · score %3 · %4</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>#%1 · pair %2 image %3 · %4 · severity %5</source>
+        <translation>n° %1 · paire %2 image %3 · %4 · gravité %5</translation>
+    </message>
+</context>
+<context>
+    <name>rivage::CoarseTruthPanel</name>
+    <message>
+        <location filename="../widgets/labels/coarse_truth_panel.cc" line="+35"/>
+        <source>Step (frames)</source>
+        <translation>Pas (images)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Confirm (Enter)</source>
+        <translation>Confirmer (Entrée)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Left/Right or the wheel over the target: scroll its frames (Shift: 10); Enter: confirm the match; Up/Down: another reference frame.</source>
+        <translation>Gauche/Droite ou la molette sur la cible : faire défiler ses images (Maj : 10) ; Entrée : confirmer la correspondance ; Haut/Bas : une autre image de référence.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+41"/>
+        <source>%n coarse-truth label(s) for these surveys</source>
+        <translation>
+            <numerusform>%n étiquette de vérité grossière pour ces relevés</numerusform>
+            <numerusform>%n étiquettes de vérité grossière pour ces relevés</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Show a comparison to label its coarse alignment</source>
+        <translation>Affichez une comparaison pour étiqueter son alignement grossier</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+1"/>
+        <source>no image for frame %1</source>
+        <translation>pas d&apos;image pour l&apos;image %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 frame %2  ↔  %3 frame %4 (%5 from the GPS/compass start)</source>
+        <translation>%1 image %2  ↔  %3 image %4 (%5 depuis le départ GPS/compas)</translation>
+    </message>
+</context>
+<context>
     <name>rivage::ComparisonController</name>
     <message>
         <location filename="../app/gui/comparison_controller.cc" line="+113"/>
@@ -90,6 +230,45 @@
         <location line="+40"/>
         <source>%1 registered onto %2 · image %3</source>
         <translation>%1 recalé sur %2 · image %3</translation>
+    </message>
+</context>
+<context>
+    <name>rivage::CorrespondencePanel</name>
+    <message>
+        <location filename="../widgets/labels/correspondence_panel.cc" line="+30"/>
+        <source>Save matches (Enter)</source>
+        <translation>Enregistrer les correspondances (Entrée)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pair failed</source>
+        <translation>Paire en échec</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No point of A can be found in B</source>
+        <translation>Aucun point de A ne se retrouve dans B</translation>
+    </message>
+    <message>
+        <location line="+76"/>
+        <source>?</source>
+        <translation>?</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%n match(es); now click the same point in B</source>
+        <translation>
+            <numerusform>%n correspondance ; cliquez maintenant le même point dans B</numerusform>
+            <numerusform>%n correspondances ; cliquez maintenant le même point dans B</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>%n match(es); click a point in A (Backspace: undo the last)</source>
+        <translation>
+            <numerusform>%n correspondance ; cliquez un point dans A (Retour arrière : annuler la dernière)</numerusform>
+            <numerusform>%n correspondances ; cliquez un point dans A (Retour arrière : annuler la dernière)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -353,6 +532,122 @@
     </message>
 </context>
 <context>
+    <name>rivage::LabelController</name>
+    <message>
+        <location filename="../app/gui/label_controller.cc" line="+69"/>
+        <source>Show a registered pair of a project&apos;s comparison to label it: g precise, c coarse, b misaligned (typed in any viewer); Ctrl+Z undoes.</source>
+        <translation>Affichez une paire recalée d&apos;une comparaison du projet pour l&apos;étiqueter : g précise, c grossière, b mal alignée (tapées dans n&apos;importe quelle visionneuse) ; Ctrl+Z annule.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Quality</source>
+        <translation>Qualité</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Changes</source>
+        <translation>Changements</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Coarse truth</source>
+        <translation>Vérité grossière</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Correspondences</source>
+        <translation>Correspondances</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Study</source>
+        <translation>Étude</translation>
+    </message>
+    <message>
+        <location line="+81"/>
+        <source>Read-only: %1. Labels and annotations are disabled; close the project in the other process and open it again to label.</source>
+        <translation>Lecture seule : %1. Étiquettes et annotations désactivées ; fermez le projet dans l&apos;autre processus puis rouvrez-le pour étiqueter.</translation>
+    </message>
+    <message>
+        <location line="+99"/>
+        <source>Cannot place annotations: %1</source>
+        <translation>Impossible de placer les annotations : %1</translation>
+    </message>
+    <message>
+        <location line="+63"/>
+        <source> (#%1, survey %2)</source>
+        <translation> (n° %1, relevé %2)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>suggestion #%1</source>
+        <translation>suggestion n° %1</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Open a project file to annotate</source>
+        <translation>Ouvrez un fichier de projet pour annoter</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Show a pair of a comparison first</source>
+        <translation>Affichez d&apos;abord une paire d&apos;une comparaison</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+38"/>
+        <source>Choose or type a category first</source>
+        <translation>Choisissez ou tapez d&apos;abord une catégorie</translation>
+    </message>
+    <message>
+        <location line="-20"/>
+        <location line="+32"/>
+        <location line="+12"/>
+        <location line="+100"/>
+        <source>Not stored: %1</source>
+        <translation>Non enregistré : %1</translation>
+    </message>
+    <message>
+        <location line="-141"/>
+        <source>Annotation %1 stored (%2, pair %3, image %4)</source>
+        <translation>Annotation %1 enregistrée (%2, paire %3, image %4)</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Suggestion %1 accepted as annotation %2</source>
+        <translation>Suggestion %1 acceptée comme annotation %2</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Suggestion %1 rejected</source>
+        <translation>Suggestion %1 rejetée</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Looking for changes in comparison %1…</source>
+        <translation>Recherche des changements de la comparaison %1…</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+17"/>
+        <source>%n suggestion(s)</source>
+        <translation>
+            <numerusform>%n suggestion</numerusform>
+            <numerusform>%n suggestions</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No suggestions: %1</source>
+        <translation>Pas de suggestions : %1</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <location line="+1"/>
+        <source>no image of frame %1</source>
+        <translation>pas d&apos;image pour l&apos;image %1</translation>
+    </message>
+</context>
+<context>
     <name>rivage::LabelingPanel</name>
     <message>
         <location filename="../widgets/labels/labeling_panel.cc" line="+23"/>
@@ -421,7 +716,7 @@
 <context>
     <name>rivage::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cc" line="+45"/>
+        <location filename="../app/gui/main_window.cc" line="+46"/>
         <source>Rivage — lakeshore survey inspection</source>
         <translation>Rivage — inspection des relevés de rive</translation>
     </message>
@@ -476,12 +771,17 @@
         <translation>Tâches</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+14"/>
+        <source>Labels</source>
+        <translation>Étiquettes</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Open a project or a survey folder (File menu)</source>
         <translation>Ouvrez un projet ou un dossier de relevé (menu Fichier)</translation>
     </message>
     <message>
-        <location line="-18"/>
+        <location line="-24"/>
         <source>Import problems</source>
         <translation>Problèmes d’import</translation>
     </message>
@@ -651,12 +951,12 @@
         <translation>Projets Rivage (*.rivage)</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window_open.cc" line="+35"/>
+        <location filename="../app/gui/main_window_open.cc" line="+38"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location line="+83"/>
+        <location line="+90"/>
         <source>Reading the cost matrix %1</source>
         <translation>Lecture de la matrice de coût %1</translation>
     </message>
@@ -685,8 +985,13 @@
         <source>Opening %1…</source>
         <translation>Ouverture de %1…</translation>
     </message>
+    <message>
+        <location line="+42"/>
+        <source>read-only, labels disabled: %1</source>
+        <translation>lecture seule, étiquettes désactivées : %1</translation>
+    </message>
     <message numerus="yes">
-        <location line="+36"/>
+        <location line="+7"/>
         <source>%1: %n survey(s)</source>
         <translation>
             <numerusform>%1 : %n relevé</numerusform>
@@ -723,7 +1028,7 @@
         <translation>Impossible d’ouvrir %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window_compare.cc" line="+69"/>
+        <location filename="../app/gui/main_window_compare.cc" line="+70"/>
         <source>Pick a reference and a different target on the timeline of a project first</source>
         <translation>Choisissez d’abord une référence et une cible différente sur la frise d’un projet</translation>
     </message>
@@ -733,7 +1038,7 @@
         <translation>Une comparaison est déjà en cours (annulez-la dans Tâches)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Comparing %1 onto %2…</source>
         <translation>Comparaison de %1 sur %2…</translation>
     </message>
@@ -976,6 +1281,48 @@
     </message>
 </context>
 <context>
+    <name>rivage::StudyPlot</name>
+    <message>
+        <location filename="../widgets/labels/study_plot.cc" line="+36"/>
+        <source>labels</source>
+        <translation>étiquettes</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>displacement (pixels)</source>
+        <translation>déplacement (pixels)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>Clicked correspondences: %n point(s)</source>
+        <translation>
+            <numerusform>Correspondances cliquées : %n point</numerusform>
+            <numerusform>Correspondances cliquées : %n points</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>time per label (s)</source>
+        <translation>temps par étiquette (s)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>Time per correspondence label: %n label(s)</source>
+        <translation>
+            <numerusform>Temps par étiquette de correspondance : %n étiquette</numerusform>
+            <numerusform>Temps par étiquette de correspondance : %n étiquettes</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n interrupted (over 3 min) left out</source>
+        <translation>
+            <numerusform>%n interrompue (plus de 3 min) écartée</numerusform>
+            <numerusform>%n interrompues (plus de 3 min) écartées</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>rivage::SurveyPlot</name>
     <message>
         <location filename="../widgets/plots/survey_plot.cc" line="+20"/>
@@ -1060,7 +1407,7 @@
 <context>
     <name>rivage::TrajectoryMapView</name>
     <message numerus="yes">
-        <location filename="../widgets/map/trajectory_map_view.cc" line="+162"/>
+        <location filename="../widgets/map/trajectory_map_view.cc" line="+164"/>
         <source>%1 — %n frame(s)</source>
         <translation>
             <numerusform>%1 — %n image</numerusform>
@@ -1068,7 +1415,7 @@
         </translation>
     </message>
     <message>
-        <location line="+112"/>
+        <location line="+152"/>
         <source>Survey %1 · image %2 · t+%3 s</source>
         <translation>Relevé %1 · image %2 · t+%3 s</translation>
     </message>

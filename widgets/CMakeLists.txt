@@ -57,8 +57,19 @@ vtk_module_autoinit(TARGETS rivage_widgets MODULES ${VTK_LIBRARIES})
 # labels' widgets are listed apart.
 rivage_add_library(rivage_label_widgets
   SOURCES
+    labels/changes_panel.cc
+    labels/changes_panel.h
+    labels/coarse_truth_panel.cc
+    labels/coarse_truth_panel.h
+    labels/correspondence_panel.cc
+    labels/correspondence_panel.h
     labels/labeling_panel.cc
     labels/labeling_panel.h
     labels/labeling_session.cc
     labels/labeling_session.h
-  PUBLIC_LINK rivage_labels Qt6::Widgets)
+    labels/shape_tool.cc
+    labels/shape_tool.h
+    labels/study_plot.cc
+    labels/study_plot.h
+  PUBLIC_LINK rivage_labels rivage_widgets Qt6::Widgets
+  PRIVATE_LINK QCustomPlotQt6::QCustomPlotQt6)

@@ -66,8 +66,9 @@ int RunAnnotate(int argc, char** argv) {
   project::Project project = project::Project::Open(args.positional()[0]);
   int64_t id = 0;
   if (candidate) {
-    id = exports::AcceptCandidate(project, a.comparison,
-                         args.GetInt64("candidate", 1, std::numeric_limits<long long>::max()), a);
+    id = exports::AcceptCandidate(
+        project, a.comparison, args.GetInt64("candidate", 1, std::numeric_limits<long long>::max()),
+        a);
   } else {
     a.pair = args.GetInt("pair");
     a.polygon = changes::ParsePolygon(args.Get("polygon"));

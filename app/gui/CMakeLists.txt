@@ -10,6 +10,8 @@ rivage_add_library(rivage_gui
     comparison_controller.h
     cost_matrix_folder.cc
     cost_matrix_folder.h
+    label_controller.cc
+    label_controller.h
     main_window.cc
     main_window.h
     main_window_compare.cc
@@ -20,7 +22,8 @@ rivage_add_library(rivage_gui
     translations.cc
     translations.h
     ${PROJECT_SOURCE_DIR}/resources/icons.qrc
-  PUBLIC_LINK rivage_widgets rivage_project rivage_engine rivage_align rivage_compare Qt6::Widgets)
+  PUBLIC_LINK rivage_widgets rivage_label_widgets rivage_project_export rivage_project
+              rivage_engine rivage_align rivage_compare Qt6::Widgets)
 
 # Embeds the compiled .qm under :/i18n/. scripts/update-translations.sh refreshes the .ts
 # from app/ and widgets/ sources.

@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
       QStringLiteral("FILE"));
   const QCommandLineOption view(
       QStringLiteral("view"),
-      QStringLiteral("panel to show: map, timeline, flicker, side, matrix, jobs or plots"),
+      QStringLiteral("panel to show: map, timeline, flicker, side, matrix, jobs, plots or labels"),
       QStringLiteral("PANEL"));
   const QCommandLineOption compare(
       QStringLiteral("compare"),

@@ -11,6 +11,7 @@
 #include <QVBoxLayout>
 
 #include "app/gui/comparison_controller.h"
+#include "app/gui/label_controller.h"
 #include "widgets/common/survey_model.h"
 #include "widgets/common/time_cursor.h"
 #include "widgets/map/trajectory_map_view.h"
@@ -101,8 +102,14 @@ MainWindow::MainWindow(QWidget* parent)
 
   comparisons_ = new ComparisonController(
       model_, cursor_, {flicker_, side_, matrix_, project_timeline_, quality_, map_}, this);
-  connect(model_, &SurveyModel::surveysChanged, this,
-          [this] { comparisons_->setProject(nullptr); });
+  labels_ = new LabelController(cursor_, comparisons_, {flicker_, side_, map_}, this);
+  QDockWidget* labels =
+      addPanel(QStringLiteral("labels"), tr("Labels"), labels_->widget(), Qt::RightDockWidgetArea);
+  splitDockWidget(flicker, labels, Qt::Vertical);
+  connect(model_, &SurveyModel::surveysChanged, this, [this] {
+    comparisons_->setProject(nullptr);
+    labels_->setProject(nullptr);
+  });
   connect(comparisons_, &ComparisonController::matrixError, problems_,
           [this](const QString& error) { problems_->addItem(error); });
   // The jobs panel lists every task of the window's engine: opening, comparisons' steps.
@@ -132,9 +139,9 @@ QDockWidget* MainWindow::addPanel(const QString& name, const QString& title, QWi
 }
 
 QStringList MainWindow::panelNames() {
-  return {QStringLiteral("map"),  QStringLiteral("timeline"), QStringLiteral("flicker"),
-          QStringLiteral("side"), QStringLiteral("matrix"),   QStringLiteral("jobs"),
-          QStringLiteral("plots")};
+  return {QStringLiteral("map"),   QStringLiteral("timeline"), QStringLiteral("flicker"),
+          QStringLiteral("side"),  QStringLiteral("matrix"),   QStringLiteral("jobs"),
+          QStringLiteral("plots"), QStringLiteral("labels")};
 }
 
 bool MainWindow::showPanel(const QString& name) {

@@ -18,6 +18,7 @@ class CostMatrixView;
 class FlickerPanel;
 class FrameView;
 class JobsPanel;
+class LabelController;
 class ProjectTimeline;
 class QualityPlot;
 class SideBySideView;
@@ -66,13 +67,15 @@ class MainWindow : public QMainWindow {
   JobsPanel* jobs() const { return jobs_; }
   ViewLink* viewLink() const { return link_; }
   ComparisonController* comparisons() const { return comparisons_; }
+  // The labelling and annotation tools (the "labels" panel) on the project's writer.
+  LabelController* labels() const { return labels_; }
   TimeCursor* cursor() const { return cursor_; }
   SurveyModel* model() const { return model_; }
   QListWidget* problems() const { return problems_; }
   // Every action with a shortcut (for the shortcuts dialog and help).
   QList<QAction*> shortcutActions() const { return shortcut_actions_; }
 
-  // Names of the panels showPanel() knows: map timeline flicker side matrix jobs plots.
+  // Names of the panels showPanel() knows: map timeline flicker side matrix jobs plots labels.
   static QStringList panelNames();
   // Shows and raises a panel; false for an unknown name.
   bool showPanel(const QString& name);
@@ -108,7 +111,8 @@ class MainWindow : public QMainWindow {
   void openProjectDialog();
   void showOpened(const QString& path, SurveySet set,
                   std::vector<std::unique_ptr<slam::SlamMap>> slam, const QStringList& problems,
-                  std::shared_ptr<project::Project> project);
+                  std::shared_ptr<project::Project> project,
+                  std::shared_ptr<project::Project> writer);
   void showOpenFailure(const QString& path, const QString& error);
   void showJob(qint64 id);
 
@@ -131,6 +135,7 @@ class MainWindow : public QMainWindow {
   JobsPanel* jobs_;
   QListWidget* problems_;
   ComparisonController* comparisons_;
+  LabelController* labels_;
   QMenu* recent_menu_ = nullptr;
   QList<QAction*> shortcut_actions_;
   std::vector<std::pair<QString, QDockWidget*>> panels_;

@@ -8,6 +8,7 @@
 
 #include "app/gui/compare_job.h"
 #include "app/gui/comparison_controller.h"
+#include "app/gui/label_controller.h"
 #include "app/gui/main_window.h"
 #include "core/engine/engine.h"
 #include "core/project/project.h"
@@ -78,6 +79,7 @@ void MainWindow::startComparison() {
   run_->b = QString::fromStdString(model_->survey(rb).id);
   run_->running = true;
   const std::string project_path = comparisons_->project()->path();
+  std::shared_ptr<project::Project> writer = labels_->sharedProject();
   std::shared_ptr<CompareRun> run = run_;
   engine::Engine* engine = &tasks_->engine();
   QPointer<MainWindow> self(this);
@@ -85,11 +87,11 @@ void MainWindow::startComparison() {
   statusBar()->showMessage(tr("Comparing %1 onto %2…").arg(run->b, run->a));
   // CompareSurveys waits for the tasks it adds to the window's engine (each shown in the jobs
   // panel), so it runs on a thread of its own, not as an engine task.
-  QThreadPool::globalInstance()->start([self, run, engine, project_path] {
+  QThreadPool::globalInstance()->start([self, run, engine, project_path, writer] {
     QString error;
     bool cancelled = false;
     try {
-      RunComparison(project_path, *engine, run->a.toStdString(), run->b.toStdString(),
+      RunComparison(writer.get(), project_path, *engine, run->a.toStdString(), run->b.toStdString(),
                     &run->feedback);
     } catch (const Cancelled&) {
       cancelled = true;

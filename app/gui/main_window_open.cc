@@ -9,7 +9,9 @@
 
 #include "app/gui/comparison_controller.h"
 #include "app/gui/cost_matrix_folder.h"
+#include "app/gui/label_controller.h"
 #include "app/gui/main_window.h"
+#include "core/labels/label_store.h"
 #include "core/project/project.h"
 #include "core/survey/survey_loader.h"
 #include "core/survey/survey_set.h"
@@ -30,7 +32,8 @@ class OpenTask : public Task {
  public:
   using Done = std::function<void(bool ok, const QString& error, SurveySet set,
                                   std::vector<std::unique_ptr<rivage::slam::SlamMap>> slam,
-                                  QStringList problems, std::shared_ptr<project::Project> project)>;
+                                  QStringList problems, std::shared_ptr<project::Project> project,
+                                  std::shared_ptr<project::Project> writer)>;
   OpenTask(QString path, Done done) : path_(std::move(path)), done_(std::move(done)) {}
   QString description() const override { return MainWindow::tr("Opening %1").arg(path_); }
   void run(Feedback& feedback) override {
@@ -57,13 +60,19 @@ class OpenTask : public Task {
     feedback.SetProgress(1.0);
   }
   void finished(bool ok, bool, const QString& error) override {
-    done_(ok, error, std::move(set_), std::move(slam_), problems_, std::move(project_));
+    done_(ok, error, std::move(set_), std::move(slam_), problems_, std::move(project_),
+          std::move(writer_));
   }
 
  private:
   // The project's surveys, in its order (by date, then id), read where they were imported
-  // from. The project is opened read-only: the workstation never writes behind the CLI's back.
+  // from. The window is the project's one writer, for the labels (read-only, with the reason
+  // in its notice, when another process writes); the viewers read through a connection of
+  // their own, which never waits for a write.
   void LoadProject(Feedback& feedback) {
+    writer_ = std::make_shared<project::Project>(
+        project::Project::Open(path_.toStdString(), project::OpenMode::kReadWriteOrReadOnly));
+    if (!writer_->read_only()) labels::LabelStore migrate(writer_.get());  // the labels' tables
     project_ = std::make_shared<project::Project>(
         project::Project::Open(path_.toStdString(), project::OpenMode::kReadOnly));
     const std::vector<project::SurveyRecord> records = project_->Surveys();
@@ -106,6 +115,7 @@ class OpenTask : public Task {
   std::vector<std::unique_ptr<rivage::slam::SlamMap>> slam_;
   QStringList problems_;
   std::shared_ptr<project::Project> project_;
+  std::shared_ptr<project::Project> writer_;
 };
 
 // Reads an alignment's matrix.csv and path.csv (core/align) on a worker thread.
@@ -163,9 +173,11 @@ void MainWindow::openPath(const QString& path) {
   tasks_->addTask(std::make_unique<OpenTask>(
       path, [this, path](bool ok, const QString& error, SurveySet set,
                          std::vector<std::unique_ptr<rivage::slam::SlamMap>> slam,
-                         QStringList problems, std::shared_ptr<project::Project> project) {
+                         QStringList problems, std::shared_ptr<project::Project> project,
+                         std::shared_ptr<project::Project> writer) {
         if (ok)
-          showOpened(path, std::move(set), std::move(slam), problems, std::move(project));
+          showOpened(path, std::move(set), std::move(slam), problems, std::move(project),
+                     std::move(writer));
         else
           showOpenFailure(path, error);
       }));
@@ -174,7 +186,8 @@ void MainWindow::openPath(const QString& path) {
 void MainWindow::showOpened(const QString& path, SurveySet set,
                             std::vector<std::unique_ptr<rivage::slam::SlamMap>> slam,
                             const QStringList& slam_problems,
-                            std::shared_ptr<project::Project> project) {
+                            std::shared_ptr<project::Project> project,
+                            std::shared_ptr<project::Project> writer) {
   int frames = 0, errors = 0, warnings = 0;
   for (size_t i = 0; i < set.surveys.size(); ++i) {
     frames += static_cast<int>(set.surveys[i].frames.size());
@@ -195,6 +208,12 @@ void MainWindow::showOpened(const QString& path, SurveySet set,
   const int count = static_cast<int>(set.surveys.size());
   model_->setSurveys(std::move(set), path, std::move(slam));
   comparisons_->setProject(std::move(project));
+  const QString read_only =
+      writer && writer->read_only()
+          ? QStringLiteral(" — ") +
+                tr("read-only, labels disabled: %1").arg(QString::fromStdString(writer->notice()))
+          : QString();
+  labels_->setProject(std::move(writer));
   cursor_->setCurrent(0, 0);
   // Survey folders (or a project without comparisons) have nothing to flicker: show the frames.
   if (comparisons_->current() == nullptr) showPanel(QStringLiteral("frame"));
@@ -202,7 +221,7 @@ void MainWindow::showOpened(const QString& path, SurveySet set,
   statusBar()->showMessage(tr("%1: %n survey(s)", nullptr, count).arg(path) + QStringLiteral(", ") +
                            tr("%n frame(s)", nullptr, frames) + QStringLiteral(", ") +
                            tr("%n error(s)", nullptr, errors) + QStringLiteral(", ") +
-                           tr("%n warning(s)", nullptr, warnings));
+                           tr("%n warning(s)", nullptr, warnings) + read_only);
   emit surveysOpened(true);
 }
 

@@ -35,6 +35,10 @@ if(RIVAGE_BUILD_GUI)
     SOURCES main_window_test.cc
     LINK rivage_gui
     XVFB)
+  rivage_add_test(labels_window_test
+    SOURCES labels_window_test.cc
+    LINK rivage_gui
+    XVFB)
   rivage_add_test(workstation_test
     SOURCES workstation_test.cc
     LINK rivage_gui rivage_flow QCustomPlotQt6::QCustomPlotQt6

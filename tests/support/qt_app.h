@@ -1,6 +1,8 @@
 #pragma once
 
 #include <QApplication>
+#include <QElapsedTimer>
+#include <functional>
 
 #include "widgets/vtk/vtk_opengl_widget.h"
 
@@ -19,6 +21,15 @@ inline QApplication* App() {
     return new QApplication(argc, argv);
   }();
   return app;
+}
+
+// Runs the event loop until `condition` holds or timeout_ms passed; returns the condition.
+inline bool WaitFor(const std::function<bool()>& condition, int timeout_ms = 10000) {
+  QElapsedTimer timer;
+  timer.start();
+  while (!condition() && timer.elapsed() < timeout_ms)
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
+  return condition();
 }
 
 }  // namespace rivage::testing

@@ -98,6 +98,8 @@ struct TrajectoryMapView::Scene {
   std::vector<vtkSmartPointer<vtkActor>> trajectories;
   vtkSmartPointer<vtkActor> frustums;
   int frustum_count = 0;
+  vtkSmartPointer<vtkActor> annotations;
+  int annotation_count = 0;
   vtkNew<vtkTextActor> legend;
 };
 
@@ -179,6 +181,48 @@ void TrajectoryMapView::setComparison(int reference, int target, const std::vect
 }
 
 int TrajectoryMapView::frustumCount() const { return scene_->frustum_count; }
+
+void TrajectoryMapView::setAnnotationPlaces(const std::vector<QPointF>& places) {
+  // Called when a comparison opens or an annotation is made: no render when nothing moved.
+  if (places == annotation_places_) return;
+  if (scene_->annotations) renderer()->RemoveActor(scene_->annotations);
+  scene_->annotations = nullptr;
+  scene_->annotation_count = 0;
+  annotation_places_ = places;
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> lines;
+  constexpr double kHalf = 1.5;  // metres
+  for (const QPointF& p : places) {
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
+    const double corners[4][2] = {
+        {-kHalf, -kHalf}, {kHalf, -kHalf}, {kHalf, kHalf}, {-kHalf, kHalf}};
+    vtkIdType ids[4];
+    for (int i = 0; i < 4; ++i)
+      ids[i] = pts->InsertNextPoint(p.x() + corners[i][0], p.y() + corners[i][1], 0.3);
+    const vtkIdType square[5] = {ids[0], ids[1], ids[2], ids[3], ids[0]};
+    lines->InsertNextCell(5, square);
+    const vtkIdType cross1[2] = {ids[0], ids[2]}, cross2[2] = {ids[1], ids[3]};
+    lines->InsertNextCell(2, cross1);
+    lines->InsertNextCell(2, cross2);
+    ++scene_->annotation_count;
+  }
+  if (scene_->annotation_count > 0) {
+    vtkNew<vtkPolyData> poly;
+    poly->SetPoints(pts);
+    poly->SetLines(lines);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(poly);
+    scene_->annotations = vtkSmartPointer<vtkActor>::New();
+    scene_->annotations->SetMapper(mapper);
+    scene_->annotations->GetProperty()->SetColor(1.0, 0.25, 0.35);
+    scene_->annotations->GetProperty()->SetLineWidth(2.0f);
+    scene_->annotations->GetProperty()->LightingOff();
+    renderer()->AddActor(scene_->annotations);
+  }
+  update();
+}
+
+int TrajectoryMapView::annotationMarkerCount() const { return scene_->annotation_count; }
 
 void TrajectoryMapView::rebuildFrustums() {
   if (scene_->frustums) renderer()->RemoveActor(scene_->frustums);

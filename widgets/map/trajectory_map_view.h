@@ -31,6 +31,10 @@ class TrajectoryMapView : public VtkOpenGLWidget {
   // Negative surveys clear it.
   void setComparison(int reference, int target, const std::vector<int>& reference_frames);
   int frustumCount() const;
+  // Markers (a cross in a square, 3 m) at the places of the change annotations (local
+  // metres, east and north).
+  void setAnnotationPlaces(const std::vector<QPointF>& places);
+  int annotationMarkerCount() const;
   // The frame drawn nearest to a widget point, within `max_px`; false when none.
   bool frameAt(QPointF widget_point, int* survey, int* frame, double max_px = 14.0);
   // The cursor's viewing ray (15 m from the camera, map coordinates), when there is one.
@@ -62,6 +66,7 @@ class TrajectoryMapView : public VtkOpenGLWidget {
   int reference_ = -1;
   int target_ = -1;
   std::vector<int> viewset_frames_;
+  std::vector<QPointF> annotation_places_;
   bool user_moved_ = false;  // keeps the user's zoom/pan across resizes
   QPointF press_at_;
   bool has_ray_ = false;

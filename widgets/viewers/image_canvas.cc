@@ -98,7 +98,33 @@ void ImageCanvas::paintImage(QPainter& painter, const QRectF& target) {
   painter.drawPixmap(target, pixmap_, QRectF(pixmap_.rect()));
 }
 
+void ImageCanvas::setShapes(std::vector<OverlayShape> shapes) {
+  shapes_ = std::move(shapes);
+  update();
+}
+
 void ImageCanvas::paintOverlay(QPainter& painter) {
+  if (!image_size_.isEmpty()) {
+    painter.setRenderHint(QPainter::Antialiasing);
+    for (const OverlayShape& shape : shapes_) {
+      QPolygonF on_widget;
+      for (const QPointF& p : shape.polygon) on_widget << toWidget(p);
+      if (on_widget.isEmpty()) continue;
+      painter.setBrush(Qt::NoBrush);
+      for (const auto& [color, width] :
+           {std::pair{QColor(0, 0, 0, 180), 3.5}, {shape.color, 1.8}}) {
+        painter.setPen(QPen(color, width, shape.dashed ? Qt::DashLine : Qt::SolidLine));
+        if (shape.closed)
+          painter.drawPolygon(on_widget);
+        else
+          painter.drawPolyline(on_widget);
+      }
+      if (!shape.text.isEmpty()) {
+        painter.setPen(shape.color);
+        painter.drawText(on_widget.first() + QPointF(3, -4), shape.text);
+      }
+    }
+  }
   if (!marker_) return;
   const QPointF m = toWidget(*marker_);
   painter.setRenderHint(QPainter::Antialiasing);

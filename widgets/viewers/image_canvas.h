@@ -1,9 +1,12 @@
 #pragma once
 
+#include <QColor>
 #include <QPixmap>
 #include <QPointF>
+#include <QPolygonF>
 #include <QWidget>
 #include <optional>
+#include <vector>
 
 namespace rivage {
 
@@ -16,6 +19,16 @@ struct ViewState {
   QPointF center{0.5, 0.5};
   bool operator==(const ViewState& o) const { return zoom == o.zoom && center == o.center; }
   bool operator!=(const ViewState& o) const { return !(*this == o); }
+};
+
+// A shape drawn over the image (an annotation, a suggested change, one being drawn), in image
+// pixel coordinates; `text` is written at its first point.
+struct OverlayShape {
+  QPolygonF polygon;
+  QColor color = QColor(255, 200, 0);
+  QString text;
+  bool closed = true;   // false: a polyline (a polygon still being drawn)
+  bool dashed = false;  // suggestions, not yet annotations
 };
 
 // The viewers' keys for the neighbouring pair: +1 for Right and PageDown, -1 for Left and
@@ -52,6 +65,9 @@ class ImageCanvas : public QWidget {
   // A crosshair at this image point (none when empty).
   void setMarker(std::optional<QPointF> image_point);
   const std::optional<QPointF>& marker() const { return marker_; }
+  // Shapes drawn above the image (annotations and candidates of the pair shown).
+  void setShapes(std::vector<OverlayShape> shapes);
+  const std::vector<OverlayShape>& shapes() const { return shapes_; }
 
   QSize sizeHint() const override { return {480, 330}; }
 
@@ -71,7 +87,7 @@ class ImageCanvas : public QWidget {
  protected:
   // Draws the image into `target` (widget coordinates); the flicker viewer overrides it.
   virtual void paintImage(QPainter& painter, const QRectF& target);
-  // Drawn above the image, in widget coordinates; default: the marker crosshair.
+  // Drawn above the image, in widget coordinates; default: the shapes and the marker crosshair.
   virtual void paintOverlay(QPainter& painter);
   const QPixmap& pixmap() const { return pixmap_; }
   // The image's rectangle on the widget at the current view.
@@ -96,6 +112,7 @@ class ImageCanvas : public QWidget {
   QString message_;
   ViewState view_;
   std::optional<QPointF> marker_;
+  std::vector<OverlayShape> shapes_;
   std::optional<QPointF> drag_from_;
   bool dragged_ = false;
 };
