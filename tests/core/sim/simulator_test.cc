@@ -226,12 +226,9 @@ TEST(Simulator, SensorNoiseAsDocumented) {
   const std::vector<Measurement> readings = SimulateSensors(states, SensorNoiseOptions(), 11);
   ASSERT_EQ(states.size(), readings.size());
   EXPECT_NEAR(states.back().t, 600.0 / 0.4, 1.0);
-  double ex = 0, ey = 0, exx = 0, eyy = 0, max_gps = 0, max_compass = 0, compass_sq = 0, bias = 0,
-         white = 0;
+  double exx = 0, eyy = 0, max_gps = 0, max_compass = 0, compass_sq = 0, bias = 0, white = 0;
   for (size_t i = 0; i < states.size(); ++i) {
     const double dx = readings[i].x - states[i].x, dy = readings[i].y - states[i].y;
-    ex += dx;
-    ey += dy;
     exx += dx * dx;
     eyy += dy * dy;
     max_gps = std::max(max_gps, std::hypot(dx, dy));
