@@ -18,7 +18,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 struct Lake {
   Survey a, b;
-  rivage::slam::SlamMap slam_a, slam_b;
+  slam::SlamMap slam_a, slam_b;
   align::Alignment alignment;
 };
 
@@ -45,10 +45,10 @@ Survey Circle(const char* id, int frames, double radius, uint32_t seed) {
   return s;
 }
 
-rivage::slam::SlamMap Banks(int landmarks, double shore_radius, uint32_t seed) {
+slam::SlamMap Banks(int landmarks, double shore_radius, uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> angle(0.0, 2 * kPi), back(0.0, 30.0);
-  rivage::slam::SlamMap m;
+  slam::SlamMap m;
   for (int i = 0; i < landmarks; ++i) {
     const double phi = angle(rng), r = shore_radius + back(rng);
     m.landmarks.push_back({i, {r * std::cos(phi), r * std::sin(phi), 1.0}, LandmarkClass::kShore});
@@ -72,7 +72,7 @@ const Lake& MakeLake() {
       std::normal_distribution<double> pos(0.0, 0.3), yaw(0.0, 0.009);
       for (int i = 0; i < kFrames; ++i) {
         const double phi = 2 * kPi * i / kFrames;
-        rivage::slam::SlamPoseRow p;
+        slam::SlamPoseRow p;
         p.seq = survey->frames[i].seq;
         p.position = {r * std::cos(phi) + pos(rng), r * std::sin(phi) + pos(rng), 0.0};
         p.yaw = phi + kPi / 2 + yaw(rng);

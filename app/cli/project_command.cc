@@ -100,7 +100,7 @@ int RunProjectInfo(int argc, char** argv) {
     comparisons = project.Comparisons();
     for (const auto& c : comparisons) quality.push_back(project.CountQuality(c.id));
     schema = project.SchemaVersion();
-    rivage::labels::LabelStore store(&project);  // read-only: no tables yet counts 0
+    labels::LabelStore store(&project);  // read-only: no tables yet counts 0
     labels = store.CountLabels();
     annotations = store.CountAnnotations();
   });

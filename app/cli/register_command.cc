@@ -52,7 +52,7 @@ struct BenchRow {
   std::string method;
   double seconds = 0;
   double energy = 0;
-  rivage::flow::FlowErrorStats error;
+  flow::FlowErrorStats error;
   bool has_error = false;
 };
 
@@ -132,7 +132,7 @@ int RunRegister(int argc, char** argv) {
   // The two images are decoded (and resized) on two threads: part of every run's fixed cost.
   auto load = [&](const std::string& path) {
     cv::Mat image = ReadInput(path, ImageMode::kColor);
-    return w > 0 ? rivage::flow::ResizeArea(image, w, h) : image;
+    return w > 0 ? flow::ResizeArea(image, w, h) : image;
   };
   std::future<cv::Mat> loading_b = std::async(std::launch::async, load, path_b);
   cv::Mat a = load(path_a);
@@ -153,7 +153,7 @@ int RunRegister(int argc, char** argv) {
       cv::resize(mask, mask, a.size(), 0, 0, cv::INTER_NEAREST);
     }
   }
-  rivage::flow::SiftFlowOptions options;
+  flow::SiftFlowOptions options;
   options.pyramid_levels = args.GetInt("levels", 1, 8);
   options.num_threads = args.GetInt("threads", 0, 1024);
   options.tolerance = args.GetDouble("tolerance", 0.0, 1.0);
@@ -177,19 +177,18 @@ int RunRegister(int argc, char** argv) {
   // The outputs are written into a staging folder that replaces DIR whole at the end: a kill
   // leaves DIR as it was (one earlier run's outputs) or this run's, never a mix.
   OutputFolder out(args.Get("out"), "register", args.Flag("force"));
-  const rivage::flow::SiftFlowResult result =
-      rivage::flow::ComputeSiftFlow(a, b, mask, options, &feedback);
+  const flow::SiftFlowResult result = flow::ComputeSiftFlow(a, b, mask, options, &feedback);
   if (!quiet) bar.Finish();
   // The outputs, on two threads: the warp and what shows it, then the rest.
   cv::Mat warped;
   std::future<void> writing = std::async(std::launch::async, [&] {
-    warped = rivage::flow::WarpByFlow(b, result.flow);
+    warped = flow::WarpByFlow(b, result.flow);
     WriteImage(out.File("warped.png"), warped);
-    rivage::flow::WriteFlickerGif(out.File("flicker.gif"), {a, warped}, 50);
+    flow::WriteFlickerGif(out.File("flicker.gif"), {a, warped}, 50);
   });
-  rivage::flow::WriteFlo(out.File("flow.flo"), result.flow);
+  flow::WriteFlo(out.File("flow.flo"), result.flow);
   // Full scale 4000: a poor match of two unit-norm 128-D descriptors scaled by 255.
-  WriteImage(out.File("cost.png"), rivage::flow::CostToImage(result.cost, 4000.0f));
+  WriteImage(out.File("cost.png"), flow::CostToImage(result.cost, 4000.0f));
   if (!result.consistency.empty()) WriteImage(out.File("consistency.png"), result.consistency);
   writing.get();
   feedback.ThrowIfCancelled();
@@ -200,30 +199,29 @@ int RunRegister(int argc, char** argv) {
     cv::Mat truth_disp, truth_flo;
     if (args.Has("truth-disparity"))
       truth_disp = ReadInput(args.Get("truth-disparity"), ImageMode::kGray);
-    if (args.Has("truth-flo")) truth_flo = rivage::flow::ReadFlo(args.Get("truth-flo"));
-    const rivage::flow::SiftPyramid pa = rivage::flow::BuildSiftPyramid(a, options),
-                                    pb = rivage::flow::BuildSiftPyramid(b, options);
+    if (args.Has("truth-flo")) truth_flo = flow::ReadFlo(args.Get("truth-flo"));
+    const flow::SiftPyramid pa = flow::BuildSiftPyramid(a, options),
+                            pb = flow::BuildSiftPyramid(b, options);
     auto add_row = [&](const std::string& name, double seconds, const cv::Mat& flow) {
       BenchRow row;
       row.method = name;
       row.seconds = seconds;
-      row.energy = rivage::flow::SiftFlowEnergyOf(pa.levels[0], pb.levels[0], flow, mask, options);
+      row.energy = flow::SiftFlowEnergyOf(pa.levels[0], pb.levels[0], flow, mask, options);
       if (!truth_disp.empty()) {
-        row.error = rivage::flow::EvaluateAgainstDisparity(flow, truth_disp);
+        row.error = flow::EvaluateAgainstDisparity(flow, truth_disp);
         row.has_error = true;
       } else if (!truth_flo.empty()) {
-        row.error = rivage::flow::EvaluateAgainstFlow(flow, truth_flo);
+        row.error = flow::EvaluateAgainstFlow(flow, truth_flo);
         row.has_error = true;
       }
       rows.push_back(row);
     };
-    rivage::flow::SiftFlowOptions no_check = options;
+    flow::SiftFlowOptions no_check = options;
     no_check.consistency_threshold = 0;
-    rivage::flow::SiftFlowResult r;
-    double t =
-        MedianSeconds(runs, [&] { r = rivage::flow::ComputeSiftFlow(a, b, mask, no_check); });
+    flow::SiftFlowResult r;
+    double t = MedianSeconds(runs, [&] { r = flow::ComputeSiftFlow(a, b, mask, no_check); });
     add_row("rivage-siftflow", t, r.flow);
-    t = MedianSeconds(runs, [&] { r = rivage::flow::ComputeSiftFlow(a, b, mask, options); });
+    t = MedianSeconds(runs, [&] { r = flow::ComputeSiftFlow(a, b, mask, options); });
     add_row("rivage-siftflow+fb-check", t, r.flow);
     cv::Mat ga, gb;
     cv::cvtColor(a, ga, cv::COLOR_BGR2GRAY);
@@ -276,7 +274,7 @@ int RunRegister(int argc, char** argv) {
   json.Field("sift_s", result.sift_seconds).Field("flow_s", result.total_seconds);
   json.Field("time_s", process_timer.ElapsedSeconds());
   json.Key("levels").BeginArray();
-  for (const rivage::flow::SiftFlowLevel& l : result.levels) {
+  for (const flow::SiftFlowLevel& l : result.levels) {
     json.BeginObject()
         .Field("width", l.width)
         .Field("height", l.height)

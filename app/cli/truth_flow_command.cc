@@ -43,7 +43,7 @@ int RunTruthFlow(int argc, char** argv) {
   const cv::Mat flow = sim::TrueFlowBetweenSurveys(pos[0], seq_a, pos[2], seq_b, threads);
   // Whole or nothing: written beside the final name, then renamed.
   AtomicFile out(args.Get("out"));
-  rivage::flow::WriteFlo(out.temp_path(), flow);
+  flow::WriteFlo(out.temp_path(), flow);
   feedback.ThrowIfCancelled();
   out.Commit();
   size_t known = 0;

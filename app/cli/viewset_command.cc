@@ -19,10 +19,10 @@ namespace rivage::cli {
 namespace {
 
 // The survey's SLAM map when `<survey>/slam/` holds one and SLAM is wanted.
-std::unique_ptr<rivage::slam::SlamMap> SlamOf(const std::string& survey_dir, bool wanted) {
-  const std::string dir = rivage::slam::SlamDirOf(survey_dir);
-  if (!wanted || !rivage::slam::HasSlamMap(dir)) return nullptr;
-  return std::make_unique<rivage::slam::SlamMap>(rivage::slam::ReadSlamMap(dir));
+std::unique_ptr<slam::SlamMap> SlamOf(const std::string& survey_dir, bool wanted) {
+  const std::string dir = slam::SlamDirOf(survey_dir);
+  if (!wanted || !slam::HasSlamMap(dir)) return nullptr;
+  return std::make_unique<slam::SlamMap>(slam::ReadSlamMap(dir));
 }
 
 }  // namespace
@@ -78,8 +78,8 @@ int RunViewSet(int argc, char** argv) {
   const Survey a = LoadSurvey(a_dir, &report_a);
   const Survey b = LoadSurvey(b_dir, &report_b);
   const bool slam = !args.Flag("no-slam");
-  const std::unique_ptr<rivage::slam::SlamMap> slam_a = SlamOf(a_dir, slam);
-  const std::unique_ptr<rivage::slam::SlamMap> slam_b = SlamOf(b_dir, slam);
+  const std::unique_ptr<slam::SlamMap> slam_a = SlamOf(a_dir, slam);
+  const std::unique_ptr<slam::SlamMap> slam_b = SlamOf(b_dir, slam);
   std::string alignment_path = args.Get("alignment");
   if (IsDirectory(alignment_path)) alignment_path = JoinPath(alignment_path, "alignment.csv");
   const align::Alignment alignment = align::ReadAlignmentCsv(alignment_path);

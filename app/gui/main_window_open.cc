@@ -31,7 +31,7 @@ namespace {
 class OpenTask : public Task {
  public:
   using Done = std::function<void(bool ok, const QString& error, SurveySet set,
-                                  std::vector<std::unique_ptr<rivage::slam::SlamMap>> slam,
+                                  std::vector<std::unique_ptr<slam::SlamMap>> slam,
                                   QStringList problems, std::shared_ptr<project::Project> project,
                                   std::shared_ptr<project::Project> writer)>;
   OpenTask(QString path, Done done) : path_(std::move(path)), done_(std::move(done)) {}
@@ -46,11 +46,11 @@ class OpenTask : public Task {
     for (size_t i = 0; i < set_.surveys.size(); ++i) {
       feedback.ThrowIfCancelled();
       feedback.SetProgress(0.5 + 0.5 * i / set_.surveys.size());
-      const std::string dir = rivage::slam::SlamDirOf(set_.surveys[i].root);
-      std::unique_ptr<rivage::slam::SlamMap> slam;
-      if (rivage::slam::HasSlamMap(dir)) {
+      const std::string dir = slam::SlamDirOf(set_.surveys[i].root);
+      std::unique_ptr<slam::SlamMap> slam;
+      if (slam::HasSlamMap(dir)) {
         try {
-          slam = std::make_unique<rivage::slam::SlamMap>(rivage::slam::ReadSlamMap(dir));
+          slam = std::make_unique<slam::SlamMap>(slam::ReadSlamMap(dir));
         } catch (const Error& e) {
           problems_ << QString::fromUtf8(e.what());
         }
@@ -112,7 +112,7 @@ class OpenTask : public Task {
   QString path_;
   Done done_;
   SurveySet set_;
-  std::vector<std::unique_ptr<rivage::slam::SlamMap>> slam_;
+  std::vector<std::unique_ptr<slam::SlamMap>> slam_;
   QStringList problems_;
   std::shared_ptr<project::Project> project_;
   std::shared_ptr<project::Project> writer_;
@@ -172,8 +172,8 @@ void MainWindow::openPath(const QString& path) {
   statusBar()->showMessage(tr("Opening %1…").arg(path));
   tasks_->addTask(std::make_unique<OpenTask>(
       path, [this, path](bool ok, const QString& error, SurveySet set,
-                         std::vector<std::unique_ptr<rivage::slam::SlamMap>> slam,
-                         QStringList problems, std::shared_ptr<project::Project> project,
+                         std::vector<std::unique_ptr<slam::SlamMap>> slam, QStringList problems,
+                         std::shared_ptr<project::Project> project,
                          std::shared_ptr<project::Project> writer) {
         if (ok)
           showOpened(path, std::move(set), std::move(slam), problems, std::move(project),
@@ -184,7 +184,7 @@ void MainWindow::openPath(const QString& path) {
 }
 
 void MainWindow::showOpened(const QString& path, SurveySet set,
-                            std::vector<std::unique_ptr<rivage::slam::SlamMap>> slam,
+                            std::vector<std::unique_ptr<slam::SlamMap>> slam,
                             const QStringList& slam_problems,
                             std::shared_ptr<project::Project> project,
                             std::shared_ptr<project::Project> writer) {

@@ -26,24 +26,24 @@ std::vector<PoseFrame> GpsFrames(const Survey& survey, double step_s) {
 // SLAM's poses joined with the survey's frames (for pan and tilt) by seq.
 std::vector<PoseFrame> SlamFrames(const Survey& survey, double step_s, const AlignOptions& options,
                                   Feedback* feedback) {
-  const std::string dir = rivage::slam::SlamDirOf(survey.root);
-  if (!rivage::slam::HasSlamMap(dir) && options.run_slam) options.run_slam(survey.root, feedback);
-  if (!rivage::slam::HasSlamMap(dir)) {
+  const std::string dir = slam::SlamDirOf(survey.root);
+  if (!slam::HasSlamMap(dir) && options.run_slam) options.run_slam(survey.root, feedback);
+  if (!slam::HasSlamMap(dir)) {
     throw Error("survey " + survey.id + ": no SLAM results in " + dir + " (run `rivage-cli slam " +
                 survey.root + " --out " + dir + "` first)");
   }
-  const rivage::slam::SlamMap map = rivage::slam::ReadSlamMap(dir);
+  const slam::SlamMap map = slam::ReadSlamMap(dir);
   std::unordered_map<int64_t, Eigen::Vector2d> shore;
-  for (const rivage::slam::SlamLandmarkRow& l : map.landmarks)
+  for (const slam::SlamLandmarkRow& l : map.landmarks)
     if (l.cls == LandmarkClass::kShore) shore[l.id] = l.point.head<2>();
   std::map<seq_t, std::vector<int64_t>> seen;
-  if (FileExists(JoinPath(dir, "tracks.csv"))) seen = rivage::slam::ReadSlamObservations(dir);
+  if (FileExists(JoinPath(dir, "tracks.csv"))) seen = slam::ReadSlamObservations(dir);
   std::unordered_map<seq_t, size_t> index;
   for (size_t k = 0; k < survey.frames.size(); ++k) index[survey.frames[k].seq] = k;
 
   std::vector<PoseFrame> out;
   double last = -INFINITY;
-  for (const rivage::slam::SlamPoseRow& p : map.poses) {
+  for (const slam::SlamPoseRow& p : map.poses) {
     const auto it = index.find(p.seq);
     if (it == index.end()) {
       throw Error(dir + "/poses.csv: seq " + std::to_string(p.seq) + " is not a frame of survey " +

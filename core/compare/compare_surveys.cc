@@ -34,21 +34,10 @@ std::string Digest(const std::string& text) {
 
 std::string G(double v) { return StringPrintf("%.17g,", v); }
 
-std::string SiftFlowText(const rivage::flow::SiftFlowOptions& o) {
-  return G(o.sift.cell_size) + G(o.sift.blur_sigma) + G(o.pyramid_levels) + G(o.alpha) +
-         G(o.truncation) + G(o.eta) + G(o.data_truncation) + G(o.top_radius) + G(o.lower_radius) +
-         G(o.top_iterations) + G(o.lower_iterations) + G(o.tolerance) + G(o.patience) +
-         G(o.mask_weight) + G(o.consistency_threshold) +
-         // Model choices: a stored pair made under another model must be redone.
-         G(static_cast<int>(o.sift.descriptor)) + G(static_cast<int>(o.pyramid)) +
-         G(o.release_outside_cost) + G(o.multigrid) + G(o.top_grids) + G(o.grid_iterations) +
-         G(o.consistency_level);
-}
-
 std::string RegistrationText(const PairRegistrationOptions& o) {
   std::string s = "offsets:";
   for (double t : o.local_search.offsets_s) s += G(t);
-  s += "search:" + SiftFlowText(o.local_search.flow) + "flow:" + SiftFlowText(o.flow);
+  s += "search:" + o.local_search.flow.ModelKey() + "flow:" + o.flow.ModelKey();
   s += "mask:" + G(o.use_mask) + G(o.mask.disc_radius_px) + G(o.mask.landmarks.water_below_z) +
        G(o.mask.landmarks.sky_distance_m) + G(o.mask.landmarks.sky_above_z) + G(o.max_time_gap_s);
   s += "quality:" + G(o.quality.precise_min_consistency) + G(o.quality.precise_max_energy) +

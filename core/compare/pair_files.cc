@@ -12,7 +12,7 @@ namespace rivage::compare {
 void WritePairFiles(const std::string& dir, const RegisteredPair& pair) {
   // Always replaced: the folder is the cache of a pair being (re)stored, never user data.
   OutputFolder folder(dir, "compare", /*replace=*/true);
-  rivage::flow::WriteFlo(folder.File(kPairFlowFile), pair.flow);
+  flow::WriteFlo(folder.File(kPairFlowFile), pair.flow);
   WriteImage(folder.File(kPairWarpedFile), pair.warped);
   if (!pair.consistency_map.empty())
     WriteImage(folder.File(kPairConsistencyFile), pair.consistency_map);

@@ -101,12 +101,11 @@ int NearestUsableFrame(const Survey& survey, double t, double max_gap_s) {
   return best;
 }
 
-Rigid3d WorldFromCameraBySlam(const Survey& survey, const Frame& frame,
-                              const rivage::slam::SlamMap* slam) {
+Rigid3d WorldFromCameraBySlam(const Survey& survey, const Frame& frame, const slam::SlamMap* slam) {
   if (slam == nullptr || slam->poses.empty()) return survey.WorldFromCamera(frame);
-  const std::vector<rivage::slam::SlamPoseRow>& poses = slam->poses;
+  const std::vector<slam::SlamPoseRow>& poses = slam->poses;
   auto it = std::lower_bound(poses.begin(), poses.end(), frame.t,
-                             [](const rivage::slam::SlamPoseRow& p, double t) { return p.t < t; });
+                             [](const slam::SlamPoseRow& p, double t) { return p.t < t; });
   Eigen::Vector3d position;
   double yaw = 0.0;
   if (it != poses.end() && (it->seq == frame.seq || std::abs(it->t - frame.t) < 1e-6)) {
@@ -116,8 +115,8 @@ Rigid3d WorldFromCameraBySlam(const Survey& survey, const Frame& frame,
              it->t - (it - 1)->t > kMaxSlamInterpolationGapS) {
     return survey.WorldFromCamera(frame);
   } else {
-    const rivage::slam::SlamPoseRow& p0 = *(it - 1);
-    const rivage::slam::SlamPoseRow& p1 = *it;
+    const slam::SlamPoseRow& p0 = *(it - 1);
+    const slam::SlamPoseRow& p1 = *it;
     const double w = (frame.t - p0.t) / (p1.t - p0.t);
     position = (1 - w) * p0.position + w * p1.position;
     yaw = p0.yaw + w * WrapAngle(p1.yaw - p0.yaw);
@@ -127,20 +126,19 @@ Rigid3d WorldFromCameraBySlam(const Survey& survey, const Frame& frame,
   return pose;
 }
 
-cv::Mat ShoreMaskOfFrame(const Survey& survey, const Frame& frame,
-                         const rivage::slam::SlamMap* slam,
-                         const rivage::flow::ShoreMaskOptions& options) {
+cv::Mat ShoreMaskOfFrame(const Survey& survey, const Frame& frame, const slam::SlamMap* slam,
+                         const flow::ShoreMaskOptions& options) {
   if (slam == nullptr || slam->landmarks.empty()) return {};
   std::vector<Eigen::Vector3d> points;
   std::vector<LandmarkClass> classes;
   points.reserve(slam->landmarks.size());
   classes.reserve(slam->landmarks.size());
-  for (const rivage::slam::SlamLandmarkRow& l : slam->landmarks) {
+  for (const slam::SlamLandmarkRow& l : slam->landmarks) {
     points.push_back(l.point);
     classes.push_back(l.cls);
   }
-  return rivage::flow::ShoreMaskFromLandmarks(
-      points, classes, WorldFromCameraBySlam(survey, frame, slam), survey.camera, options);
+  return flow::ShoreMaskFromLandmarks(points, classes, WorldFromCameraBySlam(survey, frame, slam),
+                                      survey.camera, options);
 }
 
 RegisteredPair RegisterPair(const PairRegistrationSurvey& a, const PairRegistrationSurvey& b,
@@ -176,14 +174,14 @@ RegisteredPair RegisterPair(const PairRegistrationSurvey& a, const PairRegistrat
   }
   if (feedback != nullptr) feedback->SetProgress(0.05, "local search");
   SubFeedback search_feedback(feedback, 0.05, 0.35);
-  const rivage::flow::LocalSearchResult search = rivage::flow::LocalSearch(
+  const flow::LocalSearchResult search = flow::LocalSearch(
       [&](int which, double offset) {
         const auto k = std::find(offsets.begin(), offsets.end(), offset) - offsets.begin();
         return images[which][k];
       },
       options.local_search, search_feedback.get());
   if (feedback != nullptr) feedback->ThrowIfCancelled();
-  const rivage::flow::LocalSearchPair& best = search.pairs[search.best];
+  const flow::LocalSearchPair& best = search.pairs[search.best];
   const Frame& fa = a.survey->frames[frame_of.at({0, best.offset1_s})];
   const Frame& fb = b.survey->frames[frame_of.at({1, best.offset2_s})];
 
@@ -206,15 +204,15 @@ RegisteredPair RegisterPair(const PairRegistrationSurvey& a, const PairRegistrat
                         : cv::countNonZero(pair.mask) / static_cast<double>(pair.mask.total());
   if (feedback != nullptr) feedback->SetProgress(0.35, "SIFT Flow with the shore mask");
   SubFeedback flow_feedback(feedback, 0.35, 0.95);
-  const rivage::flow::SiftFlowResult flow = rivage::flow::ComputeSiftFlow(
-      search.image1, search.image2, pair.mask, options.flow, flow_feedback.get());
+  const flow::SiftFlowResult flow = flow::ComputeSiftFlow(search.image1, search.image2, pair.mask,
+                                                          options.flow, flow_feedback.get());
   if (feedback != nullptr) feedback->ThrowIfCancelled();
   pair.energy = flow.energy;
   pair.normalized_energy = flow.normalized_energy;
   pair.consistency = std::max(0.0, flow.consistent_fraction);
   pair.flow = flow.flow;
   pair.consistency_map = flow.consistency;
-  pair.warped = rivage::flow::WarpByFlow(search.image2, flow.flow);
+  pair.warped = flow::WarpByFlow(search.image2, flow.flow);
   pair.quality = GuessQuality(pair.normalized_energy, flow.consistent_fraction, options.quality);
   pair.seconds = timer.ElapsedSeconds();
   if (feedback != nullptr) feedback->SetProgress(1.0, "registered");

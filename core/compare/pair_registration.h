@@ -26,11 +26,11 @@ namespace rivage::compare {
 // forward-backward consistency check, then the quality guess.
 struct PairRegistrationOptions {
   // The 25 candidate pairs (offsets 0, ±1.5, ±3 s on each side), top pyramid level only.
-  rivage::flow::LocalSearchOptions local_search;
+  flow::LocalSearchOptions local_search;
   // The final registration (full pyramid, consistency check on: threshold 1 px).
-  rivage::flow::SiftFlowOptions flow;
-  rivage::flow::ShoreMaskOptions mask;  // discs of r = 28 px around the SLAM shore landmarks
-  bool use_mask = true;  // false, or no SLAM map of A: SIFT Flow without the shore bias
+  flow::SiftFlowOptions flow;
+  flow::ShoreMaskOptions mask;  // discs of r = 28 px around the SLAM shore landmarks
+  bool use_mask = true;         // false, or no SLAM map of A: SIFT Flow without the shore bias
   // An offset's frame is the usable frame (image present, camera not moving) nearest in time,
   // if within this; offsets that land on a frame already taken are skipped.
   double max_time_gap_s = 1.6;
@@ -73,7 +73,7 @@ Rigid3d WorldFromCameraBySlam(const Survey& survey, const Frame& frame, const sl
 // The shore mask of a frame of `survey` from its SLAM landmarks, at the survey camera's size;
 // empty when there is no map or no landmark.
 cv::Mat ShoreMaskOfFrame(const Survey& survey, const Frame& frame, const slam::SlamMap* slam,
-                         const rivage::flow::ShoreMaskOptions& options);
+                         const flow::ShoreMaskOptions& options);
 
 // Index of the usable frame (image present, camera not moving) nearest in time to t within
 // max_gap_s; -1 when none.

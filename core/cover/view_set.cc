@@ -43,12 +43,12 @@ struct SurveyViews {
   bool from_slam = false;
 };
 
-SurveyViews MakeViews(const Survey& survey, const rivage::slam::SlamMap* slam,
+SurveyViews MakeViews(const Survey& survey, const slam::SlamMap* slam,
                       const ViewSetOptions& options) {
   SurveyViews v;
-  std::unordered_map<seq_t, const rivage::slam::SlamPoseRow*> slam_pose;
+  std::unordered_map<seq_t, const slam::SlamPoseRow*> slam_pose;
   if (slam != nullptr && options.use_slam_poses)
-    for (const rivage::slam::SlamPoseRow& p : slam->poses) slam_pose[p.seq] = &p;
+    for (const slam::SlamPoseRow& p : slam->poses) slam_pose[p.seq] = &p;
   const size_t n = survey.frames.size();
   v.footprints.resize(n);
   v.reject.resize(n);
@@ -109,12 +109,12 @@ class Grid {
 
 // Marks the shore of one survey into `count` (per grid cell): its SLAM shore landmarks, or
 // without SLAM the line of its accepted cameras' axis points d metres out.
-void RasteriseShore(const SurveyViews& views, const rivage::slam::SlamMap* slam,
+void RasteriseShore(const SurveyViews& views, const slam::SlamMap* slam,
                     const ViewSetOptions& options, const Grid& grid, std::vector<int>* count,
                     std::vector<int>* line) {
   int ix, iy;
   if (slam != nullptr) {
-    for (const rivage::slam::SlamLandmarkRow& l : slam->landmarks) {
+    for (const slam::SlamLandmarkRow& l : slam->landmarks) {
       if (l.cls != LandmarkClass::kShore) continue;
       if (grid.Index(l.point.head<2>(), &ix, &iy)) ++(*count)[iy * grid.width() + ix];
     }
@@ -178,7 +178,7 @@ void ViewSetOptions::Check() const {
 }
 
 CameraFootprint FootprintOf(const Survey& survey, const Frame& frame,
-                            const rivage::slam::SlamPoseRow* slam_pose) {
+                            const slam::SlamPoseRow* slam_pose) {
   Frame f = frame;
   if (slam_pose != nullptr) {
     f.x = slam_pose->position.x();
@@ -211,8 +211,8 @@ bool OnArc(const CameraFootprint& fp, const Eigen::Vector2d& point, const ViewSe
   return Cross(fp.right_edge, v) >= 0 && Cross(v, fp.left_edge) >= 0;
 }
 
-ViewSet SelectViewSet(const Survey& a, const rivage::slam::SlamMap* slam_a, const Survey& b,
-                      const rivage::slam::SlamMap* slam_b, const align::Alignment& alignment,
+ViewSet SelectViewSet(const Survey& a, const slam::SlamMap* slam_a, const Survey& b,
+                      const slam::SlamMap* slam_b, const align::Alignment& alignment,
                       const ViewSetOptions& options, Feedback* feedback) {
   options.Check();
   const Timer timer;

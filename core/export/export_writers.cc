@@ -16,7 +16,7 @@
 namespace rivage::exports {
 namespace {
 
-nlohmann::json PolygonJson(const rivage::changes::Annotation& a) {
+nlohmann::json PolygonJson(const changes::Annotation& a) {
   nlohmann::json points = nlohmann::json::array();
   for (const Eigen::Vector2d& p : a.polygon) points.push_back({p.x(), p.y()});
   return points;
@@ -53,7 +53,7 @@ std::string PairsCsv(const std::vector<ExportPair>& pairs) {
 std::string ChangesGeoJson(const std::vector<PlacedAnnotation>& annotations) {
   nlohmann::json features = nlohmann::json::array();
   for (const PlacedAnnotation& placed : annotations) {
-    const rivage::changes::Annotation& a = placed.annotation;
+    const changes::Annotation& a = placed.annotation;
     nlohmann::json geometry;  // null without a place (kept, never dropped)
     if (placed.lon_lat.allFinite()) {
       geometry = {{"type", "Point"}, {"coordinates", {placed.lon_lat.x(), placed.lon_lat.y()}}};
@@ -88,7 +88,7 @@ std::string ChangesGeoJson(const std::vector<PlacedAnnotation>& annotations) {
 }
 
 std::string ChangesCoco(const std::vector<PlacedAnnotation>& annotations) {
-  std::vector<std::string> names = rivage::changes::DefaultChangeCategories();
+  std::vector<std::string> names = changes::DefaultChangeCategories();
   for (const PlacedAnnotation& p : annotations) {
     if (std::find(names.begin(), names.end(), p.annotation.category) == names.end()) {
       names.push_back(p.annotation.category);
@@ -101,7 +101,7 @@ std::string ChangesCoco(const std::vector<PlacedAnnotation>& annotations) {
   std::map<std::string, int> image_ids;  // "survey/seq" -> id
   nlohmann::json images = nlohmann::json::array(), regions = nlohmann::json::array();
   for (const PlacedAnnotation& p : annotations) {
-    const rivage::changes::Annotation& a = p.annotation;
+    const changes::Annotation& a = p.annotation;
     const std::string key = a.survey + "/" + std::to_string(a.frame_seq);
     auto [it, added] = image_ids.emplace(key, static_cast<int>(image_ids.size()) + 1);
     if (added) {
@@ -180,7 +180,7 @@ std::string ReportHtml(const ReportInput& in) {
   if (!map.empty()) h += "<p><img alt=\"map of the changes\" src=\"" + map + "\"></p>\n";
   for (size_t i = 0; i < in.changes.size(); ++i) {
     const ReportChange& rc = in.changes[i];
-    const rivage::changes::Annotation& a = rc.placed.annotation;
+    const changes::Annotation& a = rc.placed.annotation;
     h += StringPrintf(
         "<div class=\"change\"><h3>%zu. %s (severity %d)</h3><p>comparison %lld, "
         "pair %d, image %c (survey %s, frame %lld)",

@@ -31,7 +31,7 @@ std::string PairsCsv(const std::vector<ExportPair>& pairs);
 
 // An annotation with where it lies on Earth (lon, lat in degrees; NaN when it has no place).
 struct PlacedAnnotation {
-  rivage::changes::Annotation annotation;
+  changes::Annotation annotation;
   Eigen::Vector2d lon_lat = Eigen::Vector2d::Constant(NAN);
   std::string image_file;  // the annotated frame's image (absolute path)
 };

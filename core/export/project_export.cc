@@ -50,9 +50,9 @@ std::string PairFolder(project::Project& project, const project::PairRecord& pai
 
 struct ComparisonScene::State {
   Survey a, b;
-  std::optional<rivage::slam::SlamMap> slam_a, slam_b;
+  std::optional<slam::SlamMap> slam_a, slam_b;
   std::vector<Eigen::Vector3d> shore_a, shore_b;
-  std::unique_ptr<rivage::changes::LocalToWgs84> geo;
+  std::unique_ptr<changes::LocalToWgs84> geo;
 };
 
 namespace {
@@ -64,12 +64,11 @@ Survey LoadProjectSurvey(project::Project& project, const std::string& id) {
   return LoadSurvey(record->root, &report);
 }
 
-std::optional<rivage::slam::SlamMap> LoadSlam(const Survey& survey,
-                                              std::vector<Eigen::Vector3d>* shore) {
-  const std::string dir = rivage::slam::SlamDirOf(survey.root);
-  if (!rivage::slam::HasSlamMap(dir)) return std::nullopt;
-  rivage::slam::SlamMap map = rivage::slam::ReadSlamMap(dir);
-  for (const rivage::slam::SlamLandmarkRow& l : map.landmarks) {
+std::optional<slam::SlamMap> LoadSlam(const Survey& survey, std::vector<Eigen::Vector3d>* shore) {
+  const std::string dir = slam::SlamDirOf(survey.root);
+  if (!slam::HasSlamMap(dir)) return std::nullopt;
+  slam::SlamMap map = slam::ReadSlamMap(dir);
+  for (const slam::SlamLandmarkRow& l : map.landmarks) {
     if (l.cls == LandmarkClass::kShore) shore->push_back(l.point);
   }
   return map;
@@ -88,7 +87,7 @@ ComparisonScene::ComparisonScene(project::Project& project, int64_t comparison)
   state_->b = LoadProjectSurvey(project, record->b);
   state_->slam_a = LoadSlam(state_->a, &state_->shore_a);
   state_->slam_b = LoadSlam(state_->b, &state_->shore_b);
-  state_->geo = std::make_unique<rivage::changes::LocalToWgs84>(state_->a.origin);
+  state_->geo = std::make_unique<changes::LocalToWgs84>(state_->a.origin);
 }
 
 ComparisonScene::~ComparisonScene() = default;
@@ -102,20 +101,20 @@ const Survey& ComparisonScene::survey(char image) const {
 Eigen::Vector3d ComparisonScene::PlaceOf(char image, int64_t seq,
                                          const Eigen::Vector2d& pixel) const {
   const Survey& s = survey(image);
-  const std::optional<rivage::slam::SlamMap>& slam = image == 'b' ? state_->slam_b : state_->slam_a;
+  const std::optional<slam::SlamMap>& slam = image == 'b' ? state_->slam_b : state_->slam_a;
   const Frame& frame = FrameOf(s, seq);
   const Rigid3d pose = compare::WorldFromCameraBySlam(s, frame, slam ? &*slam : nullptr);
   // Both surveys share the local frame: either shore map places a pixel.
   const std::vector<Eigen::Vector3d>& own = image == 'b' ? state_->shore_b : state_->shore_a;
   const std::vector<Eigen::Vector3d>& other = image == 'b' ? state_->shore_a : state_->shore_b;
-  return rivage::changes::PlaceOfPixel(pixel, pose, s.camera, own.empty() ? other : own);
+  return changes::PlaceOfPixel(pixel, pose, s.camera, own.empty() ? other : own);
 }
 
 std::optional<Eigen::Vector2d> ComparisonScene::PixelOf(char image, int64_t seq,
                                                         const Eigen::Vector3d& place,
                                                         double max_depth_m) const {
   const Survey& s = survey(image);
-  const std::optional<rivage::slam::SlamMap>& slam = image == 'b' ? state_->slam_b : state_->slam_a;
+  const std::optional<slam::SlamMap>& slam = image == 'b' ? state_->slam_b : state_->slam_a;
   const Rigid3d pose = compare::WorldFromCameraBySlam(s, FrameOf(s, seq), slam ? &*slam : nullptr);
   const Eigen::Vector3d in_camera = pose.Inverse() * place;
   Eigen::Vector2d pixel;
@@ -134,13 +133,13 @@ void ComparisonChangesOptions::Check() const {
   RIVAGE_CHECK(merge_distance_m >= 0, "ComparisonChangesOptions.merge_distance_m must be >= 0");
 }
 
-std::vector<rivage::changes::ChangeCandidate> ComputeComparisonChanges(
+std::vector<changes::ChangeCandidate> ComputeComparisonChanges(
     project::Project& project, int64_t comparison, const ComparisonChangesOptions& options,
     Feedback* feedback) {
   options.Check();
   const ComparisonScene scene(project, comparison);
   const std::vector<project::PairRecord> pairs = project.Pairs(comparison);
-  std::vector<rivage::changes::ChangeCandidate> all;
+  std::vector<changes::ChangeCandidate> all;
   for (size_t i = 0; i < pairs.size(); ++i) {
     if (feedback != nullptr) {
       feedback->ThrowIfCancelled();
@@ -163,7 +162,7 @@ std::vector<rivage::changes::ChangeCandidate> ComputeComparisonChanges(
                                   : flow::ResizeArea(original, warped.cols, warped.rows);
     const double sx = static_cast<double>(original.cols) / warped.cols;
     const double sy = static_cast<double>(original.rows) / warped.rows;
-    for (rivage::changes::ChangeCandidate c : rivage::changes::SuggestChanges(
+    for (changes::ChangeCandidate c : changes::SuggestChanges(
              reference, warped, consistency, mask.size() == warped.size() ? mask : cv::Mat(),
              options.candidates)) {
       c.pair = pair.index;
@@ -177,19 +176,19 @@ std::vector<rivage::changes::ChangeCandidate> ComputeComparisonChanges(
     }
   }
   if (feedback != nullptr) feedback->SetProgress(1.0);
-  return rivage::changes::RankCandidates(all, options.merge_distance_m, 0);
+  return changes::RankCandidates(all, options.merge_distance_m, 0);
 }
 
-std::vector<rivage::changes::ChangeCandidate> SuggestComparisonChanges(
+std::vector<changes::ChangeCandidate> SuggestComparisonChanges(
     project::Project& project, int64_t comparison, const ComparisonChangesOptions& options,
     Feedback* feedback) {
-  rivage::labels::LabelStore store(&project);
+  labels::LabelStore store(&project);
   store.StoreCandidates(comparison,
                         ComputeComparisonChanges(project, comparison, options, feedback));
   return store.Candidates(comparison);
 }
 
-int64_t AnnotatePair(project::Project& project, rivage::changes::Annotation a,
+int64_t AnnotatePair(project::Project& project, changes::Annotation a,
                      const ComparisonScene* scene) {
   const auto pair = project.FindPair(a.comparison, a.pair);
   if (!pair) {
@@ -209,16 +208,16 @@ int64_t AnnotatePair(project::Project& project, rivage::changes::Annotation a,
     a.image_width = size.width;
     a.image_height = size.height;
   }
-  rivage::changes::ValidateAnnotation(a);
+  changes::ValidateAnnotation(a);
   const cv::Rect2d box = a.BoundingBox();
   a.place = scene->PlaceOf(a.image, a.frame_seq, {box.x + box.width / 2, box.y + box.height / 2});
-  return rivage::labels::LabelStore(&project).AddAnnotation(a);
+  return labels::LabelStore(&project).AddAnnotation(a);
 }
 
 int64_t AcceptCandidate(project::Project& project, int64_t comparison, int64_t candidate,
-                        rivage::changes::Annotation details, const ComparisonScene* scene) {
-  rivage::labels::LabelStore store(&project);
-  for (const rivage::changes::ChangeCandidate& c : store.Candidates(comparison)) {
+                        changes::Annotation details, const ComparisonScene* scene) {
+  labels::LabelStore store(&project);
+  for (const changes::ChangeCandidate& c : store.Candidates(comparison)) {
     if (c.id != candidate) continue;
     details.comparison = comparison;
     details.pair = c.pair;
@@ -244,13 +243,13 @@ int64_t AcceptCandidate(project::Project& project, int64_t comparison, int64_t c
 ExportSummary ExportProject(project::Project& project, const std::string& out_dir,
                             Feedback* feedback, bool replace) {
   ExportSummary summary;
-  rivage::labels::LabelStore store(&project);
+  labels::LabelStore store(&project);
   OutputFolder folder(out_dir, "export", replace);
-  const std::vector<rivage::labels::Label> labels = store.Labels();
-  const std::vector<rivage::labels::Label> latest = rivage::labels::LatestLabels(labels);
+  const std::vector<labels::Label> labels = store.Labels();
+  const std::vector<labels::Label> latest = labels::LatestLabels(labels);
   std::map<std::pair<int64_t, int>, std::string> labelled;
-  for (const rivage::labels::Label& l : latest) {
-    if (l.kind == rivage::labels::LabelKind::kQuality) labelled[{l.comparison, l.pair}] = l.value;
+  for (const labels::Label& l : latest) {
+    if (l.kind == labels::LabelKind::kQuality) labelled[{l.comparison, l.pair}] = l.value;
   }
 
   ReportInput report;
@@ -284,33 +283,32 @@ ExportSummary ExportProject(project::Project& project, const std::string& out_di
       rc.pairs.push_back(e);
       all_pairs.push_back(e);
     }
-    rc.labelled = rivage::labels::CountQualities(latest, c.id);
+    rc.labelled = labels::CountQualities(latest, c.id);
     report.comparisons.push_back(rc);
     ++summary.comparisons;
   }
   summary.pairs = static_cast<int>(all_pairs.size());
   WriteTextFile(Out(folder, "pairs.csv"), PairsCsv(all_pairs));
-  rivage::labels::WriteLabelsCsv(Out(folder, "labels.csv"), labels);
-  rivage::labels::WriteLabelsJson(Out(folder, "labels.json"), labels);
+  labels::WriteLabelsCsv(Out(folder, "labels.csv"), labels);
+  labels::WriteLabelsJson(Out(folder, "labels.json"), labels);
   summary.labels = static_cast<int>(labels.size());
   summary.files = 4;
 
   // Coarse-alignment truth per pair of surveys, in align-eval --truth's format.
   std::map<std::pair<std::string, std::string>, std::string> truth;
-  for (const rivage::labels::Label& l : latest) {
-    if (l.kind != rivage::labels::LabelKind::kCoarseTruth) continue;
+  for (const labels::Label& l : latest) {
+    if (l.kind != labels::LabelKind::kCoarseTruth) continue;
     std::string& text = truth[{l.a_survey, l.b_survey}];
     if (text.empty()) text = "a_seq,b_seq,score,seconds\n";
-    text +=
-        StringPrintf("%lld,%lld,0,%s\n", static_cast<long long>(l.a_seq),
-                     static_cast<long long>(l.b_seq), rivage::labels::CsvNumber(l.seconds).c_str());
+    text += StringPrintf("%lld,%lld,0,%s\n", static_cast<long long>(l.a_seq),
+                         static_cast<long long>(l.b_seq), labels::CsvNumber(l.seconds).c_str());
   }
   for (const auto& [key, text] : truth) {
     WriteTextFile(Out(folder, "coarse_truth_" + key.first + "_" + key.second + ".csv"), text);
     ++summary.files;
   }
 
-  const std::vector<rivage::changes::Annotation> annotations = store.Annotations();
+  const std::vector<changes::Annotation> annotations = store.Annotations();
   std::vector<PlacedAnnotation> placed;
   std::vector<Eigen::Vector2d> places;
   for (size_t i = 0; i < annotations.size(); ++i) {
@@ -318,7 +316,7 @@ ExportSummary ExportProject(project::Project& project, const std::string& out_di
       feedback->ThrowIfCancelled();
       feedback->SetProgress(static_cast<double>(i) / annotations.size(), "changes");
     }
-    const rivage::changes::Annotation& a = annotations[i];
+    const changes::Annotation& a = annotations[i];
     auto& scene = scenes[a.comparison];
     if (!scene) {
       scene = std::make_unique<ComparisonScene>(project, a.comparison);

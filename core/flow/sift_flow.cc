@@ -14,6 +14,7 @@
 #include "core/flow/parallel.h"
 #include "core/util/error.h"
 #include "core/util/feedback.h"
+#include "core/util/text.h"
 #include "core/util/timer.h"
 
 namespace rivage::flow {
@@ -276,6 +277,16 @@ void SiftFlowOptions::Check() const {
   RIVAGE_CHECK(consistency_threshold >= 0, "SIFT Flow: consistency_threshold must be >= 0");
   RIVAGE_CHECK(consistency_level >= 0 && consistency_level <= 7,
                "SIFT Flow: consistency_level must be in [0, 7]");
+}
+
+std::string SiftFlowOptions::ModelKey() const {
+  const auto g = [](double v) { return StringPrintf("%.17g,", v); };
+  return g(sift.cell_size) + g(sift.blur_sigma) + g(pyramid_levels) + g(alpha) + g(truncation) +
+         g(eta) + g(data_truncation) + g(top_radius) + g(lower_radius) + g(top_iterations) +
+         g(lower_iterations) + g(tolerance) + g(patience) + g(mask_weight) +
+         g(consistency_threshold) + g(static_cast<int>(sift.descriptor)) +
+         g(static_cast<int>(pyramid)) + g(release_outside_cost) + g(multigrid) + g(top_grids) +
+         g(grid_iterations) + g(consistency_level);
 }
 
 SiftPyramid BuildSiftPyramid(const cv::Mat& image, const SiftFlowOptions& options) {

@@ -82,6 +82,9 @@ struct SiftFlowOptions {
     multigrid = true;
   }
   void Check() const;
+  // Every option that changes the flow, as text (num_threads does not): a result stored under
+  // another key was made by another model and must be redone. A new option goes in here too.
+  std::string ModelKey() const;
   // Window radius at level k (0 = finest) of a `levels`-level pyramid.
   int RadiusAt(int level, int levels) const {
     return level == levels - 1 ? top_radius : lower_radius + level;

@@ -50,7 +50,7 @@ TEST(CliLabels, StdinLinesAreAcknowledgedAfterCommitAndBadLinesNamed) {
             std::string::npos)
       << r.output;
   project::Project p = project::Project::Open(path);
-  EXPECT_EQ(rivage::labels::LabelStore(&p).CountLabels(), 2);
+  EXPECT_EQ(labels::LabelStore(&p).CountLabels(), 2);
 }
 
 TEST(CliLabels, SigkillDuringAStreamLosesNoAcknowledgedLabel) {
@@ -94,7 +94,7 @@ TEST(CliLabels, SigkillDuringAStreamLosesNoAcknowledgedLabel) {
   ASSERT_EQ(acked, 60);
   project::Project p = project::Project::Open(path);
   EXPECT_EQ(p.CheckIntegrity(), "ok");
-  EXPECT_GE(rivage::labels::LabelStore(&p).CountLabels(), acked);
+  EXPECT_GE(labels::LabelStore(&p).CountLabels(), acked);
 }
 
 TEST(CliLabels, ExportedLabelsParseBack) {
@@ -108,10 +108,10 @@ TEST(CliLabels, ExportedLabelsParseBack) {
   const auto r =
       RunProcess(BinaryPath("rivage-cli") + " export " + path + " --quiet --out " + (dir / "ex"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto labels = rivage::labels::ReadLabelsCsv(dir / "ex/labels.csv");
+  const auto labels = labels::ReadLabelsCsv(dir / "ex/labels.csv");
   ASSERT_EQ(labels.size(), 2u);
   EXPECT_EQ(labels[1].value, "coarse");
-  EXPECT_EQ(rivage::labels::ReadLabelsJson(dir / "ex/labels.json"), labels);
+  EXPECT_EQ(labels::ReadLabelsJson(dir / "ex/labels.json"), labels);
   const std::string pairs = ReadTextFile(dir / "ex/pairs.csv");
   EXPECT_NE(pairs.find("," + std::string("coarse") + ","), std::string::npos) << pairs;
   const auto geo = nlohmann::json::parse(ReadTextFile(dir / "ex/changes.geojson"));

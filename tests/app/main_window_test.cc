@@ -84,7 +84,7 @@ TEST(MainWindow, ShowsSlamResultsSavedBesideTheSurvey) {
   window.openPath(QString::fromStdString(dir / "140106"));
   ASSERT_TRUE(window.tasks()->waitForIdle(20000));
   ASSERT_EQ(window.model()->count(), 1);
-  const rivage::slam::SlamMap* slam = window.model()->slam(0);
+  const slam::SlamMap* slam = window.model()->slam(0);
   ASSERT_NE(slam, nullptr);
   EXPECT_EQ(slam->landmarks.size(), 2u);
   EXPECT_DOUBLE_EQ(slam->MeanReprojectionAfter(), 3.0);

@@ -70,8 +70,8 @@ class WorkstationTest : public ::testing::Test {
       QImage warped(704, 480, QImage::Format_RGB32);
       warped.fill(colors[k]);
       ASSERT_TRUE(warped.save(QString::fromStdString(p.CachePath(folder + "warped.png"))));
-      rivage::flow::WriteFlo(p.CachePath(folder + "flow.flo"),
-                             cv::Mat(120, 176, CV_32FC2, cv::Scalar(4.f, 0.f)));
+      flow::WriteFlo(p.CachePath(folder + "flow.flo"),
+                     cv::Mat(120, 176, CV_32FC2, cv::Scalar(4.f, 0.f)));
       project::PairRecord pair;
       pair.comparison = c.id;
       pair.index = k;

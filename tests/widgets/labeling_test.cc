@@ -19,10 +19,9 @@ std::vector<LabelingPair> Pairs(int n) {
   return pairs;
 }
 
-std::vector<std::string> Latest(rivage::labels::LabelJournal* journal, int n) {
+std::vector<std::string> Latest(labels::LabelJournal* journal, int n) {
   std::vector<std::string> out(n, "-");
-  for (const rivage::labels::Label& l : rivage::labels::LatestLabels(journal->Labels(7)))
-    out[l.pair] = l.value;
+  for (const labels::Label& l : labels::LatestLabels(journal->Labels(7))) out[l.pair] = l.value;
   return out;
 }
 
@@ -37,7 +36,7 @@ void TypeAzerty(QWidget* w, Qt::Key qwerty_position, const QString& text) {
 
 TEST(Labeling, KeysLabelAndAdvanceWithLiveShares) {
   testing::App();
-  rivage::labels::MemoryLabelJournal journal;
+  labels::MemoryLabelJournal journal;
   LabelingSession session(&journal, 7, Pairs(4), "tester");
   LabelingPanel panel(&session);
   panel.show();
@@ -58,7 +57,7 @@ TEST(Labeling, KeysLabelAndAdvanceWithLiveShares) {
 
 TEST(Labeling, AzertyCharactersLabelToo) {
   testing::App();
-  rivage::labels::MemoryLabelJournal journal;
+  labels::MemoryLabelJournal journal;
   LabelingSession session(&journal, 7, Pairs(3), "tester");
   LabelingPanel panel(&session);
   // On AZERTY the letters g, c, b sit where QWERTY has them, but the reported code may be
@@ -77,7 +76,7 @@ TEST(Labeling, AzertyCharactersLabelToo) {
 
 TEST(Labeling, UndoRedoRoundTripAndTheStackSurvivesAReopen) {
   testing::App();
-  rivage::labels::MemoryLabelJournal journal;
+  labels::MemoryLabelJournal journal;
   {
     LabelingSession session(&journal, 7, Pairs(3), "tester");
     LabelingPanel panel(&session);
@@ -114,7 +113,7 @@ TEST(Labeling, UndoRedoRoundTripAndTheStackSurvivesAReopen) {
 
 TEST(Labeling, AViewerWatchedByThePanelLabelsBeforeItsOwnKeys) {
   testing::App();
-  rivage::labels::MemoryLabelJournal journal;
+  labels::MemoryLabelJournal journal;
   LabelingSession session(&journal, 7, Pairs(2), "tester");
   LabelingPanel panel(&session);
   QWidget viewer;

@@ -24,10 +24,10 @@ SurveySet Surveys(int n) {
   return set;
 }
 
-std::unique_ptr<rivage::slam::SlamMap> Slam(double before, double after, int frames) {
-  auto map = std::make_unique<rivage::slam::SlamMap>();
+std::unique_ptr<slam::SlamMap> Slam(double before, double after, int frames) {
+  auto map = std::make_unique<slam::SlamMap>();
   for (int i = 0; i < frames; ++i) {
-    rivage::slam::SlamPoseRow p;
+    slam::SlamPoseRow p;
     p.t = i;
     p.observations = 10;
     p.reproj_before_px = before;
@@ -42,7 +42,7 @@ TEST(SlamPlot, BarsForSurveysWithSlamAndFramesOfTheCurrentOne) {
   SurveyModel model;
   TimeCursor cursor;
   SlamPlot plot(&model, &cursor);
-  std::vector<std::unique_ptr<rivage::slam::SlamMap>> slam;
+  std::vector<std::unique_ptr<slam::SlamMap>> slam;
   slam.push_back(Slam(14.0, 3.0, 5));
   slam.push_back(nullptr);  // the second survey has no SLAM results
   slam.push_back(Slam(12.0, 2.5, 8));

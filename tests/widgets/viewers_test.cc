@@ -209,7 +209,7 @@ TEST(ImageCache, DecodesOffTheGuiThreadWithinItsBudget) {
     paths << path;
   }
   const QString flo = QString::fromStdString(dir / "f.flo");
-  rivage::flow::WriteFlo(flo.toStdString(), cv::Mat(3, 4, CV_32FC2, cv::Scalar(1.f, 2.f)));
+  flow::WriteFlo(flo.toStdString(), cv::Mat(3, 4, CV_32FC2, cv::Scalar(1.f, 2.f)));
   // Room for two 100x100 ARGB images.
   ImageCache cache(2 * 100 * 100 * 4);
   EXPECT_TRUE(cache.image(paths[0]).isNull());  // queued, not decoded here

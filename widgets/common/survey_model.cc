@@ -6,7 +6,7 @@ SurveyModel::SurveyModel(QObject* parent) : QObject(parent), set_(std::make_uniq
 SurveyModel::~SurveyModel() = default;
 
 void SurveyModel::setSurveys(SurveySet set, const QString& source,
-                             std::vector<std::unique_ptr<rivage::slam::SlamMap>> slam) {
+                             std::vector<std::unique_ptr<slam::SlamMap>> slam) {
   *set_ = std::move(set);
   source_ = source;
   slam_ = std::move(slam);

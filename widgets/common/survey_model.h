@@ -21,13 +21,13 @@ class SurveyModel : public QObject {
 
   // `slam` holds each survey's SLAM results (null where it has none); may be empty.
   void setSurveys(SurveySet set, const QString& source,
-                  std::vector<std::unique_ptr<rivage::slam::SlamMap>> slam = {});
+                  std::vector<std::unique_ptr<slam::SlamMap>> slam = {});
   const SurveySet& set() const { return *set_; }
   int count() const { return static_cast<int>(set_->surveys.size()); }
   const Survey& survey(int i) const { return set_->surveys.at(i); }
   const QString& source() const { return source_; }
   // The survey's optimised trajectory and shore map, or null.
-  const rivage::slam::SlamMap* slam(int i) const {
+  const slam::SlamMap* slam(int i) const {
     return i >= 0 && i < static_cast<int>(slam_.size()) ? slam_[i].get() : nullptr;
   }
 
@@ -37,7 +37,7 @@ class SurveyModel : public QObject {
  private:
   std::unique_ptr<SurveySet> set_;
   QString source_;
-  std::vector<std::unique_ptr<rivage::slam::SlamMap>> slam_;
+  std::vector<std::unique_ptr<slam::SlamMap>> slam_;
 };
 
 }  // namespace rivage

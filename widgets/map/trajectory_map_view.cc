@@ -35,13 +35,13 @@ const unsigned char kWaterColour[3] = {70, 130, 230};
 const unsigned char kSkyColour[3] = {170, 170, 170};
 
 // Landmarks as points, coloured by class (shore green, water blue, sky grey).
-vtkSmartPointer<vtkActor> LandmarkActor(const rivage::slam::SlamMap& slam) {
+vtkSmartPointer<vtkActor> LandmarkActor(const slam::SlamMap& slam) {
   vtkNew<vtkPoints> pts;
   vtkNew<vtkCellArray> verts;
   vtkNew<vtkUnsignedCharArray> colours;
   colours->SetNumberOfComponents(3);
   colours->SetName("class");
-  for (const rivage::slam::SlamLandmarkRow& l : slam.landmarks) {
+  for (const slam::SlamLandmarkRow& l : slam.landmarks) {
     const vtkIdType id = pts->InsertNextPoint(l.point.x(), l.point.y(), 0.05);
     verts->InsertNextCell(1, &id);
     const unsigned char* c = l.cls == LandmarkClass::kShore   ? kShoreColour
@@ -140,7 +140,7 @@ void TrajectoryMapView::rebuildScene() {
       points.emplace_back(survey.frames[i].x, survey.frames[i].y, 0.0);
     if (!survey.frames.empty() && (survey.frames.size() - 1) % stride != 0)
       points.emplace_back(survey.frames.back().x, survey.frames.back().y, 0.0);
-    const rivage::slam::SlamMap* slam = model_->slam(s);
+    const slam::SlamMap* slam = model_->slam(s);
     // With SLAM results the raw GPS track is dimmed under the optimised trajectory; with a
     // comparison shown, its two surveys stand out.
     const bool compared = s == reference_ || s == target_;
@@ -154,7 +154,7 @@ void TrajectoryMapView::rebuildScene() {
     scene_->trajectories.push_back(actor);
     if (slam != nullptr) {
       std::vector<Eigen::Vector3d> optimised;
-      for (const rivage::slam::SlamPoseRow& pose : slam->poses)
+      for (const slam::SlamPoseRow& pose : slam->poses)
         optimised.emplace_back(pose.position.x(), pose.position.y(), 0.02);
       auto line = PolylineActor(optimised, SurveyColor(s), 3.0f);
       renderer()->AddActor(line);

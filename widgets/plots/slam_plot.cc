@@ -59,7 +59,7 @@ void SlamPlot::rebuild() {
   QVector<double> keys, before, after;
   QSharedPointer<QCPAxisTickerText> ticker(new QCPAxisTickerText);
   for (int s = 0; s < model_->count(); ++s) {
-    const rivage::slam::SlamMap* slam = model_->slam(s);
+    const slam::SlamMap* slam = model_->slam(s);
     if (slam == nullptr) continue;
     const double key = keys.size();
     keys.push_back(key);
@@ -87,10 +87,10 @@ void SlamPlot::rebuildFrames() {
   const int s = cursor_->survey();
   shown_survey_ = s;
   QVector<double> t, before, after;
-  const rivage::slam::SlamMap* slam = s >= 0 && s < model_->count() ? model_->slam(s) : nullptr;
+  const slam::SlamMap* slam = s >= 0 && s < model_->count() ? model_->slam(s) : nullptr;
   if (slam != nullptr && !slam->poses.empty()) {
     const double t0 = slam->poses.front().t;
-    for (const rivage::slam::SlamPoseRow& p : slam->poses) {
+    for (const slam::SlamPoseRow& p : slam->poses) {
       if (p.observations == 0 || !std::isfinite(p.reproj_before_px) ||
           !std::isfinite(p.reproj_after_px))
         continue;

@@ -51,7 +51,7 @@ void ImageCache::prefetch(const QStringList& paths) {
       Entry e;
       if (path.endsWith(QStringLiteral(".flo"))) {
         try {
-          e.flow = rivage::flow::ReadFlo(path.toStdString());
+          e.flow = flow::ReadFlo(path.toStdString());
           e.bytes = static_cast<qint64>(e.flow.total() * e.flow.elemSize());
         } catch (const Error& error) {
           e.error = QString::fromUtf8(error.what());

@@ -74,14 +74,14 @@ void SideBySideView::addTo(ViewLink* link) {
 
 std::optional<QPointF> SideBySideView::matchInB(QPointF p) const {
   if (flow_.empty() || a_->imageSize().isEmpty() || b_->imageSize().isEmpty()) return std::nullopt;
-  const auto q = rivage::flow::FlowForward(flow_, ToFlow(p, a_->imageSize(), flow_));
+  const auto q = flow::FlowForward(flow_, ToFlow(p, a_->imageSize(), flow_));
   if (!q) return std::nullopt;
   return FromFlow(*q, b_->imageSize(), flow_);
 }
 
 std::optional<QPointF> SideBySideView::matchInA(QPointF q) const {
   if (flow_.empty() || a_->imageSize().isEmpty() || b_->imageSize().isEmpty()) return std::nullopt;
-  const auto p = rivage::flow::FlowBackward(flow_, ToFlow(q, b_->imageSize(), flow_));
+  const auto p = flow::FlowBackward(flow_, ToFlow(q, b_->imageSize(), flow_));
   if (!p) return std::nullopt;
   return FromFlow(*p, a_->imageSize(), flow_);
 }

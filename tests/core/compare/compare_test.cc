@@ -193,7 +193,7 @@ TEST(PairFiles, WrittenWholeAndReadBack) {
   WritePairFiles(pair_dir, p);
   EXPECT_FALSE(std::filesystem::exists(pair_dir + "/stale.txt"));
   EXPECT_FALSE(std::filesystem::exists(pair_dir + "/mask.png"));
-  const cv::Mat flow = rivage::flow::ReadFlo(pair_dir + "/flow.flo");
+  const cv::Mat flow = flow::ReadFlo(pair_dir + "/flow.flo");
   EXPECT_EQ(cv::norm(flow, p.flow, cv::NORM_INF), 0.0);
   EXPECT_EQ(ReadImage(pair_dir + "/consistency.png", ImageMode::kGray).size(), cv::Size(12, 8));
   // Only the pair's folder is left: no temporary sibling.

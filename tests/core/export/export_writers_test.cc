@@ -14,11 +14,11 @@ using testing::TempDir;
 
 exports::PlacedAnnotation Placed(int64_t id, const std::string& category) {
   exports::PlacedAnnotation p;
-  rivage::changes::Annotation& a = p.annotation;
+  changes::Annotation& a = p.annotation;
   a.id = id;
   a.comparison = 2;
   a.pair = 5;
-  a.polygon = rivage::changes::ParsePolygon("100,100 200,100 200,180 100,180");
+  a.polygon = changes::ParsePolygon("100,100 200,100 200,180 100,180");
   a.image_width = 352;
   a.image_height = 240;
   a.category = category;

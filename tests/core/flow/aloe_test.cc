@@ -17,13 +17,12 @@ TEST(Aloe, MatchesTheOriginalReleaseAt320x240) {
   const std::string dir = kData;
   ASSERT_TRUE(FileExists(dir + "aloeGT.png"))
       << dir << "aloeGT.png is missing: run scripts/install-deps.sh";
-  const cv::Mat a = rivage::flow::ResizeArea(cv::imread(dir + "aloeL.jpg"), 320, 240);
-  const cv::Mat b = rivage::flow::ResizeArea(cv::imread(dir + "aloeR.jpg"), 320, 240);
+  const cv::Mat a = flow::ResizeArea(cv::imread(dir + "aloeL.jpg"), 320, 240);
+  const cv::Mat b = flow::ResizeArea(cv::imread(dir + "aloeR.jpg"), 320, 240);
   const cv::Mat gt = cv::imread(dir + "aloeGT.png", cv::IMREAD_GRAYSCALE);
   ASSERT_FALSE(a.empty() || b.empty() || gt.empty());
-  const rivage::flow::SiftFlowResult r =
-      rivage::flow::ComputeSiftFlow(a, b, cv::Mat(), rivage::flow::SiftFlowOptions());
-  const rivage::flow::FlowErrorStats s = rivage::flow::EvaluateAgainstDisparity(r.flow, gt);
+  const flow::SiftFlowResult r = flow::ComputeSiftFlow(a, b, cv::Mat(), flow::SiftFlowOptions());
+  const flow::FlowErrorStats s = flow::EvaluateAgainstDisparity(r.flow, gt);
   // The original release: median EPE ~0.5 px, ~74 % within 3 px.
   EXPECT_LE(s.median_epe, 0.6);
   EXPECT_GE(s.within_3px, 0.72);

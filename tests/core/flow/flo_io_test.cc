@@ -22,8 +22,8 @@ TEST(FloIo, RoundTripIsBitExact) {
   cv::randu(flow, -50.0f, 50.0f);
   flow.at<cv::Vec2f>(3, 4) = cv::Vec2f(1e10f, -0.125f);  // large "unknown" values survive
   const std::string path = TempPath("round_trip.flo");
-  rivage::flow::WriteFlo(path, flow);
-  const cv::Mat back = rivage::flow::ReadFlo(path);
+  flow::WriteFlo(path, flow);
+  const cv::Mat back = flow::ReadFlo(path);
   ASSERT_EQ(back.size(), flow.size());
   ASSERT_EQ(back.type(), CV_32FC2);
   EXPECT_EQ(cv::norm(back, flow, cv::NORM_INF), 0.0);
@@ -46,8 +46,8 @@ TEST(FloIo, RoundTripKeepsNaN) {
   cv::Mat flow(3, 5, CV_32FC2, cv::Scalar(1.5f, -2.25f));
   flow.at<cv::Vec2f>(1, 2) = cv::Vec2f(NAN, NAN);
   const std::string path = TempPath("nan.flo");
-  rivage::flow::WriteFlo(path, flow);
-  const cv::Mat back = rivage::flow::ReadFlo(path);
+  flow::WriteFlo(path, flow);
+  const cv::Mat back = flow::ReadFlo(path);
   ASSERT_EQ(back.size(), flow.size());
   EXPECT_TRUE(std::isnan(back.at<cv::Vec2f>(1, 2)[0]));
   EXPECT_TRUE(std::isnan(back.at<cv::Vec2f>(1, 2)[1]));
@@ -57,7 +57,7 @@ TEST(FloIo, RoundTripKeepsNaN) {
 TEST(FloIo, ErrorsNameTheFile) {
   const std::string missing = TempPath("no_such.flo");
   try {
-    rivage::flow::ReadFlo(missing);
+    flow::ReadFlo(missing);
     FAIL() << "no error for a missing file";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("no_such.flo"), std::string::npos) << e.what();
@@ -65,7 +65,7 @@ TEST(FloIo, ErrorsNameTheFile) {
   const std::string bad = TempPath("bad_magic.flo");
   std::ofstream(bad, std::ios::binary) << "not a flow file at all";
   try {
-    rivage::flow::ReadFlo(bad);
+    flow::ReadFlo(bad);
     FAIL() << "no error for a bad magic number";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("bad_magic.flo"), std::string::npos);
@@ -74,15 +74,15 @@ TEST(FloIo, ErrorsNameTheFile) {
   // A valid header followed by too little data.
   cv::Mat flow(4, 4, CV_32FC2, cv::Scalar(1, 2));
   const std::string cut = TempPath("truncated.flo");
-  rivage::flow::WriteFlo(cut, flow);
+  flow::WriteFlo(cut, flow);
   std::string bytes;
   {
     std::ifstream in(cut, std::ios::binary);
     bytes.assign(std::istreambuf_iterator<char>(in), {});
   }
   std::ofstream(cut, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() - 9);
-  EXPECT_THROW(rivage::flow::ReadFlo(cut), Error);
-  EXPECT_THROW(rivage::flow::WriteFlo(TempPath("x.flo"), cv::Mat(3, 3, CV_32F)), Error);
+  EXPECT_THROW(flow::ReadFlo(cut), Error);
+  EXPECT_THROW(flow::WriteFlo(TempPath("x.flo"), cv::Mat(3, 3, CV_32F)), Error);
 }
 
 }  // namespace

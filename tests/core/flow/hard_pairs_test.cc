@@ -17,15 +17,15 @@ namespace {
 
 const std::string kData = "/usr/share/doc/opencv-doc/examples/data/";
 
-rivage::flow::FlowErrorStats Register(const cv::Mat& a, const cv::Mat& b, const cv::Mat& truth,
-                                      const rivage::flow::SiftFlowOptions& options) {
-  const rivage::flow::SiftFlowResult r = rivage::flow::ComputeSiftFlow(a, b, cv::Mat(), options);
-  return rivage::flow::EvaluateAgainstFlow(r.flow, truth);
+flow::FlowErrorStats Register(const cv::Mat& a, const cv::Mat& b, const cv::Mat& truth,
+                              const flow::SiftFlowOptions& options) {
+  const flow::SiftFlowResult r = flow::ComputeSiftFlow(a, b, cv::Mat(), options);
+  return flow::EvaluateAgainstFlow(r.flow, truth);
 }
 
 // With the multigrid start (SiftFlowOptions::multigrid), as the release runs.
-rivage::flow::SiftFlowOptions ForwardOnly() {
-  rivage::flow::SiftFlowOptions options;
+flow::SiftFlowOptions ForwardOnly() {
+  flow::SiftFlowOptions options;
   options.consistency_threshold = 0;
   options.multigrid = true;
   return options;
@@ -33,21 +33,20 @@ rivage::flow::SiftFlowOptions ForwardOnly() {
 
 TEST(HardPairs, GraffitiAsTheOriginalRelease) {
   ASSERT_TRUE(FileExists(kData + "H1to3p.xml")) << "run scripts/install-deps.sh (opencv-doc)";
-  const cv::Mat a = rivage::flow::ResizeArea(cv::imread(kData + "graf1.png"), 320, 240);
-  const cv::Mat b = rivage::flow::ResizeArea(cv::imread(kData + "graf3.png"), 320, 240);
+  const cv::Mat a = flow::ResizeArea(cv::imread(kData + "graf1.png"), 320, 240);
+  const cv::Mat b = flow::ResizeArea(cv::imread(kData + "graf3.png"), 320, 240);
   cv::Mat h;
   cv::FileStorage(kData + "H1to3p.xml", cv::FileStorage::READ)["H13"] >> h;
   ASSERT_FALSE(a.empty() || b.empty() || h.empty());
   // H maps 800x640 pixels; the pair is registered at 320x240.
-  const cv::Mat truth =
-      rivage::flow::HomographyFlow(cv::Matx33d(h), 320, 240, 800.0 / 320, 640.0 / 240);
-  const rivage::flow::FlowErrorStats s = Register(a, b, truth, ForwardOnly());
+  const cv::Mat truth = flow::HomographyFlow(cv::Matx33d(h), 320, 240, 800.0 / 320, 640.0 / 240);
+  const flow::FlowErrorStats s = Register(a, b, truth, ForwardOnly());
   EXPECT_GT(s.pixels, 70000);
   // The original release: median 2.26 px, 62.2 % within 3 px.
   EXPECT_GE(s.within_3px, 0.70);
   EXPECT_LE(s.median_epe, 2.0);
   // Why: without the multigrid start, BP settles near its zero start (38 % before it came).
-  rivage::flow::SiftFlowOptions plain = ForwardOnly();
+  flow::SiftFlowOptions plain = ForwardOnly();
   plain.multigrid = false;
   EXPECT_LT(Register(a, b, truth, plain).within_3px, 0.5);
 }
@@ -66,12 +65,12 @@ TEST(HardPairs, WarpedPhotosAsTheOriginalRelease) {
   };
   for (const WarpCase& c : cases) {
     SCOPED_TRACE(c.image);
-    const cv::Mat a = rivage::flow::ResizeArea(cv::imread(kData + c.image), 320, 240);
+    const cv::Mat a = flow::ResizeArea(cv::imread(kData + c.image), 320, 240);
     ASSERT_FALSE(a.empty());
     const testing::WarpedPair pair =
         testing::WarpPair(a, testing::ViewChange(160, 120, c.degrees, c.scale, c.px, c.py, c.tx),
                           c.gain, c.gamma, c.offset);
-    const rivage::flow::FlowErrorStats s = Register(pair.a, pair.b, pair.truth, ForwardOnly());
+    const flow::FlowErrorStats s = Register(pair.a, pair.b, pair.truth, ForwardOnly());
     EXPECT_GT(s.pixels, 40000);
     EXPECT_GE(s.within_3px, c.original_within_3px);
   }

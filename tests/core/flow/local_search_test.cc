@@ -26,10 +26,10 @@ struct Scene {
 TEST(LocalSearch, FindsTheMatchingOffsets) {
   // Survey 1 at +3 s shows x = 118; survey 2 at 0 s shows x = 118 as well.
   const Scene scene;
-  rivage::flow::LocalSearchOptions o;
+  flow::LocalSearchOptions o;
   o.flow.pyramid_levels = 2;
-  const rivage::flow::LocalSearchResult r =
-      rivage::flow::LocalSearch([&](int w, double t) { return scene.Frame(w, t); }, o);
+  const flow::LocalSearchResult r =
+      flow::LocalSearch([&](int w, double t) { return scene.Frame(w, t); }, o);
   ASSERT_EQ(r.pairs.size(), 25u);
   ASSERT_GE(r.best, 0);
   EXPECT_DOUBLE_EQ(r.pairs[r.best].offset1_s, 3.0);
@@ -40,13 +40,13 @@ TEST(LocalSearch, FindsTheMatchingOffsets) {
 
 TEST(LocalSearch, SkipsMissingFramesAndFailsWithoutAny) {
   const Scene scene;
-  rivage::flow::LocalSearchOptions o;
+  flow::LocalSearchOptions o;
   o.flow.pyramid_levels = 2;
   // Survey 2 has no frames before its candidate.
-  const rivage::flow::LocalSearchResult r = rivage::flow::LocalSearch(
+  const flow::LocalSearchResult r = flow::LocalSearch(
       [&](int w, double t) { return w == 1 && t < 0 ? cv::Mat() : scene.Frame(w, t); }, o);
   EXPECT_EQ(r.pairs.size(), 15u);
-  EXPECT_THROW(rivage::flow::LocalSearch([](int, double) { return cv::Mat(); }, o), Error);
+  EXPECT_THROW(flow::LocalSearch([](int, double) { return cv::Mat(); }, o), Error);
 }
 
 TEST(SceneMatching, SameSceneScoresLowerThanAnotherScene) {
@@ -54,16 +54,14 @@ TEST(SceneMatching, SameSceneScoresLowerThanAnotherScene) {
   const cv::Mat a = testing::Crop(world, 100, 50, 176, 120);
   const cv::Mat shifted = testing::Crop(world, 108, 54, 176, 120);
   const cv::Mat other = testing::Crop(world, 200, 70, 176, 120);
-  const rivage::flow::SceneMatchOptions o;
-  const rivage::flow::SceneDescriptor da = rivage::flow::ComputeSceneDescriptor(a, o);
+  const flow::SceneMatchOptions o;
+  const flow::SceneDescriptor da = flow::ComputeSceneDescriptor(a, o);
   EXPECT_EQ(da.sift.width, 44);
   EXPECT_EQ(da.sift.height, 30);
-  const double same =
-      rivage::flow::SceneMatchingEnergy(da, rivage::flow::ComputeSceneDescriptor(shifted, o), o);
-  const double diff =
-      rivage::flow::SceneMatchingEnergy(da, rivage::flow::ComputeSceneDescriptor(other, o), o);
+  const double same = flow::SceneMatchingEnergy(da, flow::ComputeSceneDescriptor(shifted, o), o);
+  const double diff = flow::SceneMatchingEnergy(da, flow::ComputeSceneDescriptor(other, o), o);
   EXPECT_LT(same, 0.7 * diff);
-  EXPECT_DOUBLE_EQ(rivage::flow::SceneMatchingEnergy(a, shifted, o), same);
+  EXPECT_DOUBLE_EQ(flow::SceneMatchingEnergy(a, shifted, o), same);
 }
 
 }  // namespace

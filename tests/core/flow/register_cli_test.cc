@@ -52,7 +52,7 @@ TEST(RegisterCli, WritesEveryOutputAtTheRequestedSize) {
        {"flow.flo", "warped.png", "cost.png", "consistency.png", "flicker.gif", "report.json"}) {
     EXPECT_TRUE(FileExists(dir + "/" + f)) << f;
   }
-  const cv::Mat flow = rivage::flow::ReadFlo(dir + "/flow.flo");
+  const cv::Mat flow = flow::ReadFlo(dir + "/flow.flo");
   EXPECT_EQ(flow.size(), cv::Size(75, 55));
   // a(p) = b(p − (6, 0)) at full size: −3 px at half size.
   EXPECT_EQ(flow.at<cv::Vec2f>(27, 37), cv::Vec2f(-3, 0));

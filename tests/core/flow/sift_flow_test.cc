@@ -15,8 +15,8 @@
 namespace rivage {
 namespace {
 
-rivage::flow::SiftFlowOptions SmallOptions() {
-  rivage::flow::SiftFlowOptions o;
+flow::SiftFlowOptions SmallOptions() {
+  flow::SiftFlowOptions o;
   o.pyramid_levels = 3;
   return o;
 }
@@ -38,15 +38,14 @@ TEST(SiftFlow, RecoversATranslation) {
   const cv::Mat big = testing::Texture(140, 110, 7);
   const cv::Mat a = testing::Crop(big, 20, 20, 96, 72);
   const cv::Mat b = testing::Crop(big, 14, 23, 96, 72);  // a(p) = b(p + (6, −3))
-  const rivage::flow::SiftFlowResult r =
-      rivage::flow::ComputeSiftFlow(a, b, cv::Mat(), SmallOptions());
+  const flow::SiftFlowResult r = flow::ComputeSiftFlow(a, b, cv::Mat(), SmallOptions());
   ASSERT_EQ(r.flow.size(), a.size());
   EXPECT_GT(ShareWithFlow(r.flow, 6, -3, 8), 0.97);
   EXPECT_GT(r.consistent_fraction, 0.95);
   EXPECT_EQ(r.levels.size(), 3u);
   EXPECT_NEAR(r.normalized_energy, r.energy / (96.0 * 72.0), 1e-9);
   // The warped image reproduces a where the match is inside b.
-  const cv::Mat warped = rivage::flow::WarpByFlow(b, r.flow);
+  const cv::Mat warped = flow::WarpByFlow(b, r.flow);
   cv::Mat diff;
   cv::absdiff(warped(cv::Rect(8, 8, 80, 56)), a(cv::Rect(8, 8, 80, 56)), diff);
   EXPECT_LT(cv::mean(diff)[0], 2.0);
@@ -60,18 +59,17 @@ TEST(SiftFlow, HalfResolutionBackwardFlowKeepsTheCheck) {
   const cv::Mat m = cv::getRotationMatrix2D(cv::Point2f(56, 42), 2.0, 1.04);
   cv::Mat b;
   cv::warpAffine(a, b, m, a.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
-  rivage::flow::SiftFlowOptions full = SmallOptions();
+  flow::SiftFlowOptions full = SmallOptions();
   full.consistency_level = 0;
-  const rivage::flow::SiftFlowResult r0 = rivage::flow::ComputeSiftFlow(a, b, cv::Mat(), full);
-  const rivage::flow::SiftFlowResult r1 =
-      rivage::flow::ComputeSiftFlow(a, b, cv::Mat(), SmallOptions());
+  const flow::SiftFlowResult r0 = flow::ComputeSiftFlow(a, b, cv::Mat(), full);
+  const flow::SiftFlowResult r1 = flow::ComputeSiftFlow(a, b, cv::Mat(), SmallOptions());
   EXPECT_EQ(cv::norm(r0.flow, r1.flow, cv::NORM_INF), 0.0);  // the forward flow is the same
   EXPECT_GT(r0.consistent_fraction, 0.9);
   EXPECT_GT(r1.consistent_fraction, 0.9);
   EXPECT_NEAR(r1.consistent_fraction, r0.consistent_fraction, 0.05);
-  rivage::flow::SiftFlowOptions bad = SmallOptions();
+  flow::SiftFlowOptions bad = SmallOptions();
   bad.consistency_level = -1;
-  EXPECT_THROW(rivage::flow::ComputeSiftFlow(a, b, cv::Mat(), bad), Error);
+  EXPECT_THROW(flow::ComputeSiftFlow(a, b, cv::Mat(), bad), Error);
 }
 
 TEST(SiftFlow, RecoversASmoothWarp) {
@@ -91,9 +89,8 @@ TEST(SiftFlow, RecoversASmoothWarp) {
   }
   cv::Mat inner = cv::Mat::zeros(a.size(), CV_8U);
   inner(cv::Rect(10, 10, a.cols - 20, a.rows - 20)).setTo(255);
-  const rivage::flow::SiftFlowResult r =
-      rivage::flow::ComputeSiftFlow(a, b, cv::Mat(), SmallOptions());
-  const rivage::flow::FlowErrorStats s = rivage::flow::EvaluateAgainstFlow(r.flow, truth, inner);
+  const flow::SiftFlowResult r = flow::ComputeSiftFlow(a, b, cv::Mat(), SmallOptions());
+  const flow::FlowErrorStats s = flow::EvaluateAgainstFlow(r.flow, truth, inner);
   EXPECT_LT(s.median_epe, 0.8);
   EXPECT_GT(s.within_1px, 0.85);
 }
@@ -107,13 +104,11 @@ TEST(SiftFlow, EnergyNoWorseThanNaiveReference) {
   cv::Mat noise(b.size(), CV_8U);
   cv::randu(noise, 0, 40);
   b = b + noise;  // make the data term ambiguous in places
-  rivage::flow::SiftFlowOptions o;
+  flow::SiftFlowOptions o;
   o.pyramid_levels = 1;
   o.consistency_threshold = 0;
-  const rivage::flow::SiftPyramid pa = rivage::flow::BuildSiftPyramid(a, o),
-                                  pb = rivage::flow::BuildSiftPyramid(b, o);
-  const rivage::flow::SiftFlowResult r =
-      rivage::flow::SiftFlowOnPyramids(pa, pb, cv::Mat(), o, 0, nullptr);
+  const flow::SiftPyramid pa = flow::BuildSiftPyramid(a, o), pb = flow::BuildSiftPyramid(b, o);
+  const flow::SiftFlowResult r = flow::SiftFlowOnPyramids(pa, pb, cv::Mat(), o, 0, nullptr);
   cv::Mat naive(a.size(), CV_32FC2);
   for (int y = 0; y < a.rows; ++y) {
     for (int x = 0; x < a.cols; ++x) {
@@ -122,8 +117,7 @@ TEST(SiftFlow, EnergyNoWorseThanNaiveReference) {
       for (int v = -o.top_radius; v <= o.top_radius; ++v) {
         for (int u = -o.top_radius; u <= o.top_radius; ++u) {
           if (x + u < 0 || y + v < 0 || x + u >= b.cols || y + v >= b.rows) continue;
-          const int d =
-              rivage::flow::SiftDistance(pa.levels[0].at(x, y), pb.levels[0].at(x + u, y + v));
+          const int d = flow::SiftDistance(pa.levels[0].at(x, y), pb.levels[0].at(x + u, y + v));
           if (d < best) {
             best = d;
             bf = cv::Vec2f(static_cast<float>(u), static_cast<float>(v));
@@ -134,12 +128,12 @@ TEST(SiftFlow, EnergyNoWorseThanNaiveReference) {
     }
   }
   const double naive_energy =
-      rivage::flow::SiftFlowEnergyOf(pa.levels[0], pb.levels[0], naive, cv::Mat(), o);
+      flow::SiftFlowEnergyOf(pa.levels[0], pb.levels[0], naive, cv::Mat(), o);
   EXPECT_LT(r.energy, naive_energy);
   // SiftFlowEnergyOf scores the solver's own flow as the solver does, up to the out-of-image
   // cost (a median over differently centred windows).
-  EXPECT_NEAR(rivage::flow::SiftFlowEnergyOf(pa.levels[0], pb.levels[0], r.flow, cv::Mat(), o),
-              r.energy, 0.05 * r.energy);
+  EXPECT_NEAR(flow::SiftFlowEnergyOf(pa.levels[0], pb.levels[0], r.flow, cv::Mat(), o), r.energy,
+              0.05 * r.energy);
   EXPECT_GT(ShareWithFlow(r.flow, -3, 2, 6), 0.9);  // a(p) = b(p + (−3, 2))
 }
 
@@ -231,17 +225,15 @@ TEST(SiftFlow, ConsistencyRejectsAnOccludedBlock) {
 
 TEST(SiftFlow, RejectsBadInputAndCancels) {
   const cv::Mat a = testing::Texture(64, 48, 11);
-  EXPECT_THROW(
-      rivage::flow::ComputeSiftFlow(a, testing::Texture(60, 48, 12), cv::Mat(), SmallOptions()),
-      Error);
-  EXPECT_THROW(rivage::flow::ComputeSiftFlow(a, cv::Mat(), cv::Mat(), SmallOptions()), Error);
-  rivage::flow::SiftFlowOptions deep = SmallOptions();
+  EXPECT_THROW(flow::ComputeSiftFlow(a, testing::Texture(60, 48, 12), cv::Mat(), SmallOptions()),
+               Error);
+  EXPECT_THROW(flow::ComputeSiftFlow(a, cv::Mat(), cv::Mat(), SmallOptions()), Error);
+  flow::SiftFlowOptions deep = SmallOptions();
   deep.pyramid_levels = 8;
-  EXPECT_THROW(rivage::flow::ComputeSiftFlow(a, a, cv::Mat(), deep), Error);
+  EXPECT_THROW(flow::ComputeSiftFlow(a, a, cv::Mat(), deep), Error);
   Feedback feedback;
   feedback.Cancel();
-  EXPECT_THROW(rivage::flow::ComputeSiftFlow(a, a, cv::Mat(), SmallOptions(), &feedback),
-               Cancelled);
+  EXPECT_THROW(flow::ComputeSiftFlow(a, a, cv::Mat(), SmallOptions(), &feedback), Cancelled);
 }
 
 TEST(SiftFlow, ReportsProgress) {
@@ -252,7 +244,7 @@ TEST(SiftFlow, ReportsProgress) {
     monotone = monotone && f >= last - 1e-12;
     last = f;
   });
-  rivage::flow::ComputeSiftFlow(a, a, cv::Mat(), SmallOptions(), &feedback);
+  flow::ComputeSiftFlow(a, a, cv::Mat(), SmallOptions(), &feedback);
   EXPECT_TRUE(monotone);
   EXPECT_DOUBLE_EQ(last, 1.0);
 }

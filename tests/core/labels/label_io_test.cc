@@ -10,11 +10,11 @@ namespace rivage {
 namespace {
 using testing::TempDir;
 
-std::vector<rivage::labels::Label> SampleHistory() {
-  std::vector<rivage::labels::Label> h;
-  rivage::labels::Label q;
+std::vector<labels::Label> SampleHistory() {
+  std::vector<labels::Label> h;
+  labels::Label q;
   q.id = 1;
-  q.kind = rivage::labels::LabelKind::kQuality;
+  q.kind = labels::LabelKind::kQuality;
   q.comparison = 3;
   q.pair = 7;
   q.a_survey = "140616";
@@ -26,9 +26,9 @@ std::vector<rivage::labels::Label> SampleHistory() {
   q.author = "Anne \"the labeller\", Metz";  // quotes and a comma
   q.created_at = "2026-12-15T08:07:36.120Z";
   h.push_back(q);
-  rivage::labels::Label c = q;
+  labels::Label c = q;
   c.id = 2;
-  c.kind = rivage::labels::LabelKind::kCorrespondence;
+  c.kind = labels::LabelKind::kCorrespondence;
   c.value = "matched";
   c.points = {{10.5, 20.25, 300, 30}, {0, 0, 352, 240}};
   c.a_width = c.b_width = 352;
@@ -36,9 +36,9 @@ std::vector<rivage::labels::Label> SampleHistory() {
   c.seconds = 200;
   c.author = "line1\nline2";
   h.push_back(c);
-  rivage::labels::Label t;
+  labels::Label t;
   t.id = 3;
-  t.kind = rivage::labels::LabelKind::kCoarseTruth;
+  t.kind = labels::LabelKind::kCoarseTruth;
   t.a_survey = "140616";
   t.b_survey = "140707";
   t.a_seq = 120;
@@ -47,7 +47,7 @@ std::vector<rivage::labels::Label> SampleHistory() {
   t.value = "confirmed";
   t.seconds = 12;
   h.push_back(t);
-  rivage::labels::Label u = q;
+  labels::Label u = q;
   u.id = 4;
   u.value = "coarse";  // replaces label 1
   h.push_back(u);
@@ -57,12 +57,12 @@ std::vector<rivage::labels::Label> SampleHistory() {
 TEST(LabelIo, CsvAndJsonRoundTripEveryField) {
   TempDir dir;
   const auto history = SampleHistory();
-  rivage::labels::WriteLabelsCsv(dir / "labels.csv", history);
-  rivage::labels::WriteLabelsJson(dir / "labels.json", history);
-  EXPECT_EQ(rivage::labels::ReadLabelsCsv(dir / "labels.csv"), history);
-  EXPECT_EQ(rivage::labels::ReadLabelsJson(dir / "labels.json"), history);
+  labels::WriteLabelsCsv(dir / "labels.csv", history);
+  labels::WriteLabelsJson(dir / "labels.json", history);
+  EXPECT_EQ(labels::ReadLabelsCsv(dir / "labels.csv"), history);
+  EXPECT_EQ(labels::ReadLabelsJson(dir / "labels.json"), history);
   // The latest flag: label 1 was replaced by label 4.
-  const auto rows = rivage::labels::ParseCsv(ReadTextFile(dir / "labels.csv"), "labels.csv");
+  const auto rows = labels::ParseCsv(ReadTextFile(dir / "labels.csv"), "labels.csv");
   ASSERT_EQ(rows.size(), 5u);
   EXPECT_EQ(rows[1].fields.back(), "0");
   EXPECT_EQ(rows[4].fields.back(), "1");
@@ -70,43 +70,42 @@ TEST(LabelIo, CsvAndJsonRoundTripEveryField) {
 }
 
 TEST(LabelIo, CsvErrorsNameFileAndLine) {
-  const std::string header = rivage::labels::LabelsToCsv({});
-  std::string text = rivage::labels::LabelsToCsv(SampleHistory());
+  const std::string header = labels::LabelsToCsv({});
+  std::string text = labels::LabelsToCsv(SampleHistory());
   // Row of label 3 (line 5: label 2's author spans two lines) with a bad a_seq.
   const size_t at = text.find("3,coarse_truth,0,-1,140616,120");
   ASSERT_NE(at, std::string::npos);
   text.replace(text.find("120", at), 3, "x12");
   try {
-    rivage::labels::LabelsFromCsv(text, "labels.csv");
+    labels::LabelsFromCsv(text, "labels.csv");
     FAIL();
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "labels.csv:5: a_seq 'x12' is not an integer");
   }
-  EXPECT_THROW(rivage::labels::LabelsFromCsv("a,b\n", "x.csv"), Error);
-  EXPECT_THROW(rivage::labels::LabelsFromCsv(header + "1,quality\n", "x.csv"), Error);
-  EXPECT_THROW(rivage::labels::LabelsFromCsv(header + "\"open", "x.csv"), Error);
+  EXPECT_THROW(labels::LabelsFromCsv("a,b\n", "x.csv"), Error);
+  EXPECT_THROW(labels::LabelsFromCsv(header + "1,quality\n", "x.csv"), Error);
+  EXPECT_THROW(labels::LabelsFromCsv(header + "\"open", "x.csv"), Error);
 }
 
 TEST(LabelIo, JsonOfANewerVersionIsAClearError) {
   try {
-    rivage::labels::LabelsFromJson(R"({"format": "rivage-labels", "version": 2, "labels": []})",
-                                   "l.json");
+    labels::LabelsFromJson(R"({"format": "rivage-labels", "version": 2, "labels": []})", "l.json");
     FAIL();
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "l.json: version 2 is not 1 (written by a newer Rivage?)");
   }
-  EXPECT_THROW(rivage::labels::LabelsFromJson("{", "l.json"), Error);
-  EXPECT_THROW(rivage::labels::LabelsFromJson(
+  EXPECT_THROW(labels::LabelsFromJson("{", "l.json"), Error);
+  EXPECT_THROW(labels::LabelsFromJson(
                    R"({"format": "rivage-labels", "version": 1, "labels": [{}]})", "l.json"),
                Error);
 }
 
 TEST(LabelIo, CsvNumbersAreShortestExact) {
-  EXPECT_EQ(rivage::labels::CsvNumber(0.1), "0.1");
-  EXPECT_EQ(rivage::labels::CsvNumber(180), "180");
-  EXPECT_EQ(rivage::labels::CsvNumber(1.0 / 3.0), "0.3333333333333333");
-  EXPECT_EQ(rivage::labels::CsvField("a,b"), "\"a,b\"");
-  EXPECT_EQ(rivage::labels::CsvField("plain"), "plain");
+  EXPECT_EQ(labels::CsvNumber(0.1), "0.1");
+  EXPECT_EQ(labels::CsvNumber(180), "180");
+  EXPECT_EQ(labels::CsvNumber(1.0 / 3.0), "0.3333333333333333");
+  EXPECT_EQ(labels::CsvField("a,b"), "\"a,b\"");
+  EXPECT_EQ(labels::CsvField("plain"), "plain");
 }
 
 }  // namespace

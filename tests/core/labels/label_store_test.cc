@@ -21,9 +21,9 @@ std::string ErrorOf(F&& fn) {
   return testing::ErrorMessageOf(fn);
 }
 
-rivage::labels::Label Quality(int64_t comparison, int pair, const std::string& value) {
-  rivage::labels::Label l;
-  l.kind = rivage::labels::LabelKind::kQuality;
+labels::Label Quality(int64_t comparison, int pair, const std::string& value) {
+  labels::Label l;
+  l.kind = labels::LabelKind::kQuality;
   l.comparison = comparison;
   l.pair = pair;
   l.value = value;
@@ -34,8 +34,8 @@ TEST(LabelStore, LabelsAreCompletedFromThePairAndCounted) {
   TempDir dir;
   Project p = Project::Create(dir / "p.rivage");
   const int64_t c = PopulateLabelProject(&p, 3);
-  rivage::labels::LabelStore store(&p);
-  EXPECT_EQ(p.SchemaVersion("labels"), rivage::labels::LabelsSchema().latest());
+  labels::LabelStore store(&p);
+  EXPECT_EQ(p.SchemaVersion("labels"), labels::LabelsSchema().latest());
   const int64_t id = store.AddLabel(Quality(c, 1, "precise"));
   EXPECT_GT(id, 0);
   store.AddLabel(Quality(c, 1, "coarse"));
@@ -45,7 +45,7 @@ TEST(LabelStore, LabelsAreCompletedFromThePairAndCounted) {
   EXPECT_EQ(labels[0].a_survey, "140616");
   EXPECT_EQ(labels[0].b_seq, 201);
   EXPECT_FALSE(labels[0].created_at.empty());
-  EXPECT_EQ(rivage::labels::CountQualities(rivage::labels::LatestLabels(labels), c).coarse, 1);
+  EXPECT_EQ(labels::CountQualities(labels::LatestLabels(labels), c).coarse, 1);
   EXPECT_EQ(ErrorOf([&] { store.AddLabel(Quality(c, 3, "precise")); }),
             "comparison " + std::to_string(c) + " has no pair 3 (3 pairs)");
   EXPECT_EQ(ErrorOf([&] { store.AddLabel(Quality(c + 1, 0, "precise")); }),
@@ -60,27 +60,26 @@ TEST(LabelStore, UndoStackIsPersistedAndHistoryAppendOnly) {
   {
     Project p = Project::Create(path);
     c = PopulateLabelProject(&p, 2);
-    rivage::labels::LabelStore store(&p);
-    rivage::labels::LabelAction first{0, "pair 0", Quality(c, 0, labels::kLabelCleared),
-                                      Quality(c, 0, "precise")};
-    rivage::labels::LabelAction second{1, "pair 0", Quality(c, 0, "precise"),
-                                       Quality(c, 0, "misaligned")};
+    labels::LabelStore store(&p);
+    labels::LabelAction first{0, "pair 0", Quality(c, 0, labels::kLabelCleared),
+                              Quality(c, 0, "precise")};
+    labels::LabelAction second{1, "pair 0", Quality(c, 0, "precise"), Quality(c, 0, "misaligned")};
     store.PushAction("quality:1", first);
     store.PushAction("quality:1", second);
     store.UndoAction("quality:1", 1);
-    EXPECT_EQ(rivage::labels::LatestLabels(store.Labels(c))[0].value, "precise");
+    EXPECT_EQ(labels::LatestLabels(store.Labels(c))[0].value, "precise");
   }
   Project p = Project::Open(path);
-  rivage::labels::LabelStore store(&p);
-  const rivage::labels::PersistedStack stack = store.LoadStack("quality:1");
+  labels::LabelStore store(&p);
+  const labels::PersistedStack stack = store.LoadStack("quality:1");
   ASSERT_EQ(stack.actions.size(), 2u);
   EXPECT_EQ(stack.index, 1);
   EXPECT_EQ(stack.actions[1].after.value, "misaligned");
   store.RedoAction("quality:1", 1);
-  EXPECT_EQ(rivage::labels::LatestLabels(store.Labels(c))[0].value, "misaligned");
+  EXPECT_EQ(labels::LatestLabels(store.Labels(c))[0].value, "misaligned");
   store.UndoAction("quality:1", 1);
   store.UndoAction("quality:1", 0);
-  EXPECT_TRUE(rivage::labels::LatestLabels(store.Labels(c)).empty());
+  EXPECT_TRUE(labels::LatestLabels(store.Labels(c)).empty());
   EXPECT_EQ(store.CountLabels(), 6);  // nothing was deleted
   // A new action after undoing drops the redo tail, as QUndoStack does.
   store.PushAction("quality:1",
@@ -93,7 +92,7 @@ TEST(LabelStore, AnnotationsCategoriesAndCandidates) {
   TempDir dir;
   Project p = Project::Create(dir / "p.rivage");
   const int64_t c = PopulateLabelProject(&p, 2);
-  rivage::labels::LabelStore store(&p);
+  labels::LabelStore store(&p);
   changes::Annotation a;
   a.comparison = c;
   a.pair = 1;
@@ -140,14 +139,14 @@ TEST(LabelStore, ANewerLabelsModuleIsAClearError) {
   const std::string path = dir / "p.rivage";
   {
     Project p = Project::Create(path);
-    rivage::labels::LabelStore store(&p);
+    labels::LabelStore store(&p);
   }
   {
     sql::Database db(path, sql::Database::Access::kReadWrite);
     db.Exec("UPDATE rivage_schema SET version = 99 WHERE module = 'labels'");
   }
   Project p = Project::Open(path);
-  EXPECT_NE(ErrorOf([&] { rivage::labels::LabelStore store(&p); }).find("99"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { labels::LabelStore store(&p); }).find("99"), std::string::npos);
 }
 
 }  // namespace

@@ -7,10 +7,10 @@
 namespace rivage {
 namespace {
 
-rivage::labels::Label Quality(int64_t id, int64_t comparison, int pair, const std::string& value) {
-  rivage::labels::Label l;
+labels::Label Quality(int64_t id, int64_t comparison, int pair, const std::string& value) {
+  labels::Label l;
   l.id = id;
-  l.kind = rivage::labels::LabelKind::kQuality;
+  l.kind = labels::LabelKind::kQuality;
   l.comparison = comparison;
   l.pair = pair;
   l.value = value;
@@ -21,54 +21,54 @@ TEST(Label, QualityNamesRoundTrip) {
   for (labels::AlignmentQuality q :
        {labels::AlignmentQuality::kPrecise, labels::AlignmentQuality::kCoarse,
         labels::AlignmentQuality::kMisaligned}) {
-    EXPECT_EQ(rivage::labels::ParseAlignmentQuality(rivage::labels::AlignmentQualityName(q)), q);
+    EXPECT_EQ(labels::ParseAlignmentQuality(labels::AlignmentQualityName(q)), q);
   }
-  EXPECT_FALSE(rivage::labels::ParseAlignmentQuality("splendid"));
-  EXPECT_FALSE(rivage::labels::ParseAlignmentQuality("Precise"));
+  EXPECT_FALSE(labels::ParseAlignmentQuality("splendid"));
+  EXPECT_FALSE(labels::ParseAlignmentQuality("Precise"));
 }
 
 TEST(Label, TheLatestLabelOfEachPairCountsAndClearedOnesDrop) {
-  const std::vector<rivage::labels::Label> history = {
+  const std::vector<labels::Label> history = {
       Quality(1, 1, 0, "precise"), Quality(2, 1, 1, "coarse"),  Quality(3, 1, 0, "misaligned"),
       Quality(4, 2, 0, "precise"), Quality(5, 1, 1, "cleared"), Quality(6, 1, 2, "coarse")};
-  const std::vector<rivage::labels::Label> latest = rivage::labels::LatestLabels(history);
+  const std::vector<labels::Label> latest = labels::LatestLabels(history);
   ASSERT_EQ(latest.size(), 3u);
   EXPECT_EQ(latest[0].id, 3);  // history order
   EXPECT_EQ(latest[1].id, 4);
   EXPECT_EQ(latest[2].id, 6);
-  const rivage::labels::QualityCounts c1 = rivage::labels::CountQualities(latest, 1);
+  const labels::QualityCounts c1 = labels::CountQualities(latest, 1);
   EXPECT_EQ(c1.precise, 0);
   EXPECT_EQ(c1.coarse, 1);
   EXPECT_EQ(c1.misaligned, 1);
-  EXPECT_EQ(rivage::labels::CountQualities(latest, 2).precise, 1);
-  EXPECT_EQ(rivage::labels::CountQualities(latest, 3).total(), 0);
+  EXPECT_EQ(labels::CountQualities(latest, 2).precise, 1);
+  EXPECT_EQ(labels::CountQualities(latest, 3).total(), 0);
 }
 
 TEST(Label, CoarseTruthIsKeyedByReferenceFrameAndTargetSurvey) {
-  rivage::labels::Label a;
-  a.kind = rivage::labels::LabelKind::kCoarseTruth;
+  labels::Label a;
+  a.kind = labels::LabelKind::kCoarseTruth;
   a.a_survey = "140616";
   a.b_survey = "140707";
   a.a_seq = 10;
   a.b_seq = 12;
   a.value = "confirmed";
   a.id = 1;
-  rivage::labels::Label b = a;
+  labels::Label b = a;
   b.id = 2;
   b.b_seq = 13;  // corrected
-  rivage::labels::Label c = a;
+  labels::Label c = a;
   c.id = 3;
   c.a_seq = 11;
-  const auto latest = rivage::labels::LatestLabels({a, b, c});
+  const auto latest = labels::LatestLabels({a, b, c});
   ASSERT_EQ(latest.size(), 2u);
   EXPECT_EQ(latest[0].b_seq, 13);
   EXPECT_EQ(latest[1].a_seq, 11);
 }
 
 TEST(Label, ValidationNamesTheField) {
-  rivage::labels::Label l = Quality(0, 1, 0, "splendid");
+  labels::Label l = Quality(0, 1, 0, "splendid");
   try {
-    rivage::labels::ValidateLabel(l);
+    labels::ValidateLabel(l);
     FAIL();
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(),
@@ -76,36 +76,35 @@ TEST(Label, ValidationNamesTheField) {
   }
   l.value = "precise";
   l.pair = -1;
-  EXPECT_THROW(rivage::labels::ValidateLabel(l), Error);
+  EXPECT_THROW(labels::ValidateLabel(l), Error);
   l.pair = 0;
-  EXPECT_NO_THROW(rivage::labels::ValidateLabel(l));
-  rivage::labels::Label m = Quality(0, 1, 0, "matched");
-  m.kind = rivage::labels::LabelKind::kCorrespondence;
+  EXPECT_NO_THROW(labels::ValidateLabel(l));
+  labels::Label m = Quality(0, 1, 0, "matched");
+  m.kind = labels::LabelKind::kCorrespondence;
   m.a_width = m.b_width = 352;
   m.a_height = m.b_height = 240;
-  EXPECT_THROW(rivage::labels::ValidateLabel(m), Error);  // no point
+  EXPECT_THROW(labels::ValidateLabel(m), Error);  // no point
   m.points = {{10, 20, 400, 30}};
-  EXPECT_THROW(rivage::labels::ValidateLabel(m), Error);  // outside b
+  EXPECT_THROW(labels::ValidateLabel(m), Error);  // outside b
   m.points = {{10, 20, 300, 30}};
-  EXPECT_NO_THROW(rivage::labels::ValidateLabel(m));
+  EXPECT_NO_THROW(labels::ValidateLabel(m));
 }
 
 TEST(Label, StudyTimesDropInterruptedLabelsPastThreeMinutes) {
-  std::vector<rivage::labels::Label> labels;
+  std::vector<labels::Label> labels;
   for (double s : {5.0, 31.0, 179.9, 180.0, 181.0, 900.0}) {
-    rivage::labels::Label l = Quality(0, 1, 0, "matched");
-    l.kind = rivage::labels::LabelKind::kCorrespondence;
+    labels::Label l = Quality(0, 1, 0, "matched");
+    l.kind = labels::LabelKind::kCorrespondence;
     l.seconds = s;
     labels.push_back(l);
   }
   int interrupted = 0;
-  const auto times = rivage::labels::StudyTimes(labels, rivage::labels::LabelKind::kCorrespondence,
-                                                rivage::labels::LabelTimeOptions(), &interrupted);
+  const auto times = labels::StudyTimes(labels, labels::LabelKind::kCorrespondence,
+                                        labels::LabelTimeOptions(), &interrupted);
   EXPECT_EQ(times, (std::vector<double>{5.0, 31.0, 179.9, 180.0}));
   EXPECT_EQ(interrupted, 2);
-  EXPECT_TRUE(rivage::labels::StudyTimes(labels, rivage::labels::LabelKind::kQuality,
-                                         rivage::labels::LabelTimeOptions())
-                  .empty());
+  EXPECT_TRUE(
+      labels::StudyTimes(labels, labels::LabelKind::kQuality, labels::LabelTimeOptions()).empty());
 }
 
 TEST(Label, StudyDisplacementsOfMatchedPointsAtOneScale) {
@@ -123,7 +122,7 @@ TEST(Label, StudyDisplacementsOfMatchedPointsAtOneScale) {
 }
 
 TEST(Label, NowIsIso8601Utc) {
-  const std::string now = rivage::labels::NowIso8601();
+  const std::string now = labels::NowIso8601();
   ASSERT_EQ(now.size(), 24u) << now;
   EXPECT_EQ(now[10], 'T');
   EXPECT_EQ(now.back(), 'Z');
