@@ -1,5 +1,6 @@
-// rivage-cli keeps its start-up light: SLAM runs as a sibling program and OpenCV's own flows
-// load from a plugin only for register --bench (docs/architecture.md).
+// rivage-cli keeps its start-up light: SLAM runs as a sibling program, OpenCV's own flows
+// load from a plugin only for register --bench and PROJ only for export's GeoJSON
+// (docs/architecture.md).
 #include <gtest/gtest.h>
 
 #include "tests/support/run_process.h"
@@ -13,12 +14,12 @@ using testing::RunProcess;
 
 std::string Cli() { return BinaryPath("rivage-cli"); }
 
-TEST(CliStartup, RivageCliLinksNeitherCeresNorOpenCvVideoNorOptflow) {
+TEST(CliStartup, RivageCliLinksNeitherCeresNorOpenCvVideoNorOptflowNorProj) {
   const auto r = RunProcess("ldd " + Cli());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_NE(r.output.find("libopencv_core"), std::string::npos) << r.output;
-  for (const char* lib :
-       {"libceres.so", "libopencv_video.so", "libopencv_optflow.so", "libopencv_dnn.so"})
+  for (const char* lib : {"libceres.so", "libopencv_video.so", "libopencv_optflow.so",
+                          "libopencv_dnn.so", "libproj.so", "libcurl", "libgnutls"})
     EXPECT_EQ(r.output.find(lib), std::string::npos) << lib << " loads at every start";
 }
 
