@@ -13,6 +13,7 @@ rivage_add_library(rivage_flow
     flow_eval.cc
     flow_tools.cc
     local_search.cc
+    parallel.cc
     scene_match.cc
     shore_mask.cc
     sift_flow.cc

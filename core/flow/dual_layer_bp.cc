@@ -146,12 +146,11 @@ class DualLayerSolver {
   void ForChunks(size_t count, size_t align, F&& f) const {
     const int chunks =
         static_cast<int>(std::max<size_t>(1, std::min<size_t>(threads_, count / align)));
-#pragma omp parallel for schedule(static) num_threads(chunks) if (chunks > 1)
-    for (int k = 0; k < chunks; ++k) {
+    internal::ParallelFor(chunks, [&](int k) {
       const size_t b = count * k / chunks / align * align;
       const size_t e = k + 1 == chunks ? count : count * (k + 1) / chunks / align * align;
       if (b < e) f(b, e);
-    }
+    });
   }
 
   // The fields every kernel call shares.
@@ -179,48 +178,56 @@ class DualLayerSolver {
   // messages) are transposed, swept as columns, and the messages transposed back. The band
   // stays in cache, and only the chain's first and last messages need zeroing.
   void SweepHorizontal(int layer) {
-    constexpr int kBand = 32;
     const int bands = (h_ + kBand - 1) / kBand;
-    const size_t band_values = static_cast<size_t>(n_) * kBand * w_;
-    for (auto& band : ws_->bands) band.resize(4 * band_values);
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-    for (int b = 0; b < bands; ++b) {
-      float* belief = ws_->bands[internal::ThreadIndex()].data();
-      float* belief_t = belief + band_values;
-      float* left_t = belief_t + band_values;
-      float* right_t = left_t + band_values;
-      const int y0 = b * kBand, rows = std::min(kBand, h_ - y0);
-      const size_t plane = static_cast<size_t>(rows) * w_, p0 = static_cast<size_t>(y0) * w_;
+    for (auto& band : ws_->bands) band.resize(4 * BandValues());
+    // Chunk k sweeps bands [bands·k / threads_, bands·(k + 1) / threads_) in its own buffer.
+    internal::ParallelFor(threads_, [&](int k) {
+      for (int b = bands * k / threads_; b < bands * (k + 1) / threads_; ++b)
+        SweepBand(layer, b, k);
+    });
+  }
 
-      auto ba = KernelArgs<bp_kernels::BeliefArgs>();
-      ba.centre = centre_[layer].data();
-      ba.in[0] = cross_->data();
-      ba.in[1] = msg_[layer][kFromUp]->data();
-      ba.in[2] = msg_[layer][kFromDown]->data();
-      ba.num_in = 3;
-      ba.out = belief;
-      ba.out_plane = plane;
-      ba.out_origin = p0;
-      k_.belief(ba, p0, p0 + plane);
-      for (int l = 0; l < n_; ++l) {
-        k_.transpose(belief + l * plane, w_, rows, w_, belief_t + l * plane, rows);
-        std::fill_n(left_t + l * plane, rows, 0.0f);  // nothing comes from left of x = 0...
-        std::fill_n(right_t + l * plane + plane - rows, rows, 0.0f);  // ...or right of the end
-      }
+  static constexpr int kBand = 32;
+  size_t BandValues() const { return static_cast<size_t>(n_) * kBand * w_; }
 
-      bp_kernels::SweepArgs sa = SweepArgsFor(rows, w_, plane);
-      sa.base = belief_t;
-      sa.centre = centre_t_[layer].data() + y0;
-      sa.centre_stride = h_;
-      sa.forward = left_t;
-      sa.backward = right_t;
-      k_.sweep(sa, 0, rows);
-      for (int l = 0; l < n_; ++l) {
-        k_.transpose(left_t + l * plane, rows, w_, rows,
-                     msg_[layer][kFromLeft]->data() + l * p_ + p0, w_);
-        k_.transpose(right_t + l * plane, rows, w_, rows,
-                     msg_[layer][kFromRight]->data() + l * p_ + p0, w_);
-      }
+  // Band b (rows [kBand·b, kBand·(b + 1))) of SweepHorizontal in buffer ws_->bands[chunk].
+  void SweepBand(int layer, int b, int chunk) {
+    const size_t band_values = BandValues();
+    float* belief = ws_->bands[chunk].data();
+    float* belief_t = belief + band_values;
+    float* left_t = belief_t + band_values;
+    float* right_t = left_t + band_values;
+    const int y0 = b * kBand, rows = std::min(kBand, h_ - y0);
+    const size_t plane = static_cast<size_t>(rows) * w_, p0 = static_cast<size_t>(y0) * w_;
+
+    auto ba = KernelArgs<bp_kernels::BeliefArgs>();
+    ba.centre = centre_[layer].data();
+    ba.in[0] = cross_->data();
+    ba.in[1] = msg_[layer][kFromUp]->data();
+    ba.in[2] = msg_[layer][kFromDown]->data();
+    ba.num_in = 3;
+    ba.out = belief;
+    ba.out_plane = plane;
+    ba.out_origin = p0;
+    k_.belief(ba, p0, p0 + plane);
+    for (int l = 0; l < n_; ++l) {
+      k_.transpose(belief + l * plane, w_, rows, w_, belief_t + l * plane, rows);
+      std::fill_n(left_t + l * plane, rows, 0.0f);  // nothing comes from left of x = 0...
+      std::fill_n(right_t + l * plane + plane - rows, rows, 0.0f);  // ...or right of the end
+    }
+
+    bp_kernels::SweepArgs sa = SweepArgsFor(rows, w_, plane);
+    sa.base = belief_t;
+    sa.centre = centre_t_[layer].data() + y0;
+    sa.centre_stride = h_;
+    sa.forward = left_t;
+    sa.backward = right_t;
+    k_.sweep(sa, 0, rows);
+    for (int l = 0; l < n_; ++l) {
+      k_.transpose(left_t + l * plane, rows, w_, rows, msg_[layer][kFromLeft]->data() + l * p_ + p0,
+                   w_);
+      k_.transpose(right_t + l * plane, rows, w_, rows,
+                   msg_[layer][kFromRight]->data() + l * p_ + p0, w_);
     }
   }
 
@@ -336,9 +343,9 @@ void GroupProblem(const BpProblem& f, GroupedProblem* g) {
     if (cap > 0) c = std::min(c, cap);
     return fw != nullptr ? fw[q] * c : c;
   };
-  const int threads = plane * nn >= 200000 ? internal::ResolveThreads(f.num_threads) : 1;
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-  for (int k = 0; k < nn; ++k) {
+  const int threads =
+      plane * nn >= 200000 ? std::min(internal::ResolveThreads(f.num_threads), nn) : 1;
+  auto group = [&](int k) {
     const uint16_t* src = f.data_cost + static_cast<size_t>(k) * fine_plane;
     uint16_t* out = g->cost.data() + static_cast<size_t>(k) * plane;
     for (int y = 0; y < h; ++y) {
@@ -358,7 +365,11 @@ void GroupProblem(const BpProblem& f, GroupedProblem* g) {
         out[p] = static_cast<uint16_t>(std::min(65535.0f, std::floor(sum / g->weight[p] + 0.5f)));
       }
     }
-  }
+  };
+  // Label pairs [nn·t / threads, nn·(t + 1) / threads) per chunk t.
+  internal::ParallelFor(threads, [&](int t) {
+    for (int k = nn * t / threads; k < nn * (t + 1) / threads; ++k) group(k);
+  });
   BpProblem& c = g->pb;
   c = f;
   c.width = w;
@@ -452,8 +463,8 @@ double DualLayerEnergy(const BpProblem& pb, const int* lu, const int* lv) {
   // A pass over the level per BP iteration: on the threads for large levels.
   const int chunks = plane >= 100000 ? std::min(internal::ResolveThreads(pb.num_threads), h) : 1;
   std::vector<double> acc(4 * static_cast<size_t>(chunks), 0.0);
-#pragma omp parallel for schedule(static) num_threads(chunks) if (chunks > 1)
-  for (int k = 0; k < chunks; ++k) rows(h * k / chunks, h * (k + 1) / chunks, &acc[4 * k]);
+  internal::ParallelFor(chunks,
+                        [&](int k) { rows(h * k / chunks, h * (k + 1) / chunks, &acc[4 * k]); });
   double a[4] = {0, 0, 0, 0};
   for (int k = 0; k < chunks; ++k) {
     for (int i = 0; i < 4; ++i) a[i] += acc[4 * k + i];

@@ -81,8 +81,7 @@ void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int
   cost->resize(plane * nn);
   uint16_t* out = cost->data();
   const bp_kernels::Kernels& kernels = bp_kernels::BestKernels();
-#pragma omp parallel for schedule(dynamic, 4) num_threads(threads) if (threads > 1)
-  for (int y = 0; y < h; ++y) {
+  auto cost_row = [&](int y) {
     for (int x = 0; x < w; ++x) {
       const size_t p = static_cast<size_t>(y) * w + x;
       const uint8_t* da = a.at(x, y);
@@ -106,7 +105,15 @@ void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int
         }
       }
     }
-  }
+  };
+  // Rows in blocks of 4 dealt out to the chunks in turn, so that each gets its share of the
+  // rows whose windows cross b's border (cheaper).
+  const int chunks = std::min(threads, h);
+  internal::ParallelFor(chunks, [&](int t) {
+    for (int y0 = 4 * t; y0 < h; y0 += 4 * chunks) {
+      for (int y = y0; y < std::min(h, y0 + 4); ++y) cost_row(y);
+    }
+  });
   uint16_t median = 0;
   if (release_rule) {
     median = OutsideCost(out, cost->size());
@@ -125,20 +132,21 @@ void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int
       median = sample[sample.size() / 2];
     }
   }
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const size_t p = static_cast<size_t>(y) * w + x;
-      if (x + cu[p] - radius >= 0 && x + cu[p] + radius < b.width && y + cv[p] - radius >= 0 &&
-          y + cv[p] + radius < b.height) {
-        continue;  // the whole window lies inside b
-      }
-      for (int i = 0; i < nn; ++i) {
-        uint16_t& o = out[i * plane + p];
-        if (o == kOutside) o = median;
+  internal::ParallelFor(chunks, [&](int t) {
+    for (int y = h * t / chunks; y < h * (t + 1) / chunks; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const size_t p = static_cast<size_t>(y) * w + x;
+        if (x + cu[p] - radius >= 0 && x + cu[p] + radius < b.width && y + cv[p] - radius >= 0 &&
+            y + cv[p] + radius < b.height) {
+          continue;  // the whole window lies inside b
+        }
+        for (int i = 0; i < nn; ++i) {
+          uint16_t& o = out[i * plane + p];
+          if (o == kOutside) o = median;
+        }
       }
     }
-  }
+  });
 }
 
 // Window centres at level k from the flow of level k+1: twice the bilinearly upsampled flow.
@@ -307,7 +315,8 @@ SiftPyramid BuildSiftPyramid(const cv::Mat& image, const SiftFlowOptions& option
 
 SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, const cv::Mat& mask,
                                   const SiftFlowOptions& options, int first_level, Feedback* stage,
-                                  BpWorkspace* caller_workspace) {
+                                  BpWorkspace* caller_workspace, const SiftFlowResult* coarser,
+                                  const std::function<void(int)>& costed) {
   options.Check();
   const int levels = static_cast<int>(a.levels.size());
   RIVAGE_CHECK(levels >= 1 && b.levels.size() == a.levels.size(),
@@ -323,22 +332,52 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
   SiftFlowResult result;
   std::vector<int> fu, fv, cu, cv;
   int fw = 0, fh = 0;
+  int start = levels - 1;  // the first level solved here
+  if (coarser != nullptr) {
+    fw = coarser->flow.cols;
+    fh = coarser->flow.rows;
+    while (start > first_level && (a.levels[start].width != fw || a.levels[start].height != fh)) {
+      --start;
+    }
+    RIVAGE_CHECK(start > first_level && coarser->flow.type() == CV_32FC2,
+                 "SIFT Flow: the coarser flow is not at a coarser level of these pyramids");
+    --start;
+    fu.resize(static_cast<size_t>(fw) * fh);
+    fv.resize(fu.size());
+    for (int y = 0; y < fh; ++y) {
+      const cv::Vec2f* f = coarser->flow.ptr<cv::Vec2f>(y);
+      for (int x = 0; x < fw; ++x) {
+        fu[static_cast<size_t>(y) * fw + x] = static_cast<int>(f[x][0]);
+        fv[static_cast<size_t>(y) * fw + x] = static_cast<int>(f[x][1]);
+      }
+    }
+    result.levels = coarser->levels;
+  }
   // Work per level grows ~4× per finer level; weights for progress.
   double work_total = 0, work_done = 0;
-  for (int k = levels - 1; k >= first_level; --k) work_total += std::pow(4.0, levels - 1 - k);
+  for (int k = start; k >= first_level; --k) work_total += std::pow(4.0, levels - 1 - k);
   cv::Mat weights;
   BpProblem pb;
-  // One allocation per buffer for the whole pyramid, sized for its largest level.
+  // One allocation per buffer for the whole pyramid, sized for its largest level: the data
+  // cost's now, the messages' once the first level's descriptors are done with (`costed`).
   BpWorkspace own_workspace;
   BpWorkspace& workspace = caller_workspace != nullptr ? *caller_workspace : own_workspace;
-  ReserveWorkspace(a, options, first_level, &workspace);
+  {
+    size_t max_cost = 0;
+    for (int k = start; k >= first_level; --k) {
+      const size_t n = 2 * options.RadiusAt(k, levels) + 1;
+      max_cost =
+          std::max(max_cost, static_cast<size_t>(a.levels[k].width) * a.levels[k].height * n * n);
+    }
+    workspace.data_cost.reserve(max_cost);
+  }
   std::vector<uint16_t, HugePageAllocator<uint16_t>>& cost = workspace.data_cost;
-  for (int k = levels - 1; k >= first_level; --k) {
+  for (int k = start; k >= first_level; --k) {
     Timer level_timer;
     const SiftImage& sa = a.levels[k];
     const SiftImage& sb = b.levels[k];
     const int w = sa.width, h = sa.height;
-    if (k == levels - 1) {
+    if (fw == 0) {
       cu.assign(static_cast<size_t>(w) * h, 0);
       cv.assign(static_cast<size_t>(w) * h, 0);
     } else if (options.pyramid == SiftPyramidModel::kRelease) {
@@ -349,6 +388,17 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
     const int radius = options.RadiusAt(k, levels);
     weights = MaskWeights(mask, w, h, options.mask_weight);
     BuildDataCost(sa, sb, cu, cv, radius, threads, options.release_outside_cost, &cost);
+    if (costed) costed(k);
+    if (k == start) {
+      // Reserved after `costed`, so the messages may take what it freed.
+      size_t max_values = 0;
+      for (int j = start; j >= first_level; --j) {
+        max_values =
+            std::max(max_values, static_cast<size_t>(a.levels[j].width) * a.levels[j].height *
+                                     (2 * options.RadiusAt(j, levels) + 1));
+      }
+      workspace.Reserve(max_values);
+    }
     if (stage != nullptr) stage->ThrowIfCancelled();
 
     pb = LevelProblem(options, w, h, radius, cost.data(), weights, cu.data(), cv.data(),
@@ -384,26 +434,34 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
       double data = 0;
       for (int p = 0; p < w * h; ++p) data += pb.DataCost(p, sol.label_v[p] * n + sol.label_u[p]);
       result.data_energy = data;
+      // ‖s1(p) − s2(p + w)‖₁ is the data cost at the chosen labels (exact in 16 bits), read
+      // here because the descriptors may be gone (`costed`).
+      result.cost.create(h, w, CV_32F);
+      const size_t plane = static_cast<size_t>(w) * h;
+      for (int y = 0; y < h; ++y) {
+        float* c = result.cost.ptr<float>(y);
+        for (int x = 0; x < w; ++x) {
+          const size_t p = static_cast<size_t>(y) * w + x;
+          const int qx = x + fu[p], qy = y + fv[p];
+          c[x] =
+              (qx < 0 || qy < 0 || qx >= sb.width || qy >= sb.height)
+                  ? -1.0f
+                  : static_cast<float>(
+                        cost[static_cast<size_t>(sol.label_v[p] * n + sol.label_u[p]) * plane + p]);
+        }
+      }
     }
     work_done += level_work;
     if (stage != nullptr) {
       stage->SetProgress(work_done / work_total, "SIFT Flow level " + std::to_string(k));
     }
   }
-  const SiftImage& sa = a.levels[first_level];
-  const SiftImage& sb = b.levels[first_level];
   result.flow.create(fh, fw, CV_32FC2);
-  result.cost.create(fh, fw, CV_32F);
   for (int y = 0; y < fh; ++y) {
     cv::Vec2f* f = result.flow.ptr<cv::Vec2f>(y);
-    float* c = result.cost.ptr<float>(y);
     for (int x = 0; x < fw; ++x) {
       const int p = y * fw + x;
       f[x] = cv::Vec2f(static_cast<float>(fu[p]), static_cast<float>(fv[p]));
-      const int qx = x + fu[p], qy = y + fv[p];
-      c[x] = (qx < 0 || qy < 0 || qx >= sb.width || qy >= sb.height)
-                 ? -1.0f
-                 : static_cast<float>(SiftDistance(sa.at(x, y), sb.at(qx, qy)));
     }
   }
   result.normalized_energy = result.energy / (static_cast<double>(fw) * fh);
@@ -442,11 +500,35 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
     // threads meet at a barrier per sweep, where OpenMP's waiting threads spin (measured: most
     // of the process's CPU time on a loaded machine). Progress and cancellation go through the
     // forward job (a Feedback listener runs on the worker's thread); a cancel is raised once
-    // the backward job is done too.
-    RunBoth(
-        split, [&] { result = SiftFlowOnPyramids(pa, pb, mask, job, 0, &fwd_stage); },
-        // The shore mask lives in image 1; the backward flow runs unbiased.
-        [&] { back = SiftFlowOnPyramids(pb, pa, cv::Mat(), job, back_level, nullptr); });
+    // the backward job is done too. The shore mask lives in image 1; the backward flow runs
+    // unbiased.
+    if (back_level == 0) {
+      RunBoth(
+          split, [&] { result = SiftFlowOnPyramids(pa, pb, mask, job, 0, &fwd_stage); },
+          [&] { back = SiftFlowOnPyramids(pb, pa, cv::Mat(), job, 0, nullptr); });
+    } else {
+      // The backward flow ends at level back_level ≥ 1, so the forward one is cut in two: its
+      // coarse levels beside the backward flow (the same sizes: they end together), then its
+      // finest level alone on every core. The finest level frees both full-resolution
+      // descriptor images once its data cost is built, and its messages then take their
+      // memory (already faulted in) instead of fresh pages: less time and peak memory, the
+      // same bits.
+      const int levels = static_cast<int>(pa.levels.size());
+      const double coarse_share = (std::pow(4.0, levels - 1) - 1) / (std::pow(4.0, levels) - 1);
+      Feedback coarse_stage(&fwd_stage, 0.0, coarse_share);
+      SiftFlowResult coarse;
+      RunBoth(
+          split, [&] { coarse = SiftFlowOnPyramids(pa, pb, mask, job, 1, &coarse_stage); },
+          [&] { back = SiftFlowOnPyramids(pb, pa, cv::Mat(), job, back_level, nullptr); });
+      Feedback fine_stage(&fwd_stage, coarse_share, 1.0);
+      auto release = [&](int k) {
+        if (k != 0) return;
+        for (SiftPyramid* p : {&pa, &pb}) {
+          std::vector<uint8_t, HugePageAllocator<uint8_t>>().swap(p->levels[0].data);
+        }
+      };
+      result = SiftFlowOnPyramids(pa, pb, mask, options, 0, &fine_stage, nullptr, &coarse, release);
+    }
     if (feedback != nullptr) feedback->ThrowIfCancelled();
     const cv::Mat back_flow =
         back_level > 0 ? UpsampleFlowNearest(back.flow, image1.cols, image1.rows, 1 << back_level)

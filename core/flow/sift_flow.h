@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -134,9 +135,17 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
 // that level (e.g. first_level = levels − 1: top level only); the flow is then at that
 // level's size. No consistency check here. workspace (optional): solver memory kept by the
 // caller across calls (loops over many pairs), one per thread.
+// coarser (optional): the result of an earlier call on the same pyramids that stopped at a
+// coarser level; this call goes on from it (its levels come first in the result's), exactly as
+// one call down to first_level would.
+// costed (optional): called with k once level k's data cost is built; from then on this call
+// reads neither a.levels[k] nor b.levels[k] (the caller may free them: ComputeSiftFlow does, so
+// that the finest level's messages take the descriptors' memory instead of fresh pages).
 SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, const cv::Mat& mask,
                                   const SiftFlowOptions& options, int first_level, Feedback* stage,
-                                  BpWorkspace* workspace = nullptr);
+                                  BpWorkspace* workspace = nullptr,
+                                  const SiftFlowResult* coarser = nullptr,
+                                  const std::function<void(int)>& costed = {});
 
 // Reserves `workspace` for SiftFlowOnPyramids(a, ·, first_level): once, before flows of the same
 // size reuse it.

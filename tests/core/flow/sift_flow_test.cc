@@ -137,6 +137,60 @@ TEST(SiftFlow, EnergyNoWorseThanNaiveReference) {
   EXPECT_GT(ShareWithFlow(r.flow, -3, 2, 6), 0.9);  // a(p) = b(p + (−3, 2))
 }
 
+// A flow continued from a coarser call (what ComputeSiftFlow does to run the finest level on
+// every core) is the one-call flow to the bit; the costed hook sees each level once, after which
+// the level's descriptors are not read (freed here), and the cost image is the descriptors' L1
+// distance at the flow.
+TEST(SiftFlow, ContinuedFromACoarserLevelGivesTheOneCallFlow) {
+  const cv::Mat a = testing::Texture(112, 84, 8, 2.0);
+  const cv::Mat m = cv::getRotationMatrix2D(cv::Point2f(50, 40), 3.0, 1.05);
+  cv::Mat b;
+  cv::warpAffine(a, b, m, a.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+  flow::SiftFlowOptions o = SmallOptions();
+  o.consistency_threshold = 0;
+  const flow::SiftPyramid pa = flow::BuildSiftPyramid(a, o), pb = flow::BuildSiftPyramid(b, o);
+  const flow::SiftFlowResult one = flow::SiftFlowOnPyramids(pa, pb, cv::Mat(), o, 0, nullptr);
+  const flow::SiftFlowResult coarse = flow::SiftFlowOnPyramids(pa, pb, cv::Mat(), o, 1, nullptr);
+  ASSERT_EQ(coarse.flow.cols, pa.levels[1].width);
+  flow::SiftPyramid qa = pa, qb = pb;
+  std::vector<int> seen;
+  const flow::SiftFlowResult two =
+      flow::SiftFlowOnPyramids(qa, qb, cv::Mat(), o, 0, nullptr, nullptr, &coarse, [&](int k) {
+        seen.push_back(k);
+        qa.levels[k].data.clear();
+        qa.levels[k].data.shrink_to_fit();
+        qb.levels[k].data.clear();
+        qb.levels[k].data.shrink_to_fit();
+      });
+  EXPECT_EQ(seen, std::vector<int>{0});
+  EXPECT_EQ(cv::norm(one.flow, two.flow, cv::NORM_INF), 0.0);
+  EXPECT_EQ(one.energy, two.energy);
+  EXPECT_EQ(one.data_energy, two.data_energy);
+  ASSERT_EQ(two.levels.size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(two.levels[i].energy, one.levels[i].energy) << i;
+  int inside = 0;
+  for (int y = 0; y < a.rows; ++y) {
+    for (int x = 0; x < a.cols; ++x) {
+      const cv::Vec2f f = two.flow.at<cv::Vec2f>(y, x);
+      const int qx = x + static_cast<int>(f[0]), qy = y + static_cast<int>(f[1]);
+      const float c = two.cost.at<float>(y, x);
+      if (qx < 0 || qy < 0 || qx >= a.cols || qy >= a.rows) {
+        EXPECT_EQ(c, -1.0f) << x << "," << y;
+        continue;
+      }
+      ++inside;
+      ASSERT_EQ(c, flow::SiftDistance(pa.levels[0].at(x, y), pb.levels[0].at(qx, qy)))
+          << x << "," << y;
+    }
+  }
+  EXPECT_GT(inside, a.cols * a.rows / 2);
+  EXPECT_EQ(cv::norm(one.cost, two.cost, cv::NORM_INF), 0.0);
+  // A "coarser" flow of a size no coarser level has is refused.
+  flow::SiftFlowResult wrong;
+  wrong.flow = cv::Mat::zeros(5, 5, CV_32FC2);
+  EXPECT_THROW(flow::SiftFlowOnPyramids(pa, pb, cv::Mat(), o, 0, nullptr, nullptr, &wrong), Error);
+}
+
 TEST(SiftFlow, MaskChangesTheResult) {
   // Two motions: B's upper half is A moved by (2, 0), its lower half A moved by (-2, 0), and
   // noise makes the data ambiguous; where the halves meet, smoothness must pick a side. The
