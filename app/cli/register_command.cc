@@ -1,8 +1,11 @@
 // rivage-cli register: SIFT Flow registration of one image pair (paper §6.2–6.3).
 #include <malloc.h>
+#include <sys/mman.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <future>
 #include <string>
 #include <vector>
@@ -55,6 +58,41 @@ struct BenchRow {
   flow::FlowErrorStats error;
   bool has_error = false;
 };
+
+// A lower bound of the heap a registration of w × h images uses at its peak: both descriptor
+// pyramids (128 bytes a pixel, all live at once) and half as much again, the coarse levels'
+// solver memory that lives beside them (measured peaks: 1.1-1.4 times this bound at 320x240 and
+// 704x480).
+size_t HeapFloor(int w, int h, int levels) {
+  size_t pixels = 0;
+  for (int k = 0; k < levels; ++k, w = (w + 1) / 2, h = (h + 1) / 2) {
+    pixels += static_cast<size_t>(w) * h;
+  }
+  return pixels * 128 * 2 * 3 / 2;
+}
+
+// Faults in `bytes` of heap in one call, in transparent huge pages where the kernel gives them,
+// and hands them back to malloc, which keeps them (M_TRIM_THRESHOLD above) for the run's
+// buffers. Page by page, a 320x240 registration took ~5,500 faults of ~6 µs each on this
+// project's VMs, and its buffers ran on 4 kB pages (docs/benchmarks.md). Best effort: when the
+// kernel refuses, the pages fault in as before.
+void PrefaultHeap(size_t bytes) {
+  constexpr uintptr_t kHuge = uintptr_t{2} << 20;
+  char* p = static_cast<char*>(std::malloc(bytes));
+  if (p == nullptr) return;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1),
+                  end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~uintptr_t{4095};
+  if (end > begin) {
+    void* start = reinterpret_cast<void*>(begin);
+#ifdef MADV_HUGEPAGE
+    madvise(start, end - begin, MADV_HUGEPAGE);
+#endif
+#ifdef MADV_POPULATE_WRITE
+    madvise(start, end - begin, MADV_POPULATE_WRITE);
+#endif
+  }
+  std::free(p);
+}
 
 template <typename F>
 double MedianSeconds(int runs, F&& f) {
@@ -141,6 +179,8 @@ int RunRegister(int argc, char** argv) {
     throw Error(StringPrintf("%s is %dx%d but %s is %dx%d: give --size WxH to register them",
                              path_a.c_str(), a.cols, a.rows, path_b.c_str(), b.cols, b.rows));
   }
+  // After the decoding, whose buffers are gone: the pages go to the pyramids and the flows.
+  PrefaultHeap(HeapFloor(a.cols, a.rows, args.GetInt("levels", 1, 8)));
   cv::Mat mask;
   if (args.Has("mask")) {
     const std::string path_m = args.Get("mask");
