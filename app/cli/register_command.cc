@@ -136,6 +136,12 @@ int RunRegister(int argc, char** argv) {
   args.AddFlag("release-model",
                "the original release's model: its descriptor, pyramid, window seeding, outside "
                "cost, and --multigrid");
+  args.AddOption("descriptor", "lowe|release",
+                 "dense SIFT: Rivage's (gray, Lowe's clipping) or the release's (colour)");
+  args.AddOption("pyramid", "decimate|release",
+                 "descriptor pyramid and window seeding: Rivage's or the release's");
+  args.AddOption("outside-cost", "median|release",
+                 "cost of a match outside B: a sampled median or the release's rule");
   args.AddOption("grid-iterations", "N", "BP iterations of each grouped problem", "2");
   args.AddFlag("no-consistency", "skip the backward flow and the forward-backward check");
   args.AddOption("consistency-level", "K",
@@ -206,6 +212,27 @@ int RunRegister(int argc, char** argv) {
   }
   if (args.Flag("no-multigrid")) options.multigrid = false;
   if (args.Flag("release-model")) options.UseReleaseModel();
+  // Each part of the model on its own (after --release-model, so they can override it).
+  auto choice = [&](const char* name, const char* first, const char* second) {
+    const std::string v = args.Get(name);
+    if (v != first && v != second) {
+      throw UsageError(
+          StringPrintf("option --%s: '%s' is neither %s nor %s", name, v.c_str(), first, second));
+    }
+    return v == second;
+  };
+  if (args.Has("descriptor")) {
+    options.sift.descriptor = choice("descriptor", "lowe", "release")
+                                  ? flow::SiftDescriptor::kRelease
+                                  : flow::SiftDescriptor::kLowe;
+  }
+  if (args.Has("pyramid")) {
+    options.pyramid = choice("pyramid", "decimate", "release") ? flow::SiftPyramidModel::kRelease
+                                                               : flow::SiftPyramidModel::kDecimate;
+  }
+  if (args.Has("outside-cost")) {
+    options.release_outside_cost = choice("outside-cost", "median", "release");
+  }
   options.grid_iterations = args.GetInt("grid-iterations", 0, 1000);
   CheckOptions(options);
   const bool quiet = args.Flag("quiet") || args.Flag("bench");

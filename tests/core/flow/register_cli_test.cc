@@ -154,8 +154,36 @@ TEST(RegisterCli, ClearErrors) {
   r = Cli(dir + "_a.png " + dir + "_a.png --mask " + dir + "_small.png --out " + dir);
   EXPECT_EQ(r.code, 3);
   EXPECT_NE(r.output.find("register_bad_small.png"), std::string::npos) << r.output;
+  r = Cli(dir + "_a.png " + dir + "_a.png --descriptor sift --out " + dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("option --descriptor: 'sift' is neither lowe nor release"),
+            std::string::npos)
+      << r.output;
   r = Cli(dir + "_a.png " + dir + "_a.png");
   EXPECT_EQ(r.code, 2);
+}
+
+// The model's parts one by one make --release-model's flow; one part alone makes another.
+TEST(RegisterCli, ModelPartsAddUpToTheReleaseModel) {
+  const std::string dir = ::testing::TempDir() + "/register_parts";
+  const cv::Mat big = testing::Texture(120, 90, 41);
+  cv::imwrite(dir + "_a.png", testing::Crop(big, 10, 10, 80, 60));
+  cv::imwrite(dir + "_b.png", testing::Crop(big, 14, 8, 80, 60));
+  const std::string pair = dir + "_a.png " + dir + "_b.png --quiet --no-consistency --out " + dir;
+  ASSERT_EQ(Cli(pair + "_r --release-model").code, 0);
+  ASSERT_EQ(Cli(pair + "_p --descriptor release --pyramid release --outside-cost release").code, 0);
+  ASSERT_EQ(Cli(pair + "_d --descriptor release").code, 0);
+  ASSERT_EQ(Cli(pair + "_l").code, 0);
+  EXPECT_EQ(Slurp(dir + "_p/flow.flo"), Slurp(dir + "_r/flow.flo"));
+  // The descriptor alone changes the energy's definition (the default is Lowe's descriptor).
+  auto energy = [&](const std::string& run) {
+    const std::string report = Slurp(dir + run + "/report.json");
+    const size_t at = report.find("\"energy\":");
+    return at == std::string::npos ? -1.0 : std::stod(report.substr(at + 9));
+  };
+  EXPECT_GT(energy("_d"), 0.0);
+  EXPECT_GT(energy("_l"), 0.0);
+  EXPECT_NE(energy("_d"), energy("_l"));
 }
 
 }  // namespace
