@@ -9,6 +9,7 @@
 #include "core/flow/flow_eval.h"
 #include "core/flow/flow_tools.h"
 #include "core/flow/sift_flow.h"
+#include "core/util/error.h"
 #include "core/util/file.h"
 #include "tests/core/flow/test_images.h"
 
@@ -31,6 +32,18 @@ flow::SiftFlowOptions ForwardOnly() {
   return options;
 }
 
+// The release's descriptor and pyramid with a fifth pyramid level (`register --descriptor
+// release --pyramid release --levels 5`): at or above the original release's within 3 px on
+// every hard pair, the three where today's default falls below it (lake, leuven, fruits)
+// included. Not the default: it costs about twice the default's CPU (docs/benchmarks.md).
+flow::SiftFlowOptions Combined() {
+  flow::SiftFlowOptions options = ForwardOnly();
+  options.sift.descriptor = flow::SiftDescriptor::kRelease;
+  options.pyramid = flow::SiftPyramidModel::kRelease;
+  options.pyramid_levels = 5;
+  return options;
+}
+
 TEST(HardPairs, GraffitiAsTheOriginalRelease) {
   ASSERT_TRUE(FileExists(kData + "H1to3p.xml")) << "run scripts/install-deps.sh (opencv-doc)";
   const cv::Mat a = flow::ResizeArea(cv::imread(kData + "graf1.png"), 320, 240);
@@ -49,6 +62,8 @@ TEST(HardPairs, GraffitiAsTheOriginalRelease) {
   flow::SiftFlowOptions plain = ForwardOnly();
   plain.multigrid = false;
   EXPECT_LT(Register(a, b, truth, plain).within_3px, 0.5);
+  // The combined model stays above the original too.
+  EXPECT_GE(Register(a, b, truth, Combined()).within_3px, 0.622);
 }
 
 struct WarpCase {
@@ -56,6 +71,16 @@ struct WarpCase {
   double degrees, scale, px, py, tx, gain, gamma, offset;
   double original_within_3px;  // the release on the same pair
 };
+
+// The photo of `c` at 320x240 warped as `c` says, registered under `options`.
+flow::FlowErrorStats RegisterWarped(const WarpCase& c, const flow::SiftFlowOptions& options) {
+  const cv::Mat a = flow::ResizeArea(cv::imread(kData + c.image), 320, 240);
+  if (a.empty()) throw Error(kData + c.image + ": cannot be read");
+  const testing::WarpedPair pair =
+      testing::WarpPair(a, testing::ViewChange(160, 120, c.degrees, c.scale, c.px, c.py, c.tx),
+                        c.gain, c.gamma, c.offset);
+  return Register(pair.a, pair.b, pair.truth, options);
+}
 
 TEST(HardPairs, WarpedPhotosAsTheOriginalRelease) {
   const WarpCase cases[] = {
@@ -65,15 +90,49 @@ TEST(HardPairs, WarpedPhotosAsTheOriginalRelease) {
   };
   for (const WarpCase& c : cases) {
     SCOPED_TRACE(c.image);
-    const cv::Mat a = flow::ResizeArea(cv::imread(kData + c.image), 320, 240);
-    ASSERT_FALSE(a.empty());
-    const testing::WarpedPair pair =
-        testing::WarpPair(a, testing::ViewChange(160, 120, c.degrees, c.scale, c.px, c.py, c.tx),
-                          c.gain, c.gamma, c.offset);
-    const flow::FlowErrorStats s = Register(pair.a, pair.b, pair.truth, ForwardOnly());
+    const flow::FlowErrorStats s = RegisterWarped(c, ForwardOnly());
     EXPECT_GT(s.pixels, 40000);
     EXPECT_GE(s.within_3px, c.original_within_3px);
   }
+}
+
+TEST(HardPairs, CombinedModelReachesTheOriginalOnEveryWarpedPhoto) {
+  // original_within_3px: the original release on the same PNGs (bench/flow_hard_table.sh,
+  // ../shared/reference/siftflow-original, 2026-12-15).
+  const WarpCase cases[] = {
+      {"building.jpg", -15, 0.85, 0, 6e-4, 0, 1.2, 0.8, -10, 0.657},
+      {"home.jpg", 20, 1.0, -5e-4, 0, 0, 0.7, 1.0, 30, 0.759},
+      {"aero1.jpg", 5, 1.3, 0, -5e-4, 10, 1.1, 1.3, 0, 0.949},
+      {"leuvenA.jpg", -8, 1.2, 8e-4, 0, 0, 0.9, 1.5, 5, 0.873},
+      {"fruits.jpg", 30, 0.9, 0, 0, 0, 1.0, 0.7, 0, 0.233},
+  };
+  for (const WarpCase& c : cases) {
+    SCOPED_TRACE(c.image);
+    EXPECT_GE(RegisterWarped(c, Combined()).within_3px, c.original_within_3px);
+  }
+}
+
+TEST(HardPairs, CombinedModelReachesTheOriginalOnTheLakeFrame) {
+  // A Symphony frame turned 10 degrees, scaled 1.15, darker: the default reaches 0.828 within
+  // 3 px, the original release 0.975 (bench/flow_hard_table.sh).
+  const cv::Mat a =
+      flow::ResizeArea(cv::imread(std::string(RIVAGE_SOURCE_DIR) +
+                                  "/resources/data/symphony-sample/140106/0005/0785.jpg"),
+                       320, 240);
+  ASSERT_FALSE(a.empty());
+  const testing::WarpedPair pair =
+      testing::WarpPair(a, testing::ViewChange(160, 120, 10, 1.15, 4e-4, 0), 0.8, 1.2, 10);
+  EXPECT_GE(Register(pair.a, pair.b, pair.truth, Combined()).within_3px, 0.975);
+}
+
+TEST(HardPairs, CombinedModelReachesTheOriginalOnAloe) {
+  const cv::Mat l = flow::ResizeArea(cv::imread(kData + "aloeL.jpg"), 320, 240);
+  const cv::Mat r = flow::ResizeArea(cv::imread(kData + "aloeR.jpg"), 320, 240);
+  const cv::Mat disparity = cv::imread(kData + "aloeGT.png", cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(l.empty() || r.empty() || disparity.empty());
+  const flow::SiftFlowResult flow = flow::ComputeSiftFlow(l, r, cv::Mat(), Combined());
+  // The original: 0.736 within 3 px.
+  EXPECT_GE(flow::EvaluateAgainstDisparity(flow.flow, disparity).within_3px, 0.736);
 }
 
 }  // namespace
