@@ -55,6 +55,11 @@ int RunSimulate(int argc, char** argv) {
   args.AddOption("seed", "N", "world seed: another seed, another lake", "1");
   args.AddOption("fps", "F", "frames per second, 10/F whole (default: tiny 1, demo 1/3)");
   args.AddOption("size", "full|half", "704x480 or 352x240 (default: half)");
+  args.AddOption("extra-changes", "N",
+                 "plant N more changes along the shore, one every 9 m from the tiny stretch's "
+                 "start (object added, shrub gone, object removed, shrub grown, tree fallen), "
+                 "to measure change candidates on",
+                 "0");
   args.AddOption("threads", "N", "render threads (the output does not depend on it)", "2");
   args.AddFlag("force",
                "replace survey folders that hold data simulate did not write (deleting it)");
@@ -84,6 +89,7 @@ int RunSimulate(int argc, char** argv) {
   if (options.preset != "tiny" && options.preset != "demo")
     throw UsageError("option --preset: must be tiny or demo, not '" + options.preset + "'");
   options.render.threads = args.GetInt("threads", 1, 256);
+  options.extra_changes = args.GetInt("extra-changes", 0, sim::World::kMaxExtraChanges);
   options.sensors_only = args.Flag("sensors-only");
   options.force = args.Flag("force");
   options.ApplyPreset();

@@ -98,6 +98,8 @@ void SimulateOptions::Check() const {
   RIVAGE_CHECK(tiny_length >= 20 && tiny_length <= 400,
                "SimulateOptions.tiny_length must be in [20, 400] m");
   RIVAGE_CHECK(truth_point_step >= 4, "SimulateOptions.truth_point_step must be >= 4");
+  RIVAGE_CHECK(extra_changes >= 0 && extra_changes <= World::kMaxExtraChanges,
+               "SimulateOptions.extra_changes must be in [0, 100]");
   for (size_t i = 1; i < dates.size(); ++i)
     RIVAGE_CHECK(dates[i].DaysSinceEpoch() > dates[i - 1].DaysSinceEpoch(),
                  "SimulateOptions.dates must be distinct and in order: " + dates[i].ToIso());
@@ -112,10 +114,10 @@ void SurveyWeather(uint64_t seed, long day, double* start_hour, double* overcast
   *overcast = rng.Chance(0.35) ? rng.Uniform(0.6, 1.0) : rng.Uniform(0.0, 0.25);
 }
 
-std::vector<long> ChangeDays(const std::vector<Date>& dates) {
+std::vector<long> ChangeDays(const std::vector<Date>& dates, int count) {
   std::vector<long> days;
   if (dates.size() < 2) return days;
-  for (int k = 0; k < World::kNumChanges; ++k) {
+  for (int k = 0; k < count; ++k) {
     const size_t i = k % (dates.size() - 1);
     days.push_back((dates[i].DaysSinceEpoch() + dates[i + 1].DaysSinceEpoch()) / 2);
   }
@@ -130,7 +132,8 @@ SimulateResult Simulate(const std::string& out_dir, SimulateOptions options, Fee
   build.SetProgress(0.0, "building the lake");
   WorldOptions world_options;
   world_options.seed = options.seed;
-  world_options.change_days = ChangeDays(options.dates);
+  world_options.extra_changes = options.extra_changes;
+  world_options.change_days = ChangeDays(options.dates, World::kNumChanges + options.extra_changes);
   const World world(world_options);
 
   const CameraModel camera = RoundedCamera(options.camera.Scaled(options.scale));

@@ -7,6 +7,7 @@
 #include "core/geometry/camera_model.h"
 #include "core/sim/renderer.h"
 #include "core/sim/trajectory.h"
+#include "core/sim/world.h"
 #include "core/survey/survey.h"
 #include "core/util/feedback.h"
 
@@ -32,6 +33,9 @@ struct SimulateOptions {
   int jpeg_quality = 90;  // fixed so that the bytes are reproducible
   // Distance along the shore of the tiny preset's stretch, metres.
   double tiny_length = 100.0;
+  // More planted changes along the shore (WorldOptions::extra_changes; 10 cover the tiny
+  // stretch, one every 9 m): a sample for measuring change candidates. 0: the six recorded.
+  int extra_changes = 0;
   RenderOptions render;
   TrajectoryOptions trajectory;
   SensorNoiseOptions noise;
@@ -67,8 +71,8 @@ SimulateResult Simulate(const std::string& out_dir, SimulateOptions options, Fee
 
 // The start hour (local solar time) and the overcast of a survey, drawn from seed and day.
 void SurveyWeather(uint64_t seed, long day, double* start_hour, double* overcast);
-// Days (since 1970-01-01) of the world's changes for these survey dates: between
+// Days (since 1970-01-01) of the world's `count` changes for these survey dates: between
 // consecutive dates, in turn.
-std::vector<long> ChangeDays(const std::vector<Date>& dates);
+std::vector<long> ChangeDays(const std::vector<Date>& dates, int count = World::kNumChanges);
 
 }  // namespace rivage::sim

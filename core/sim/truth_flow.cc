@@ -1,5 +1,6 @@
 #include "core/sim/truth_flow.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -82,7 +83,9 @@ SimulatedSurvey LoadSimulatedSurvey(const std::string& survey_dir) {
   s.appearance.water_level_z = s.truth.water_level_z;
   s.world_options.seed = s.truth.seed;
   for (const TruthChange& c : s.truth.changes) {
-    if (c.id < 1 || c.id > World::kNumChanges) continue;
+    if (c.id < 1 || c.id > World::kNumChanges + World::kMaxExtraChanges) continue;
+    s.world_options.extra_changes =
+        std::max(s.world_options.extra_changes, c.id - World::kNumChanges);
     if (static_cast<int>(s.world_options.change_days.size()) < c.id)
       s.world_options.change_days.resize(c.id, LONG_MAX);
     s.world_options.change_days[c.id - 1] = c.day < 0 ? LONG_MAX : c.day;

@@ -23,8 +23,10 @@ double SmoothStep(double a, double b, double x) {
 }  // namespace
 
 void WorldOptions::Check() const {
-  RIVAGE_CHECK(static_cast<int>(change_days.size()) <= World::kNumChanges,
-               "WorldOptions.change_days: at most 6 changes");
+  RIVAGE_CHECK(extra_changes >= 0 && extra_changes <= World::kMaxExtraChanges,
+               "WorldOptions.extra_changes must be in [0, 100]");
+  RIVAGE_CHECK(static_cast<int>(change_days.size()) <= World::kNumChanges + extra_changes,
+               "WorldOptions.change_days: more days than changes (6 + extra_changes)");
   RIVAGE_CHECK(path_offset >= 3 && path_offset <= 30,
                "WorldOptions.path_offset must be in [3, 30] m");
 }

@@ -79,6 +79,12 @@ struct WorldOptions {
   std::vector<long> change_days;
   // Distance of the boat paths from the shore, metres (the boat's planner keeps ~10 m).
   double path_offset = 10.0;
+  // More changes planted on the main shore for measuring change detection (ids 7, 8, ...,
+  // after the six recorded ones; their days follow change_days too): one every
+  // kExtraChangeSpacing metres from the tiny preset's stretch on, at the water's edge or on
+  // the bank, five kinds in turn (object added, shrub gone, object removed, shrub grown, tree
+  // fallen). 0 (the default) leaves the world exactly as before.
+  int extra_changes = 0;
   void Check() const;
 };
 
@@ -95,7 +101,9 @@ struct Hit {
 // world_changes.cc (the recorded changes); rays go through world_grid.cc and world_intersect.cc.
 class World {
  public:
-  static constexpr int kNumChanges = 6;
+  static constexpr int kNumChanges = 6;  // the recorded changes, without the extra ones
+  static constexpr int kMaxExtraChanges = 100;
+  static constexpr double kExtraChangeSpacing = 9.0;  // metres along the main boat path
 
   explicit World(const WorldOptions& options);
 
@@ -122,6 +130,7 @@ class World {
   const Loop& island_loop() const { return island_loop_; }
   // Arc length on main_loop() where the "tiny" preset's stretch of shore starts.
   double tiny_start() const { return tiny_start_; }
+  // Every change: the six recorded ones, then WorldOptions::extra_changes more.
   const std::vector<WorldChange>& changes() const { return changes_; }
   const std::vector<Primitive>& primitives() const { return primitives_; }
   uint64_t seed() const { return options_.seed; }

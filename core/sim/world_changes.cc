@@ -1,6 +1,8 @@
 // The world's recorded changes (world.h, ground truth for change detection): a table of
 // what each one is, where, and the factory that builds it; four of the six are on the tiny
-// preset's stretch of shore, so short surveys see them.
+// preset's stretch of shore, so short surveys see them. Then WorldOptions::extra_changes more
+// along the shore (for measuring change candidates), from their own random stream so that
+// the six and the rest of the world do not move when none is asked for.
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -182,6 +184,78 @@ PlacedChange BoatAtTheIsland(ChangeSite& site) {
   return {hull.a, 2.8};
 }
 
+// Extra change k (id 7 + k): kind k % 5, at the water's edge or low on the bank where the boat's
+// camera sees it under the canopy. The recorded boat on the bank (+68 m) keeps its place.
+PlacedChange ExtraChange(ChangeSite& site, int k, int id, const char** kind) {
+  double offset = 4.0 + World::kExtraChangeSpacing * k;
+  if (std::abs(offset - 68.0) < 4.0) offset += 4.5;
+  const double s = std::fmod(site.world.tiny_start() + offset, site.world.main_loop().length);
+  const Eigen::Vector2d t = site.world.main_loop().TangentAt(s);
+  const double yaw = std::atan2(t.y(), t.x()) + site.rng.Uniform(-0.4, 0.4);
+  const long day = site.Day(id);
+  const uint64_t seed = HashCombine(site.world.seed(), 200 + id);
+  switch (k % 5) {
+    case 0: {  // a kayak pulled up at the water's edge
+      *kind = "new_object";
+      const Eigen::Vector3d p = site.ShorePoint(s, site.rng.Uniform(0.4, 1.0));
+      Primitive hull;
+      hull.shape = Shape::kBox;
+      hull.material = Material::kHull;
+      hull.b = Eigen::Vector3d(site.rng.Uniform(1.0, 1.5), site.rng.Uniform(0.35, 0.5),
+                               site.rng.Uniform(0.2, 0.3));
+      hull.a = Eigen::Vector3d(p.x(), p.y(), std::max(p.z(), kMeanWater) + hull.b.z());
+      hull.yaw = yaw;
+      hull.tint = site.rng.Uniform();
+      hull.appear_day = day;
+      site.out.push_back(hull);
+      return {hull.a, hull.b.x() + 0.3};
+    }
+    case 1:    // a shrub on the bank is cut
+    case 3: {  // a shrub grows where there was none
+      *kind = k % 5 == 1 ? "vegetation_loss" : "vegetation_growth";
+      const Eigen::Vector3d p = site.ShorePoint(s, site.rng.Uniform(1.0, 2.0));
+      const double h = site.rng.Uniform(2.2, 3.2);
+      AppendTree(&site.out, p, 4, h, seed, k % 5 == 3 ? day : LONG_MIN,
+                 k % 5 == 1 ? day : LONG_MAX);
+      return {p + Eigen::Vector3d(0, 0, 0.4 * h), 0.9 * h};
+    }
+    case 2: {  // a stack of crates on the bank is taken away
+      *kind = "removed_object";
+      const Eigen::Vector3d p = site.ShorePoint(s, site.rng.Uniform(1.0, 2.0));
+      Primitive crate;
+      crate.shape = Shape::kBox;
+      crate.material = Material::kWood;
+      crate.b = Eigen::Vector3d(0.5, 0.45, 0.4);
+      crate.a = p + Eigen::Vector3d(0, 0, 0.35);
+      crate.yaw = yaw;
+      crate.vanish_day = day;
+      site.out.push_back(crate);
+      Primitive top = crate;
+      top.b = Eigen::Vector3d(0.4, 0.35, 0.3);
+      top.a.z() += crate.b.z() + top.b.z();
+      top.yaw = yaw + 0.5;
+      site.out.push_back(top);
+      return {crate.a + Eigen::Vector3d(0, 0, 0.3), 1.0};
+    }
+    default: {  // a birch at the water falls along the bank
+      *kind = "fallen_tree";
+      const Eigen::Vector3d base = site.ShorePoint(s, site.rng.Uniform(1.0, 1.8));
+      const double h = site.rng.Uniform(6.0, 8.0);
+      AppendTree(&site.out, base, 2, h, seed, LONG_MIN, day);
+      const Eigen::Vector3d along(t.x(), t.y(), 0.0);
+      Primitive trunk;
+      trunk.shape = Shape::kCylinder;
+      trunk.material = Material::kBirchBark;
+      trunk.a = base + Eigen::Vector3d(0, 0, 0.15);
+      trunk.b = base + along * (0.8 * h) + Eigen::Vector3d(0, 0, 0.1);
+      trunk.radius = 0.14;
+      trunk.appear_day = day;
+      site.out.push_back(trunk);
+      return {(trunk.a + trunk.b) / 2 + Eigen::Vector3d(0, 0, 0.8), 0.45 * h};
+    }
+  }
+}
+
 struct RecordedChange {
   int id;
   const char* kind;
@@ -208,6 +282,20 @@ void World::PlaceChanges() {
     c.position = placed.position;
     c.radius = placed.radius;
     c.day = site.Day(change.id);
+    changes_.push_back(c);
+  }
+  Rng extra_rng(HashCombine(options_.seed, 6));
+  for (int k = 0; k < options_.extra_changes; ++k) {
+    ChangeSite site{*this, options_.path_offset, options_.change_days, extra_rng, {}};
+    WorldChange c;
+    c.id = kNumChanges + 1 + k;
+    const char* kind = "";
+    const PlacedChange placed = ExtraChange(site, k, c.id, &kind);
+    for (const Primitive& p : site.out) Add(p);
+    c.kind = kind;
+    c.position = placed.position;
+    c.radius = placed.radius;
+    c.day = site.Day(c.id);
     changes_.push_back(c);
   }
 }

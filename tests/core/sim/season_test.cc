@@ -2,6 +2,8 @@
 // (the structure: a feature match rate between two dates of the same place is far above
 // that between different places).
 #include <cmath>
+#include <map>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -66,15 +68,12 @@ TEST(SimSeason, LeavesComeAndGoStructureStays) {
   EXPECT_GT(winter, 0.2);  // ...the banks, trunks, rocks and buildings stay
 }
 
-TEST(SimSeason, RecordedChangesAreEditsOfTheWorld) {
-  const World& world = TestWorld();
-  const auto& changes = world.changes();
-  ASSERT_EQ(changes.size(), static_cast<size_t>(World::kNumChanges));
-  const long before = Day(2014, 6, 16), after = Day(2014, 7, 7);
-  for (const WorldChange& c : changes) {
+// Each change edits the world: some present geometry within its radius differs between a
+// day before all changes and one after.
+void ExpectEditsOfTheWorld(const World& world, long before, long after) {
+  for (const WorldChange& c : world.changes()) {
     EXPECT_GT(c.day, before);
     EXPECT_LE(c.day, after);
-    // Some present geometry within the change's radius differs between the dates.
     const Appearance a = MakeAppearance(7, before, 12, 0), b = MakeAppearance(7, after, 12, 0);
     int differs = 0;
     for (const Primitive& p : world.primitives()) {
@@ -82,8 +81,47 @@ TEST(SimSeason, RecordedChangesAreEditsOfTheWorld) {
       if ((centre - c.position).norm() > c.radius + 6.0) continue;
       differs += world.Present(p, a) != world.Present(p, b);
     }
-    EXPECT_GT(differs, 0) << c.kind;
+    EXPECT_GT(differs, 0) << c.id << " " << c.kind;
   }
+}
+
+TEST(SimSeason, RecordedChangesAreEditsOfTheWorld) {
+  const World& world = TestWorld();
+  ASSERT_EQ(world.changes().size(), static_cast<size_t>(World::kNumChanges));
+  ExpectEditsOfTheWorld(world, Day(2014, 6, 16), Day(2014, 7, 7));
+}
+
+TEST(SimSeason, ExtraChangesArePlantedAlongTheShore) {
+  WorldOptions o;
+  o.seed = 7;
+  o.extra_changes = 10;
+  o.change_days = ChangeDays({{2014, 6, 16}, {2014, 7, 7}}, World::kNumChanges + 10);
+  const World world(o);
+  ASSERT_EQ(world.changes().size(), 16u);
+  ExpectEditsOfTheWorld(world, Day(2014, 6, 16), Day(2014, 7, 7));
+  // The six recorded ones stay where they were; the extra ones are at the water's edge or low
+  // on the bank, more than 4 m apart (one every 9 m along the path), two of each kind.
+  std::map<std::string, int> kinds;
+  for (int k = 0; k < 16; ++k) {
+    const WorldChange& c = world.changes()[k];
+    EXPECT_EQ(c.id, k + 1);
+    if (k < World::kNumChanges) {
+      EXPECT_LT((c.position - TestWorld().changes()[k].position).norm(), 1e-9) << c.id;
+      continue;
+    }
+    ++kinds[c.kind];
+    EXPECT_GT(world.LandDistance(c.position.x(), c.position.y()), -1.0) << c.id;
+    EXPECT_LT(world.LandDistance(c.position.x(), c.position.y()), 5.0) << c.id;
+    if (k > World::kNumChanges) {
+      const Eigen::Vector3d d = c.position - world.changes()[k - 1].position;
+      EXPECT_GT(d.head<2>().norm(), 4.0) << c.id;
+    }
+  }
+  EXPECT_EQ(kinds, (std::map<std::string, int>{{"fallen_tree", 2},
+                                               {"new_object", 2},
+                                               {"removed_object", 2},
+                                               {"vegetation_growth", 2},
+                                               {"vegetation_loss", 2}}));
 }
 
 // ORB matches of a pair on the shore (where the renders have depth: water and sky excluded,
