@@ -11,11 +11,16 @@
 // Recall: in-view changes hit by the comparison's top K candidates; precision: share of the
 // top K that hit a change. Rows for several option sets, as a Markdown table.
 //
-// change_eval --project P.rivage [--comparison C ...] [--top K]: the same measure on the
-// comparisons stored in a project (by `rivage-cli compare`: its pairs, registrations and
-// consistency), with the candidates the `changes` command computes, one row per comparison.
+// change_eval --project P.rivage [--project Q.rivage ...] [--comparison C ...] [--top 5,10,20]
+// [--variant "NAME key=value ..." ...]: the same measure on the comparisons stored in projects
+// (by `rivage-cli compare`: its pairs, registrations and consistency), with the candidates the
+// `changes` command computes (or variants of its options), one row per comparison
+// (bench/change_eval_sim.sh builds such projects with many planted changes in view).
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -141,71 +146,227 @@ Score ScoreRanked(const std::vector<ChangeCandidate>& ranked,
   return score;
 }
 
+// One comparison of a project with what the truth says about it.
+struct EvalComparison {
+  std::string project, name;
+  int64_t id = 0;
+  size_t pairs = 0, differing = 0;
+  std::map<int, std::map<int, cv::Vec3d>> seen_by_pair;  // pair index -> change -> disc
+  std::map<int, int> pairs_seeing;                       // change -> pairs that see it
+};
+
+EvalComparison LoadEvalComparison(project::Project& project, const std::string& label, int64_t id) {
+  const auto c = project.FindComparison(id);
+  if (!c) throw Error(StringPrintf("no comparison %lld", static_cast<long long>(id)));
+  EvalComparison out;
+  out.project = project.path();
+  out.id = id;
+  out.name = StringPrintf("%s%lld %s→%s", label.c_str(), static_cast<long long>(id), c->a.c_str(),
+                          c->b.c_str());
+  const std::string root_a = project.FindSurvey(c->a)->root;
+  const std::string root_b = project.FindSurvey(c->b)->root;
+  ImportReport report;
+  const Survey a = LoadSurvey(root_a, &report);
+  const SurveyTruth ta = LoadSurveyTruth(root_a), tb = LoadSurveyTruth(root_b);
+  std::map<seq_t, std::vector<Eigen::Vector3d>> points_by_seq;
+  for (const TruthPoint& p : LoadTruthPoints(root_a))
+    points_by_seq[p.seq].push_back(p.point_in_world);
+  const std::vector<TruthChange> differing = Differing(ta, tb);
+  out.differing = differing.size();
+  std::map<int, int> projected;
+  const std::vector<project::PairRecord> pairs = project.Pairs(id);
+  out.pairs = pairs.size();
+  for (const project::PairRecord& pair : pairs) {
+    const int pose = ta.FindSeq(pair.a_seq);
+    if (pose < 0) continue;
+    const auto seen = ChangesInView(differing, ta.poses[pose].world_from_camera, a.camera,
+                                    points_by_seq[pair.a_seq], &projected);
+    if (seen.empty()) continue;
+    out.seen_by_pair[pair.index] = seen;
+    for (const auto& [change, disc] : seen) ++out.pairs_seeing[change];
+  }
+  return out;
+}
+
+// A named set of options: "NAME key=value ..." with keys window, colour, structure,
+// descriptor, z, cell, consistent, per_pair, area, shift, shift_step, excess
+// (CandidateOptions), mask 0/1
+// and merge (ComparisonChangesOptions); unnamed keys keep the defaults. "first" is the first
+// version.
+struct Variant {
+  std::string name;
+  exports::ComparisonChangesOptions options;
+};
+
+exports::ComparisonChangesOptions FirstVersion() {
+  exports::ComparisonChangesOptions o;
+  o.candidates.photometric_window_px = 0;
+  o.candidates.colour_weight = 1.0;
+  o.candidates.structure_weight = 1.0;
+  o.candidates.descriptor_weight = 0.0;
+  o.candidates.z_threshold = 3.5;
+  o.candidates.cell_px = 16;
+  o.candidates.min_consistent_fraction = 0.3;
+  o.candidates.area_exponent = 0.0;
+  o.candidates.shift_radius_px = 0;
+  o.candidates.min_excess = 0;
+  o.candidates.max_per_pair = 5;
+  o.use_shore_mask = false;
+  o.merge_distance_m = 3.0;
+  return o;
+}
+
+Variant ParseVariant(const std::string& spec) {
+  std::vector<std::string_view> words;
+  SplitFields(spec, ' ', &words);
+  Variant v;
+  v.name = std::string(words.at(0));
+  if (v.name == "first") v.options = FirstVersion();
+  for (size_t i = 1; i < words.size(); ++i) {
+    const std::string word(words[i]);
+    const size_t eq = word.find('=');
+    if (eq == std::string::npos) throw Error("variant '" + spec + "': expected key=value");
+    const std::string key = word.substr(0, eq);
+    const double value = std::atof(word.c_str() + eq + 1);
+    changes::CandidateOptions& c = v.options.candidates;
+    if (key == "window")
+      c.photometric_window_px = static_cast<int>(value);
+    else if (key == "colour")
+      c.colour_weight = value;
+    else if (key == "structure")
+      c.structure_weight = value;
+    else if (key == "descriptor")
+      c.descriptor_weight = value;
+    else if (key == "z")
+      c.z_threshold = value;
+    else if (key == "cell")
+      c.cell_px = static_cast<int>(value);
+    else if (key == "consistent")
+      c.min_consistent_fraction = value;
+    else if (key == "per_pair")
+      c.max_per_pair = static_cast<int>(value);
+    else if (key == "area")
+      c.area_exponent = value;
+    else if (key == "shift")
+      c.shift_radius_px = static_cast<int>(value);
+    else if (key == "shift_step")
+      c.shift_step_px = static_cast<int>(value);
+    else if (key == "excess")
+      c.min_excess = value;
+    else if (key == "mask")
+      v.options.use_shore_mask = value != 0;
+    else if (key == "merge")
+      v.options.merge_distance_m = value;
+    else
+      throw Error("variant '" + spec + "': unknown key " + key);
+  }
+  v.options.Check();
+  return v;
+}
+
+// change_eval --project P.rivage [--project Q.rivage ...] [--comparison C ...] [--top 5,10,20]
+// [--variant "NAME key=value ..." ...]: per variant, a table of the comparisons (recall of
+// the in-view changes among the top K, precision of the top K, for each K) and the total.
 int ProjectMain(int argc, char** argv) {
-  if (argc < 3) {
-    std::fprintf(stderr, "usage: change_eval --project P.rivage [--comparison C ...] [--top K]\n");
+  std::vector<std::string> paths, specs;
+  std::vector<int64_t> ids;
+  std::vector<int> tops;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i];
+    if (flag == "--project")
+      paths.push_back(argv[i + 1]);
+    else if (flag == "--comparison")
+      ids.push_back(std::atoll(argv[i + 1]));
+    else if (flag == "--variant")
+      specs.push_back(argv[i + 1]);
+    else if (flag == "--top") {
+      std::vector<std::string_view> fields;
+      SplitFields(argv[i + 1], ',', &fields);
+      for (const std::string_view f : fields) tops.push_back(std::atoi(std::string(f).c_str()));
+    } else {
+      std::fprintf(stderr, "change_eval: unknown option %s\n", flag.c_str());
+      return 2;
+    }
+  }
+  if (paths.empty()) {
+    std::fprintf(stderr,
+                 "usage: change_eval --project P.rivage [--project ...] [--comparison C ...] "
+                 "[--top 5,10,20] [--variant \"NAME key=value ...\" ...]\n");
     return 2;
   }
-  std::vector<int64_t> ids;
-  int top = 10;
-  for (int i = 3; i + 1 < argc; i += 2) {
-    if (std::string(argv[i]) == "--comparison") ids.push_back(std::atoll(argv[i + 1]));
-    if (std::string(argv[i]) == "--top") top = std::atoi(argv[i + 1]);
-  }
-  project::Project project = project::Project::Open(argv[2], project::OpenMode::kReadOnly);
-  if (ids.empty()) {
-    for (const project::ComparisonRecord& c : project.Comparisons()) ids.push_back(c.id);
-  }
-  std::printf(
-      "| comparison | pairs | changes differing / in view (pairs seeing them) | candidates | "
-      "recall in top %d | precision of top %d | time |\n| --- | --- | --- | --- | --- | --- | --- "
-      "|\n",
-      top, top);
-  Score total;
-  for (const int64_t id : ids) {
-    const auto c = project.FindComparison(id);
-    if (!c) throw Error(StringPrintf("no comparison %lld", static_cast<long long>(id)));
-    const std::string root_a = project.FindSurvey(c->a)->root;
-    const std::string root_b = project.FindSurvey(c->b)->root;
-    ImportReport report;
-    const Survey a = LoadSurvey(root_a, &report);
-    const SurveyTruth ta = LoadSurveyTruth(root_a), tb = LoadSurveyTruth(root_b);
-    std::map<seq_t, std::vector<Eigen::Vector3d>> points_by_seq;
-    for (const TruthPoint& p : LoadTruthPoints(root_a))
-      points_by_seq[p.seq].push_back(p.point_in_world);
-    const std::vector<TruthChange> differing = Differing(ta, tb);
-    std::map<int, std::map<int, cv::Vec3d>> seen_by_pair;
-    std::map<int, int> projected, pairs_seeing;
-    const std::vector<project::PairRecord> pairs = project.Pairs(id);
-    for (const project::PairRecord& pair : pairs) {
-      const int pose = ta.FindSeq(pair.a_seq);
-      if (pose < 0) continue;
-      const auto seen = ChangesInView(differing, ta.poses[pose].world_from_camera, a.camera,
-                                      points_by_seq[pair.a_seq], &projected);
-      if (seen.empty()) continue;
-      seen_by_pair[pair.index] = seen;
-      for (const auto& [change, disc] : seen) ++pairs_seeing[change];
+  if (tops.empty()) tops = {10};
+  if (specs.empty()) specs = {"first", "default"};
+  std::vector<Variant> variants;
+  for (const std::string& spec : specs) variants.push_back(ParseVariant(spec));
+
+  std::vector<std::unique_ptr<project::Project>> projects;
+  std::vector<std::pair<project::Project*, EvalComparison>> comparisons;
+  for (const std::string& path : paths) {
+    projects.push_back(std::make_unique<project::Project>(
+        project::Project::Open(path, project::OpenMode::kReadOnly)));
+    project::Project& project = *projects.back();
+    std::vector<int64_t> these = ids;
+    if (these.empty()) {
+      for (const project::ComparisonRecord& c : project.Comparisons()) these.push_back(c.id);
     }
-    Timer timer;
-    std::vector<ChangeCandidate> ranked = ComputeComparisonChanges(project, id, {});
-    const size_t count = ranked.size();
-    if (static_cast<int>(ranked.size()) > top) ranked.resize(top);
-    const Score score = ScoreRanked(ranked, seen_by_pair);
-    std::string seen_text;
-    for (const auto& [change, n] : pairs_seeing)
-      seen_text += StringPrintf("%s%d: %d", seen_text.empty() ? "" : ", ", change, n);
-    std::printf("| %lld %s→%s | %zu | %zu / %d (%s) | %zu | %d / %d | %d / %d | %.0f s |\n",
-                static_cast<long long>(id), c->a.c_str(), c->b.c_str(), pairs.size(),
-                differing.size(), score.in_view, seen_text.c_str(), count, score.found,
-                score.in_view, score.hits, score.ranked, timer.ElapsedSeconds());
-    std::fflush(stdout);
-    total.in_view += score.in_view;
-    total.found += score.found;
-    total.hits += score.hits;
-    total.ranked += score.ranked;
+    const std::string label =
+        paths.size() > 1 ? std::filesystem::path(path).parent_path().filename().string() + " #"
+                         : "";
+    for (const int64_t id : these)
+      comparisons.emplace_back(&project, LoadEvalComparison(project, label, id));
   }
-  std::printf("| all | | %d in view | | %d / %d | %d / %d | |\n", total.in_view, total.found,
-              total.in_view, total.hits, total.ranked);
+  std::string header =
+      "| comparison | pairs | changes differing / in view (pairs seeing them) | candidates |";
+  std::string rule = "| --- | --- | --- | --- |";
+  for (const int k : tops) {
+    header += StringPrintf(" recall top %d | precision top %d |", k, k);
+    rule += " --- | --- |";
+  }
+  std::vector<std::string> summary;
+  for (const Variant& variant : variants) {
+    std::printf("\nvariant %s\n\n%s\n%s\n", variant.name.c_str(), header.c_str(), rule.c_str());
+    std::vector<Score> totals(tops.size());
+    int in_view = 0;
+    Timer timer;
+    for (auto& [project, c] : comparisons) {
+      const std::vector<ChangeCandidate> all =
+          ComputeComparisonChanges(*project, c.id, variant.options);
+      std::string seen_text;
+      for (const auto& [change, n] : c.pairs_seeing)
+        seen_text += StringPrintf("%s%d: %d", seen_text.empty() ? "" : ", ", change, n);
+      std::string row =
+          StringPrintf("| %s | %zu | %zu / %zu (%s) | %zu |", c.name.c_str(), c.pairs, c.differing,
+                       c.pairs_seeing.size(), seen_text.c_str(), all.size());
+      for (size_t t = 0; t < tops.size(); ++t) {
+        std::vector<ChangeCandidate> ranked = all;
+        if (static_cast<int>(ranked.size()) > tops[t]) ranked.resize(tops[t]);
+        const Score score = ScoreRanked(ranked, c.seen_by_pair);
+        row += StringPrintf(" %d / %d | %d / %d |", score.found, score.in_view, score.hits,
+                            score.ranked);
+        totals[t].found += score.found;
+        totals[t].hits += score.hits;
+        totals[t].ranked += score.ranked;
+      }
+      in_view += static_cast<int>(c.pairs_seeing.size());
+      std::printf("%s\n", row.c_str());
+      std::fflush(stdout);
+    }
+    std::string all_row = StringPrintf("| all | | %d in view | |", in_view);
+    std::string summary_row = "| " + variant.name + " |";
+    for (const Score& t : totals) {
+      all_row += StringPrintf(" **%d / %d** | **%d / %d** |", t.found, in_view, t.hits, t.ranked);
+      summary_row += StringPrintf(" %d / %d | %d / %d |", t.found, in_view, t.hits, t.ranked);
+    }
+    std::printf("%s\n(%.0f s)\n", all_row.c_str(), timer.ElapsedSeconds());
+    summary.push_back(summary_row);
+  }
+  std::string summary_header = "| variant |", summary_rule = "| --- |";
+  for (const int k : tops) {
+    summary_header += StringPrintf(" recall top %d | precision top %d |", k, k);
+    summary_rule += " --- | --- |";
+  }
+  std::printf("\nall comparisons\n\n%s\n%s\n", summary_header.c_str(), summary_rule.c_str());
+  for (const std::string& row : summary) std::printf("%s\n", row.c_str());
   return 0;
 }
 

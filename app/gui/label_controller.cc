@@ -323,17 +323,25 @@ void LabelController::RefreshOverlays() {
           if (a.survey == survey && a.frame_seq == seq) {
             shape.polygon = Outline(a, side == 'a' ? size_a : size_b);
           } else if (a.place.allFinite()) {
-            // Another survey's or frame's annotation of a place this frame sees: a square
-            // where the place projects.
+            // Another survey's or frame's annotation of a place this frame sees: its polygon
+            // reprojected through its place, or (drawn on a third survey's frame, no pose to
+            // start from) a square where the place projects.
             const ComparisonScene* scene = Scene();
-            const auto pixel = scene ? scene->PixelOf(side, seq, a.place) : std::nullopt;
-            if (!pixel) continue;
+            if (!scene) continue;
             const QSize size = side == 'a' ? size_a : size_b;
             const int width = side == 'a' ? scene->a().camera.width : scene->b().camera.width;
             const double s = width > 0 && size.width() > 0 ? size.width() / double(width) : 1.0;
-            const QPointF c(pixel->x() * s, pixel->y() * s);
-            const double r = 18;
-            shape.polygon = QPolygonF(QRectF(c - QPointF(r, r), c + QPointF(r, r)));
+            if (const auto outline = scene->OutlineIn(a, side, seq)) {
+              if (outline->empty()) continue;
+              for (const Eigen::Vector2d& p : *outline)
+                shape.polygon << QPointF(p.x() * s, p.y() * s);
+            } else {
+              const auto pixel = scene->PixelOf(side, seq, a.place);
+              if (!pixel) continue;
+              const QPointF c(pixel->x() * s, pixel->y() * s);
+              const double r = 18;
+              shape.polygon = QPolygonF(QRectF(c - QPointF(r, r), c + QPointF(r, r)));
+            }
             shape.text += tr(" (#%1, survey %2)").arg(a.id).arg(QString::fromStdString(a.survey));
           } else {
             continue;

@@ -5,8 +5,9 @@ rivage_add_library(rivage_changes
     annotation.cc
     change_candidates.cc
     geo.cc
+    reproject.cc
   PUBLIC_LINK rivage_survey rivage_geometry rivage_util opencv_core
-  PRIVATE_LINK opencv_imgproc)
+  PRIVATE_LINK rivage_flow opencv_imgproc)
 
 # PROJ behind geo_transform.h, opened on first use: linked into rivage_changes, its ~35 shared
 # libraries (curl, GnuTLS, Kerberos, ...) would load at every start of rivage-cli.

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/changes/geo.h"
+#include "core/changes/reproject.h"
 #include "core/compare/pair_files.h"
 #include "core/compare/pair_registration.h"
 #include "core/export/export_writers.h"
@@ -27,10 +28,15 @@
 namespace rivage::exports {
 namespace {
 
-const Frame& FrameOf(const Survey& survey, int64_t seq) {
+const Frame* FindFrame(const Survey& survey, int64_t seq) {
   for (const Frame& f : survey.frames) {
-    if (f.seq == seq) return f;
+    if (f.seq == seq) return &f;
   }
+  return nullptr;
+}
+
+const Frame& FrameOf(const Survey& survey, int64_t seq) {
+  if (const Frame* f = FindFrame(survey, seq)) return *f;
   throw Error(
       StringPrintf("survey %s has no frame %lld", survey.id.c_str(), static_cast<long long>(seq)));
 }
@@ -114,14 +120,41 @@ std::optional<Eigen::Vector2d> ComparisonScene::PixelOf(char image, int64_t seq,
                                                         const Eigen::Vector3d& place,
                                                         double max_depth_m) const {
   const Survey& s = survey(image);
-  const std::optional<slam::SlamMap>& slam = image == 'b' ? state_->slam_b : state_->slam_a;
-  const Rigid3d pose = compare::WorldFromCameraBySlam(s, FrameOf(s, seq), slam ? &*slam : nullptr);
-  const Eigen::Vector3d in_camera = pose.Inverse() * place;
+  const Eigen::Vector3d in_camera = WorldFromCamera(image, seq).Inverse() * place;
   Eigen::Vector2d pixel;
   if (!place.allFinite() || in_camera.norm() > max_depth_m ||
       !s.camera.Project(in_camera, &pixel) || !s.camera.InImage(pixel))
     return std::nullopt;
   return pixel;
+}
+
+Rigid3d ComparisonScene::WorldFromCamera(char image, int64_t seq) const {
+  const Survey& s = survey(image);
+  const std::optional<slam::SlamMap>& slam = image == 'b' ? state_->slam_b : state_->slam_a;
+  return compare::WorldFromCameraBySlam(s, FrameOf(s, seq), slam ? &*slam : nullptr);
+}
+
+std::optional<std::vector<Eigen::Vector2d>> ComparisonScene::OutlineIn(
+    const changes::Annotation& annotation, char image, int64_t seq, double max_depth_m) const {
+  char source = 0;
+  if (annotation.survey == state_->a.id) source = 'a';
+  if (annotation.survey == state_->b.id) source = 'b';  // the same survey twice: b's frames
+  if (annotation.survey == state_->a.id && annotation.survey == state_->b.id)
+    source = FindFrame(state_->a, annotation.frame_seq) ? 'a' : 'b';
+  if (source == 0 || !FindFrame(survey(source), annotation.frame_seq)) return std::nullopt;
+  // The polygon in pixels of its survey's camera (it was drawn on an image of that size).
+  const CameraModel& camera = survey(source).camera;
+  const double sx = annotation.image_width > 0 ? double(camera.width) / annotation.image_width : 1;
+  const double sy =
+      annotation.image_height > 0 ? double(camera.height) / annotation.image_height : 1;
+  std::vector<Eigen::Vector2d> polygon;
+  for (const Eigen::Vector2d& p : annotation.polygon) polygon.emplace_back(p.x() * sx, p.y() * sy);
+  if (survey(source).id == survey(image).id && annotation.frame_seq == seq) return polygon;
+  changes::ReprojectOptions options;
+  options.max_depth_m = max_depth_m;
+  return changes::ReprojectPolygon(polygon, WorldFromCamera(source, annotation.frame_seq), camera,
+                                   annotation.place, WorldFromCamera(image, seq),
+                                   survey(image).camera, options);
 }
 
 Eigen::Vector2d ComparisonScene::LonLat(const Eigen::Vector3d& place) const {

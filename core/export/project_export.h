@@ -10,6 +10,7 @@
 
 #include "core/changes/annotation.h"
 #include "core/changes/change_candidates.h"
+#include "core/geometry/rigid3.h"
 
 namespace rivage {
 class Feedback;
@@ -44,10 +45,19 @@ class ComparisonScene {
   // max_depth_m (the shore beyond is hidden by what is nearer).
   std::optional<Eigen::Vector2d> PixelOf(char image, int64_t seq, const Eigen::Vector3d& place,
                                          double max_depth_m = 60.0) const;
+  // An annotation's outline in frame `seq` of image 'a' or 'b', in pixels of that frame's
+  // camera: its own polygon on its own frame, else its polygon reprojected from its frame
+  // through its place (changes::ReprojectPolygon, the poses as PlaceOf's). Empty when hidden
+  // there (the place behind the camera or further than max_depth_m, nothing in the image);
+  // nullopt when its frame is of neither survey of this comparison (no pose to start from).
+  std::optional<std::vector<Eigen::Vector2d>> OutlineIn(const changes::Annotation& annotation,
+                                                        char image, int64_t seq,
+                                                        double max_depth_m = 60.0) const;
   // (lon, lat) of a local point.
   Eigen::Vector2d LonLat(const Eigen::Vector3d& place) const;
 
  private:
+  Rigid3d WorldFromCamera(char image, int64_t seq) const;
   struct State;
   std::unique_ptr<State> state_;
 };
@@ -58,7 +68,11 @@ class ComparisonScene {
 // an earlier run) and returned, strongest first.
 struct ComparisonChangesOptions {
   changes::ChangeCandidateOptions candidates;
-  double merge_distance_m = 3.0;  // a place seen by consecutive pairs counts once
+  // A place seen by several pairs counts once, in its strongest view: candidates placed
+  // within this distance of a stronger one are dropped (5 m: the changes planted 9 m apart
+  // are told apart, and a place's estimates from consecutive pairs, which scatter by a few
+  // metres along the ray, merge; the first version: 3 m).
+  double merge_distance_m = 5.0;
   // Gate the cells by the pair's shore mask. Off: on three simulated comparisons the mask
   // (SLAM shore points as discs) cut the planted changes at the water line out more often
   // than it removed false candidates (docs/changes.md).

@@ -3,4 +3,5 @@ rivage_add_test(changes_test
     annotation_test.cc
     change_candidates_test.cc
     geo_test.cc
-  LINK rivage_changes opencv_imgproc)
+    changes_sim_test.cc
+  LINK rivage_changes rivage_sim rivage_flow opencv_imgproc)

@@ -62,12 +62,12 @@ TEST(ChangeCandidates, OffTheShoreAndInconsistentCellsAreGated) {
   }
   cv::Mat consistency(reference.size(), CV_8U, cv::Scalar(255));
   consistency(kObject + cv::Size(32, 32) - cv::Point(16, 16)).setTo(0);
-  for (const auto& c : changes::SuggestChanges(reference, warped, consistency, {},
-                                               changes::ChangeCandidateOptions())) {
+  changes::CandidateOptions gate;
+  gate.min_consistent_fraction = 0.3;  // the first version's gate (off by default)
+  for (const auto& c : changes::SuggestChanges(reference, warped, consistency, {}, gate)) {
     EXPECT_TRUE((c.bbox & kObject).empty()) << c.bbox;
   }
-  changes::ChangeCandidateOptions no_gate;
-  no_gate.min_consistent_fraction = 0;
+  changes::CandidateOptions no_gate;
   const auto ungated = changes::SuggestChanges(reference, warped, consistency, {}, no_gate);
   ASSERT_FALSE(ungated.empty());
   EXPECT_GT((ungated[0].bbox & kObject).area(), 0.6 * kObject.area()) << ungated[0].bbox;
