@@ -460,8 +460,9 @@ double DualLayerEnergy(const BpProblem& pb, const int* lu, const int* lv) {
       }
     }
   };
-  // A pass over the level per BP iteration: on the threads for large levels.
-  const int chunks = plane >= 100000 ? std::min(internal::ResolveThreads(pb.num_threads), h) : 1;
+  // A pass over the level per BP iteration: on the threads but for small levels (the pool's
+  // fork and join cost microseconds; 320x240 is 76,800 pixels).
+  const int chunks = plane >= 20000 ? std::min(internal::ResolveThreads(pb.num_threads), h) : 1;
   std::vector<double> acc(4 * static_cast<size_t>(chunks), 0.0);
   internal::ParallelFor(chunks,
                         [&](int k) { rows(h * k / chunks, h * (k + 1) / chunks, &acc[4 * k]); });
