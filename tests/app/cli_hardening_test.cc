@@ -8,6 +8,7 @@
 #include "tests/support/run_process.h"
 #include "tests/support/spawn.h"
 #include "tests/support/temp_dir.h"
+#include "tests/support/time_budget.h"
 
 namespace rivage {
 namespace {
@@ -122,7 +123,7 @@ TEST(CliInterrupt, SigintCancelsSimulateWithinASecondAndRemovesItsOutput) {
   ::kill(pid, SIGINT);
   double waited = 0;
   EXPECT_EQ(testing::WaitExit(pid, std::chrono::seconds(10), &waited), 4);
-  EXPECT_LT(waited, 1.0);
+  EXPECT_LT(waited, testing::TimeBudgetSeconds(1.0));
   EXPECT_EQ(CountFiles(dir.path()), 0u);
   EXPECT_FALSE(fs::exists(dir / "int"));
 }
@@ -220,7 +221,8 @@ TEST(CliInputs, HugeSingleLineCsvFailsFastNamingTheLine) {
   }
   const auto start = std::chrono::steady_clock::now();
   const auto r = RunProcess(Cli() + " info " + (dir / "140106"));
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+            testing::TimeBudgetSeconds(5.0));
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("image_auxilliary.csv:1: line longer than 65536 bytes"),
             std::string::npos)

@@ -11,6 +11,7 @@
 
 #include "core/util/error.h"
 #include "core/util/feedback.h"
+#include "tests/support/time_budget.h"
 
 namespace rivage::engine {
 namespace {
@@ -110,7 +111,7 @@ TEST(Engine, CancelStopsARunningTaskWithinASecondAndItsDependants) {
   const auto t0 = std::chrono::steady_clock::now();
   engine.Cancel(spin);
   EXPECT_THROW(engine.Wait(spin), Cancelled);
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(1));
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, testing::TimeBudget(std::chrono::seconds(1)));
   EXPECT_EQ(engine.Status(spin).state, TaskState::kCancelled);
   EXPECT_EQ(engine.Status(next).state, TaskState::kCancelled);
   EXPECT_EQ(engine.Status(next).error, "not run: 'spin' (#1) was cancelled");
@@ -132,7 +133,7 @@ TEST(Engine, CancelAllStopsRunningAndQueuedTasks) {
   const auto t0 = std::chrono::steady_clock::now();
   engine.CancelAll();
   EXPECT_THROW(engine.WaitAll(), Cancelled);
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(1));
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, testing::TimeBudget(std::chrono::seconds(1)));
   EXPECT_EQ(ran.load(), 0);
   for (const TaskStatus& s : engine.Statuses()) EXPECT_EQ(s.state, TaskState::kCancelled) << s.id;
   summary = engine.Summary();

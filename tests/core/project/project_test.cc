@@ -15,6 +15,7 @@
 #include "core/util/error.h"
 #include "core/util/file.h"
 #include "tests/support/temp_dir.h"
+#include "tests/support/time_budget.h"
 
 namespace rivage::project {
 namespace {
@@ -464,7 +465,7 @@ TEST(Project, ReadersDoNotWaitForAWriter) {
   ASSERT_EQ(read(ready[0], &x, 1), 1);
   const auto t0 = std::chrono::steady_clock::now();
   const ProjectCounts counts = Project::Open(path, OpenMode::kReadOnly).Counts();
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(1));
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, testing::TimeBudget(std::chrono::seconds(1)));
   EXPECT_EQ(counts.pairs, 5);  // the uncommitted pair is not seen
   kill(child, SIGKILL);
   waitpid(child, nullptr, 0);
