@@ -18,7 +18,9 @@
 #include "core/sim/truth_io.h"
 #include "core/slam/slam_result_reader.h"
 #include "core/survey/symphony_importer.h"
+#include "core/util/file.h"
 #include "tests/support/run_process.h"
+#include "tests/support/shared_test_data.h"
 #include "tests/support/temp_dir.h"
 
 namespace rivage {
@@ -31,15 +33,22 @@ using testing::TempDir;
 
 std::string Cli() { return BinaryPath("rivage-cli"); }
 
-// One simulated survey for the whole suite (tiny preset, one date, a frame every 2 s).
+// One simulated survey for the whole suite (tiny preset, one date, a frame every 2 s), made
+// by the command once per build of this binary (SharedTestData) and copied for each test.
 class CliEndToEnd : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir();
-    const auto r = RunProcess(Cli() + " simulate --out " + dir_->path() +
-                              " --preset tiny --dates 2014-06-16 --fps 0.5 --seed 9 2>&1");
-    simulate_code_ = r.exit_code;
-    simulate_output_ = r.output;
+    const std::string shared =
+        testing::SharedTestData("simulated-140616", [](const std::string& d) {
+          const auto r = RunProcess(Cli() + " simulate --out " + d + "/surveys" +
+                                    " --preset tiny --dates 2014-06-16 --fps 0.5 --seed 9 2>&1");
+          WriteTextFile(d + "/simulate.txt", std::to_string(r.exit_code) + "\n" + r.output);
+        });
+    const std::string run = ReadTextFile(shared + "/simulate.txt");
+    simulate_code_ = std::stoi(run);
+    simulate_output_ = run.substr(run.find('\n') + 1);
+    if (simulate_code_ == 0) testing::CopySharedTestData(shared + "/surveys", dir_->path());
   }
   static void TearDownTestSuite() {
     delete dir_;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include "core/sim/simulator.h"
@@ -8,26 +9,34 @@
 #include "core/util/file.h"
 #include "core/util/text.h"
 #include "tests/core/sim/sim_test_util.h"
+#include "tests/support/shared_test_data.h"
 
 namespace rivage::align::testing {
 
 // Two small simulated surveys three weeks apart (40 m of shore, 1 frame/s, quarter size),
-// simulated once per test binary.
+// simulated once per build of the test binary (SharedTestData) and copied for each process.
 struct SimPair {
   std::string a_dir, b_dir;
 };
 
 inline const SimPair& SmallSimulatedPair() {
   static const SimPair pair = [] {
+    const std::string shared =
+        rivage::testing::SharedTestData("small-pair-seed7", [](const std::string& dir) {
+          const sim::SimulateResult r =
+              sim::Simulate(dir + "/surveys", sim::testing::SmallPairOptions(40.0), nullptr);
+          auto name = [](const std::string& p) {
+            return std::filesystem::path(p).filename().string();
+          };
+          WriteTextFile(dir + "/pair.txt",
+                        name(r.survey_dirs.at(0)) + "\n" + name(r.survey_dirs.at(1)) + "\n");
+        });
     const std::string root = sim::testing::MakeTempDir();
-    sim::SimulateOptions o;
-    o.preset = "tiny";
-    o.seed = 7;
-    o.tiny_length = 40.0;
-    o.fps = 1.0;
-    o.scale = 0.25;
-    const sim::SimulateResult r = sim::Simulate(root, o, nullptr);
-    return SimPair{r.survey_dirs.at(0), r.survey_dirs.at(1)};
+    rivage::testing::CopySharedTestData(shared + "/surveys", root);
+    const std::string names = ReadTextFile(shared + "/pair.txt");
+    const size_t newline = names.find('\n');
+    return SimPair{JoinPath(root, names.substr(0, newline)),
+                   JoinPath(root, names.substr(newline + 1, names.size() - newline - 2))};
   }();
   return pair;
 }

@@ -15,6 +15,8 @@
 #include "core/sim/simulator.h"
 #include "core/util/error.h"
 #include "core/util/feedback.h"
+#include "tests/core/sim/sim_test_util.h"
+#include "tests/support/shared_test_data.h"
 #include "tests/support/temp_dir.h"
 
 namespace rivage::compare {
@@ -42,18 +44,17 @@ TEST(CompareKeys, EverySiftFlowModelChoiceChangesTheComparisonKey) {
 
 // Two small simulated surveys three weeks apart (24 m of shore, 1 frame/s, 176 x 120: shorter
 // than align_test_util.h's 40 m, so the three comparisons of a test stay quick), made
-// once per test binary; GPS alignment (no SLAM here: core tests do not run Ceres).
+// once per build of the test binary (SharedTestData); GPS alignment (no SLAM here: core tests do
+// not run Ceres).
 class CompareSurveysTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new testing::TempDir();
-    sim::SimulateOptions o;
-    o.preset = "tiny";
-    o.seed = 7;
-    o.tiny_length = 24.0;
-    o.fps = 1.0;
-    o.scale = 0.25;
-    sim::Simulate(dir_->path() + "/surveys", o, nullptr);
+    const std::string shared =
+        testing::SharedTestData("compare-pair-seed7", [](const std::string& dir) {
+          sim::Simulate(dir + "/surveys", sim::testing::SmallPairOptions(24.0), nullptr);
+        });
+    testing::CopySharedTestData(shared + "/surveys", *dir_ / "surveys");
   }
   static void TearDownTestSuite() {
     delete dir_;

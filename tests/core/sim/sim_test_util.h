@@ -24,6 +24,18 @@ inline const World& TestWorld() {
   return world;
 }
 
+// The tiny preset's two surveys three weeks apart along `length_m` of shore, 1 frame/s, quarter
+// size, seed 7 (the align and compare tests' pairs).
+inline SimulateOptions SmallPairOptions(double length_m) {
+  SimulateOptions o;
+  o.preset = "tiny";
+  o.seed = 7;
+  o.tiny_length = length_m;
+  o.fps = 1.0;
+  o.scale = 0.25;
+  return o;
+}
+
 inline long Day(int y, int m, int d) { return Date{y, m, d}.DaysSinceEpoch(); }
 
 // The camera pose of a boat on the main loop at arc length s, looking at the shore.
