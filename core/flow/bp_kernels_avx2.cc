@@ -11,16 +11,6 @@ namespace avx2 {
 #undef RIVAGE_BP_LANES
 }  // namespace avx2
 
-const Kernels& Avx2Kernels() {
-  static const Kernels kernels{"avx2",
-                               8,
-                               avx2::SweepEntry,
-                               avx2::BeliefEntry,
-                               avx2::CrossEntry,
-                               avx2::DistancesEntry,
-                               avx2::TransposeEntry,
-                               avx2::DescribeRowEntry};
-  return kernels;
-}
+const Kernels& Avx2Kernels() { return avx2::KernelTable("avx2"); }
 
 }  // namespace rivage::flow::bp_kernels

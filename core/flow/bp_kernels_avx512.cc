@@ -12,16 +12,6 @@ namespace avx512 {
 #undef RIVAGE_BP_LANES
 }  // namespace avx512
 
-const Kernels& Avx512Kernels() {
-  static const Kernels kernels{"avx512",
-                               16,
-                               avx512::SweepEntry,
-                               avx512::BeliefEntry,
-                               avx512::CrossEntry,
-                               avx512::DistancesEntry,
-                               avx512::TransposeEntry,
-                               avx512::DescribeRowEntry};
-  return kernels;
-}
+const Kernels& Avx512Kernels() { return avx512::KernelTable("avx512"); }
 
 }  // namespace rivage::flow::bp_kernels

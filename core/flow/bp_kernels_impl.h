@@ -459,4 +459,13 @@ void BeliefEntry(const bp_kernels::BeliefArgs& a, size_t p0, size_t p1) {
 void CrossEntry(const bp_kernels::CrossArgs& a, size_t p0, size_t p1) {
   Dispatch<CrossF>(a.n, a, p0, p1);
 }
+
+// This build's table: bp_kernels_<isa>.cc returns it under the build's name.
+const bp_kernels::Kernels& KernelTable(const char* name) {
+  static const bp_kernels::Kernels kernels{name,           kL,
+                                           SweepEntry,     BeliefEntry,
+                                           CrossEntry,     DistancesEntry,
+                                           TransposeEntry, DescribeRowEntry};
+  return kernels;
+}
 }  // namespace

@@ -12,16 +12,6 @@ namespace portable {
 #undef RIVAGE_BP_LANES
 }  // namespace portable
 
-const Kernels& PortableKernels() {
-  static const Kernels kernels{"portable",
-                               4,
-                               portable::SweepEntry,
-                               portable::BeliefEntry,
-                               portable::CrossEntry,
-                               portable::DistancesEntry,
-                               portable::TransposeEntry,
-                               portable::DescribeRowEntry};
-  return kernels;
-}
+const Kernels& PortableKernels() { return portable::KernelTable("portable"); }
 
 }  // namespace rivage::flow::bp_kernels

@@ -10,16 +10,6 @@ namespace sse2 {
 #undef RIVAGE_BP_LANES
 }  // namespace sse2
 
-const Kernels& Sse2Kernels() {
-  static const Kernels kernels{"sse2",
-                               4,
-                               sse2::SweepEntry,
-                               sse2::BeliefEntry,
-                               sse2::CrossEntry,
-                               sse2::DistancesEntry,
-                               sse2::TransposeEntry,
-                               sse2::DescribeRowEntry};
-  return kernels;
-}
+const Kernels& Sse2Kernels() { return sse2::KernelTable("sse2"); }
 
 }  // namespace rivage::flow::bp_kernels
