@@ -33,10 +33,7 @@ if [[ $steps == *sanitize* || $steps == *fuzz* ]]; then
   cmake --build "$build" -j"$jobs"
 fi
 
-# Leaks inside the system's GL/X/font libraries (not ours) are listed in the suppressions.
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
-export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0
-export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+source scripts/sanitizer-env.sh
 
 if [[ $steps == *sanitize* ]]; then
   echo "ci-extra: the whole test suite under ASan + UBSan"
@@ -47,18 +44,12 @@ if [[ $steps == *fuzz* ]]; then
   seconds=${RIVAGE_FUZZ_SECONDS:-15}
   for fuzzer in "$build"/fuzz/*_fuzzer; do
     t=$(basename "$fuzzer" _fuzzer)
-    work=$(mktemp -d)
-    cp tests/fuzz/corpus/"$t"/* "$work"/
     echo "ci-extra: fuzzing $t for $seconds s"
     # A crash, leak, timeout or sanitizer report makes the fuzzer exit non-zero: CI fails.
-    "$fuzzer" "$work" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-      -max_len=65536 -artifact_prefix="$work-" -print_final_stats=1 >"$work.log" 2>&1 || {
-      tail -n 60 "$work.log"
+    RIVAGE_SAN_BUILD=$build bash scripts/fuzz.sh "$t" -max_total_time="$seconds" || {
       echo "ci-extra: fuzzer $t failed"
       exit 1
     }
-    grep -E '^stat::number_of_executed_units|^Done' "$work.log" || true
-    rm -rf "$work" "$work.log"
   done
 fi
 echo "ci-extra: done"

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <iosfwd>
 #include <string>
 
 #include <opencv2/core/mat.hpp>
@@ -12,5 +13,7 @@ namespace rivage::flow {
 void WriteFlo(const std::string& path, const cv::Mat& flow);
 // Throws rivage::Error naming the file when it is missing, truncated or not a .flo.
 cv::Mat ReadFlo(const std::string& path);
+// The same from a stream (a file's, or bytes in memory); `name` stands for it in messages.
+cv::Mat ReadFlo(std::istream& in, const std::string& name);
 
 }  // namespace rivage::flow

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "core/util/error.h"
 #include "core/util/file.h"
@@ -18,8 +19,7 @@ std::string TruthDir(const std::string& survey_dir) { return JoinPath(survey_dir
 
 // Calls `row(line_number, fields)` for each data line of a CSV with '%' comment lines.
 template <typename RowFn>
-void ForEachCsvRow(const std::string& path, RowFn row) {
-  const std::string text = ReadTextFile(path);
+void ForEachCsvRow(std::string_view text, RowFn row) {
   std::vector<std::string_view> fields;
   ForEachLine(text, [&](std::string_view line, int line_number) {
     if (Trim(line).empty() || line.front() == '%') return;
@@ -58,13 +58,28 @@ bool HasSurveyTruth(const std::string& survey_dir) {
 }
 
 SurveyTruth LoadSurveyTruth(const std::string& survey_dir) {
-  SurveyTruth truth;
   const std::string dir = TruthDir(survey_dir);
   const std::string poses_path = JoinPath(dir, "poses.csv");
   if (!FileExists(poses_path)) throw Error(poses_path + ": no ground truth (file missing)");
+  const std::string poses = ReadTextFile(poses_path);
+  auto optional_file = [&](const char* name) -> std::optional<std::string> {
+    const std::string path = JoinPath(dir, name);
+    if (!FileExists(path)) return std::nullopt;
+    return ReadTextFile(path);
+  };
+  const std::optional<std::string> scene = optional_file("scene.txt");
+  const std::optional<std::string> changes = optional_file("changes.csv");
+  return ParseSurveyTruth(dir, poses, scene, changes);
+}
+
+SurveyTruth ParseSurveyTruth(const std::string& dir, std::string_view poses_csv,
+                             std::optional<std::string_view> scene_txt,
+                             std::optional<std::string_view> changes_csv) {
+  SurveyTruth truth;
+  const std::string poses_path = JoinPath(dir, "poses.csv");
   static const char* kPoseNames[] = {"seq", "t",  "x",      "y",      "z",        "qw",  "qx",
                                      "qy",  "qz", "boat_x", "boat_y", "boat_yaw", "pan", "tilt"};
-  ForEachCsvRow(poses_path, [&](int line, const std::vector<std::string_view>& f) {
+  ForEachCsvRow(poses_csv, [&](int line, const std::vector<std::string_view>& f) {
     NeedColumns(poses_path, line, f, 14);
     double v[14];
     for (size_t i = 0; i < 14; ++i) v[i] = Number(poses_path, line, f, i, kPoseNames[i]);
@@ -89,9 +104,8 @@ SurveyTruth LoadSurveyTruth(const std::string& survey_dir) {
   if (truth.poses.empty()) throw Error(poses_path + ": no data rows");
 
   const std::string scene_path = JoinPath(dir, "scene.txt");
-  if (FileExists(scene_path)) {
-    const std::string text = ReadTextFile(scene_path);
-    ForEachLine(text, [&](std::string_view raw, int line_number) {
+  if (scene_txt) {
+    ForEachLine(*scene_txt, [&](std::string_view raw, int line_number) {
       const std::string_view line = Trim(raw);
       if (line.empty() || line.front() == '#') return;
       const size_t space = line.find(' ');
@@ -131,9 +145,9 @@ SurveyTruth LoadSurveyTruth(const std::string& survey_dir) {
   }
 
   const std::string changes_path = JoinPath(dir, "changes.csv");
-  if (FileExists(changes_path)) {
+  if (changes_csv) {
     static const char* kNames[] = {"id", "kind", "x", "y", "z", "radius", "day", "in_effect"};
-    ForEachCsvRow(changes_path, [&](int line, const std::vector<std::string_view>& f) {
+    ForEachCsvRow(*changes_csv, [&](int line, const std::vector<std::string_view>& f) {
       NeedColumns(changes_path, line, f, 8);
       TruthChange c;
       c.id = static_cast<int>(Number(changes_path, line, f, 0, kNames[0]));
@@ -155,9 +169,13 @@ SurveyTruth LoadSurveyTruth(const std::string& survey_dir) {
 std::vector<TruthPoint> LoadTruthPoints(const std::string& survey_dir) {
   const std::string path = JoinPath(TruthDir(survey_dir), "points.csv");
   if (!FileExists(path)) throw Error(path + ": no true points (file missing)");
+  return ParseTruthPoints(ReadTextFile(path), path);
+}
+
+std::vector<TruthPoint> ParseTruthPoints(std::string_view text, const std::string& path) {
   static const char* kNames[] = {"seq", "u", "v", "x", "y", "z", "depth"};
   std::vector<TruthPoint> points;
-  ForEachCsvRow(path, [&](int line, const std::vector<std::string_view>& f) {
+  ForEachCsvRow(text, [&](int line, const std::vector<std::string_view>& f) {
     NeedColumns(path, line, f, 7);
     double v[7];
     for (size_t i = 0; i < 7; ++i) v[i] = Number(path, line, f, i, kNames[i]);

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -65,6 +67,12 @@ bool HasSurveyTruth(const std::string& survey_dir);
 SurveyTruth LoadSurveyTruth(const std::string& survey_dir);
 // Reads truth/points.csv (large; not read by LoadSurveyTruth).
 std::vector<TruthPoint> LoadTruthPoints(const std::string& survey_dir);
+// The parsers of the two above on text already read; `truth_dir` and `path` name the files in
+// messages, and an absent scene.txt or changes.csv is std::nullopt.
+SurveyTruth ParseSurveyTruth(const std::string& truth_dir, std::string_view poses_csv,
+                             std::optional<std::string_view> scene_txt,
+                             std::optional<std::string_view> changes_csv);
+std::vector<TruthPoint> ParseTruthPoints(std::string_view points_csv, const std::string& path);
 
 // Writers (the simulator's side); create <survey_dir>/truth/ as needed.
 void WriteSurveyTruth(const std::string& survey_dir, const SurveyTruth& truth);

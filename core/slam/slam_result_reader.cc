@@ -12,8 +12,7 @@ namespace {
 
 // Calls `row(fields, line)` for each data line of a CSV whose first line names the columns.
 template <typename RowFn>
-std::map<std::string, int> ReadCsv(const std::string& path, RowFn row) {
-  const std::string text = ReadTextFile(path);
+std::map<std::string, int> ParseCsv(std::string_view text, const std::string& path, RowFn row) {
   std::map<std::string, int> columns;
   std::vector<std::string_view> fields;
   ForEachLine(text, [&](std::string_view line, int line_number) {
@@ -77,10 +76,16 @@ bool HasSlamMap(const std::string& slam_dir) {
 }
 
 SlamMap ReadSlamMap(const std::string& slam_dir) {
+  const std::string poses = ReadTextFile(JoinPath(slam_dir, "poses.csv"));
+  return ParseSlamMap(slam_dir, poses, ReadTextFile(JoinPath(slam_dir, "landmarks.csv")));
+}
+
+SlamMap ParseSlamMap(const std::string& slam_dir, std::string_view poses_csv,
+                     std::string_view landmarks_csv) {
   SlamMap map;
   map.dir = slam_dir;
   const std::string poses = JoinPath(slam_dir, "poses.csv");
-  ReadCsv(poses, [&](const auto& c, const auto& f, int line) {
+  ParseCsv(poses_csv, poses, [&](const auto& c, const auto& f, int line) {
     SlamPoseRow p;
     p.seq = static_cast<seq_t>(Number(c, f, "seq", poses, line));
     p.t = Number(c, f, "t", poses, line);
@@ -95,7 +100,7 @@ SlamMap ReadSlamMap(const std::string& slam_dir) {
     map.poses.push_back(p);
   });
   const std::string landmarks = JoinPath(slam_dir, "landmarks.csv");
-  ReadCsv(landmarks, [&](const auto& c, const auto& f, int line) {
+  ParseCsv(landmarks_csv, landmarks, [&](const auto& c, const auto& f, int line) {
     SlamLandmarkRow l;
     l.id = static_cast<int64_t>(Number(c, f, "id", landmarks, line));
     l.point = {Number(c, f, "x", landmarks, line), Number(c, f, "y", landmarks, line),
@@ -117,7 +122,7 @@ SlamMap ReadSlamMap(const std::string& slam_dir) {
 std::map<seq_t, std::vector<int64_t>> ReadSlamObservations(const std::string& slam_dir) {
   std::map<seq_t, std::vector<int64_t>> seen;
   const std::string tracks = JoinPath(slam_dir, "tracks.csv");
-  ReadCsv(tracks, [&](const auto& c, const auto& f, int line) {
+  ParseCsv(ReadTextFile(tracks), tracks, [&](const auto& c, const auto& f, int line) {
     const auto id = static_cast<int64_t>(Number(c, f, "track_id", tracks, line));
     seen[static_cast<seq_t>(Number(c, f, "seq", tracks, line))].push_back(id);
   });

@@ -2,6 +2,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -46,6 +47,9 @@ std::string SlamDirOf(const std::string& survey_dir);
 bool HasSlamMap(const std::string& slam_dir);
 // Throws rivage::Error naming the file and line of anything malformed.
 SlamMap ReadSlamMap(const std::string& slam_dir);
+// ReadSlamMap's parser on the two files' text already read (`slam_dir` names them in messages).
+SlamMap ParseSlamMap(const std::string& slam_dir, std::string_view poses_csv,
+                     std::string_view landmarks_csv);
 // tracks.csv read back as, per frame seq, the ids of the landmarks it observed (track ids are
 // landmark ids; tracks left out of the map appear too: intersect with the landmarks).
 std::map<seq_t, std::vector<int64_t>> ReadSlamObservations(const std::string& slam_dir);

@@ -11,11 +11,9 @@
 #include "core/util/text_file.h"
 
 namespace rivage {
-namespace {
 
-// Reads camera.txt: one `key = value` per line, '#' comments.
-void ReadCamera(const std::string& path, CameraModel* camera, ImportReport* report) {
-  const std::string text = ReadTextTable(path);
+void ParseGenericCamera(std::string_view text, const std::string& path, CameraModel* camera,
+                        ImportReport* report) {
   double width = camera->width, height = camera->height;
   std::map<std::string, double*> keys = {
       {"width", nullptr},  {"height", nullptr}, {"fx", &camera->fx}, {"fy", &camera->fy},
@@ -54,8 +52,6 @@ void ReadCamera(const std::string& path, CameraModel* camera, ImportReport* repo
   camera->height = static_cast<int>(height);
 }
 
-}  // namespace
-
 Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOptions& options,
                            ImportReport* report) {
   options.Check();
@@ -68,11 +64,16 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
   survey.date = DateFromSurveyId(survey.id);
   const std::string camera_path = JoinPath(survey_dir, kGenericCameraFile);
   if (FileExists(camera_path))
-    ReadCamera(camera_path, &survey.camera, report);
+    ParseGenericCamera(ReadTextTable(camera_path), camera_path, &survey.camera, report);
   else
     report->diagnostics.Warn(camera_path, 0, "no camera.txt: assuming the Axis P5512-E intrinsics");
+  ParseGenericCsv(ReadTextTable(csv), csv, options, &survey, report);
+  return survey;
+}
 
-  const std::string text = ReadTextTable(csv);
+void ParseGenericCsv(std::string_view text, const std::string& csv,
+                     const GenericImportOptions& options, Survey* out, ImportReport* report) {
+  Survey& survey = *out;
   report->source = csv;
   DuplicateSeqs seqs;
   std::map<std::string, int> image_lines;
@@ -211,7 +212,6 @@ Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOpt
   });
   if (!have_header) throw Error(csv + ": empty file (no header line)");
   CountFrames(survey.frames, report);
-  return survey;
 }
 
 }  // namespace rivage

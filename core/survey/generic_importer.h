@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "core/survey/import_report.h"
 #include "core/survey/survey.h"
@@ -26,5 +27,15 @@ struct GenericImportOptions {
 
 Survey ImportGenericSurvey(const std::string& survey_dir, const GenericImportOptions& options,
                            ImportReport* report);
+
+// The two parsers ImportGenericSurvey runs on the files' text (`path` / `csv` name the file in
+// diagnostics). camera.txt: one `key = value` per line, '#' comments; implausible intrinsics
+// are reported and replaced by the Axis defaults. survey.csv: appends the frames to `survey`
+// (whose root, id and camera are set) and counts them in `report`; throws rivage::Error for a
+// missing header or header columns.
+void ParseGenericCamera(std::string_view text, const std::string& path, CameraModel* camera,
+                        ImportReport* report);
+void ParseGenericCsv(std::string_view text, const std::string& csv,
+                     const GenericImportOptions& options, Survey* survey, ImportReport* report);
 
 }  // namespace rivage

@@ -47,11 +47,20 @@ void JpegWarnTruncation(j_common_ptr cinfo, int level) {
   if (level < 0 && cinfo->err->msg_code == JWRN_JPEG_EOF) JpegErrorExit(cinfo);
 }
 
+// Where a decoder reads from: an open file (headers only: the whole file is not needed) or
+// bytes in memory (whole images, read at once by ReadImage).
+struct Source {
+  FILE* file = nullptr;
+  const unsigned char* data = nullptr;
+  size_t size = 0;
+};
+
 // More pixels than any camera gives: a corrupt or hostile header, refused before allocating.
 constexpr double kMaxImagePixels = 1 << 28;
 // With `header_size`, only the header is read and its size returned there. No C++ object
 // with a destructor may live across the setjmp below.
-bool DecodeJpeg(FILE* file, ImageMode mode, cv::Mat* out, cv::Size* header_size, std::string* why) {
+bool DecodeJpeg(const Source& source, ImageMode mode, cv::Mat* out, cv::Size* header_size,
+                std::string* why) {
   jpeg_decompress_struct cinfo;
   JpegError err;
   cinfo.err = jpeg_std_error(&err.mgr);
@@ -63,7 +72,10 @@ bool DecodeJpeg(FILE* file, ImageMode mode, cv::Mat* out, cv::Size* header_size,
     return false;
   }
   jpeg_create_decompress(&cinfo);
-  jpeg_stdio_src(&cinfo, file);
+  if (source.file != nullptr)
+    jpeg_stdio_src(&cinfo, source.file);
+  else
+    jpeg_mem_src(&cinfo, source.data, static_cast<unsigned long>(source.size));
   jpeg_read_header(&cinfo, TRUE);
   if (header_size != nullptr) {
     *header_size =
@@ -121,10 +133,10 @@ bool EncodeJpeg(FILE* file, const cv::Mat& image, int quality, std::string* why)
   return true;
 }
 
-bool DecodePng(const std::string& path, ImageMode mode, cv::Mat* out, std::string* why) {
+bool DecodePng(const Source& source, ImageMode mode, cv::Mat* out, std::string* why) {
   png_image img{};
   img.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&img, path.c_str())) {
+  if (!png_image_begin_read_from_memory(&img, source.data, source.size)) {
     *why = img.message;
     return false;
   }
@@ -183,22 +195,29 @@ std::string Lower(std::string s) {
 cv::Mat ReadImage(const std::string& path, ImageMode mode) {
   File file(std::fopen(path.c_str(), "rb"));
   if (!file) throw Error(path + ": cannot open the image");
-  unsigned char sig[8] = {};
-  const size_t got = std::fread(sig, 1, sizeof(sig), file.get());
-  std::rewind(file.get());
+  std::vector<unsigned char> bytes;
+  unsigned char buffer[1 << 16];
+  for (size_t n; (n = std::fread(buffer, 1, sizeof(buffer), file.get())) > 0;)
+    bytes.insert(bytes.end(), buffer, buffer + n);
+  if (std::ferror(file.get())) throw Error(path + ": cannot read the image (read error)");
+  return DecodeImage(bytes.data(), bytes.size(), path, mode);
+}
+
+cv::Mat DecodeImage(const unsigned char* data, size_t size, const std::string& name,
+                    ImageMode mode) {
+  const Source source{nullptr, data, size};
   cv::Mat image;
   std::string why;
   bool ok = false;
-  if (got >= 3 && sig[0] == 0xFF && sig[1] == 0xD8 && sig[2] == 0xFF) {
-    ok = DecodeJpeg(file.get(), mode, &image, nullptr, &why);
-  } else if (got == 8 && png_sig_cmp(sig, 0, 8) == 0) {
-    file.reset();
-    ok = DecodePng(path, mode, &image, &why);
+  if (size >= 3 && data[0] == 0xFF && data[1] == 0xD8 && data[2] == 0xFF) {
+    ok = DecodeJpeg(source, mode, &image, nullptr, &why);
+  } else if (size >= 8 && png_sig_cmp(data, 0, 8) == 0) {
+    ok = DecodePng(source, mode, &image, &why);
   } else {
     why = "unknown format (JPEG and PNG are supported)";
   }
   if (!ok || image.empty()) {
-    throw Error(path + ": cannot read image (" + (why.empty() ? "corrupt file" : why) + ")");
+    throw Error(name + ": cannot read image (" + (why.empty() ? "corrupt file" : why) + ")");
   }
   return image;
 }
@@ -213,7 +232,7 @@ cv::Size ReadImageSize(const std::string& path) {
   std::string why = "unknown format (JPEG and PNG are supported)";
   bool ok = false;
   if (got >= 3 && sig[0] == 0xFF && sig[1] == 0xD8 && sig[2] == 0xFF) {
-    ok = DecodeJpeg(file.get(), ImageMode::kGray, nullptr, &size, &why);
+    ok = DecodeJpeg(Source{file.get()}, ImageMode::kGray, nullptr, &size, &why);
   } else if (got == 8 && png_sig_cmp(sig, 0, 8) == 0) {
     png_image img{};
     img.version = PNG_IMAGE_VERSION;

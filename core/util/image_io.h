@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include <opencv2/core/mat.hpp>
@@ -20,6 +21,10 @@ enum class ImageMode {
 // linear light, as that API does). EXIF orientation is not applied. Throws rivage::Error
 // with the path when the file is missing, of another format or corrupt.
 cv::Mat ReadImage(const std::string& path, ImageMode mode = ImageMode::kColor);
+// What ReadImage does once it has read the file: decodes the bytes of a JPEG or PNG file;
+// `name` stands for them in messages.
+cv::Mat DecodeImage(const unsigned char* data, size_t size, const std::string& name,
+                    ImageMode mode = ImageMode::kColor);
 
 // The width and height from a JPEG or PNG header, without decoding the pixels. Throws
 // rivage::Error with the path when the header cannot be read.

@@ -1,17 +1,18 @@
-// libFuzzer: the Middlebury .flo reader.
+// libFuzzer: the Middlebury .flo reader, on the bytes in memory (the stream reader that
+// ReadFlo(path) itself uses).
 #include <cstddef>
 #include <cstdint>
+#include <sstream>
+#include <string>
 
 #include "core/flow/flo_io.h"
 #include "core/util/error.h"
-#include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace rivage;
-  const std::string path =
-      fuzz::WriteInput("input.flo", {reinterpret_cast<const char*>(data), size});
+  std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
   try {
-    const cv::Mat flow = rivage::flow::ReadFlo(path);
+    const cv::Mat flow = flow::ReadFlo(in, "input.flo");
     // A flow is only returned whole: its size matches the bytes read.
     if (12 + 8 * flow.total() > size) __builtin_trap();
   } catch (const Error&) {

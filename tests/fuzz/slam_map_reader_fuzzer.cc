@@ -1,5 +1,5 @@
 // libFuzzer: the workstation's SLAM result reader (slam/poses.csv, then landmarks.csv after a
-// "#---" line).
+// "#---" line), on the text in memory as ReadSlamMap gives it to its parser.
 #include <cstddef>
 #include <cstdint>
 
@@ -10,10 +10,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace rivage;
   const auto parts = fuzz::SplitParts(data, size, 2);
-  fuzz::WriteInput("slam/poses.csv", parts[0]);
-  fuzz::WriteInput("slam/landmarks.csv", parts[1]);
   try {
-    const slam::SlamMap map = slam::ReadSlamMap(fuzz::WorkDir() + "/slam");
+    const slam::SlamMap map = slam::ParseSlamMap("slam", parts[0], parts[1]);
     map.MeanReprojectionBefore();
     map.MeanReprojectionAfter();
   } catch (const Error&) {

@@ -1,7 +1,11 @@
 // libFuzzer: the simulated surveys' truth readers (truth/poses.csv, scene.txt, changes.csv,
-// points.csv, one after another separated by "#---" lines).
+// points.csv, one after another separated by "#---" lines), on the text in memory as
+// LoadSurveyTruth and LoadTruthPoints give it to their parsers. An empty part stands for an
+// absent scene.txt or changes.csv.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string_view>
 
 #include "core/sim/truth_io.h"
 #include "core/util/error.h"
@@ -10,17 +14,16 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace rivage;
   const auto parts = fuzz::SplitParts(data, size, 4);
-  fuzz::WriteInput("survey/truth/poses.csv", parts[0]);
-  fuzz::WriteInput("survey/truth/scene.txt", parts[1]);
-  fuzz::WriteInput("survey/truth/changes.csv", parts[2]);
-  fuzz::WriteInput("survey/truth/points.csv", parts[3]);
-  const std::string dir = fuzz::WorkDir() + "/survey";
+  auto optional = [](std::string_view part) -> std::optional<std::string_view> {
+    if (part.empty()) return std::nullopt;
+    return part;
+  };
   try {
-    LoadSurveyTruth(dir);
+    ParseSurveyTruth("truth", parts[0], optional(parts[1]), optional(parts[2]));
   } catch (const Error&) {
   }
   try {
-    LoadTruthPoints(dir);
+    ParseTruthPoints(parts[3], "truth/points.csv");
   } catch (const Error&) {
   }
   return 0;

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -83,6 +84,44 @@ TEST(FloIo, ErrorsNameTheFile) {
   std::ofstream(cut, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() - 9);
   EXPECT_THROW(flow::ReadFlo(cut), Error);
   EXPECT_THROW(flow::WriteFlo(TempPath("x.flo"), cv::Mat(3, 3, CV_32F)), Error);
+}
+
+// The stream reader (what the file reader and the fuzz target use) on bytes in memory: the
+// same flow back; a header claiming more than the bytes hold is refused with the size, also
+// from a stream that cannot seek (read first, then refused).
+TEST(FloIo, ReadsFromMemoryAndRefusesAShortStream) {
+  cv::Mat flow(5, 6, CV_32FC2);
+  cv::randu(flow, -9.0f, 9.0f);
+  const std::string path = TempPath("memory.flo");
+  rivage::flow::WriteFlo(path, flow);
+  std::ifstream file(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(file)), {});
+  std::istringstream in(bytes);
+  const cv::Mat back = rivage::flow::ReadFlo(in, "memory");
+  EXPECT_EQ(cv::norm(back, flow, cv::NORM_INF), 0.0);
+
+  std::string huge = bytes.substr(0, 4);
+  const int32_t side = 16384;  // 2 GiB of vectors claimed, 8 bytes given
+  huge.append(reinterpret_cast<const char*>(&side), 4)
+      .append(reinterpret_cast<const char*>(&side), 4);
+  huge.append(8, '\0');
+  std::istringstream short_in(huge);
+  try {
+    rivage::flow::ReadFlo(short_in, "claims.flo");
+    FAIL() << "no error for a header larger than the data";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "claims.flo: truncated .flo data (expected 16384x16384 vectors)");
+  }
+  struct NoSeek : std::stringbuf {
+    using std::stringbuf::stringbuf;
+    pos_type seekoff(off_type, std::ios_base::seekdir, std::ios_base::openmode) override {
+      return pos_type(off_type(-1));
+    }
+  };
+  NoSeek buffer(bytes.substr(0, bytes.size() - 1));
+  std::istream pipe(&buffer);
+  EXPECT_THROW(rivage::flow::ReadFlo(pipe, "pipe"), Error);
 }
 
 }  // namespace

@@ -135,5 +135,34 @@ TEST(ImageIo, HugeDimensionsAreRefusedBeforeAllocating) {
   std::remove(path.c_str());
 }
 
+// DecodeImage (what ReadImage runs on the file's bytes, and the fuzz target on its input):
+// the same pixels as from the file, and the same refusals named by the caller's name.
+TEST(ImageIo, DecodesFromMemoryAsFromTheFile) {
+  const std::string path =
+      std::string(RIVAGE_SOURCE_DIR) + "/resources/data/symphony-sample/140106/0005/0784.jpg";
+  const std::string jpeg = testing::ReadBytes(path);
+  const auto* bytes = reinterpret_cast<const unsigned char*>(jpeg.data());
+  for (const ImageMode mode : {ImageMode::kColor, ImageMode::kGray})
+    EXPECT_EQ(
+        cv::norm(DecodeImage(bytes, jpeg.size(), "mem", mode), ReadImage(path, mode), cv::NORM_INF),
+        0.0);
+  const std::string png_path = TempPath("mem.png");
+  WriteImage(png_path, Pattern(CV_8UC3));
+  const std::string png = testing::ReadBytes(png_path);
+  EXPECT_EQ(cv::norm(DecodeImage(reinterpret_cast<const unsigned char*>(png.data()), png.size(),
+                                 "mem.png"),
+                     Pattern(CV_8UC3), cv::NORM_INF),
+            0.0);
+  std::remove(png_path.c_str());
+  try {
+    DecodeImage(bytes, 20000, "cut");
+    FAIL() << "a truncated JPEG decoded";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "cut: cannot read image (Premature end of JPEG file)");
+  }
+  EXPECT_THROW(DecodeImage(bytes, 2, "two bytes"), Error);
+  EXPECT_THROW(DecodeImage(nullptr, 0, "empty"), Error);
+}
+
 }  // namespace
 }  // namespace rivage
