@@ -3,7 +3,8 @@
 #   1. clang-format over the tree (the repository's .clang-format), warnings as errors;
 #   2. one clang build of the whole tree with ASan + UBSan, libFuzzer coverage and warnings as
 #      errors (build-san/), and the whole test suite run under it, the GUI tests under Xvfb;
-#   3. from the same build, each libFuzzer target run briefly from its corpus in tests/fuzz.
+#   3. from the same build, each libFuzzer target run briefly from its corpus in tests/fuzz
+#      (scripts/fuzz.sh); with fuzz but not sanitize, only the fuzz targets are built.
 # One build serves 2 and 3 (the libraries carry -fsanitize=fuzzer-no-link; the fuzz targets
 # link libFuzzer, the rest the sanitizer runtime). Measured cost: docs/robustness.md.
 # RIVAGE_CI_STEPS=format,sanitize,fuzz picks steps; RIVAGE_FUZZ_SECONDS sets the smoke length
@@ -30,7 +31,11 @@ if [[ $steps == *sanitize* || $steps == *fuzz* ]]; then
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}" \
     -DRIVAGE_SANITIZE=address,undefined -DRIVAGE_FUZZ=ON -DRIVAGE_WERROR=ON \
     -DRIVAGE_BUILD_BENCH=OFF
-  cmake --build "$build" -j"$jobs"
+  if [[ $steps == *sanitize* ]]; then
+    cmake --build "$build" -j"$jobs"
+  else
+    cmake --build "$build" -j"$jobs" --target fuzzers  # the fuzz smoke alone needs no more
+  fi
 fi
 
 source scripts/sanitizer-env.sh

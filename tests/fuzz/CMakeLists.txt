@@ -14,6 +14,10 @@ set(image_reader_link rivage_image_io)
 set(labels_reader_link rivage_labels)
 set(project_opener_link rivage_project)
 
+# `fuzzers`: every libFuzzer target and nothing else (CI's fuzz smoke builds just these).
+if(RIVAGE_FUZZ)
+  add_custom_target(fuzzers)
+endif()
 foreach(target IN LISTS fuzz_targets)
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
   if(RIVAGE_FUZZ)
@@ -21,6 +25,7 @@ foreach(target IN LISTS fuzz_targets)
     rivage_add_executable(${exe} SOURCES ${target}_fuzzer.cc LINK ${${target}_link})
     target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
     set_target_properties(${exe} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
+    add_dependencies(fuzzers ${exe})
     # -runs=0: libFuzzer runs every corpus file once and stops (no fuzzing in the suite).
     set(replay ${exe} -runs=0 ${corpus})
   else()
