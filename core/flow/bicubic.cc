@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "core/flow/parallel.h"
+#include "core/util/simd.h"
 
 namespace rivage::flow {
 namespace {
@@ -46,6 +47,41 @@ void Pass(const T* in, int width, int height, int channels, bool along_y, const 
       T* dst = out + (static_cast<size_t>(y) * ow + x) * channels;
       for (int c = 0; c < channels; ++c) dst[c] = static_cast<T>(round(acc[c]));
     }
+  }
+}
+
+// One output row of a pass over bytes (the descriptor pyramid's resize, 128 values per pixel):
+// Pass's operations, in its order, on raw pointers. Cloned for AVX2: the lanes run over the
+// channels, no FMA, so the same bytes on every CPU.
+RIVAGE_CLONES_AVX2 void ByteRow(const unsigned char* in, int width, int channels, bool along_y,
+                                int taps, const double* weight, const int* index, int y, int ow,
+                                double* acc, unsigned char* dst) {
+  for (int x = 0; x < ow; ++x) {
+    const int o = along_y ? y : x;
+    for (int c = 0; c < channels; ++c) acc[c] = 0.0;
+    for (int t = 0; t < taps; ++t) {
+      const double w = weight[static_cast<size_t>(o) * taps + t];
+      if (w == 0) continue;
+      const int i = index[static_cast<size_t>(o) * taps + t];
+      const unsigned char* src =
+          in + (along_y ? static_cast<size_t>(i) * width + x : static_cast<size_t>(y) * width + i) *
+                   static_cast<size_t>(channels);
+      for (int c = 0; c < channels; ++c) acc[c] += w * static_cast<double>(src[c]);
+    }
+    unsigned char* d = dst + static_cast<size_t>(x) * channels;
+    for (int c = 0; c < channels; ++c) d[c] = RoundByte(acc[c]);
+  }
+}
+
+void Pass(const unsigned char* in, int width, int height, int channels, bool along_y,
+          const ResizeTaps& taps, int out_length, unsigned char* out, int threads,
+          uint8_t (*)(double)) {
+  const int ow = along_y ? width : out_length, oh = along_y ? out_length : height;
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (int y = 0; y < oh; ++y) {
+    std::vector<double> acc(static_cast<size_t>(channels));
+    ByteRow(in, width, channels, along_y, taps.taps, taps.weight.data(), taps.index.data(), y, ow,
+            acc.data(), out + static_cast<size_t>(y) * ow * channels);
   }
 }
 

@@ -252,6 +252,35 @@ RIVAGE_CLONES_AVX2 void DownsampleRow(const SiftImage& in, const float* k, int y
   }
 }
 
+// One row of DownsampleSiftRelease's Gaussian: the five rows around y into `col`, then the five
+// columns around each x, each sum from 0 in tap order (the same double operations as the
+// release's two filter passes), rounded to bytes. Cloned for AVX2: the lanes run over the
+// 128 descriptor values, no FMA, so the same bytes on every CPU.
+RIVAGE_CLONES_AVX2 void SmoothRowRelease(const SiftImage& in, const double* g, int y, double* col,
+                                         uint8_t* out) {
+  constexpr int kD = SiftImage::kDims;
+  const int w = in.width, h = in.height;
+  const size_t values = static_cast<size_t>(w) * kD;
+  const uint8_t* src[5];
+  for (int t = 0; t < 5; ++t) src[t] = in.at(0, std::clamp(y + t - 2, 0, h - 1));
+  for (size_t i = 0; i < values; ++i) {
+    double v = 0.0;
+    for (int t = 0; t < 5; ++t) v += g[t] * src[t][i];
+    col[i] = v;
+  }
+  for (int x = 0; x < w; ++x) {
+    const double* c[5];
+    for (int t = 0; t < 5; ++t)
+      c[t] = col + static_cast<size_t>(std::clamp(x + t - 2, 0, w - 1)) * kD;
+    uint8_t* o = out + static_cast<size_t>(x) * kD;
+    for (int d = 0; d < kD; ++d) {
+      double acc = 0.0;
+      for (int t = 0; t < 5; ++t) acc += g[t] * c[t][d];
+      o[d] = static_cast<uint8_t>(std::min(255.0, std::floor(acc + 0.5)));
+    }
+  }
+}
+
 }  // namespace
 
 SiftImage DownsampleSift(const SiftImage& in, int num_threads) {
@@ -292,19 +321,7 @@ SiftImage DownsampleSiftRelease(const SiftImage& in, int num_threads) {
     std::vector<double> col(static_cast<size_t>(w) * kD);
 #pragma omp for schedule(static)
     for (int y = 0; y < h; ++y) {
-      std::fill(col.begin(), col.end(), 0.0);
-      for (int t = 0; t < 5; ++t) {
-        const uint8_t* s = in.at(0, std::clamp(y + t - 2, 0, h - 1));
-        for (size_t i = 0; i < col.size(); ++i) col[i] += g[t] * s[i];
-      }
-      uint8_t* o = smooth.data() + static_cast<size_t>(y) * w * kD;
-      for (int x = 0; x < w; ++x) {
-        for (int d = 0; d < kD; ++d) {
-          double acc = 0;
-          for (int t = 0; t < 5; ++t) acc += g[t] * col[std::clamp(x + t - 2, 0, w - 1) * kD + d];
-          o[x * kD + d] = static_cast<uint8_t>(std::min(255.0, std::floor(acc + 0.5)));
-        }
-      }
+      SmoothRowRelease(in, g, y, col.data(), smooth.data() + static_cast<size_t>(y) * w * kD);
     }
   }
   SiftImage out;
