@@ -26,10 +26,11 @@ struct HugePageAllocator {
     const size_t bytes = n * sizeof(T);
     void* p = nullptr;
     if (bytes >= (size_t{1} << 20)) {
-      const size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
-      p = std::aligned_alloc(kHugePage, rounded);
+      // Not rounded up to whole huge pages: the tail's huge page would be faulted in whole
+      // (2.4 MB buffers took 4 MB each); the heap hands the rest of it to other blocks.
+      if (posix_memalign(&p, kHugePage, bytes) != 0) p = nullptr;
 #ifdef MADV_HUGEPAGE
-      if (p != nullptr) madvise(p, rounded, MADV_HUGEPAGE);
+      if (p != nullptr) madvise(p, (bytes + 4095) / 4096 * 4096, MADV_HUGEPAGE);
 #endif
     } else {
       p = std::malloc(bytes > 0 ? bytes : 1);
