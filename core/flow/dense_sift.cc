@@ -72,7 +72,10 @@ SiftImage ReleaseDenseSift(const cv::Mat& image, const DenseSiftOptions& options
       }
       double* b = band.data() + (static_cast<size_t>(y) * w + x) * kBins;
       for (int k = 0; k < kBins; ++k) {
-        b[k] = std::pow(std::max(gx * cosk[k] + gy * sink[k], 0.0), 9) * best;
+        // pow(±0, 9) is ±0: the bands facing away from the gradient (about half) skip pow,
+        // with the same bits.
+        const double t = std::max(gx * cosk[k] + gy * sink[k], 0.0);
+        b[k] = (t > 0 ? std::pow(t, 9) : t) * best;
       }
     }
   }
