@@ -2,6 +2,7 @@
 // size and 3D place filled in; a suggested candidate accepted into an annotation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/align/align_eval.h"
@@ -59,6 +60,30 @@ TEST(AnnotatePair, FillsFrameSizeAndPlace) {
   EXPECT_NEAR(pixel->x(), 150, 1.0);
   EXPECT_NEAR(pixel->y(), 140, 1.0);
   EXPECT_FALSE(scene.PixelOf('b', 5785, stored[0].place, 0.5).has_value());
+  // Its outline: as drawn on its own frame; on the pair's other image (the other survey's
+  // frame of the place) reprojected, around where its place projects there; none for an
+  // annotation of a survey the comparison does not hold.
+  const auto own = scene.OutlineIn(stored[0], 'b', 5785);
+  ASSERT_TRUE(own.has_value());
+  ASSERT_EQ(own->size(), 3u);
+  EXPECT_NEAR((*own)[1].x(), 200, 1e-9);
+  const auto other = scene.OutlineIn(stored[0], 'a', 5784);
+  const auto centre = scene.PixelOf('a', 5784, stored[0].place);
+  ASSERT_TRUE(other.has_value() && centre.has_value());
+  ASSERT_GE(other->size(), 3u);
+  double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
+  for (const Eigen::Vector2d& v : *other) {
+    min_x = std::min(min_x, v.x()), max_x = std::max(max_x, v.x());
+    min_y = std::min(min_y, v.y()), max_y = std::max(max_y, v.y());
+  }
+  EXPECT_GT(max_x - min_x, 20.0);  // a polygon, not a point
+  EXPECT_GT(centre->x(), min_x - 40);
+  EXPECT_LT(centre->x(), max_x + 40);
+  EXPECT_GT(centre->y(), min_y - 40);
+  EXPECT_LT(centre->y(), max_y + 40);
+  Annotation elsewhere = stored[0];
+  elsewhere.survey = "990101";
+  EXPECT_FALSE(scene.OutlineIn(elsewhere, 'a', 5784).has_value());
 
   a.pair = 2;
   EXPECT_NE(testing::ErrorMessageOf([&] { AnnotatePair(p, a); }).find("has no pair 2"),
