@@ -221,8 +221,8 @@ std::vector<changes::ChangeCandidate> SuggestComparisonChanges(
   return store.Candidates(comparison);
 }
 
-int64_t AnnotatePair(project::Project& project, changes::Annotation a,
-                     const ComparisonScene* scene) {
+changes::Annotation PrepareAnnotation(project::Project& project, changes::Annotation a,
+                                      const ComparisonScene* scene) {
   const auto pair = project.FindPair(a.comparison, a.pair);
   if (!pair) {
     throw Error(StringPrintf("%s: comparison %lld has no pair %d", project.path().c_str(),
@@ -244,11 +244,17 @@ int64_t AnnotatePair(project::Project& project, changes::Annotation a,
   changes::ValidateAnnotation(a);
   const cv::Rect2d box = a.BoundingBox();
   a.place = scene->PlaceOf(a.image, a.frame_seq, {box.x + box.width / 2, box.y + box.height / 2});
-  return labels::LabelStore(&project).AddAnnotation(a);
+  return a;
 }
 
-int64_t AcceptCandidate(project::Project& project, int64_t comparison, int64_t candidate,
-                        changes::Annotation details, const ComparisonScene* scene) {
+int64_t AnnotatePair(project::Project& project, changes::Annotation a,
+                     const ComparisonScene* scene) {
+  return labels::LabelStore(&project).AddAnnotation(PrepareAnnotation(project, a, scene));
+}
+
+changes::Annotation PrepareAcceptance(project::Project& project, int64_t comparison,
+                                      int64_t candidate, changes::Annotation details,
+                                      const ComparisonScene* scene) {
   labels::LabelStore store(&project);
   for (const changes::ChangeCandidate& c : store.Candidates(comparison)) {
     if (c.id != candidate) continue;
@@ -259,18 +265,20 @@ int64_t AcceptCandidate(project::Project& project, int64_t comparison, int64_t c
     const cv::Rect& r = c.bbox;
     details.polygon = {
         {r.x, r.y}, {r.x + r.width, r.y}, {r.x + r.width, r.y + r.height}, {r.x, r.y + r.height}};
-    int64_t id = 0;
-    project.Write([&](sql::Database&) {
-      id = AnnotatePair(project, details, scene);
-      store.SetCandidateStatus(c.id, "accepted");
-    });
-    return id;
+    return PrepareAnnotation(project, details, scene);
   }
   throw Error(
       StringPrintf("%s: comparison %lld has no change candidate %lld (see rivage-cli "
                    "changes --json)",
                    project.path().c_str(), static_cast<long long>(comparison),
                    static_cast<long long>(candidate)));
+}
+
+int64_t AcceptCandidate(project::Project& project, int64_t comparison, int64_t candidate,
+                        changes::Annotation details, const ComparisonScene* scene) {
+  const changes::Annotation a = PrepareAcceptance(project, comparison, candidate, details, scene);
+  // AddAnnotation marks its candidate accepted in the same transaction.
+  return labels::LabelStore(&project).AddAnnotation(a);
 }
 
 ExportSummary ExportProject(project::Project& project, const std::string& out_dir,

@@ -96,6 +96,10 @@ std::vector<changes::ChangeCandidate> ComputeComparisonChanges(
 // wrong (unknown pair, point outside the image, ...).
 int64_t AnnotatePair(project::Project& project, changes::Annotation annotation,
                      const ComparisonScene* scene = nullptr);
+// The annotation AnnotatePair would store (frame, image size, place filled, validated), not
+// stored: the GUI stores it through its undo stack.
+changes::Annotation PrepareAnnotation(project::Project& project, changes::Annotation annotation,
+                                      const ComparisonScene* scene = nullptr);
 
 // Accepts suggested candidate `candidate` (its id, as `changes --json` prints it) of
 // `comparison`: an annotation of its box (a rectangle on its image of its pair) with the
@@ -104,6 +108,10 @@ int64_t AnnotatePair(project::Project& project, changes::Annotation annotation,
 // such candidate.
 int64_t AcceptCandidate(project::Project& project, int64_t comparison, int64_t candidate,
                         changes::Annotation details, const ComparisonScene* scene = nullptr);
+// The annotation AcceptCandidate would store (its `candidate` set), not stored.
+changes::Annotation PrepareAcceptance(project::Project& project, int64_t comparison,
+                                      int64_t candidate, changes::Annotation details,
+                                      const ComparisonScene* scene = nullptr);
 
 // `rivage-cli export P.rivage --out DIR`: pairs.csv, labels.csv, labels.json,
 // changes.geojson, changes_coco.json, coarse_truth_A_B.csv per surveys labelled (for

@@ -4,7 +4,7 @@ rivage_add_library(rivage_labels
     label.cc
     label_io.cc
     label_journal.cc
-  PUBLIC_LINK rivage_survey rivage_util)
+  PUBLIC_LINK rivage_changes rivage_survey rivage_util)
 
 # The labels' tables in the project file (schema module "labels").
 rivage_add_library(rivage_label_store

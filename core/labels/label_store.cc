@@ -57,11 +57,105 @@ double OrNan(const sql::Statement& s, int column) {
   return s.IsNull(column) ? NAN : s.Double(column);
 }
 
+// An annotation as the undo stack keeps it (label_actions.change).
+nlohmann::json AnnotationJson(const changes::Annotation& a) {
+  nlohmann::json place = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) {
+    place.push_back(std::isfinite(a.place[i]) ? nlohmann::json(a.place[i]) : nlohmann::json());
+  }
+  return {{"id", a.id},
+          {"comparison", a.comparison},
+          {"pair", a.pair},
+          {"image", std::string(1, a.image)},
+          {"polygon", changes::PolygonToText(a.polygon)},
+          {"image_size", {a.image_width, a.image_height}},
+          {"category", a.category},
+          {"note", a.note},
+          {"severity", a.severity},
+          {"place", place},
+          {"survey", a.survey},
+          {"frame_seq", a.frame_seq},
+          {"candidate", a.candidate},
+          {"author", a.author},
+          {"created_at", a.created_at}};
+}
+
+changes::Annotation AnnotationFromJson(const nlohmann::json& j) {
+  changes::Annotation a;
+  a.id = j.at("id").get<int64_t>();
+  a.comparison = j.at("comparison").get<int64_t>();
+  a.pair = j.at("pair").get<int>();
+  const std::string image = j.at("image").get<std::string>();
+  a.image = image.empty() ? 'a' : image[0];
+  a.polygon = changes::ParsePolygon(j.at("polygon").get<std::string>());
+  a.image_width = j.at("image_size").at(0).get<int>();
+  a.image_height = j.at("image_size").at(1).get<int>();
+  a.category = j.at("category").get<std::string>();
+  a.note = j.at("note").get<std::string>();
+  a.severity = j.at("severity").get<int>();
+  for (int i = 0; i < 3; ++i) {
+    const nlohmann::json& v = j.at("place").at(i);
+    a.place[i] = v.is_null() ? NAN : v.get<double>();
+  }
+  a.survey = j.at("survey").get<std::string>();
+  a.frame_seq = j.at("frame_seq").get<int64_t>();
+  a.candidate = j.at("candidate").get<int64_t>();
+  a.author = j.at("author").get<std::string>();
+  a.created_at = j.at("created_at").get<std::string>();
+  return a;
+}
+
+nlohmann::json OptionalAnnotationJson(const std::optional<changes::Annotation>& a) {
+  return a ? AnnotationJson(*a) : nlohmann::json();
+}
+
+std::optional<changes::Annotation> OptionalAnnotationFromJson(const nlohmann::json& j) {
+  if (j.is_null()) return std::nullopt;
+  return AnnotationFromJson(j);
+}
+
+// What an action changes besides its label: "" when nothing.
+std::string ChangeJson(const LabelAction& a) {
+  if (!a.annotation && !a.candidate && a.author.empty()) return "";
+  nlohmann::json j = nlohmann::json::object();
+  if (a.annotation) {
+    j["annotation"] = {{"before", OptionalAnnotationJson(a.annotation->before)},
+                       {"after", OptionalAnnotationJson(a.annotation->after)}};
+  }
+  if (a.candidate) {
+    j["candidate"] = {{"id", a.candidate->candidate},
+                      {"before", a.candidate->before},
+                      {"after", a.candidate->after}};
+  }
+  if (!a.author.empty()) j["author"] = a.author;
+  return j.dump();
+}
+
+void ChangeFromJson(const std::string& text, const std::string& where, LabelAction* a) {
+  if (text.empty()) return;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    if (j.contains("annotation")) {
+      a->annotation = AnnotationChange{OptionalAnnotationFromJson(j["annotation"].at("before")),
+                                       OptionalAnnotationFromJson(j["annotation"].at("after"))};
+    }
+    if (j.contains("candidate")) {
+      const nlohmann::json& c = j["candidate"];
+      a->candidate = CandidateChange{c.at("id").get<int64_t>(), c.at("before").get<std::string>(),
+                                     c.at("after").get<std::string>()};
+    }
+    if (j.contains("author")) a->author = j["author"].get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(where + ": change is not readable: " + e.what());
+  }
+}
+
 }  // namespace
 
 const project::SchemaModule& LabelsSchema() {
   static const project::SchemaModule kLabels{
-      "labels", {{1, "labels, undo stacks, annotations, categories, change candidates", R"sql(
+      "labels",
+      {{1, "labels, undo stacks, annotations, categories, change candidates", R"sql(
 CREATE TABLE labels(
   id INTEGER PRIMARY KEY,
   kind TEXT NOT NULL CHECK(kind IN ('quality', 'coarse_truth', 'correspondence')),
@@ -124,6 +218,30 @@ CREATE TABLE change_candidates(
   px REAL, py REAL, pz REAL,
   status TEXT NOT NULL CHECK(status IN ('open', 'accepted', 'rejected')));
 CREATE INDEX candidates_by_comparison ON change_candidates(comparison, score);
+)sql"},
+       {2, "one undo stack for every labelling action, annotations deleted by mark, the log",
+        R"sql(
+ALTER TABLE annotations ADD COLUMN deleted INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE label_actions ADD COLUMN change TEXT NOT NULL DEFAULT '';
+CREATE TABLE label_log(
+  id INTEGER PRIMARY KEY,
+  stack TEXT NOT NULL,
+  position INTEGER NOT NULL,
+  op TEXT NOT NULL CHECK(op IN ('do', 'undo', 'redo')),
+  text TEXT NOT NULL,
+  author TEXT NOT NULL,
+  at TEXT NOT NULL);
+-- Version 1 kept one quality stack per comparison: their done actions become the window's
+-- one stack (comparison by comparison, each in its order); what was undone is dropped.
+INSERT INTO label_actions(stack, position, text, before, after)
+  SELECT 'labels', row_number() OVER (ORDER BY CAST(substr(a.stack, 9) AS INTEGER), a.position) - 1,
+         a.text, a.before, a.after
+  FROM label_actions a JOIN label_stacks s ON s.stack = a.stack
+  WHERE a.stack LIKE 'quality:%' AND a.position < s.idx;
+INSERT INTO label_stacks(stack, idx)
+  SELECT 'labels', count(*) FROM label_actions WHERE stack = 'labels' HAVING count(*) > 0;
+DELETE FROM label_actions WHERE stack LIKE 'quality:%';
+DELETE FROM label_stacks WHERE stack LIKE 'quality:%';
 )sql"}}};
   return kLabels;
 }
@@ -213,10 +331,79 @@ int64_t LabelStore::CountLabels() {
   return n;
 }
 
-Label LabelStore::PushAction(const std::string& stack, LabelAction action) {
-  Label stored;
+void LabelStore::Apply(LabelAction* action, bool forward, bool replay, const std::string& author) {
+  if (action->HasLabel()) {
+    Label l = forward ? action->after : action->before;
+    l.id = 0;
+    // A replay is a new entry of the history: now, by whoever replays it.
+    if (replay) l.created_at.clear();
+    if (!author.empty()) l.author = author;
+    Store(l);
+  }
+  if (action->annotation) {
+    std::optional<changes::Annotation>& target =
+        forward ? action->annotation->after : action->annotation->before;
+    const std::optional<changes::Annotation>& other =
+        forward ? action->annotation->before : action->annotation->after;
+    if (target && target->id == 0) {
+      Insert(&*target, true);
+    } else {
+      const int64_t id = target ? target->id : other ? other->id : 0;
+      project_->Write([&](sql::Database& db) {
+        if (target) {
+          changes::ValidateAnnotation(*target);
+          AddCategory(target->category);
+          db.Prepare(
+                "UPDATE annotations SET polygon = ?, category = ?, note = ?, severity = ?, "
+                "deleted = 0 WHERE id = ?")
+              .Bind(1, changes::PolygonToText(target->polygon))
+              .Bind(2, target->category)
+              .Bind(3, target->note)
+              .Bind(4, target->severity)
+              .Bind(5, id)
+              .Run();
+        } else {
+          db.Prepare("UPDATE annotations SET deleted = 1 WHERE id = ?").Bind(1, id).Run();
+        }
+        if (db.Changes() == 0)
+          throw Error(StringPrintf("no annotation %lld", static_cast<long long>(id)));
+      });
+    }
+  }
+  if (action->candidate) {
+    SetCandidateStatus(action->candidate->candidate,
+                       forward ? action->candidate->after : action->candidate->before);
+  }
+}
+
+void LabelStore::Log(const std::string& stack, const LabelAction& action, const char* op,
+                     const std::string& author) {
+  std::string who = author.empty() ? action.author : author;
+  if (who.empty()) who = action.after.author;
+  if (who.empty() && action.annotation) {
+    const auto& a = action.annotation->after ? action.annotation->after : action.annotation->before;
+    if (a) who = a->author;
+  }
   project_->Write([&](sql::Database& db) {
-    stored = Store(action.after);
+    db.Prepare(
+          "INSERT INTO label_log(stack, position, op, text, author, at) VALUES(?, ?, ?, ?, ?, ?)")
+        .Bind(1, stack)
+        .Bind(2, action.position)
+        .Bind(3, op)
+        .Bind(4, action.text)
+        .Bind(5, who)
+        .Bind(6, NowIso8601())
+        .Run();
+  });
+}
+
+LabelAction LabelStore::PushAction(const std::string& stack, LabelAction action) {
+  if (!action.HasLabel() && !action.annotation && !action.candidate) {
+    throw Error("undo stack '" + stack +
+                "': an action must change a label, an annotation or a candidate");
+  }
+  project_->Write([&](sql::Database& db) {
+    Apply(&action, true, false, {});
     action.after.id = 0;
     action.before.id = 0;
     db.Prepare("DELETE FROM label_actions WHERE stack = ? AND position >= ?")
@@ -224,26 +411,31 @@ Label LabelStore::PushAction(const std::string& stack, LabelAction action) {
         .Bind(2, action.position)
         .Run();
     db.Prepare(
-          "INSERT INTO label_actions(stack, position, text, before, after) VALUES(?, ?, ?, ?, ?)")
+          "INSERT INTO label_actions(stack, position, text, before, after, change) "
+          "VALUES(?, ?, ?, ?, ?, ?)")
         .Bind(1, stack)
         .Bind(2, action.position)
         .Bind(3, action.text)
-        .Bind(4, ActionLabelJson(action.before))
-        .Bind(5, ActionLabelJson(action.after))
+        .Bind(4, action.HasLabel() ? ActionLabelJson(action.before) : std::string())
+        .Bind(5, action.HasLabel() ? ActionLabelJson(action.after) : std::string())
+        .Bind(6, ChangeJson(action))
         .Run();
     db.Prepare("INSERT OR REPLACE INTO label_stacks(stack, idx) VALUES(?, ?)")
         .Bind(1, stack)
         .Bind(2, action.position + 1)
         .Run();
+    Log(stack, action, "do", {});
   });
-  return stored;
+  return action;
 }
 
 namespace {
 
-LabelAction ReadAction(sql::Database& db, const std::string& stack, int position) {
+// `change`: whether the file has label_actions.change (version 2).
+LabelAction ReadAction(sql::Database& db, const std::string& stack, int position, bool change) {
   sql::Statement s =
-      db.Prepare("SELECT text, before, after FROM label_actions WHERE stack = ? AND position = ?");
+      db.Prepare(std::string("SELECT text, before, after, ") + (change ? "change" : "''") +
+                 " FROM label_actions WHERE stack = ? AND position = ?");
   s.Bind(1, stack).Bind(2, position);
   if (!s.Step()) {
     throw Error(StringPrintf("undo stack '%s' has no action %d", stack.c_str(), position));
@@ -252,34 +444,53 @@ LabelAction ReadAction(sql::Database& db, const std::string& stack, int position
   LabelAction a;
   a.position = position;
   a.text = s.Text(0);
-  a.before = ActionLabelFromJson(s.Text(1), where);
-  a.after = ActionLabelFromJson(s.Text(2), where);
+  if (!s.Text(2).empty()) {
+    a.before = ActionLabelFromJson(s.Text(1), where);
+    a.after = ActionLabelFromJson(s.Text(2), where);
+  }
+  ChangeFromJson(s.Text(3), where, &a);
   return a;
 }
 
 }  // namespace
 
-Label LabelStore::Replay(const std::string& stack, int position, bool redo) {
-  Label stored;
+LabelAction LabelStore::Replay(const std::string& stack, int position, bool redo,
+                               const std::string& author) {
+  LabelAction a;
   project_->Write([&](sql::Database& db) {
-    const LabelAction a = ReadAction(db, stack, position);
-    Label again = redo ? a.after : a.before;
-    again.created_at.clear();
-    stored = Store(again);
+    a = ReadAction(db, stack, position, true);
+    Apply(&a, redo, true, author);
     db.Prepare("INSERT OR REPLACE INTO label_stacks(stack, idx) VALUES(?, ?)")
         .Bind(1, stack)
         .Bind(2, redo ? position + 1 : position)
         .Run();
+    Log(stack, a, redo ? "redo" : "undo", author);
   });
-  return stored;
+  return a;
 }
 
-Label LabelStore::UndoAction(const std::string& stack, int position) {
-  return Replay(stack, position, false);
+LabelAction LabelStore::UndoAction(const std::string& stack, int position,
+                                   const std::string& author) {
+  return Replay(stack, position, false, author);
 }
 
-Label LabelStore::RedoAction(const std::string& stack, int position) {
-  return Replay(stack, position, true);
+LabelAction LabelStore::RedoAction(const std::string& stack, int position,
+                                   const std::string& author) {
+  return Replay(stack, position, true, author);
+}
+
+std::vector<LabelStore::LogEntry> LabelStore::ActionLog() {
+  std::vector<LogEntry> out;
+  if (project_->SchemaVersion("labels") < 2) return out;
+  project_->Read([&] {
+    sql::Statement s = project_->db().Prepare(
+        "SELECT id, stack, position, op, text, author, at FROM label_log ORDER BY id");
+    while (s.Step()) {
+      out.push_back({s.Int(0), s.Text(1), static_cast<int>(s.Int(2)), s.Text(3), s.Text(4),
+                     s.Text(5), s.Text(6)});
+    }
+  });
+  return out;
 }
 
 PersistedStack LabelStore::LoadStack(const std::string& stack) {
@@ -293,7 +504,8 @@ PersistedStack LabelStore::LoadStack(const std::string& stack) {
     s.Bind(1, stack);
     std::vector<int> positions;
     while (s.Step()) positions.push_back(static_cast<int>(s.Int(0)));
-    for (int p : positions) out.actions.push_back(ReadAction(db, stack, p));
+    const bool change = project_->SchemaVersion("labels") >= 2;
+    for (int p : positions) out.actions.push_back(ReadAction(db, stack, p, change));
     sql::Statement i = db.Prepare("SELECT idx FROM label_stacks WHERE stack = ?");
     i.Bind(1, stack);
     out.index = i.Step() ? static_cast<int>(i.Int(0)) : 0;
@@ -329,6 +541,12 @@ std::vector<std::string> LabelStore::Categories() {
 }
 
 int64_t LabelStore::AddAnnotation(changes::Annotation a, bool add_category) {
+  Insert(&a, add_category);
+  return a.id;
+}
+
+void LabelStore::Insert(changes::Annotation* annotation, bool add_category) {
+  changes::Annotation& a = *annotation;
   changes::ValidateAnnotation(a);
   const auto comparison = project_->FindComparison(a.comparison);
   if (!comparison)
@@ -381,10 +599,20 @@ int64_t LabelStore::AddAnnotation(changes::Annotation a, bool add_category) {
           .Run();
     }
   });
-  return a.id;
 }
 
 std::vector<changes::Annotation> LabelStore::Annotations(int64_t comparison) {
+  return ReadAnnotations(comparison > 0 ? "comparison = ?" : "", comparison);
+}
+
+std::optional<changes::Annotation> LabelStore::FindAnnotation(int64_t id) {
+  const std::vector<changes::Annotation> found = ReadAnnotations("id = ?", id);
+  if (found.empty()) return std::nullopt;
+  return found[0];
+}
+
+std::vector<changes::Annotation> LabelStore::ReadAnnotations(const std::string& where,
+                                                             int64_t value) {
   std::vector<changes::Annotation> out;
   if (!HasTables()) return out;
   // Under the project's lock: the connection may be shared with an engine's threads.
@@ -393,9 +621,10 @@ std::vector<changes::Annotation> LabelStore::Annotations(int64_t comparison) {
         std::string(
             "SELECT id, comparison, pair, image, polygon, image_width, image_height, category, "
             "note, severity, x, y, z, survey, frame_seq, candidate, author, created_at "
-            "FROM annotations") +
-        (comparison > 0 ? " WHERE comparison = ?" : "") + " ORDER BY id");
-    if (comparison > 0) s.Bind(1, comparison);
+            "FROM annotations WHERE ") +
+        (project_->SchemaVersion("labels") >= 2 ? "deleted = 0" : "1") +
+        (where.empty() ? "" : " AND " + where) + " ORDER BY id");
+    if (!where.empty()) s.Bind(1, value);
     while (s.Step()) {
       changes::Annotation a;
       a.id = s.Int(0);
@@ -423,8 +652,13 @@ std::vector<changes::Annotation> LabelStore::Annotations(int64_t comparison) {
 int64_t LabelStore::CountAnnotations() {
   if (!HasTables()) return 0;
   int64_t n = 0;
-  project_->Read(
-      [&] { n = project_->db().QueryInt("SELECT count(*) FROM annotations").value_or(0); });
+  project_->Read([&] {
+    n = project_->db()
+            .QueryInt(project_->SchemaVersion("labels") >= 2
+                          ? "SELECT count(*) FROM annotations WHERE deleted = 0"
+                          : "SELECT count(*) FROM annotations")
+            .value_or(0);
+  });
   return n;
 }
 
@@ -485,6 +719,22 @@ std::vector<changes::ChangeCandidate> LabelStore::Candidates(int64_t comparison)
     }
   });
   return out;
+}
+
+std::optional<changes::ChangeCandidate> LabelStore::FindCandidate(int64_t candidate) {
+  std::optional<changes::ChangeCandidate> found;
+  int64_t comparison = 0;
+  if (!HasTables()) return found;
+  project_->Read([&] {
+    sql::Statement s =
+        project_->db().Prepare("SELECT comparison FROM change_candidates WHERE id = ?");
+    s.Bind(1, candidate);
+    if (s.Step()) comparison = s.Int(0);
+  });
+  if (comparison == 0) return found;
+  for (const changes::ChangeCandidate& c : Candidates(comparison))
+    if (c.id == candidate) found = c;
+  return found;
 }
 
 bool LabelStore::HasCandidates(int64_t comparison) {

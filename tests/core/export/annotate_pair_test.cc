@@ -5,12 +5,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 #include "core/align/align_eval.h"
 #include "core/export/project_export.h"
 #include "core/labels/coarse_truth.h"
 #include "core/labels/label_store.h"
 #include "core/project/project.h"
 #include "core/survey/survey_loader.h"
+#include "core/util/error.h"
+#include "core/util/feedback.h"
+#include "core/util/image_io.h"
 #include "tests/support/label_project.h"
 #include "tests/support/temp_dir.h"
 
@@ -127,6 +132,42 @@ TEST(AcceptCandidate, MakesAnAnnotationOfItsBoxAndMarksItAccepted) {
             }).find("no change candidate"),
             std::string::npos);
   EXPECT_EQ(store.CountAnnotations(), 1);
+}
+
+// The warp of every pair: pair 0's reference image with a red block planted in it.
+void WritePlantedWarp(project::Project& p, int64_t c) {
+  const ComparisonScene scene(p, c);
+  for (const Frame& f : scene.a().frames) {
+    if (f.seq != 5783) continue;
+    cv::Mat image = ReadImage(scene.a().ImagePath(f));
+    cv::rectangle(image, cv::Rect(300, 200, 80, 60), cv::Scalar(0, 0, 255), cv::FILLED);
+    WriteImage(p.CachePath("warped.png"), image);
+  }
+}
+
+// Suggest checks its feedback before each pair and stores only a whole run: cancelled at the
+// second pair, the candidates of the run before are untouched.
+TEST(SuggestComparisonChanges, ACancelMidWayStoresNothing) {
+  testing::TempDir dir;
+  project::Project p = project::Project::Create(dir / "p.rivage");
+  const int64_t c = testing::PopulateSampleProject(&p, dir, 3);
+  WritePlantedWarp(p, c);
+  LabelStore store(&p);
+  const auto first = exports::SuggestComparisonChanges(p, c, {});
+  ASSERT_FALSE(first.empty());
+  EXPECT_EQ(first[0].pair, 0);  // the planted block is the strongest
+  std::vector<std::string> messages;
+  Feedback feedback([&](double, const std::string& message) {
+    messages.push_back(message);
+    if (message == "pair 2 of 3") feedback.Cancel();
+  });
+  // Stands in for a re-run: it would replace the open candidates.
+  EXPECT_THROW(exports::SuggestComparisonChanges(p, c, {}, &feedback), Cancelled);
+  EXPECT_EQ(messages, (std::vector<std::string>{"pair 1 of 3", "pair 2 of 3"}));
+  const auto after = store.Candidates(c);
+  ASSERT_EQ(after.size(), first.size());
+  for (size_t i = 0; i < after.size(); ++i) EXPECT_EQ(after[i].id, first[i].id);
+  EXPECT_EQ(p.CheckIntegrity(), "ok");
 }
 
 TEST(CoarseTruth, StartsClosestByGpsAndCompassAndExportsForAlignEval) {
