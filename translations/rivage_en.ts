@@ -4,7 +4,7 @@
 <context>
     <name>rivage::CoarseTruthPanel</name>
     <message numerus="yes">
-        <location filename="../widgets/labels/coarse_truth_panel.cc" line="+89"/>
+        <location filename="../widgets/labels/coarse_truth_panel.cc" line="+90"/>
         <source>%n coarse-truth label(s) for these surveys</source>
         <translation>
             <numerusform>%n coarse-truth label for these surveys</numerusform>
@@ -15,7 +15,7 @@
 <context>
     <name>rivage::ComparisonController</name>
     <message numerus="yes">
-        <location filename="../app/gui/comparison_controller.cc" line="+128"/>
+        <location filename="../app/gui/comparison_controller.cc" line="+155"/>
         <source>comparison %1 has no pair %2 (it has %n pair(s), from 0)</source>
         <translation>
             <numerusform>comparison %1 has no pair %2 (it has %n pair, from 0)</numerusform>
@@ -45,18 +45,26 @@
 <context>
     <name>rivage::LabelController</name>
     <message numerus="yes">
-        <location filename="../app/gui/label_controller.cc" line="+452"/>
+        <location filename="../app/gui/label_controller.cc" line="+82"/>
         <source>%n suggestion(s)</source>
         <translation>
             <numerusform>%n suggestion</numerusform>
             <numerusform>%n suggestions</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <location line="+625"/>
+        <source>%n correspondence(s) on pair %1</source>
+        <translation>
+            <numerusform>%n correspondence on pair %1</numerusform>
+            <numerusform>%n correspondences on pair %1</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>rivage::MainWindow</name>
     <message numerus="yes">
-        <location filename="../app/gui/main_window_open.cc" line="+228"/>
+        <location filename="../app/gui/main_window_open.cc" line="+221"/>
         <source>%1: %n survey(s)</source>
         <translation>
             <numerusform>%1: %n survey</numerusform>
@@ -118,7 +126,7 @@
 <context>
     <name>rivage::TrajectoryMapView</name>
     <message numerus="yes">
-        <location filename="../widgets/map/trajectory_map_view.cc" line="+164"/>
+        <location filename="../widgets/map/trajectory_map_view.cc" line="+166"/>
         <source>%1 — %n frame(s)</source>
         <translation>
             <numerusform>%1 — %n frame</numerusform>

@@ -33,7 +33,7 @@
 <context>
     <name>rivage::ChangesPanel</name>
     <message>
-        <location filename="../widgets/labels/changes_panel.cc" line="+22"/>
+        <location filename="../widgets/labels/changes_panel.cc" line="+25"/>
         <source>accepted</source>
         <translation>acceptée</translation>
     </message>
@@ -118,12 +118,32 @@
         <translation>Annotations de cette comparaison</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+5"/>
+        <source>Save edits</source>
+        <translation>Enregistrer les modifications</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Give the selected annotation the category, note and severity above</source>
+        <translation>Donner à l’annotation sélectionnée la catégorie, la note et la gravité ci-dessus</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Delete</source>
+        <translation>Supprimer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Delete the selected annotation (Ctrl+Z brings it back)</source>
+        <translation>Supprimer l’annotation sélectionnée (Ctrl+Z la rétablit)</translation>
+    </message>
+    <message>
+        <location line="+50"/>
         <source>#%1 · pair %2 · score %3 · %4</source>
         <translation>n° %1 · paire %2 · score %3 · %4</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>#%1 · pair %2 image %3 · %4 · severity %5</source>
         <translation>n° %1 · paire %2 image %3 · %4 · gravité %5</translation>
     </message>
@@ -146,7 +166,7 @@
         <translation>Gauche/Droite ou la molette sur la cible : faire défiler ses images (Maj : 10) ; Entrée : confirmer la correspondance ; Haut/Bas : une autre image de référence.</translation>
     </message>
     <message numerus="yes">
-        <location line="+41"/>
+        <location line="+42"/>
         <source>%n coarse-truth label(s) for these surveys</source>
         <translation>
             <numerusform>%n étiquette de vérité grossière pour ces relevés</numerusform>
@@ -173,7 +193,7 @@
 <context>
     <name>rivage::ComparisonController</name>
     <message>
-        <location filename="../app/gui/comparison_controller.cc" line="+113"/>
+        <location filename="../app/gui/comparison_controller.cc" line="+134"/>
         <source>unknown survey &apos;%1&apos; (not in the project)</source>
         <translation>relevé « %1 » inconnu (absent du projet)</translation>
     </message>
@@ -188,7 +208,7 @@
         <translation>comparaison %1 inconnue</translation>
     </message>
     <message numerus="yes">
-        <location line="+3"/>
+        <location line="+9"/>
         <source>comparison %1 has no pair %2 (it has %n pair(s), from 0)</source>
         <translation>
             <numerusform>la comparaison %1 n’a pas de paire %2 (elle a %n paire, à partir de 0)</numerusform>
@@ -196,7 +216,7 @@
         </translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+57"/>
         <source>%1 · image %2 (reference)</source>
         <translation>%1 · image %2 (référence)</translation>
     </message>
@@ -206,28 +226,34 @@
         <translation>%1 · image %2 (cible)</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+37"/>
         <source>Comparison %1 · pair %2 of %3 · %4</source>
         <translation>Comparaison %1 · paire %2 sur %3 · %4</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <location line="+10"/>
+        <location line="+21"/>
+        <location line="+13"/>
+        <location line="+13"/>
         <source>Loading…</source>
         <translation>Chargement…</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+129"/>
+        <source>unreadable cost matrix</source>
+        <translation>matrice de coûts illisible</translation>
+    </message>
+    <message>
+        <location line="-161"/>
         <source>frame %1 of the reference is not in the survey</source>
         <translation>l’image %1 de la référence n’est pas dans le relevé</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+25"/>
         <source>, registered</source>
         <translation>, recalée</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+47"/>
         <source>%1 registered onto %2 · image %3</source>
         <translation>%1 recalé sur %2 · image %3</translation>
     </message>
@@ -274,7 +300,7 @@
 <context>
     <name>rivage::CostMatrixView</name>
     <message>
-        <location filename="../widgets/plots/cost_matrix_view.cc" line="+18"/>
+        <location filename="../widgets/plots/cost_matrix_view.cc" line="+19"/>
         <source>Cost (low: same place)</source>
         <translation>Coût (bas : même lieu)</translation>
     </message>
@@ -415,7 +441,7 @@
 <context>
     <name>rivage::FrameView</name>
     <message>
-        <location filename="../widgets/viewers/frame_view.cc" line="+34"/>
+        <location filename="../widgets/viewers/frame_view.cc" line="+39"/>
         <source>No frame selected</source>
         <translation>Aucune image sélectionnée</translation>
     </message>
@@ -425,12 +451,12 @@
         <translation>Image manquante : %1</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>Cannot read %1: %2</source>
-        <translation>Impossible de lire %1 : %2</translation>
+        <location line="+7"/>
+        <source>Loading %1…</source>
+        <translation>Chargement de %1…</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Survey %1, image %2</source>
         <translation>Relevé %1, image %2</translation>
     </message>
@@ -534,7 +560,7 @@
 <context>
     <name>rivage::LabelController</name>
     <message>
-        <location filename="../app/gui/label_controller.cc" line="+69"/>
+        <location filename="../app/gui/label_controller.cc" line="+120"/>
         <source>Show a registered pair of a project&apos;s comparison to label it: g precise, c coarse, b misaligned (typed in any viewer); Ctrl+Z undoes.</source>
         <translation>Affichez une paire recalée d&apos;une comparaison du projet pour l&apos;étiqueter : g précise, c grossière, b mal alignée (tapées dans n&apos;importe quelle visionneuse) ; Ctrl+Z annule.</translation>
     </message>
@@ -564,12 +590,22 @@
         <translation>Étude</translation>
     </message>
     <message>
-        <location line="+81"/>
+        <location line="+88"/>
         <source>Read-only: %1. Labels and annotations are disabled; close the project in the other process and open it again to label.</source>
         <translation>Lecture seule : %1. Étiquettes et annotations désactivées ; fermez le projet dans l&apos;autre processus puis rouvrez-le pour étiqueter.</translation>
     </message>
     <message>
-        <location line="+99"/>
+        <location line="+120"/>
+        <source>Undone: %1</source>
+        <translation>Annulé : %1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Redone: %1</source>
+        <translation>Rétabli : %1</translation>
+    </message>
+    <message>
+        <location line="+26"/>
         <source>Cannot place annotations: %1</source>
         <translation>Impossible de placer les annotations : %1</translation>
     </message>
@@ -595,40 +631,124 @@
     </message>
     <message>
         <location line="+4"/>
-        <location line="+38"/>
+        <location line="+37"/>
+        <location line="+48"/>
         <source>Choose or type a category first</source>
         <translation>Choisissez ou tapez d&apos;abord une catégorie</translation>
     </message>
     <message>
-        <location line="-20"/>
-        <location line="+32"/>
-        <location line="+12"/>
-        <location line="+100"/>
+        <location line="-449"/>
+        <location line="+215"/>
+        <location line="+168"/>
+        <location line="+34"/>
+        <location line="+20"/>
+        <location line="+27"/>
+        <location line="+22"/>
+        <location line="+95"/>
         <source>Not stored: %1</source>
         <translation>Non enregistré : %1</translation>
     </message>
     <message>
-        <location line="-141"/>
+        <location line="-611"/>
+        <source>Suggest changes in comparison %1</source>
+        <translation>Suggérer des changements dans la comparaison %1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Suggest cancelled: nothing was stored</source>
+        <translation>Suggestion annulée : rien n’a été enregistré</translation>
+    </message>
+    <message>
+        <location line="+400"/>
+        <source>Draw %1 on pair %2</source>
+        <translation>Tracé %1 sur la paire %2</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Annotation %1 stored (%2, pair %3, image %4)</source>
         <translation>Annotation %1 enregistrée (%2, paire %3, image %4)</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+19"/>
+        <location line="+24"/>
+        <source>Annotation %1 is not in the project</source>
+        <translation>L’annotation %1 n’est pas dans le projet</translation>
+    </message>
+    <message>
+        <location line="-12"/>
+        <source>Edit annotation %1</source>
+        <translation>Modifier l’annotation %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Annotation %1 saved</source>
+        <translation>Annotation %1 enregistrée</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Delete annotation %1</source>
+        <translation>Supprimer l’annotation %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Annotation %1 deleted (Ctrl+Z brings it back)</source>
+        <translation>Annotation %1 supprimée (Ctrl+Z la rétablit)</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Accept suggestion %1</source>
+        <translation>Accepter la suggestion %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Suggestion %1 accepted as annotation %2</source>
         <translation>Suggestion %1 acceptée comme annotation %2</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+11"/>
+        <source>Suggestion %1 is not in the project</source>
+        <translation>La suggestion %1 n’est pas dans le projet</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Reject suggestion %1</source>
+        <translation>Rejeter la suggestion %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Suggestion %1 rejected</source>
         <translation>Suggestion %1 rejetée</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+6"/>
         <source>Looking for changes in comparison %1…</source>
         <translation>Recherche des changements de la comparaison %1…</translation>
     </message>
+    <message>
+        <location line="+70"/>
+        <source>Coarse truth: frame %1 of %2 is frame %3 of %4</source>
+        <translation>Vérité grossière : l’image %1 de %2 est l’image %3 de %4</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Stored: %1</source>
+        <translation>Enregistré : %1</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Pair %1 marked failed</source>
+        <translation>Paire %1 marquée en échec</translation>
+    </message>
     <message numerus="yes">
-        <location line="+17"/>
+        <location line="+1"/>
+        <source>%n correspondence(s) on pair %1</source>
+        <translation>
+            <numerusform>%n correspondance sur la paire %1</numerusform>
+            <numerusform>%n correspondances sur la paire %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="-625"/>
         <source>%n suggestion(s)</source>
         <translation>
             <numerusform>%n suggestion</numerusform>
@@ -636,15 +756,28 @@
         </translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>No suggestions: %1</source>
         <translation>Pas de suggestions : %1</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+567"/>
         <location line="+1"/>
         <source>no image of frame %1</source>
         <translation>pas d&apos;image pour l&apos;image %1</translation>
+    </message>
+</context>
+<context>
+    <name>rivage::LabelUndo</name>
+    <message>
+        <location filename="../app/gui/label_undo.cc" line="+54"/>
+        <source>The undo history could not be read: %1</source>
+        <translation>L’historique d’annulation n’a pas pu être lu : %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Open a project file for writing first</source>
+        <translation>Ouvrez d’abord un fichier de projet en écriture</translation>
     </message>
 </context>
 <context>
@@ -690,7 +823,7 @@
         <translation>Rétablir</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+35"/>
         <source>Pair %1 of %2: %3 frame %4 / %5 frame %6 - %7</source>
         <translation>Paire %1 sur %2 : %3 image %4 / %5 image %6 - %7</translation>
     </message>
@@ -708,7 +841,7 @@
 <context>
     <name>rivage::LabelingSession</name>
     <message>
-        <location filename="../widgets/labels/labeling_session.cc" line="+113"/>
+        <location filename="../widgets/labels/labeling_session.cc" line="+58"/>
         <source>Pair %1: %2</source>
         <translation>Paire %1 : %2</translation>
     </message>
@@ -776,12 +909,12 @@
         <translation>Étiquettes</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>Open a project or a survey folder (File menu)</source>
         <translation>Ouvrez un projet ou un dossier de relevé (menu Fichier)</translation>
     </message>
     <message>
-        <location line="-24"/>
+        <location line="-26"/>
         <source>Import problems</source>
         <translation>Problèmes d’import</translation>
     </message>
@@ -961,7 +1094,7 @@
         <translation>Lecture de la matrice de coût %1</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+30"/>
         <source>A</source>
         <translation>A</translation>
     </message>
@@ -1325,7 +1458,7 @@
 <context>
     <name>rivage::SurveyPlot</name>
     <message>
-        <location filename="../widgets/plots/survey_plot.cc" line="+20"/>
+        <location filename="../widgets/plots/survey_plot.cc" line="+21"/>
         <source>Boat heading (°)</source>
         <translation>Cap du bateau (°)</translation>
     </message>
@@ -1407,7 +1540,7 @@
 <context>
     <name>rivage::TrajectoryMapView</name>
     <message numerus="yes">
-        <location filename="../widgets/map/trajectory_map_view.cc" line="+164"/>
+        <location filename="../widgets/map/trajectory_map_view.cc" line="+166"/>
         <source>%1 — %n frame(s)</source>
         <translation>
             <numerusform>%1 — %n image</numerusform>
@@ -1415,7 +1548,7 @@
         </translation>
     </message>
     <message>
-        <location line="+152"/>
+        <location line="+154"/>
         <source>Survey %1 · image %2 · t+%3 s</source>
         <translation>Relevé %1 · image %2 · t+%3 s</translation>
     </message>

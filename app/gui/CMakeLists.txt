@@ -12,6 +12,8 @@ rivage_add_library(rivage_gui
     cost_matrix_folder.h
     label_controller.cc
     label_controller.h
+    label_undo.cc
+    label_undo.h
     main_window.cc
     main_window.h
     main_window_compare.cc

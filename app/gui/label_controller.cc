@@ -5,12 +5,12 @@
 #include <QPointer>
 #include <QPushButton>
 #include <QTabWidget>
-#include <QThreadPool>
 #include <QUndoStack>
 #include <QVBoxLayout>
 #include <cmath>
 
 #include "app/gui/comparison_controller.h"
+#include "app/gui/label_undo.h"
 #include "core/export/project_export.h"
 #include "core/labels/label_store.h"
 #include "core/project/project.h"
@@ -24,6 +24,7 @@
 #include "widgets/labels/shape_tool.h"
 #include "widgets/labels/study_plot.h"
 #include "widgets/map/trajectory_map_view.h"
+#include "widgets/tasks/task_manager.h"
 #include "widgets/viewers/flicker_panel.h"
 #include "widgets/viewers/flicker_view.h"
 #include "widgets/viewers/side_by_side_view.h"
@@ -33,11 +34,14 @@ namespace {
 
 using changes::Annotation;
 using changes::ChangeCandidate;
-using exports::AcceptCandidate;
-using exports::AnnotatePair;
 using exports::ComparisonScene;
+using exports::PrepareAcceptance;
+using exports::PrepareAnnotation;
 using exports::SuggestComparisonChanges;
+using labels::AnnotationChange;
+using labels::CandidateChange;
 using labels::Label;
+using labels::LabelAction;
 using labels::LabelKind;
 using labels::LabelStore;
 using labels::PointMatch;
@@ -59,9 +63,45 @@ QPolygonF Outline(const Annotation& a, QSize canvas) {
 
 }  // namespace
 
+// Suggest on the window's task engine: the candidates of every pair of one comparison (the
+// feedback checked before each pair), stored only when all are computed, so a cancelled run
+// leaves the stored ones as they were.
+class SuggestTask : public Task {
+ public:
+  SuggestTask(LabelController* owner, std::shared_ptr<project::Project> writer, qint64 comparison)
+      : owner_(owner), writer_(std::move(writer)), comparison_(comparison) {}
+  QString description() const override {
+    return LabelController::tr("Suggest changes in comparison %1").arg(comparison_);
+  }
+  void run(Feedback& feedback) override {
+    found_ =
+        static_cast<int>(SuggestComparisonChanges(*writer_, comparison_, {}, &feedback).size());
+  }
+  void finished(bool ok, bool cancelled, const QString& error) override {
+    if (!owner_) return;
+    owner_->Report(ok          ? LabelController::tr("%n suggestion(s)", nullptr, found_)
+                   : cancelled ? LabelController::tr("Suggest cancelled: nothing was stored")
+                               : LabelController::tr("No suggestions: %1").arg(error));
+    owner_->SuggestFinished(ok, cancelled, error);
+  }
+
+ private:
+  QPointer<LabelController> owner_;
+  std::shared_ptr<project::Project> writer_;
+  qint64 comparison_;
+  int found_ = 0;
+};
+
 LabelController::LabelController(TimeCursor* cursor, ComparisonController* comparisons, Views views,
                                  QObject* parent)
-    : QObject(parent), cursor_(cursor), comparisons_(comparisons), views_(views) {
+    : QObject(parent),
+      cursor_(cursor),
+      comparisons_(comparisons),
+      views_(views),
+      undo_(new LabelUndo(this)) {
+  connect(undo_, &LabelUndo::applied, this, &LabelController::Applied);
+  connect(undo_, &LabelUndo::failed, this,
+          [this](const QString& message) { Report(tr("Not stored: %1").arg(message)); });
   root_ = new QWidget;
   auto* layout = new QVBoxLayout(root_);
   layout->setContentsMargins(4, 4, 4, 4);
@@ -143,6 +183,8 @@ LabelController::LabelController(TimeCursor* cursor, ComparisonController* compa
   connect(changes_, &ChangesPanel::rejectRequested, this, &LabelController::Reject);
   connect(changes_, &ChangesPanel::suggestRequested, this, &LabelController::Suggest);
   connect(changes_, &ChangesPanel::drawRequested, this, &LabelController::SetTool);
+  connect(changes_, &ChangesPanel::editRequested, this, &LabelController::editAnnotation);
+  connect(changes_, &ChangesPanel::deleteRequested, this, &LabelController::deleteAnnotation);
   setProject(nullptr);
 }
 
@@ -155,8 +197,11 @@ QString LabelController::banner() const {
   return banner_->isHidden() ? QString() : banner_->text();
 }
 
+QString LabelController::Author() const { return qEnvironmentVariable("USER"); }
+
 void LabelController::setProject(std::shared_ptr<project::Project> writer) {
   CloseSession();
+  undo_->setJournal(nullptr, Author());
   comparison_ = 0;
   scene_.reset();
   scene_comparison_ = 0;
@@ -169,6 +214,8 @@ void LabelController::setProject(std::shared_ptr<project::Project> writer) {
       Report(QString::fromUtf8(e.what()));
     }
   }
+  // The undo stack only where it can be replayed.
+  if (store_ && writable()) undo_->setJournal(store_.get(), Author());
   banner_->setVisible(writer_ && writer_->read_only());
   if (writer_ && writer_->read_only()) {
     banner_->setText(
@@ -183,11 +230,7 @@ void LabelController::setProject(std::shared_ptr<project::Project> writer) {
   coarse_comparison_ = 0;
   points_pair_ = {0, -1};
   RefreshStudy();
-  if (store_) {
-    QStringList categories;
-    for (const std::string& c : store_->Categories()) categories << QString::fromStdString(c);
-    changes_->setCategories(categories);
-  }
+  RefreshCategories();
   RefreshChanges();
   if (cursor_->comparison() > 0) OpenComparison(cursor_->comparison());
   RefreshOverlays();
@@ -222,8 +265,14 @@ void LabelController::OpenComparison(qint64 id) {
     for (const project::PairRecord& p : writer_->Pairs(id))
       pairs.push_back({p.index, comparison->a, comparison->b, p.a_seq, p.b_seq});
     if (pairs.empty()) return;
-    session_ =
-        new LabelingSession(store_.get(), id, std::move(pairs), qEnvironmentVariable("USER"), this);
+    session_ = new LabelingSession(store_.get(), id, std::move(pairs), Author(), this);
+    session_->setUndoStack(undo_->stack());
+    session_->setPusher([this](LabelAction action) {
+      QString error;
+      if (undo_->push(std::move(action), &error)) return true;
+      emit session_->failed(error);
+      return false;
+    });
   } catch (const Error& e) {
     Report(QString::fromUtf8(e.what()));
     return;
@@ -248,17 +297,62 @@ void LabelController::OpenComparison(qint64 id) {
 }
 
 bool LabelController::eventFilter(QObject* watched, QEvent* event) {
-  if (event->type() != QEvent::KeyPress || session_ == nullptr)
-    return QObject::eventFilter(watched, event);
+  if (event->type() != QEvent::KeyPress) return QObject::eventFilter(watched, event);
   auto* key = static_cast<QKeyEvent*>(event);
-  const bool label = LabelingSession::QualityOfKey(key).has_value();
-  if (!label && !key->matches(QKeySequence::Undo) && !key->matches(QKeySequence::Redo))
-    return QObject::eventFilter(watched, event);
+  const bool undo = key->matches(QKeySequence::Undo), redo = key->matches(QKeySequence::Redo);
+  const bool label = session_ != nullptr && LabelingSession::QualityOfKey(key).has_value();
+  if ((!label && !undo && !redo) || !writer_) return QObject::eventFilter(watched, event);
   if (!writable()) {
     Report(banner());
     return true;
   }
-  return session_->handleKey(key);
+  // The one stack: the last action of any tool.
+  if (undo) undo_->stack()->undo();
+  if (redo) undo_->stack()->redo();
+  return undo || redo || session_->handleKey(key);
+}
+
+bool LabelController::Push(LabelAction action, LabelAction* stored) {
+  QString error;
+  const auto done = undo_->push(std::move(action), &error);
+  if (!done) {
+    Report(tr("Not stored: %1").arg(error));
+    return false;
+  }
+  if (stored) *stored = *done;
+  return true;
+}
+
+void LabelController::Applied(const LabelAction& action, bool replayed, bool undone) {
+  if (session_) {
+    session_->refresh();
+    // Undo and redo show the pair whose label they changed.
+    if (replayed && action.HasLabel() && action.after.kind == LabelKind::kQuality &&
+        action.after.comparison == comparison_)
+      session_->setCurrent(action.after.pair);
+  }
+  if (action.HasLabel()) RefreshStudy();
+  if (action.annotation || action.candidate) {
+    RefreshCategories();
+    RefreshChanges();
+    RefreshOverlays();
+  }
+  if (replayed) {
+    const QString what = QString::fromStdString(action.text);
+    Report(undone ? tr("Undone: %1").arg(what) : tr("Redone: %1").arg(what));
+  }
+}
+
+void LabelController::RefreshCategories() {
+  if (!store_) return;
+  QStringList categories;
+  try {
+    for (const std::string& c : store_->Categories()) categories << QString::fromStdString(c);
+  } catch (const Error& e) {
+    Report(QString::fromUtf8(e.what()));
+    return;
+  }
+  changes_->setCategories(categories);
 }
 
 void LabelController::Report(const QString& message) { changes_->setStatus(message); }
@@ -392,30 +486,71 @@ qint64 LabelController::annotate(char image, const QPolygonF& polygon, QSize ima
   a.category = changes_->category().toStdString();
   a.note = changes_->note().toStdString();
   a.severity = changes_->severity();
-  a.author = qEnvironmentVariable("USER").toStdString();
-  qint64 id = 0;
+  a.author = Author().toStdString();
+  LabelAction action;
+  action.text = tr("Draw %1 on pair %2").arg(changes_->category()).arg(a.pair).toStdString();
   try {
-    id = AnnotatePair(*writer_, a, Scene());
+    action.annotation = AnnotationChange{std::nullopt, PrepareAnnotation(*writer_, a, Scene())};
   } catch (const Error& e) {
     Report(tr("Not stored: %1").arg(QString::fromUtf8(e.what())));
     return 0;
   }
+  LabelAction stored;
+  if (!Push(std::move(action), &stored)) return 0;
+  const qint64 id = stored.annotation->after->id;
   Report(tr("Annotation %1 stored (%2, pair %3, image %4)")
              .arg(id)
              .arg(changes_->category())
              .arg(a.pair)
              .arg(QLatin1Char(image)));
   changes_->setNote(QString());
-  QStringList categories;
-  for (const std::string& c : store_->Categories()) categories << QString::fromStdString(c);
-  changes_->setCategories(categories);
-  RefreshChanges();
-  RefreshOverlays();
   return id;
 }
 
+std::optional<Annotation> LabelController::Existing(qint64 id) {
+  try {
+    if (auto a = store_->FindAnnotation(id)) return a;
+    Report(tr("Annotation %1 is not in the project").arg(id));
+  } catch (const Error& e) {
+    Report(tr("Not stored: %1").arg(QString::fromUtf8(e.what())));
+  }
+  return std::nullopt;
+}
+
+bool LabelController::editAnnotation(qint64 id) {
+  if (!writable() || !store_) return false;
+  if (changes_->category().isEmpty()) {
+    Report(tr("Choose or type a category first"));
+    return false;
+  }
+  const std::optional<Annotation> before = Existing(id);
+  if (!before) return false;
+  Annotation after = *before;
+  after.category = changes_->category().toStdString();
+  after.note = changes_->note().toStdString();
+  after.severity = changes_->severity();
+  LabelAction action;
+  action.annotation = AnnotationChange{before, after};
+  action.text = tr("Edit annotation %1").arg(id).toStdString();
+  if (!Push(std::move(action))) return false;
+  Report(tr("Annotation %1 saved").arg(id));
+  return true;
+}
+
+bool LabelController::deleteAnnotation(qint64 id) {
+  if (!writable() || !store_) return false;
+  const std::optional<Annotation> before = Existing(id);
+  if (!before) return false;
+  LabelAction action;
+  action.annotation = AnnotationChange{before, std::nullopt};
+  action.text = tr("Delete annotation %1").arg(id).toStdString();
+  if (!Push(std::move(action))) return false;
+  Report(tr("Annotation %1 deleted (Ctrl+Z brings it back)").arg(id));
+  return true;
+}
+
 void LabelController::Accept(qint64 candidate) {
-  if (!writable() || comparison_ <= 0) return;
+  if (!writable() || !store_ || comparison_ <= 0) return;
   if (changes_->category().isEmpty()) {
     Report(tr("Choose or type a category first"));
     return;
@@ -424,56 +559,57 @@ void LabelController::Accept(qint64 candidate) {
   details.category = changes_->category().toStdString();
   details.note = changes_->note().toStdString();
   details.severity = changes_->severity();
-  details.author = qEnvironmentVariable("USER").toStdString();
+  details.author = Author().toStdString();
+  LabelAction action;
   try {
-    const int64_t id = AcceptCandidate(*writer_, comparison_, candidate, details, Scene());
-    Report(tr("Suggestion %1 accepted as annotation %2").arg(candidate).arg(id));
+    const auto c = store_->FindCandidate(candidate);
+    action.annotation = AnnotationChange{
+        std::nullopt, PrepareAcceptance(*writer_, comparison_, candidate, details, Scene())};
+    action.candidate = CandidateChange{candidate, c ? c->status : "open", "accepted"};
   } catch (const Error& e) {
     Report(tr("Not stored: %1").arg(QString::fromUtf8(e.what())));
+    return;
   }
-  RefreshChanges();
-  RefreshOverlays();
+  action.text = tr("Accept suggestion %1").arg(candidate).toStdString();
+  LabelAction stored;
+  if (!Push(std::move(action), &stored)) return;
+  Report(tr("Suggestion %1 accepted as annotation %2")
+             .arg(candidate)
+             .arg(stored.annotation->after->id));
 }
 
 void LabelController::Reject(qint64 candidate) {
   if (!writable() || !store_) return;
+  LabelAction action;
   try {
-    store_->SetCandidateStatus(candidate, "rejected");
-    Report(tr("Suggestion %1 rejected").arg(candidate));
+    const auto c = store_->FindCandidate(candidate);
+    if (!c) {
+      Report(tr("Suggestion %1 is not in the project").arg(candidate));
+      return;
+    }
+    action.candidate = CandidateChange{candidate, c->status, "rejected"};
   } catch (const Error& e) {
     Report(tr("Not stored: %1").arg(QString::fromUtf8(e.what())));
+    return;
   }
-  RefreshChanges();
-  RefreshOverlays();
+  action.text = tr("Reject suggestion %1").arg(candidate).toStdString();
+  if (Push(std::move(action))) Report(tr("Suggestion %1 rejected").arg(candidate));
 }
 
 void LabelController::Suggest() {
-  if (!writable() || comparison_ <= 0 || suggesting_) return;
-  suggesting_ = true;
+  if (!writable() || comparison_ <= 0 || suggest_task_ != 0 || views_.tasks == nullptr) return;
   changes_->suggestButton()->setEnabled(false);
   Report(tr("Looking for changes in comparison %1…").arg(comparison_));
-  // On a thread of its own: it reads every pair's images. The project serialises the calls.
-  std::shared_ptr<project::Project> writer = writer_;
-  const qint64 id = comparison_;
-  QPointer<LabelController> self(this);
-  QThreadPool::globalInstance()->start([self, writer, id] {
-    QString error;
-    int found = 0;
-    try {
-      found = static_cast<int>(SuggestComparisonChanges(*writer, id, {}).size());
-    } catch (const std::exception& e) {
-      error = QString::fromUtf8(e.what());
-    }
-    QMetaObject::invokeMethod(self, [self, error, found] {
-      if (!self) return;
-      self->suggesting_ = false;
-      self->changes_->suggestButton()->setEnabled(self->writable());
-      self->Report(error.isEmpty() ? tr("%n suggestion(s)", nullptr, found)
-                                   : tr("No suggestions: %1").arg(error));
-      self->RefreshChanges();
-      self->RefreshOverlays();
-    });
-  });
+  // On the engine's workers, with the status bar's progress and Cancel. The project
+  // serialises its calls with this thread's.
+  suggest_task_ = views_.tasks->addTask(std::make_unique<SuggestTask>(this, writer_, comparison_));
+}
+
+void LabelController::SuggestFinished(bool, bool, const QString&) {
+  suggest_task_ = 0;
+  changes_->suggestButton()->setEnabled(writable());
+  RefreshChanges();
+  RefreshOverlays();
 }
 
 bool LabelController::showTab(const QString& name) {
@@ -533,17 +669,25 @@ void LabelController::StoreCoarseTruth(int reference_frame, int target_frame, in
   l.start_b_seq = start_frame >= 0 ? scene->b().frames.at(start_frame).seq : -1;
   l.value = "confirmed";
   l.seconds = seconds;
-  StoreLabel(std::move(l));
+  const QString text = tr("Coarse truth: frame %1 of %2 is frame %3 of %4")
+                           .arg(l.a_seq)
+                           .arg(QString::fromStdString(l.a_survey))
+                           .arg(l.b_seq)
+                           .arg(QString::fromStdString(l.b_survey));
+  StoreLabel(std::move(l), text);
 }
 
-void LabelController::StoreLabel(Label label) {
-  label.author = qEnvironmentVariable("USER").toStdString();
+void LabelController::StoreLabel(Label label, const QString& text) {
+  label.author = Author().toStdString();
+  LabelAction action;
   try {
-    store_->AddLabel(std::move(label));
+    // Undo stores the target's previous label again (or clears it).
+    action = labels::LabelActionFor(store_->Labels(), std::move(label), text.toStdString());
   } catch (const Error& e) {
     Report(tr("Not stored: %1").arg(QString::fromUtf8(e.what())));
+    return;
   }
-  RefreshStudy();
+  if (Push(std::move(action))) Report(tr("Stored: %1").arg(text));
 }
 
 void LabelController::StoreCorrespondence(const std::vector<PointMatch>& points, bool failed,
@@ -560,7 +704,11 @@ void LabelController::StoreCorrespondence(const std::vector<PointMatch>& points,
   l.b_width = b_size.width();
   l.b_height = b_size.height();
   l.seconds = seconds;
-  StoreLabel(std::move(l));
+  const QString text =
+      failed ? tr("Pair %1 marked failed").arg(l.pair)
+             : tr("%n correspondence(s) on pair %1", nullptr, static_cast<int>(points.size()))
+                   .arg(l.pair);
+  StoreLabel(std::move(l), text);
 }
 
 void LabelController::RefreshStudy() {

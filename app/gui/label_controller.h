@@ -5,10 +5,12 @@
 #include <QSize>
 #include <QString>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
 #include "core/labels/label.h"
+#include "core/labels/label_journal.h"
 
 class QLabel;
 class QTabWidget;
@@ -34,6 +36,8 @@ class ComparisonController;
 class FlickerPanel;
 class LabelingPanel;
 class LabelingSession;
+class LabelUndo;
+class TaskManager;
 class ShapeTool;
 class SideBySideView;
 class TimeCursor;
@@ -44,8 +48,11 @@ class TrajectoryMapView;
 // once, the next pair shown, live shares, undo/redo persisted), the suggested change
 // candidates (accept into an annotation, reject), annotations drawn on the viewers
 // (rectangle or polygon) with their category, note and severity, and every annotation of the
-// project drawn on the viewers of each pair that sees its place and on the map. Everything is
-// stored through core/labels, core/changes and core/export as the CLI stores it. When another
+// project drawn on the viewers of each pair that sees its place and on the map. Every action
+// is one command of the window's one persisted undo stack (LabelUndo; Ctrl+Z / Ctrl+Shift+Z
+// in any viewer or in the dock undo and redo the last one, whatever its tool). Everything is
+// stored through core/labels, core/changes and core/export as the CLI stores it. Suggest runs
+// as a task of the window's TaskManager (the status bar's progress and Cancel). When another
 // process holds the project for writing, the window opens it read-only and a banner says so;
 // the tools are then disabled.
 class LabelController : public QObject {
@@ -56,6 +63,7 @@ class LabelController : public QObject {
     FlickerPanel* flicker = nullptr;
     SideBySideView* side = nullptr;
     TrajectoryMapView* map = nullptr;
+    TaskManager* tasks = nullptr;  // runs Suggest
   };
   LabelController(TimeCursor* cursor, ComparisonController* comparisons, Views views,
                   QObject* parent = nullptr);
@@ -72,6 +80,10 @@ class LabelController : public QObject {
   QString banner() const;
 
   LabelingSession* session() const { return session_; }
+  // The window's one undo stack of labelling actions.
+  LabelUndo* undo() const { return undo_; }
+  // The engine id of the Suggest task running, or 0.
+  qint64 suggestTask() const { return suggest_task_; }
   LabelingPanel* qualityPanel() const { return quality_panel_; }
   ChangesPanel* changes() const { return changes_; }
   CoarseTruthPanel* coarseTruth() const { return coarse_; }
@@ -87,6 +99,10 @@ class LabelController : public QObject {
   // image of `image_size`, with the panel's category, note and severity. Returns its id, or 0
   // with the reason in the panel's status.
   qint64 annotate(char image, const QPolygonF& polygon, QSize image_size);
+  // The selected annotation given the panel's category, note and severity; deleted. Both
+  // undoable. False with the reason in the panel's status.
+  bool editAnnotation(qint64 id);
+  bool deleteAnnotation(qint64 id);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -99,14 +115,24 @@ class LabelController : public QObject {
   void Accept(qint64 candidate);
   void Reject(qint64 candidate);
   void Suggest();
+  void SuggestFinished(bool ok, bool cancelled, const QString& error);
+  // After an action was stored, undone or redone: everything it shows, refreshed.
+  void Applied(const labels::LabelAction& action, bool replayed, bool undone);
+  // Pushes an action onto the undo stack; the reason in the status when refused.
+  bool Push(labels::LabelAction action, labels::LabelAction* stored = nullptr);
+  void RefreshCategories();
+  // The live annotation `id`, or nullopt with the reason in the status.
+  std::optional<changes::Annotation> Existing(qint64 id);
+  QString Author() const;
   void SetTool(int tool);
   // The tab shown needs the comparison's surveys and images: loaded when it is shown.
   void LoadTab();
   void StoreCoarseTruth(int reference_frame, int target_frame, int start_frame, double seconds);
   void StoreCorrespondence(const std::vector<labels::PointMatch>& points, bool failed, QSize a_size,
                            QSize b_size, double seconds);
-  // Stores a label of the panel's (author set here), the reason in the status when refused.
-  void StoreLabel(labels::Label label);
+  // Stores a label of the panel's (author set here) as an undoable action described by
+  // `text`, the reason in the status when refused.
+  void StoreLabel(labels::Label label, const QString& text);
   void RefreshStudy();
   // The comparison's surveys for placing annotations (loaded once per comparison), or null
   // with the reason in the status line when they cannot be read.
@@ -118,6 +144,7 @@ class LabelController : public QObject {
   Views views_;
   std::shared_ptr<project::Project> writer_;
   std::unique_ptr<labels::LabelStore> store_;
+  LabelUndo* undo_;
   qint64 comparison_ = 0;
   std::unique_ptr<exports::ComparisonScene> scene_;
   qint64 scene_comparison_ = 0;
@@ -138,7 +165,8 @@ class LabelController : public QObject {
   ShapeTool* flicker_tool_;
   ShapeTool* side_a_tool_;
   ShapeTool* side_b_tool_;
-  bool suggesting_ = false;
+  qint64 suggest_task_ = 0;
+  friend class SuggestTask;
 };
 
 }  // namespace rivage

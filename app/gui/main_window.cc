@@ -102,7 +102,7 @@ MainWindow::MainWindow(QWidget* parent)
 
   comparisons_ = new ComparisonController(
       model_, cursor_, {flicker_, side_, matrix_, project_timeline_, quality_, map_}, this);
-  labels_ = new LabelController(cursor_, comparisons_, {flicker_, side_, map_}, this);
+  labels_ = new LabelController(cursor_, comparisons_, {flicker_, side_, map_, tasks_}, this);
   QDockWidget* labels =
       addPanel(QStringLiteral("labels"), tr("Labels"), labels_->widget(), Qt::RightDockWidgetArea);
   splitDockWidget(flicker, labels, Qt::Vertical);

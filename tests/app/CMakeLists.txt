@@ -35,6 +35,21 @@ if(RIVAGE_BUILD_GUI)
     SOURCES main_window_test.cc
     LINK rivage_gui
     XVFB)
+  rivage_add_test(label_undo_test
+    SOURCES label_undo_test.cc
+    LINK rivage_gui)
+  # The real window as a child process that labels until labels_kill_test SIGKILLs it.
+  add_executable(labels_kill_child labels_kill_child.cc)
+  target_include_directories(labels_kill_child PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(labels_kill_child PRIVATE ${RIVAGE_WARNINGS})
+  target_link_libraries(labels_kill_child PRIVATE rivage_gui)
+  set_target_properties(labels_kill_child PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                                     ${PROJECT_BINARY_DIR}/tests)
+  rivage_add_test(labels_kill_test
+    SOURCES labels_kill_test.cc
+    LINK rivage_label_store rivage_image_io
+    XVFB)
+  add_dependencies(labels_kill_test labels_kill_child)
   rivage_add_test(labels_window_test
     SOURCES labels_window_test.cc
     LINK rivage_gui

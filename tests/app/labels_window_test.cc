@@ -6,18 +6,23 @@
 #include <QApplication>
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QPainter>
 #include <QPushButton>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QUndoStack>
 #include <QWheelEvent>
+#include <map>
 #include <numeric>
 
 #include "app/gui/comparison_controller.h"
 #include "app/gui/label_controller.h"
+#include "app/gui/label_undo.h"
 #include "app/gui/main_window.h"
+#include "core/export/project_export.h"
 #include "core/labels/label_store.h"
 #include "core/project/project.h"
+#include "core/survey/survey.h"
 #include "tests/support/label_project.h"
 #include "tests/support/qt_app.h"
 #include "tests/support/temp_dir.h"
@@ -30,6 +35,7 @@
 #include "widgets/labels/study_plot.h"
 #include "widgets/map/trajectory_map_view.h"
 #include "widgets/tasks/task_manager.h"
+#include "widgets/tasks/task_progress_widget.h"
 #include "widgets/viewers/flicker_panel.h"
 #include "widgets/viewers/flicker_view.h"
 #include "widgets/viewers/image_canvas.h"
@@ -69,8 +75,8 @@ class LabelsWindowTest : public ::testing::Test {
     ASSERT_TRUE(WaitFor([&] { return window.comparisons()->pairShown(); }));
   }
 
-  static bool WaitFor(const std::function<bool()>& condition) {
-    return testing::WaitFor(condition);
+  static bool WaitFor(const std::function<bool()>& condition, int timeout_ms = 10000) {
+    return testing::WaitFor(condition, timeout_ms);
   }
 
   // What another process would read now: the latest quality label of each pair ("-": none).
@@ -112,6 +118,22 @@ class LabelsWindowTest : public ::testing::Test {
     QApplication::sendEvent(w, &press);
     QApplication::sendEvent(w, &move);
     QApplication::sendEvent(w, &release);
+  }
+
+  // Two suggestions on pair 1, the strong (score 9) then the weak one (4); their ids.
+  std::pair<int64_t, int64_t> StoreTwoCandidates() {
+    project::Project p = project::Project::Open(path_);
+    LabelStore store(&p);
+    ChangeCandidate strong, weak;
+    strong.pair = 1;
+    strong.bbox = cv::Rect(300, 200, 60, 40);
+    strong.score = 9;
+    weak.pair = 1;
+    weak.bbox = cv::Rect(20, 20, 30, 30);
+    weak.score = 4;
+    store.StoreCandidates(comparison_, {strong, weak});
+    const auto stored = store.Candidates(comparison_);
+    return {stored.at(0).id, stored.at(1).id};
   }
 
   testing::TempDir dir_;
@@ -200,18 +222,7 @@ TEST_F(LabelsWindowTest, AnotherWriterMakesTheWindowReadOnlyWithABanner) {
 }
 
 TEST_F(LabelsWindowTest, CandidatesAcceptedAndRejectedAnnotationsDrawnAndPlaced) {
-  {
-    project::Project p = project::Project::Open(path_);
-    LabelStore store(&p);
-    ChangeCandidate strong, weak;
-    strong.pair = 1;
-    strong.bbox = cv::Rect(300, 200, 60, 40);
-    strong.score = 9;
-    weak.pair = 1;
-    weak.bbox = cv::Rect(20, 20, 30, 30);
-    weak.score = 4;
-    store.StoreCandidates(comparison_, {strong, weak});
-  }
+  StoreTwoCandidates();
   MainWindow window;
   Open(window);
   LabelController* labels = window.labels();
@@ -284,6 +295,194 @@ TEST_F(LabelsWindowTest, CandidatesAcceptedAndRejectedAnnotationsDrawnAndPlaced)
   int marked = 0;
   for (const OverlayShape& s : flicker->shapes()) marked += s.text.contains("survey 140106");
   EXPECT_EQ(marked, 2);
+}
+
+// What another process reads now of everything the labelling tools store.
+struct FileState {
+  std::map<int64_t, std::string> annotations;  // id -> category
+  std::map<int64_t, std::string> candidates;   // id -> status
+  int coarse_truth = 0;                        // latest coarse-truth labels
+  std::map<int, std::string> correspondences;  // pair -> latest value
+};
+
+// Every kind of labelling action, each undone (Ctrl+Z in the viewer) and redone
+// (Ctrl+Shift+Z) in the file, then all undone in reverse order after closing and reopening
+// the window: one stack, the order of the actions across the tools.
+TEST_F(LabelsWindowTest, EveryActionIsUndoneAndRedoneInTheFileAndAfterReopening) {
+  const auto [strong, weak] = StoreTwoCandidates();
+  const auto read = [&] {
+    project::Project reader = project::Project::Open(path_, project::OpenMode::kReadOnly);
+    LabelStore store(&reader);
+    FileState f;
+    for (const Annotation& a : store.Annotations(comparison_)) f.annotations[a.id] = a.category;
+    for (const ChangeCandidate& c : store.Candidates(comparison_)) f.candidates[c.id] = c.status;
+    for (const Label& l : LatestLabels(store.Labels(comparison_))) {
+      if (l.kind == LabelKind::kCoarseTruth) ++f.coarse_truth;
+      if (l.kind == LabelKind::kCorrespondence) f.correspondences[l.pair] = l.value;
+    }
+    return f;
+  };
+  struct Step {
+    std::string name;
+    std::function<bool(const FileState&)> done;
+  };
+  std::vector<Step> steps;
+  int64_t drawn = 0;
+  auto window = std::make_unique<MainWindow>();
+  Open(*window);
+  LabelController* labels = window->labels();
+  ChangesPanel* changes = labels->changes();
+  FlickerView* flicker = window->flicker()->view();
+  const auto undo = [&] { Type(flicker, QString(), Qt::Key_Z, Qt::ControlModifier); };
+  const auto redo = [&] {
+    Type(flicker, QString(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  };
+  // The step just made is in the file; undone, it is not; redone, it is again.
+  const auto check = [&](Step step) {
+    SCOPED_TRACE(step.name);
+    EXPECT_TRUE(step.done(read()));
+    undo();
+    EXPECT_FALSE(step.done(read()));
+    redo();
+    EXPECT_TRUE(step.done(read()));
+    steps.push_back(std::move(step));
+  };
+
+  changes->setCategory("fallen_tree");
+  changes->rectangleButton()->click();
+  Drag(flicker, flicker->toWidget({100, 100}), flicker->toWidget({300, 200}));
+  ASSERT_EQ(read().annotations.size(), 1u);
+  drawn = read().annotations.begin()->first;
+  check({"drawn", [&](const FileState& f) { return f.annotations.count(drawn) == 1; }});
+  EXPECT_EQ(changes->annotationCount(), 1);  // the list follows the file
+
+  changes->selectAnnotation(drawn);
+  EXPECT_EQ(changes->category(), "fallen_tree");  // its details in the fields
+  changes->setCategory("erosion");
+  changes->editButton()->click();
+  check({"edited", [&](const FileState& f) {
+           return f.annotations.count(drawn) && f.annotations.at(drawn) == "erosion";
+         }});
+
+  changes->selectCandidate(strong);
+  ASSERT_TRUE(WaitFor([&] { return window->comparisons()->pairShown(); }));
+  changes->acceptButton()->click();
+  check({"accepted", [&](const FileState& f) {
+           return f.candidates.at(strong) == "accepted" && f.annotations.size() == 2;
+         }});
+  changes->selectCandidate(weak);
+  changes->rejectButton()->click();
+  check({"rejected", [&](const FileState& f) { return f.candidates.at(weak) == "rejected"; }});
+
+  changes->selectAnnotation(drawn);
+  changes->deleteButton()->click();
+  check({"deleted", [&](const FileState& f) { return f.annotations.count(drawn) == 0; }});
+  EXPECT_EQ(changes->annotationCount(), 1);
+
+  ASSERT_TRUE(labels->showTab("coarse"));
+  Type(labels->coarseTruth(), QString(), Qt::Key_Return);
+  check({"coarse truth", [&](const FileState& f) { return f.coarse_truth == 1; }});
+
+  ASSERT_TRUE(labels->showTab("points"));
+  CorrespondencePanel* points = labels->correspondences();
+  const int pair = window->cursor()->pair();
+  points->clickA({100, 100});
+  points->clickB({104, 103});
+  Type(points, QString(), Qt::Key_Return);
+  check({"correspondence", [&](const FileState& f) {
+           return f.correspondences.count(pair) && f.correspondences.at(pair) == "matched";
+         }});
+  points->markFailed();
+  check({"failed", [&](const FileState& f) {
+           return f.correspondences.count(pair) && f.correspondences.at(pair) == "failed";
+         }});
+  EXPECT_EQ(labels->undo()->stack()->count(), static_cast<int>(steps.size()));
+
+  // Closed and reopened: the same stack; undo goes back through every tool's actions.
+  window.reset();
+  window = std::make_unique<MainWindow>();
+  Open(*window);
+  flicker = window->flicker()->view();
+  ASSERT_EQ(window->labels()->undo()->stack()->count(), static_cast<int>(steps.size()));
+  for (auto step = steps.rbegin(); step != steps.rend(); ++step) {
+    SCOPED_TRACE("reopened, " + step->name);
+    EXPECT_TRUE(step->done(read()));
+    undo();
+    EXPECT_FALSE(step->done(read()));
+  }
+  const FileState f = read();
+  EXPECT_TRUE(f.annotations.empty());
+  EXPECT_EQ(f.candidates.at(strong), "open");
+  EXPECT_EQ(f.candidates.at(weak), "open");
+  EXPECT_EQ(f.coarse_truth, 0);
+  EXPECT_TRUE(f.correspondences.empty());
+  // The history is kept: every label and every undo, by whom, when.
+  project::Project reader = project::Project::Open(path_, project::OpenMode::kReadOnly);
+  LabelStore store(&reader);
+  EXPECT_EQ(store.ActionLog().size(), 3 * steps.size() + steps.size());
+  EXPECT_EQ(store.ActionLog().back().op, "undo");
+  EXPECT_EQ(project::Project::Open(path_, project::OpenMode::kReadOnly).CheckIntegrity(), "ok");
+}
+
+// Suggest runs on the window's task engine with the status bar's progress and Cancel:
+// cancelled, it stores nothing and the window goes on labelling; run to the end, its
+// candidates are listed and drawn.
+TEST_F(LabelsWindowTest, SuggestRunsAsATaskThatCancelsAndCompletes) {
+  {
+    // Every pair's warp: pair 0's own reference with a block planted in it (a change).
+    project::Project p = project::Project::Open(path_);
+    const exports::ComparisonScene scene(p, comparison_);
+    QImage image(QString::fromStdString(scene.a().ImagePath(scene.a().frames.at(0))));
+    ASSERT_EQ(scene.a().frames.at(0).seq, 5783);
+    ASSERT_FALSE(image.isNull());
+    QPainter(&image).fillRect(300, 200, 80, 60, Qt::red);
+    ASSERT_TRUE(image.save(QString::fromStdString(p.CachePath("warped.png"))));
+  }
+  MainWindow window;
+  Open(window);
+  LabelController* labels = window.labels();
+  ChangesPanel* changes = labels->changes();
+  const auto stored = [&] {
+    project::Project reader = project::Project::Open(path_, project::OpenMode::kReadOnly);
+    return LabelStore(&reader).Candidates(comparison_).size();
+  };
+  auto* progress = window.statusBar()->findChild<TaskProgressWidget*>();
+  ASSERT_NE(progress, nullptr);
+
+  changes->suggestButton()->click();
+  const qint64 task = labels->suggestTask();
+  ASSERT_GT(task, 0);
+  EXPECT_FALSE(changes->suggestButton()->isEnabled());  // one run at a time
+  EXPECT_EQ(window.tasks()->activeCount(), 1);
+  window.tasks()->cancel(task);  // what the progress widget's Cancel does
+  ASSERT_TRUE(window.tasks()->waitForIdle(20000));
+  ASSERT_NE(window.tasks()->status(task), nullptr);
+  EXPECT_EQ(window.tasks()->status(task)->state, engine::TaskState::kCancelled);
+  EXPECT_EQ(labels->suggestTask(), 0);
+  EXPECT_TRUE(changes->status().contains("cancelled")) << changes->status().toStdString();
+  EXPECT_TRUE(changes->suggestButton()->isEnabled());
+  EXPECT_EQ(stored(), 0u);
+  EXPECT_EQ(changes->candidateCount(), 0);
+  Type(window.flicker()->view(), "g");  // the window still labels
+  EXPECT_EQ(Stored()[0], "precise");
+
+  changes->suggestButton()->click();
+  Type(window.flicker()->view(), "c");  // labels while it runs
+  EXPECT_EQ(Stored()[1], "coarse");
+  bool progressed = false;
+  ASSERT_TRUE(WaitFor(
+      [&] {
+        progressed = progressed || progress->isVisible();
+        return labels->suggestTask() == 0;
+      },
+      30000));
+  EXPECT_TRUE(progressed);  // the one progress display showed the run
+  EXPECT_TRUE(changes->status().contains("suggestion")) << changes->status().toStdString();
+  ASSERT_GT(stored(), 0u);
+  EXPECT_EQ(changes->candidateCount(), static_cast<int>(stored()));
+  int dashed = 0;
+  for (const OverlayShape& s : window.flicker()->view()->shapes()) dashed += s.dashed;
+  EXPECT_GT(dashed, 0);  // pair 0's suggestions drawn on its viewer
 }
 
 TEST_F(LabelsWindowTest, CoarseTruthByScrollingAndCorrespondencesByClicks) {

@@ -1,7 +1,6 @@
 // The labelling flow driven by key events, as a person types them (QWERTY and AZERTY).
 #include <QKeyEvent>
 #include <QTest>
-#include <QUndoStack>
 
 #include <gtest/gtest.h>
 
@@ -74,41 +73,21 @@ TEST(Labeling, AzertyCharactersLabelToo) {
   EXPECT_EQ(toggles, 1);
 }
 
-TEST(Labeling, UndoRedoRoundTripAndTheStackSurvivesAReopen) {
+// Without the window's undo stack, each label is an action of the journal's kWindowStack
+// (undone by the window: tests/app/label_undo_test.cc).
+TEST(Labeling, WithoutAPusherLabelsAreActionsOfTheWindowsStack) {
   testing::App();
   labels::MemoryLabelJournal journal;
-  {
-    LabelingSession session(&journal, 7, Pairs(3), "tester");
-    LabelingPanel panel(&session);
-    QTest::keyClick(&panel, Qt::Key_G);  // pair 0 precise
-    QTest::keyClick(&panel, Qt::Key_C);  // pair 1 coarse
-    session.setCurrent(0);
-    QTest::keyClick(&panel, Qt::Key_B);  // pair 0 re-labelled misaligned
-    EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"misaligned", "coarse", "-"}));
-    QTest::keyClick(&panel, Qt::Key_Z, Qt::ControlModifier);  // undo: pair 0 precise again
-    EXPECT_EQ(session.current(), 0);
-    EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"precise", "coarse", "-"}));
-    session.undoStack()->undo();  // pair 1 unlabelled
-    EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"precise", "-", "-"}));
-    session.undoStack()->redo();
-    EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"precise", "coarse", "-"}));
-    EXPECT_EQ(session.undoStack()->index(), 2);
-  }
-  // History is append-only: 3 labels, 2 undos, 1 redo.
-  EXPECT_EQ(journal.Labels(7).size(), 6u);
-  // Reopened: the same stack, nothing written by the rebuild; redo still possible.
-  LabelingSession again(&journal, 7, Pairs(3), "tester");
-  EXPECT_EQ(journal.Labels(7).size(), 6u);
-  EXPECT_EQ(again.undoStack()->count(), 3);
-  EXPECT_EQ(again.undoStack()->index(), 2);
-  ASSERT_TRUE(again.undoStack()->canRedo());
-  again.undoStack()->redo();
-  EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"misaligned", "coarse", "-"}));
-  again.undoStack()->undo();
-  again.undoStack()->undo();
-  again.undoStack()->undo();
-  EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"-", "-", "-"}));
-  EXPECT_EQ(again.counts().total(), 0);
+  LabelingSession session(&journal, 7, Pairs(3), "tester");
+  session.label(labels::AlignmentQuality::kPrecise);
+  session.label(labels::AlignmentQuality::kCoarse);
+  const auto stack = journal.LoadStack(labels::kWindowStack);
+  ASSERT_EQ(stack.actions.size(), 2u);
+  EXPECT_EQ(stack.actions[1].position, 1);
+  EXPECT_EQ(stack.actions[1].before.value, labels::kLabelCleared);
+  EXPECT_EQ(stack.actions[1].after.value, "coarse");
+  EXPECT_EQ(stack.actions[1].author, "tester");
+  EXPECT_EQ(session.undoStack(), nullptr);
 }
 
 TEST(Labeling, AViewerWatchedByThePanelLabelsBeforeItsOwnKeys) {

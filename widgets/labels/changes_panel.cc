@@ -17,6 +17,9 @@ namespace {
 constexpr int kIdRole = Qt::UserRole;
 constexpr int kPairRole = Qt::UserRole + 1;
 constexpr int kStatusRole = Qt::UserRole + 2;
+constexpr int kCategoryRole = Qt::UserRole + 3;
+constexpr int kSeverityRole = Qt::UserRole + 4;
+constexpr int kNoteRole = Qt::UserRole + 5;
 
 QString StatusText(const QString& status) {
   if (status == QLatin1String("accepted")) return ChangesPanel::tr("accepted");
@@ -67,6 +70,13 @@ ChangesPanel::ChangesPanel(QWidget* parent) : QWidget(parent) {
   annotations_ = new QListWidget(this);
   annotations_->setObjectName(QStringLiteral("annotations"));
   layout->addWidget(annotations_, 1);
+  auto* annotation_buttons = new QHBoxLayout;
+  edit_ = new QPushButton(tr("Save edits"), this);
+  edit_->setToolTip(tr("Give the selected annotation the category, note and severity above"));
+  delete_ = new QPushButton(tr("Delete"), this);
+  delete_->setToolTip(tr("Delete the selected annotation (Ctrl+Z brings it back)"));
+  for (QPushButton* b : {edit_, delete_}) annotation_buttons->addWidget(b);
+  layout->addLayout(annotation_buttons);
   status_ = new QLabel(this);
   status_->setWordWrap(true);
   layout->addWidget(status_);
@@ -77,8 +87,19 @@ ChangesPanel::ChangesPanel(QWidget* parent) : QWidget(parent) {
       emit candidateSelected(item->data(kIdRole).toLongLong(), item->data(kPairRole).toInt());
   });
   connect(annotations_, &QListWidget::currentItemChanged, this, [this](QListWidgetItem* item) {
-    if (item)
-      emit annotationSelected(item->data(kIdRole).toLongLong(), item->data(kPairRole).toInt());
+    UpdateButtons();
+    if (!item) return;
+    // Its details in the fields, to be edited and saved.
+    setCategory(item->data(kCategoryRole).toString());
+    setNote(item->data(kNoteRole).toString());
+    setSeverity(item->data(kSeverityRole).toInt());
+    emit annotationSelected(item->data(kIdRole).toLongLong(), item->data(kPairRole).toInt());
+  });
+  connect(edit_, &QPushButton::clicked, this, [this] {
+    if (const qint64 id = selectedAnnotation()) emit editRequested(id);
+  });
+  connect(delete_, &QPushButton::clicked, this, [this] {
+    if (const qint64 id = selectedAnnotation()) emit deleteRequested(id);
   });
   connect(accept_, &QPushButton::clicked, this, [this] {
     if (const qint64 id = selectedCandidate()) emit acceptRequested(id);
@@ -119,6 +140,7 @@ void ChangesPanel::setCandidates(const std::vector<CandidateRow>& rows) {
 }
 
 void ChangesPanel::setAnnotations(const std::vector<AnnotationRow>& rows) {
+  const qint64 selected = selectedAnnotation();
   QSignalBlocker block(annotations_);
   annotations_->clear();
   for (const AnnotationRow& r : rows) {
@@ -132,7 +154,12 @@ void ChangesPanel::setAnnotations(const std::vector<AnnotationRow>& rows) {
     auto* item = new QListWidgetItem(text, annotations_);
     item->setData(kIdRole, r.id);
     item->setData(kPairRole, r.pair);
+    item->setData(kCategoryRole, r.category);
+    item->setData(kSeverityRole, r.severity);
+    item->setData(kNoteRole, r.note);
+    if (r.id == selected) annotations_->setCurrentItem(item);
   }
+  UpdateButtons();
 }
 
 void ChangesPanel::setCategories(const QStringList& categories) {
@@ -155,6 +182,9 @@ void ChangesPanel::UpdateButtons() {
   const bool open = item && item->data(kStatusRole).toString() == QLatin1String("open");
   accept_->setEnabled(writable_ && open);
   reject_->setEnabled(writable_ && open);
+  const bool annotation = annotations_->currentItem() != nullptr;
+  edit_->setEnabled(writable_ && annotation);
+  delete_->setEnabled(writable_ && annotation);
 }
 
 QString ChangesPanel::category() const {
@@ -174,6 +204,16 @@ qint64 ChangesPanel::selectedCandidate() const {
 void ChangesPanel::selectCandidate(qint64 id) {
   for (int i = 0; i < candidates_->count(); ++i)
     if (candidates_->item(i)->data(kIdRole).toLongLong() == id) candidates_->setCurrentRow(i);
+}
+
+qint64 ChangesPanel::selectedAnnotation() const {
+  const QListWidgetItem* item = annotations_->currentItem();
+  return item ? item->data(kIdRole).toLongLong() : 0;
+}
+
+void ChangesPanel::selectAnnotation(qint64 id) {
+  for (int i = 0; i < annotations_->count(); ++i)
+    if (annotations_->item(i)->data(kIdRole).toLongLong() == id) annotations_->setCurrentRow(i);
 }
 
 int ChangesPanel::candidateCount() const { return candidates_->count(); }

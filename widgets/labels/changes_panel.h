@@ -35,8 +35,10 @@ struct AnnotationRow {
 // The change annotation controls beside the viewers: the comparison's suggested candidates
 // (accept makes an annotation of one, reject dismisses it), the category (the eight, the
 // user's own, or a new name typed in), note and severity of the next annotation, the tools
-// to draw one on a viewer (rectangle, polygon), and the comparison's annotations. Selecting a
-// row asks the window to show its pair. Holds no data of its own beyond what it lists.
+// to draw one on a viewer (rectangle, polygon), and the comparison's annotations: selecting
+// one puts its category, note and severity in the fields, which "Save edits" stores into it;
+// Delete removes it. Selecting a row asks the window to show its pair. Holds no data of its
+// own beyond what it lists.
 class ChangesPanel : public QWidget {
   Q_OBJECT
 
@@ -60,6 +62,9 @@ class ChangesPanel : public QWidget {
   // The selected candidate's id, or 0.
   qint64 selectedCandidate() const;
   void selectCandidate(qint64 id);
+  // The selected annotation's id, or 0.
+  qint64 selectedAnnotation() const;
+  void selectAnnotation(qint64 id);
   int candidateCount() const;
   int annotationCount() const;
   QString candidateText(int row) const;
@@ -69,6 +74,8 @@ class ChangesPanel : public QWidget {
   QPushButton* rectangleButton() const { return rectangle_; }
   QPushButton* polygonButton() const { return polygon_; }
   QPushButton* suggestButton() const { return suggest_; }
+  QPushButton* editButton() const { return edit_; }
+  QPushButton* deleteButton() const { return delete_; }
   void setStatus(const QString& text);
   QString status() const;
 
@@ -80,6 +87,9 @@ class ChangesPanel : public QWidget {
   // Draw the next annotation with this tool: 1 rectangle, 2 polygon, 0 none.
   void drawRequested(int tool);
   void annotationSelected(qint64 id, int pair);
+  // The selected annotation: the fields' category, note and severity into it; delete it.
+  void editRequested(qint64 id);
+  void deleteRequested(qint64 id);
 
  private:
   void UpdateButtons();
@@ -94,6 +104,8 @@ class ChangesPanel : public QWidget {
   QPushButton* suggest_;
   QPushButton* rectangle_;
   QPushButton* polygon_;
+  QPushButton* edit_;
+  QPushButton* delete_;
   QLabel* status_;
   bool writable_ = true;
 };

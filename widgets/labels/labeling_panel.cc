@@ -60,12 +60,18 @@ LabelingPanel::LabelingPanel(LabelingSession* session, QWidget* parent)
   auto* redo = new QPushButton(tr("Redo"), this);
   undo->setFocusPolicy(Qt::NoFocus);
   redo->setFocusPolicy(Qt::NoFocus);
-  connect(undo, &QPushButton::clicked, session_->undoStack(), &QUndoStack::undo);
-  connect(redo, &QPushButton::clicked, session_->undoStack(), &QUndoStack::redo);
-  connect(session_->undoStack(), &QUndoStack::canUndoChanged, undo, &QPushButton::setEnabled);
-  connect(session_->undoStack(), &QUndoStack::canRedoChanged, redo, &QPushButton::setEnabled);
-  undo->setEnabled(session_->undoStack()->canUndo());
-  redo->setEnabled(session_->undoStack()->canRedo());
+  // The window's one stack: these undo its last action, whichever tool made it.
+  if (QUndoStack* stack = session_->undoStack()) {
+    connect(undo, &QPushButton::clicked, stack, &QUndoStack::undo);
+    connect(redo, &QPushButton::clicked, stack, &QUndoStack::redo);
+    connect(stack, &QUndoStack::canUndoChanged, undo, &QPushButton::setEnabled);
+    connect(stack, &QUndoStack::canRedoChanged, redo, &QPushButton::setEnabled);
+    undo->setEnabled(stack->canUndo());
+    redo->setEnabled(stack->canRedo());
+  } else {
+    undo->hide();
+    redo->hide();
+  }
   buttons->addWidget(undo);
   buttons->addWidget(redo);
   layout->addLayout(buttons);

@@ -1,50 +1,11 @@
 #include "widgets/labels/labeling_session.h"
 
 #include <QKeyEvent>
-#include <QUndoCommand>
 #include <QUndoStack>
 
 #include "core/util/error.h"
 
 namespace rivage {
-
-// One label of the stack. Its first redo() (on push) writes nothing: the session stored the
-// label before pushing it, so that a label that cannot be stored never enters the stack.
-class QualityCommand : public QUndoCommand {
- public:
-  QualityCommand(LabelingSession* session, const labels::LabelAction& action)
-      : QUndoCommand(QString::fromStdString(action.text)), session_(session), action_(action) {}
-
-  void redo() override {
-    if (skip_next_redo_) {
-      skip_next_redo_ = false;
-      return;
-    }
-    if (session_->restoring_) return;
-    Run([&] { session_->journal_->RedoAction(session_->stackName(), action_.position); });
-  }
-  void undo() override {
-    if (session_->restoring_) return;
-    Run([&] { session_->journal_->UndoAction(session_->stackName(), action_.position); });
-  }
-  int pair() const { return action_.after.pair; }
-
- private:
-  template <typename F>
-  void Run(F&& f) {
-    try {
-      f();
-    } catch (const Error& e) {
-      emit session_->failed(QString::fromStdString(e.what()));
-    }
-    session_->Refresh();
-    session_->setCurrent(pair());
-  }
-
-  LabelingSession* session_;
-  labels::LabelAction action_;
-  bool skip_next_redo_ = true;
-};
 
 LabelingSession::LabelingSession(labels::LabelJournal* journal, int64_t comparison,
                                  std::vector<LabelingPair> pairs, QString author, QObject* parent)
@@ -52,29 +13,13 @@ LabelingSession::LabelingSession(labels::LabelJournal* journal, int64_t comparis
       journal_(journal),
       comparison_(comparison),
       pairs_(std::move(pairs)),
-      author_(std::move(author)),
-      undo_stack_(new QUndoStack(this)) {
+      author_(std::move(author)) {
   if (pairs_.empty()) throw Error("labelling: the comparison has no registered pair");
-  // Rebuild the persisted stack: push every action without writing, then step back to the
-  // saved index without writing either.
-  const labels::PersistedStack stack = journal_->LoadStack(stackName());
-  restoring_ = true;
-  for (const labels::LabelAction& action : stack.actions) {
-    undo_stack_->push(new QualityCommand(this, action));
-  }
-  undo_stack_->setIndex(stack.index);
-  undo_stack_->setClean();
-  restoring_ = false;
   Refresh();
   shown_.start();
 }
 
-LabelingSession::~LabelingSession() {
-  // The commands must not write while the stack is destroyed.
-  restoring_ = true;
-}
-
-std::string LabelingSession::stackName() const { return "quality:" + std::to_string(comparison_); }
+LabelingSession::~LabelingSession() = default;
 
 std::optional<labels::AlignmentQuality> LabelingSession::qualityOf(int pair) const {
   if (pair < 0 || pair >= static_cast<int>(latest_.size())) return std::nullopt;
@@ -95,7 +40,7 @@ void LabelingSession::Refresh() {
 void LabelingSession::label(labels::AlignmentQuality quality) {
   const LabelingPair& pair = currentPair();
   labels::LabelAction action;
-  action.position = undo_stack_->index();
+  action.author = author_.toStdString();
   action.after.kind = labels::LabelKind::kQuality;
   action.after.comparison = comparison_;
   action.after.pair = pair.index;
@@ -112,12 +57,16 @@ void LabelingSession::label(labels::AlignmentQuality quality) {
   action.before.value = previous ? labels::AlignmentQualityName(*previous) : labels::kLabelCleared;
   action.text = tr("Pair %1: %2").arg(pair.index).arg(action.after.value.c_str()).toStdString();
   try {
-    journal_->PushAction(stackName(), action);
+    if (pusher_) {
+      if (!pusher_(action)) return;
+    } else {
+      action.position = journal_->LoadStack(labels::kWindowStack).index;
+      journal_->PushAction(labels::kWindowStack, action);
+    }
   } catch (const Error& e) {
     emit failed(QString::fromStdString(e.what()));
     return;
   }
-  undo_stack_->push(new QualityCommand(this, action));
   Refresh();
   next();
 }
@@ -149,11 +98,11 @@ bool LabelingSession::handleKey(const QKeyEvent* event) {
     label(*q);
     return true;
   }
-  if (event->matches(QKeySequence::Undo)) {
+  if (undo_stack_ != nullptr && event->matches(QKeySequence::Undo)) {
     undo_stack_->undo();
     return true;
   }
-  if (event->matches(QKeySequence::Redo)) {
+  if (undo_stack_ != nullptr && event->matches(QKeySequence::Redo)) {
     undo_stack_->redo();
     return true;
   }

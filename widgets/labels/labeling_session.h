@@ -3,6 +3,7 @@
 #include <QElapsedTimer>
 #include <QObject>
 #include <QString>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,9 +27,10 @@ struct LabelingPair {
 // the current pair, one key per label (g precise, c coarse, b misaligned, as the authors'
 // tool: the same keys on AZERTY and QWERTY; matched on the typed character), Space for
 // side by side, the time spent on each pair, the next pair shown at once, live shares.
-// Every label is committed through the journal before the call returns; the QUndoStack's
-// commands write their undo/redo through it too, and the stack itself is persisted (reopening
-// the comparison restores it, undo and redo included).
+// Every label is committed before the call returns, as an action of the window's one undo
+// stack (the pusher; app/gui's LabelUndo), which the panel's Undo/Redo and Ctrl+Z /
+// Ctrl+Shift+Z drive. Without a pusher the label is stored in the journal's kWindowStack
+// (undone by whoever rebuilds that stack).
 class LabelingSession : public QObject {
   Q_OBJECT
 
@@ -37,7 +39,16 @@ class LabelingSession : public QObject {
                   std::vector<LabelingPair> pairs, QString author, QObject* parent = nullptr);
   ~LabelingSession() override;
 
+  // Stores a label action (position set by the pusher); true when it was stored, false (the
+  // reason already reported) when not.
+  using Pusher = std::function<bool(labels::LabelAction)>;
+  void setPusher(Pusher pusher) { pusher_ = std::move(pusher); }
+  // The window's undo stack, for the panel's buttons and the undo keys (not owned; may be
+  // null).
+  void setUndoStack(QUndoStack* stack) { undo_stack_ = stack; }
   QUndoStack* undoStack() const { return undo_stack_; }
+  // Reads the labels again (after an undo or redo changed them).
+  void refresh() { Refresh(); }
   int64_t comparison() const { return comparison_; }
   int pairCount() const { return static_cast<int>(pairs_.size()); }
   int current() const { return current_; }
@@ -45,9 +56,6 @@ class LabelingSession : public QObject {
   // The latest quality label of a pair (none when unlabelled or cleared).
   std::optional<labels::AlignmentQuality> qualityOf(int pair) const;
   labels::QualityCounts counts() const { return counts_; }
-  // The stack's name in the journal.
-  std::string stackName() const;
-
   // Labels the current pair (time since it was shown), then shows the next pair.
   void label(labels::AlignmentQuality quality);
   // The labelling keys; true when the event was one (the caller then stops it).
@@ -68,19 +76,18 @@ class LabelingSession : public QObject {
   void failed(const QString& message);
 
  private:
-  friend class QualityCommand;
   void Refresh();  // latest labels and counts from the journal
 
   labels::LabelJournal* journal_;
   int64_t comparison_;
   std::vector<LabelingPair> pairs_;
   QString author_;
-  QUndoStack* undo_stack_;
+  Pusher pusher_;
+  QUndoStack* undo_stack_ = nullptr;
   int current_ = 0;
   QElapsedTimer shown_;
   std::vector<std::optional<labels::AlignmentQuality>> latest_;
   labels::QualityCounts counts_;
-  bool restoring_ = false;  // commands neither write nor refresh while the stack is rebuilt
 };
 
 }  // namespace rivage
