@@ -10,6 +10,7 @@
 #include <QPushButton>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QWheelEvent>
 #include <map>
@@ -454,7 +455,10 @@ TEST_F(LabelsWindowTest, SuggestRunsAsATaskThatCancelsAndCompletes) {
   ASSERT_GT(task, 0);
   EXPECT_FALSE(changes->suggestButton()->isEnabled());  // one run at a time
   EXPECT_EQ(window.tasks()->activeCount(), 1);
-  window.tasks()->cancel(task);  // what the progress widget's Cancel does
+  // The status bar's Cancel.
+  auto* cancel = progress->findChild<QToolButton*>();
+  ASSERT_NE(cancel, nullptr);
+  cancel->click();
   ASSERT_TRUE(window.tasks()->waitForIdle(20000));
   ASSERT_NE(window.tasks()->status(task), nullptr);
   EXPECT_EQ(window.tasks()->status(task)->state, engine::TaskState::kCancelled);
