@@ -53,7 +53,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+625"/>
+        <location line="+619"/>
         <source>%n correspondence(s) on pair %1</source>
         <translation>
             <numerusform>%n correspondence on pair %1</numerusform>

@@ -631,25 +631,24 @@
     </message>
     <message>
         <location line="+4"/>
-        <location line="+37"/>
-        <location line="+48"/>
+        <location line="+47"/>
+        <location line="+32"/>
         <source>Choose or type a category first</source>
         <translation>Choisissez ou tapez d&apos;abord une catégorie</translation>
     </message>
     <message>
-        <location line="-449"/>
+        <location line="-443"/>
         <location line="+215"/>
         <location line="+168"/>
-        <location line="+34"/>
         <location line="+20"/>
-        <location line="+27"/>
+        <location line="+55"/>
         <location line="+22"/>
         <location line="+95"/>
         <source>Not stored: %1</source>
         <translation>Non enregistré : %1</translation>
     </message>
     <message>
-        <location line="-611"/>
+        <location line="-605"/>
         <source>Suggest changes in comparison %1</source>
         <translation>Suggérer des changements dans la comparaison %1</translation>
     </message>
@@ -669,13 +668,12 @@
         <translation>Annotation %1 enregistrée (%2, paire %3, image %4)</translation>
     </message>
     <message>
-        <location line="+19"/>
-        <location line="+24"/>
+        <location line="+12"/>
         <source>Annotation %1 is not in the project</source>
         <translation>L’annotation %1 n’est pas dans le projet</translation>
     </message>
     <message>
-        <location line="-12"/>
+        <location line="+21"/>
         <source>Edit annotation %1</source>
         <translation>Modifier l’annotation %1</translation>
     </message>
@@ -685,7 +683,7 @@
         <translation>Annotation %1 enregistrée</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+10"/>
         <source>Delete annotation %1</source>
         <translation>Supprimer l’annotation %1</translation>
     </message>
@@ -748,7 +746,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location line="-625"/>
+        <location line="-619"/>
         <source>%n suggestion(s)</source>
         <translation>
             <numerusform>%n suggestion</numerusform>
@@ -761,7 +759,7 @@
         <translation>Pas de suggestions : %1</translation>
     </message>
     <message>
-        <location line="+567"/>
+        <location line="+561"/>
         <location line="+1"/>
         <source>no image of frame %1</source>
         <translation>pas d&apos;image pour l&apos;image %1</translation>
