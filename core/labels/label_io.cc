@@ -296,7 +296,10 @@ std::vector<Label> LabelsFromJson(std::string_view text, const std::string& sour
                 " is not 1 (written by a newer Rivage?)");
   }
   std::vector<Label> labels;
-  const auto& array = doc.at("labels");
+  const auto found = doc.find("labels");
+  if (found == doc.end() || !found->is_array())
+    throw Error(source + ": no \"labels\" array");  // fuzzing found the uncaught out_of_range
+  const auto& array = *found;
   for (size_t i = 0; i < array.size(); ++i) {
     const std::string where = source + ": labels[" + std::to_string(i) + "]";
     try {

@@ -83,7 +83,7 @@ SurveyTruth ParseSurveyTruth(const std::string& dir, std::string_view poses_csv,
     NeedColumns(poses_path, line, f, 14);
     double v[14];
     for (size_t i = 0; i < 14; ++i) v[i] = Number(poses_path, line, f, i, kPoseNames[i]);
-    if (v[0] < 0 || v[0] != std::floor(v[0]))
+    if (v[0] < 0 || v[0] > 1e9 || v[0] != std::floor(v[0]))  // 1e129 overflowed the cast
       throw Error(StringPrintf("%s:%d: column 1 (seq) is not an image number: %g",
                                poses_path.c_str(), line, v[0]));
     const Eigen::Quaterniond q(v[5], v[6], v[7], v[8]);
@@ -150,7 +150,11 @@ SurveyTruth ParseSurveyTruth(const std::string& dir, std::string_view poses_csv,
     ForEachCsvRow(*changes_csv, [&](int line, const std::vector<std::string_view>& f) {
       NeedColumns(changes_path, line, f, 8);
       TruthChange c;
-      c.id = static_cast<int>(Number(changes_path, line, f, 0, kNames[0]));
+      const double id = Number(changes_path, line, f, 0, kNames[0]);
+      const double day = Number(changes_path, line, f, 6, kNames[6]);
+      if (std::abs(id) > 1e9 || std::abs(day) > 1e9)  // beyond int / long: not a change row
+        throw Error(StringPrintf("%s:%d: id or day out of range", changes_path.c_str(), line));
+      c.id = static_cast<int>(id);
       c.kind = std::string(f[1]);
       if (c.kind.empty())
         throw Error(StringPrintf("%s:%d: column 2 (kind) is empty", changes_path.c_str(), line));
@@ -158,7 +162,7 @@ SurveyTruth ParseSurveyTruth(const std::string& dir, std::string_view poses_csv,
                     Number(changes_path, line, f, 3, kNames[3]),
                     Number(changes_path, line, f, 4, kNames[4])};
       c.radius = Number(changes_path, line, f, 5, kNames[5]);
-      c.day = static_cast<long>(Number(changes_path, line, f, 6, kNames[6]));
+      c.day = static_cast<long>(day);
       c.in_effect = Number(changes_path, line, f, 7, kNames[7]) != 0;
       truth.changes.push_back(c);
     });
@@ -179,6 +183,9 @@ std::vector<TruthPoint> ParseTruthPoints(std::string_view text, const std::strin
     NeedColumns(path, line, f, 7);
     double v[7];
     for (size_t i = 0; i < 7; ++i) v[i] = Number(path, line, f, i, kNames[i]);
+    if (v[0] < 0 || v[0] > 1e9)
+      throw Error(StringPrintf("%s:%d: column 1 (seq) is not an image number: %g", path.c_str(),
+                               line, v[0]));
     TruthPoint p;
     p.seq = static_cast<seq_t>(v[0]);
     p.pixel = {v[1], v[2]};

@@ -1,5 +1,6 @@
 #include "core/slam/slam_result_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -46,6 +47,18 @@ double Number(const std::map<std::string, int>& columns,
   return *v;
 }
 
+// A number that must fit an integer column (seq, id, count): beyond ±1e15 the cast would
+// overflow (fuzzing found 1e300 as a seq).
+double IntegerNumber(const std::map<std::string, int>& columns,
+                     const std::vector<std::string_view>& fields, const char* name,
+                     const std::string& path, int line) {
+  const double v = Number(columns, fields, name, path, line);
+  if (std::abs(v) > 1e15)
+    throw Error(path + ":" + std::to_string(line) + ": '" + name +
+                "' is out of range: " + std::string(fields[columns.at(name)]));
+  return v;
+}
+
 // Mean of a per-frame error over all observations (frames weighted by their count).
 double ObservationWeightedMean(const std::vector<SlamPoseRow>& poses, double SlamPoseRow::*error) {
   double sum = 0.0;
@@ -87,14 +100,15 @@ SlamMap ParseSlamMap(const std::string& slam_dir, std::string_view poses_csv,
   const std::string poses = JoinPath(slam_dir, "poses.csv");
   ParseCsv(poses_csv, poses, [&](const auto& c, const auto& f, int line) {
     SlamPoseRow p;
-    p.seq = static_cast<seq_t>(Number(c, f, "seq", poses, line));
+    p.seq = static_cast<seq_t>(IntegerNumber(c, f, "seq", poses, line));
     p.t = Number(c, f, "t", poses, line);
     p.position = {Number(c, f, "x", poses, line), Number(c, f, "y", poses, line),
                   Number(c, f, "z", poses, line)};
     p.yaw = Number(c, f, "yaw", poses, line);
     p.gps_x = Number(c, f, "gps_x", poses, line);
     p.gps_y = Number(c, f, "gps_y", poses, line);
-    p.observations = static_cast<int>(Number(c, f, "observations", poses, line));
+    p.observations =
+        static_cast<int>(std::clamp(IntegerNumber(c, f, "observations", poses, line), -1e9, 1e9));
     p.reproj_before_px = Number(c, f, "reproj_before_px", poses, line, true);
     p.reproj_after_px = Number(c, f, "reproj_after_px", poses, line, true);
     map.poses.push_back(p);
@@ -102,7 +116,7 @@ SlamMap ParseSlamMap(const std::string& slam_dir, std::string_view poses_csv,
   const std::string landmarks = JoinPath(slam_dir, "landmarks.csv");
   ParseCsv(landmarks_csv, landmarks, [&](const auto& c, const auto& f, int line) {
     SlamLandmarkRow l;
-    l.id = static_cast<int64_t>(Number(c, f, "id", landmarks, line));
+    l.id = static_cast<int64_t>(IntegerNumber(c, f, "id", landmarks, line));
     l.point = {Number(c, f, "x", landmarks, line), Number(c, f, "y", landmarks, line),
                Number(c, f, "z", landmarks, line)};
     const auto it = c.find("class");
@@ -123,8 +137,8 @@ std::map<seq_t, std::vector<int64_t>> ReadSlamObservations(const std::string& sl
   std::map<seq_t, std::vector<int64_t>> seen;
   const std::string tracks = JoinPath(slam_dir, "tracks.csv");
   ParseCsv(ReadTextFile(tracks), tracks, [&](const auto& c, const auto& f, int line) {
-    const auto id = static_cast<int64_t>(Number(c, f, "track_id", tracks, line));
-    seen[static_cast<seq_t>(Number(c, f, "seq", tracks, line))].push_back(id);
+    const auto id = static_cast<int64_t>(IntegerNumber(c, f, "track_id", tracks, line));
+    seen[static_cast<seq_t>(IntegerNumber(c, f, "seq", tracks, line))].push_back(id);
   });
   return seen;
 }
