@@ -288,10 +288,11 @@ std::vector<Label> LabelsFromJson(std::string_view text, const std::string& sour
   } catch (const nlohmann::json::exception& e) {
     throw Error(source + ": not JSON: " + e.what());
   }
-  if (!doc.is_object() || doc.value("format", "") != "rivage-labels") {
+  // Compared as JSON values: value() throws type_error on a key of another type (fuzzing).
+  if (!doc.is_object() || !doc.contains("format") || doc["format"] != "rivage-labels") {
     throw Error(source + ": not a rivage-labels document (\"format\")");
   }
-  if (doc.value("version", 0) != 1) {
+  if (!doc.contains("version") || doc["version"] != 1) {
     throw Error(source + ": version " + doc.value("version", nlohmann::json()).dump() +
                 " is not 1 (written by a newer Rivage?)");
   }
