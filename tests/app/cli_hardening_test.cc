@@ -135,12 +135,15 @@ TEST(CliInterrupt, SigtermCancelsRegisterAndKeepsTheEarlierResult) {
   ASSERT_EQ(RunProcess(Cli() + " register " + a + " " + b + " --size 64x48 --out " + out).exit_code,
             0);
   const std::string flow = testing::ReadBytes(out + "/flow.flo");
-  const pid_t pid = testing::Spawn({Cli(), "register", a, b, "--out", out});
+  // Upscaled and without the early stop, so that the flow takes seconds even on a quiet machine
+  // and the signal lands while it runs, not after a (now fast) run has finished.
+  const pid_t pid = testing::Spawn(
+      {Cli(), "register", a, b, "--size", "1056x720", "--patience", "0", "--out", out});
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(WaitForStaging(dir.path()));
   ::kill(pid, SIGTERM);
   EXPECT_EQ(testing::WaitExit(pid, std::chrono::seconds(60)), 4);
-  EXPECT_EQ(testing::ReadBytes(out + "/flow.flo"), flow);
+  EXPECT_TRUE(testing::ReadBytes(out + "/flow.flo") == flow) << "the earlier flow.flo is kept";
   size_t entries = 0;
   for (const auto& e : fs::directory_iterator(dir.path())) entries += !e.path().empty();
   EXPECT_EQ(entries, 1u) << "the staging folder is removed";
