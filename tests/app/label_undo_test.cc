@@ -7,6 +7,7 @@
 #include <QUndoStack>
 
 #include "core/labels/label_journal.h"
+#include "tests/support/labeling_pairs.h"
 #include "widgets/labels/labeling_session.h"
 
 namespace rivage {
@@ -14,18 +15,6 @@ namespace {
 
 using labels::AlignmentQuality;
 using labels::LabelAction;
-
-std::vector<LabelingPair> Pairs(int n) {
-  std::vector<LabelingPair> pairs;
-  for (int i = 0; i < n; ++i) pairs.push_back({i, "140616", "140707", 100 + i, 200 + i});
-  return pairs;
-}
-
-std::vector<std::string> Latest(labels::LabelJournal* journal, int n) {
-  std::vector<std::string> out(n, "-");
-  for (const labels::Label& l : labels::LatestLabels(journal->Labels(7))) out[l.pair] = l.value;
-  return out;
-}
 
 // The session's labels go through the stack, as the window wires them.
 void Wire(LabelingSession* session, LabelUndo* undo) {
@@ -43,20 +32,24 @@ TEST(LabelUndo, RoundTripAndTheStackSurvivesAReopen) {
   {
     LabelUndo undo;
     undo.setJournal(&journal, "tester");
-    LabelingSession session(&journal, 7, Pairs(3), "tester");
+    LabelingSession session(&journal, 7, testing::LabelingPairs(3), "tester");
     Wire(&session, &undo);
     session.label(AlignmentQuality::kPrecise);  // pair 0
     session.label(AlignmentQuality::kCoarse);   // pair 1
     session.setCurrent(0);
     session.label(AlignmentQuality::kMisaligned);  // pair 0 again
-    EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"misaligned", "coarse", "-"}));
+    EXPECT_EQ(testing::LatestLabelValues(&journal, 3),
+              (std::vector<std::string>{"misaligned", "coarse", "-"}));
     undo.stack()->undo();  // pair 0 precise again, and shown
     EXPECT_EQ(session.current(), 0);
-    EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"precise", "coarse", "-"}));
+    EXPECT_EQ(testing::LatestLabelValues(&journal, 3),
+              (std::vector<std::string>{"precise", "coarse", "-"}));
     undo.stack()->undo();  // pair 1 unlabelled
-    EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"precise", "-", "-"}));
+    EXPECT_EQ(testing::LatestLabelValues(&journal, 3),
+              (std::vector<std::string>{"precise", "-", "-"}));
     undo.stack()->redo();
-    EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"precise", "coarse", "-"}));
+    EXPECT_EQ(testing::LatestLabelValues(&journal, 3),
+              (std::vector<std::string>{"precise", "coarse", "-"}));
     EXPECT_EQ(undo.stack()->index(), 2);
   }
   // History is append-only: 3 labels, 2 undos, 1 redo; the undos are the undoer's.
@@ -65,19 +58,20 @@ TEST(LabelUndo, RoundTripAndTheStackSurvivesAReopen) {
   // Reopened: the same stack, nothing written by the rebuild; redo still possible.
   LabelUndo undo;
   undo.setJournal(&journal, "other");
-  LabelingSession again(&journal, 7, Pairs(3), "other");
+  LabelingSession again(&journal, 7, testing::LabelingPairs(3), "other");
   Wire(&again, &undo);
   EXPECT_EQ(journal.Labels(7).size(), 6u);
   EXPECT_EQ(undo.stack()->count(), 3);
   EXPECT_EQ(undo.stack()->index(), 2);
   ASSERT_TRUE(undo.stack()->canRedo());
   undo.stack()->redo();
-  EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"misaligned", "coarse", "-"}));
+  EXPECT_EQ(testing::LatestLabelValues(&journal, 3),
+            (std::vector<std::string>{"misaligned", "coarse", "-"}));
   EXPECT_EQ(journal.Labels(7).back().author, "other");
   undo.stack()->undo();
   undo.stack()->undo();
   undo.stack()->undo();
-  EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"-", "-", "-"}));
+  EXPECT_EQ(testing::LatestLabelValues(&journal, 3), (std::vector<std::string>{"-", "-", "-"}));
   EXPECT_EQ(again.counts().total(), 0);
   // A new label after undoing drops the redo tail, in the journal too.
   again.label(AlignmentQuality::kCoarse);

@@ -5,24 +5,13 @@
 #include <gtest/gtest.h>
 
 #include "core/labels/label_journal.h"
+#include "tests/support/labeling_pairs.h"
 #include "tests/support/qt_app.h"
 #include "widgets/labels/labeling_panel.h"
 #include "widgets/labels/labeling_session.h"
 
 namespace rivage {
 namespace {
-
-std::vector<LabelingPair> Pairs(int n) {
-  std::vector<LabelingPair> pairs;
-  for (int i = 0; i < n; ++i) pairs.push_back({i, "140616", "140707", 100 + i, 200 + i});
-  return pairs;
-}
-
-std::vector<std::string> Latest(labels::LabelJournal* journal, int n) {
-  std::vector<std::string> out(n, "-");
-  for (const labels::Label& l : labels::LatestLabels(journal->Labels(7))) out[l.pair] = l.value;
-  return out;
-}
 
 // A key event as an AZERTY keyboard sends it: the key code is the one of the physical key's
 // position on a QWERTY board (what some X servers report), the text is the typed character.
@@ -36,14 +25,14 @@ void TypeAzerty(QWidget* w, Qt::Key qwerty_position, const QString& text) {
 TEST(Labeling, KeysLabelAndAdvanceWithLiveShares) {
   testing::App();
   labels::MemoryLabelJournal journal;
-  LabelingSession session(&journal, 7, Pairs(4), "tester");
+  LabelingSession session(&journal, 7, testing::LabelingPairs(4), "tester");
   LabelingPanel panel(&session);
   panel.show();
   QTest::keyClick(&panel, Qt::Key_G);
   EXPECT_EQ(session.current(), 1);  // the next pair at once
   QTest::keyClick(&panel, Qt::Key_C);
   QTest::keyClick(&panel, Qt::Key_B);
-  EXPECT_EQ(Latest(&journal, 4),
+  EXPECT_EQ(testing::LatestLabelValues(&journal, 4),
             (std::vector<std::string>{"precise", "coarse", "misaligned", "-"}));
   EXPECT_EQ(session.counts().total(), 3);
   EXPECT_TRUE(panel.sharesText().contains("precise 1 (33 %)")) << panel.sharesText().toStdString();
@@ -57,7 +46,7 @@ TEST(Labeling, KeysLabelAndAdvanceWithLiveShares) {
 TEST(Labeling, AzertyCharactersLabelToo) {
   testing::App();
   labels::MemoryLabelJournal journal;
-  LabelingSession session(&journal, 7, Pairs(3), "tester");
+  LabelingSession session(&journal, 7, testing::LabelingPairs(3), "tester");
   LabelingPanel panel(&session);
   // On AZERTY the letters g, c, b sit where QWERTY has them, but the reported code may be
   // anything: the character decides. "q" (AZERTY's A position) labels nothing.
@@ -66,7 +55,8 @@ TEST(Labeling, AzertyCharactersLabelToo) {
   TypeAzerty(&panel, Qt::Key_unknown, "g");
   TypeAzerty(&panel, Qt::Key_unknown, "C");  // caps lock
   TypeAzerty(&panel, Qt::Key_unknown, "b");
-  EXPECT_EQ(Latest(&journal, 3), (std::vector<std::string>{"precise", "coarse", "misaligned"}));
+  EXPECT_EQ(testing::LatestLabelValues(&journal, 3),
+            (std::vector<std::string>{"precise", "coarse", "misaligned"}));
   int toggles = 0;
   QObject::connect(&session, &LabelingSession::sideBySideToggled, [&] { ++toggles; });
   TypeAzerty(&panel, Qt::Key_Space, " ");
@@ -78,7 +68,7 @@ TEST(Labeling, AzertyCharactersLabelToo) {
 TEST(Labeling, WithoutAPusherLabelsAreActionsOfTheWindowsStack) {
   testing::App();
   labels::MemoryLabelJournal journal;
-  LabelingSession session(&journal, 7, Pairs(3), "tester");
+  LabelingSession session(&journal, 7, testing::LabelingPairs(3), "tester");
   session.label(labels::AlignmentQuality::kPrecise);
   session.label(labels::AlignmentQuality::kCoarse);
   const auto stack = journal.LoadStack(labels::kWindowStack);
@@ -93,12 +83,12 @@ TEST(Labeling, WithoutAPusherLabelsAreActionsOfTheWindowsStack) {
 TEST(Labeling, AViewerWatchedByThePanelLabelsBeforeItsOwnKeys) {
   testing::App();
   labels::MemoryLabelJournal journal;
-  LabelingSession session(&journal, 7, Pairs(2), "tester");
+  LabelingSession session(&journal, 7, testing::LabelingPairs(2), "tester");
   LabelingPanel panel(&session);
   QWidget viewer;
   panel.watch(&viewer);
   QTest::keyClick(&viewer, Qt::Key_B);
-  EXPECT_EQ(Latest(&journal, 2), (std::vector<std::string>{"misaligned", "-"}));
+  EXPECT_EQ(testing::LatestLabelValues(&journal, 2), (std::vector<std::string>{"misaligned", "-"}));
 }
 
 }  // namespace
