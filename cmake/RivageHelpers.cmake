@@ -24,6 +24,16 @@ function(rivage_add_executable name)
   target_link_libraries(${name} PRIVATE ${ARG_LINK})
 endfunction()
 
+# The trees' absolute paths live in one object, not in every test's flags, so test objects are
+# shared by ccache across checkouts (tests/support/test_paths.h).
+function(rivage_add_test_paths_library)
+  add_library(rivage_test_paths STATIC ${PROJECT_SOURCE_DIR}/tests/support/test_paths.cc)
+  target_include_directories(rivage_test_paths PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_options(rivage_test_paths PRIVATE ${RIVAGE_WARNINGS})
+  target_compile_definitions(rivage_test_paths PRIVATE
+    RIVAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RIVAGE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+endfunction()
+
 # rivage_add_test(NAME SOURCES ... [LINK ...] [LABELS ...] [XVFB])
 # XVFB tests need an X server: they run under xvfb-run with a private XDG_RUNTIME_DIR.
 function(rivage_add_test name)
@@ -31,9 +41,7 @@ function(rivage_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${RIVAGE_WARNINGS})
-  target_compile_definitions(${name} PRIVATE
-    RIVAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RIVAGE_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  target_link_libraries(${name} PRIVATE ${ARG_LINK} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LINK} rivage_test_paths GTest::gtest GTest::gtest_main)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   if(ARG_XVFB)
     add_test(NAME ${name}

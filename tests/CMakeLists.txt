@@ -1,3 +1,4 @@
+rivage_add_test_paths_library()
 add_subdirectory(core)
 add_subdirectory(app)
 if(RIVAGE_BUILD_GUI)

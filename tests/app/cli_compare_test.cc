@@ -7,11 +7,12 @@
 
 #include "tests/support/run_process.h"
 #include "tests/support/temp_dir.h"
+#include "tests/support/test_paths.h"
 
 namespace rivage {
 namespace {
 
-const std::string kCli = std::string(RIVAGE_BINARY_DIR) + "/bin/rivage-cli";
+const std::string kCli = testing::BinaryDir() + "/bin/rivage-cli";
 
 TEST(CliCompare, UsageErrorsExit2) {
   const testing::TempDir dir;

@@ -26,6 +26,7 @@
 #include "core/util/image_io.h"
 #include "tests/support/label_project.h"
 #include "tests/support/temp_dir.h"
+#include "tests/support/test_paths.h"
 
 namespace rivage {
 namespace {
@@ -46,7 +47,7 @@ TEST(LabelsKill, SigkillOfTheWindowLosesNoAcknowledgedLabel) {
 
   int out[2];
   ASSERT_EQ(pipe(out), 0);
-  const std::string child = RIVAGE_BINARY_DIR "/tests/labels_kill_child";
+  const std::string child = testing::BinaryDir() + "/tests/labels_kill_child";
   const std::string id = std::to_string(comparison);
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);

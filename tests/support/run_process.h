@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <string>
+#include "tests/support/test_paths.h"
 
 namespace rivage::testing {
 
@@ -31,7 +32,7 @@ inline ProcessResult RunProcess(const std::string& command) {
 }
 
 inline std::string BinaryPath(const std::string& name) {
-  return std::string(RIVAGE_BINARY_DIR) + "/bin/" + name;
+  return testing::BinaryDir() + "/bin/" + name;
 }
 
 }  // namespace rivage::testing

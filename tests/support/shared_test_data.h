@@ -10,6 +10,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include "tests/support/test_paths.h"
 
 namespace rivage::testing {
 
@@ -26,7 +27,7 @@ inline std::string SharedTestData(const std::string& name,
   struct stat exe = {};
   if (::stat("/proc/self/exe", &exe) != 0) throw std::runtime_error("cannot stat the test binary");
   const std::string binary = fs::read_symlink("/proc/self/exe").filename().string();
-  const fs::path root = fs::path(RIVAGE_BINARY_DIR) / "test-data";
+  const fs::path root = fs::path(testing::BinaryDir()) / "test-data";
   fs::create_directories(root);
   const std::string prefix = binary + "-" + name + "-";
   const fs::path dir = root / (prefix + std::to_string(exe.st_mtim.tv_sec) + "." +

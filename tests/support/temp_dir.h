@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include "tests/support/test_paths.h"
 
 namespace rivage::testing {
 
@@ -45,7 +46,7 @@ inline std::string ReadBytes(const std::string& path) {
 
 // The real Symphony excerpt shipped with the project (resources/data).
 inline std::string SymphonySample() {
-  return std::string(RIVAGE_SOURCE_DIR) + "/resources/data/symphony-sample/140106";
+  return testing::SourceDir() + "/resources/data/symphony-sample/140106";
 }
 
 }  // namespace rivage::testing

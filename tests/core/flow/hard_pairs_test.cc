@@ -12,6 +12,7 @@
 #include "core/util/error.h"
 #include "core/util/file.h"
 #include "tests/core/flow/test_images.h"
+#include "tests/support/test_paths.h"
 
 namespace rivage {
 namespace {
@@ -115,10 +116,9 @@ TEST(HardPairs, CombinedModelReachesTheOriginalOnEveryWarpedPhoto) {
 TEST(HardPairs, CombinedModelReachesTheOriginalOnTheLakeFrame) {
   // A Symphony frame turned 10 degrees, scaled 1.15, darker: the default reaches 0.828 within
   // 3 px, the original release 0.975 (bench/flow_hard_table.sh).
-  const cv::Mat a =
-      flow::ResizeArea(cv::imread(std::string(RIVAGE_SOURCE_DIR) +
-                                  "/resources/data/symphony-sample/140106/0005/0785.jpg"),
-                       320, 240);
+  const cv::Mat a = flow::ResizeArea(
+      cv::imread(testing::SourceDir() + "/resources/data/symphony-sample/140106/0005/0785.jpg"),
+      320, 240);
   ASSERT_FALSE(a.empty());
   const testing::WarpedPair pair =
       testing::WarpPair(a, testing::ViewChange(160, 120, 10, 1.15, 4e-4, 0), 0.8, 1.2, 10);

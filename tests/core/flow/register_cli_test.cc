@@ -16,6 +16,7 @@
 #include "core/flow/flow_tools.h"
 #include "core/util/file.h"
 #include "tests/core/flow/test_images.h"
+#include "tests/support/test_paths.h"
 
 namespace rivage {
 namespace {
@@ -30,7 +31,7 @@ CliRun Cli(const std::string& args) {
   const std::string log =
       ::testing::TempDir() + "/register_cli." + std::to_string(::getpid()) + ".log";
   const std::string cmd =
-      std::string(RIVAGE_BINARY_DIR) + "/bin/rivage-cli register " + args + " >" + log + " 2>&1";
+      testing::BinaryDir() + "/bin/rivage-cli register " + args + " >" + log + " 2>&1";
   const int status = std::system(cmd.c_str());
   std::ifstream in(log);
   return {WEXITSTATUS(status), std::string((std::istreambuf_iterator<char>(in)), {})};

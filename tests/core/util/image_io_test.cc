@@ -11,6 +11,7 @@
 
 #include "core/util/error.h"
 #include "tests/support/temp_dir.h"
+#include "tests/support/test_paths.h"
 
 namespace rivage {
 namespace {
@@ -109,7 +110,7 @@ std::string ReadError(const std::string& path) {
 
 TEST(ImageIo, TruncatedJpegIsRefusedNotFilledGrey) {
   const std::string jpeg = testing::ReadBytes(
-      std::string(RIVAGE_SOURCE_DIR) + "/resources/data/symphony-sample/140106/0005/0784.jpg");
+      testing::SourceDir() + "/resources/data/symphony-sample/140106/0005/0784.jpg");
   ASSERT_GT(jpeg.size(), 20000u);
   const std::string path = TempPath("trunc.jpg");
   Spit(path, jpeg.substr(0, 20000));  // libjpeg alone warns and decodes the rest as grey
@@ -122,7 +123,7 @@ TEST(ImageIo, TruncatedJpegIsRefusedNotFilledGrey) {
 }
 
 TEST(ImageIo, HugeDimensionsAreRefusedBeforeAllocating) {
-  std::string jpeg = testing::ReadBytes(std::string(RIVAGE_SOURCE_DIR) +
+  std::string jpeg = testing::ReadBytes(testing::SourceDir() +
                                         "/resources/data/symphony-sample/140106/0005/0784.jpg");
   size_t sof = jpeg.find("\xFF\xC0");
   ASSERT_NE(sof, std::string::npos);
@@ -139,7 +140,7 @@ TEST(ImageIo, HugeDimensionsAreRefusedBeforeAllocating) {
 // the same pixels as from the file, and the same refusals named by the caller's name.
 TEST(ImageIo, DecodesFromMemoryAsFromTheFile) {
   const std::string path =
-      std::string(RIVAGE_SOURCE_DIR) + "/resources/data/symphony-sample/140106/0005/0784.jpg";
+      testing::SourceDir() + "/resources/data/symphony-sample/140106/0005/0784.jpg";
   const std::string jpeg = testing::ReadBytes(path);
   const auto* bytes = reinterpret_cast<const unsigned char*>(jpeg.data());
   for (const ImageMode mode : {ImageMode::kColor, ImageMode::kGray})
