@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "core/flow/parallel.h"
+#include "core/util/error.h"
 #include "core/util/simd.h"
 
 namespace rivage::flow {
@@ -85,6 +86,54 @@ void Pass(const unsigned char* in, int width, int height, int channels, bool alo
   }
 }
 
+// WeightedBytes' loops, inlined into each clone: plain loops on unaliased pointers, which the
+// compiler vectorises (bytes widened to floats, eight or four per register). Half away from
+// zero and saturated is RoundByte's result for every float sum.
+inline __attribute__((always_inline)) unsigned char RoundFloatByte(float v) {
+  const int q = static_cast<int>(v + 0.5f);  // |v| < 2^31: bytes times normalised weights
+  return static_cast<unsigned char>(q < 0 ? 0 : q > 255 ? 255 : q);
+}
+// Up to eight taps (the pyramid's ½ has eight), summed in order in one loop; unused taps have
+// weight 0, which adds +0.
+inline __attribute__((always_inline)) void Sum8(
+    const unsigned char* __restrict s0, const unsigned char* __restrict s1,
+    const unsigned char* __restrict s2, const unsigned char* __restrict s3,
+    const unsigned char* __restrict s4, const unsigned char* __restrict s5,
+    const unsigned char* __restrict s6, const unsigned char* __restrict s7, const float* w,
+    size_t n, unsigned char* __restrict dst) {
+  const float w0 = w[0], w1 = w[1], w2 = w[2], w3 = w[3], w4 = w[4], w5 = w[5], w6 = w[6],
+              w7 = w[7];
+  for (size_t i = 0; i < n; ++i) {
+    dst[i] = RoundFloatByte(w0 * s0[i] + w1 * s1[i] + w2 * s2[i] + w3 * s3[i] + w4 * s4[i] +
+                            w5 * s5[i] + w6 * s6[i] + w7 * s7[i]);
+  }
+}
+inline __attribute__((always_inline)) void WeightedBytesBody(const unsigned char* const* src,
+                                                             const float* w, int n, size_t count,
+                                                             unsigned char* dst) {
+  if (n <= 8) {
+    const unsigned char* s[8];
+    float w8[8];
+    for (int t = 0; t < 8; ++t) {
+      s[t] = src[t < n ? t : 0];
+      w8[t] = t < n ? w[t] : 0.0f;
+    }
+    Sum8(s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], w8, count, dst);
+    return;
+  }
+  // More taps (scales below ½): the same sums, a tap at a time over a block.
+  constexpr size_t kBlock = 512;
+  float acc[kBlock];
+  for (size_t i0 = 0; i0 < count; i0 += kBlock) {
+    const size_t m = std::min(kBlock, count - i0);
+    for (size_t i = 0; i < m; ++i) acc[i] = w[0] * src[0][i0 + i];
+    for (int t = 1; t < n; ++t) {
+      for (size_t i = 0; i < m; ++i) acc[i] += w[t] * src[t][i0 + i];
+    }
+    for (size_t i = 0; i < m; ++i) dst[i0 + i] = RoundFloatByte(acc[i]);
+  }
+}
+
 template <typename T, typename Round>
 void Resize(const T* in, int width, int height, int channels, int out_width, int out_height,
             double scale_x, double scale_y, T* out, int threads, Round round) {
@@ -132,12 +181,96 @@ ResizeTaps BicubicTaps(int in_length, int out_length, double scale) {
   return t;
 }
 
+FloatResizeTaps BicubicFloatTaps(int in_length, int out_length, double scale) {
+  const ResizeTaps taps = BicubicTaps(in_length, out_length, scale);
+  RIVAGE_CHECK(taps.taps <= kMaxResizeTaps, "bicubic resize: scale too small");
+  FloatResizeTaps f;
+  f.stride = taps.taps;
+  f.count.assign(out_length, 0);
+  f.weight.resize(taps.weight.size());
+  f.index.resize(taps.weight.size());
+  for (int o = 0; o < out_length; ++o) {
+    for (int t = 0; t < taps.taps; ++t) {
+      const size_t k = static_cast<size_t>(o) * taps.taps + t;
+      if (taps.weight[k] == 0) continue;
+      const size_t n = static_cast<size_t>(o) * taps.taps + f.count[o]++;
+      f.weight[n] = static_cast<float>(taps.weight[k]);
+      f.index[n] = taps.index[k];
+    }
+  }
+  return f;
+}
+
+// Cloned for AVX2: no FMA, so the same bytes on every CPU.
+RIVAGE_CLONES_AVX2 void WeightedBytes(const unsigned char* const* src, const float* weight,
+                                      int taps, size_t count, unsigned char* dst) {
+  WeightedBytesBody(src, weight, taps, count, dst);
+}
+
+RIVAGE_CLONES_AVX2 void ResizeRowBytes(const unsigned char* row, int channels,
+                                       const FloatResizeTaps& taps, int out_length,
+                                       unsigned char* out) {
+  const unsigned char* src[kMaxResizeTaps];
+  for (int o = 0; o < out_length; ++o) {
+    const size_t first = static_cast<size_t>(o) * taps.stride;
+    for (int t = 0; t < taps.count[o]; ++t) {
+      src[t] = row + static_cast<size_t>(taps.index[first + t]) * channels;
+    }
+    WeightedBytesBody(src, &taps.weight[first], taps.count[o], channels,
+                      out + static_cast<size_t>(o) * channels);
+  }
+}
+
 void BicubicResize(const unsigned char* in, int width, int height, int channels, int out_width,
                    int out_height, double scale_x, double scale_y, unsigned char* out,
                    int num_threads) {
-  Resize(in, width, height, channels, out_width, out_height, scale_x, scale_y, out,
-         internal::ResolveThreads(num_threads), RoundByte);
+  const int threads = internal::ResolveThreads(num_threads);
+  const FloatResizeTaps ty = BicubicFloatTaps(height, out_height, scale_y);
+  const FloatResizeTaps tx = BicubicFloatTaps(width, out_width, scale_x);
+  const size_t row = static_cast<size_t>(width) * channels;
+  const size_t out_row = static_cast<size_t>(out_width) * channels;
+  // Along y into a row, then along x (no intermediate image); or along x first (imresize's
+  // order: the smaller scale first).
+  const auto along_y = [&](const unsigned char* src, size_t src_row, int y, unsigned char* dst) {
+    const unsigned char* rows[kMaxResizeTaps];
+    const size_t first = static_cast<size_t>(y) * ty.stride;
+    for (int t = 0; t < ty.count[y]; ++t) rows[t] = src + ty.index[first + t] * src_row;
+    WeightedBytes(rows, &ty.weight[first], ty.count[y], src_row, dst);
+  };
+  if (scale_y <= scale_x) {
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+      std::vector<unsigned char> mid(row);
+#pragma omp for schedule(static)
+      for (int y = 0; y < out_height; ++y) {
+        along_y(in, row, y, mid.data());
+        ResizeRowBytes(mid.data(), channels, tx, out_width, out + y * out_row);
+      }
+    }
+  } else {
+    std::vector<unsigned char> mid(out_row * height);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+#pragma omp for schedule(static)
+      for (int y = 0; y < height; ++y) {
+        ResizeRowBytes(in + y * row, channels, tx, out_width, mid.data() + y * out_row);
+      }
+#pragma omp for schedule(static)
+      for (int y = 0; y < out_height; ++y) along_y(mid.data(), out_row, y, out + y * out_row);
+    }
+  }
 }
+
+namespace internal {
+
+void BicubicResizeExact(const unsigned char* in, int width, int height, int channels, int out_width,
+                        int out_height, double scale_x, double scale_y, unsigned char* out,
+                        int num_threads) {
+  Resize(in, width, height, channels, out_width, out_height, scale_x, scale_y, out,
+         ResolveThreads(num_threads), RoundByte);
+}
+
+}  // namespace internal
 
 void BicubicResize(const double* in, int width, int height, int out_width, int out_height,
                    double scale_x, double scale_y, double* out) {

@@ -17,28 +17,225 @@ namespace {
 
 constexpr int kBins = 8;
 constexpr int kCells = 4;
+constexpr int kMaxCell = 16;  // DenseSiftOptions::Check
 
-// The release's descriptor (SiftDescriptor::kRelease): the gradient of the colour channel with
-// the largest magnitude (5-tap derivative (1, −8, 0, 8, −1) / 12 on the image scaled to
-// [0, 1]), 8 orientation bands max(0, cos(θ − θ_k))⁹ · magnitude, pooled by the release's
-// cell filter (taps 0.25 at −cell and 1 at −cell+2 … +1 along each axis), sampled at offsets
-// −cell, 0, cell, 2·cell, then v / (‖v‖₂ + 0.01) · 255 truncated to bytes. Computed in double,
-// in the release's order of operations.
-SiftImage ReleaseDenseSift(const cv::Mat& image, const DenseSiftOptions& options, int threads) {
-  cv::Mat src = image;
-  if (options.blur_sigma > 0) {
-    // The demo's imfilter on uint8: in double, rounded half away from zero.
-    const cv::Mat k = cv::getGaussianKernel(options.blur_size, options.blur_sigma, CV_64F);
-    cv::Mat f;
-    image.convertTo(f, CV_64F);
-    cv::sepFilter2D(f, f, CV_64F, k, k, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
-    src.create(image.size(), image.type());
-    const double* in = f.ptr<double>();
-    uint8_t* out = src.ptr<uint8_t>();
-    for (size_t i = 0; i < f.total() * f.channels(); ++i) {
-      out[i] = static_cast<uint8_t>(std::min(255.0, std::floor(in[i] + 0.5)));
+void CheckInput(const cv::Mat& image, const DenseSiftOptions& options) {
+  options.Check();
+  RIVAGE_CHECK(!image.empty(), "dense SIFT: empty image");
+  RIVAGE_CHECK(image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3),
+               "dense SIFT: expects an 8-bit gray or BGR image");
+}
+
+// The release's pre-blur (the demo's imfilter on uint8): in double, per channel, rounded half
+// away from zero. Shared by both versions of the descriptor: OpenCV's filter is vectorised, and
+// a float blur would move bytes of the blurred image by one at half-way values.
+cv::Mat BlurRelease(const cv::Mat& image, const DenseSiftOptions& options) {
+  if (options.blur_sigma <= 0) return image;
+  const cv::Mat k = cv::getGaussianKernel(options.blur_size, options.blur_sigma, CV_64F);
+  cv::Mat f;
+  image.convertTo(f, CV_64F);
+  cv::sepFilter2D(f, f, CV_64F, k, k, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+  cv::Mat src(image.size(), image.type());
+  const double* in = f.ptr<double>();
+  uint8_t* out = src.ptr<uint8_t>();
+  for (size_t i = 0; i < f.total() * f.channels(); ++i) {
+    out[i] = static_cast<uint8_t>(std::min(255.0, std::floor(in[i] + 0.5)));
+  }
+  return src;
+}
+
+// Eight floats: the 8 orientation bands of one pixel (GCC/Clang generic vectors: one AVX2
+// register, two SSE2 ones, whatever the target has elsewhere).
+typedef float V8 __attribute__((vector_size(8 * sizeof(float))));
+// The same, at any float's address (one unaligned load or store).
+typedef float V8U __attribute__((vector_size(8 * sizeof(float)), aligned(4), may_alias));
+typedef int VI8 __attribute__((vector_size(8 * sizeof(int))));
+typedef int16_t VS8 __attribute__((vector_size(8 * sizeof(int16_t))));
+typedef uint8_t VB8 __attribute__((vector_size(8), aligned(1), may_alias));
+inline const V8U& At8(const float* p) { return *reinterpret_cast<const V8U*>(p); }
+inline V8U& At8(float* p) { return *reinterpret_cast<V8U*>(p); }
+
+// Channel ch's gradient magnitude at x in the release's double arithmetic (as
+// internal::ReleaseDenseSiftExact computes it).
+double ReleaseMagnitude(const uint8_t* padded, const uint8_t* const* rows, int x, int nc, int ch) {
+  const double tap[5] = {1.0 / 12, -8.0 / 12, 0.0 / 12, 8.0 / 12, -1.0 / 12};
+  double dx = 0, dy = 0;
+  for (int t = 0; t < 5; ++t) dx += padded[(x + t) * nc + ch] / 255.0 * tap[t];
+  for (int t = 0; t < 5; ++t) dy += rows[t][x * nc + ch] / 255.0 * tap[t];
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+// The bands of one row of the (blurred) image, then pooled along x by the release's cell
+// filter, into pooled_x (8 floats per pixel). `padded` holds the row with two pixels replicated
+// on each side, rows[t] the rows y − 2 … y + 2 (clamped). The derivative is taken on the bytes
+// in integers (exact: (v₋₂ − 8v₋₁ + 8v₁ − v₂), the release's taps times 12 · 255), so picking
+// the strongest channel compares exact squared magnitudes; the bands are
+// max(0, ĝ·(cos θ_k, sin θ_k))⁹ · |g| by multiplications instead of pow.
+RIVAGE_CLONES_AVX2 void ReleaseBandRow(const uint8_t* padded, const uint8_t* const* rows, int w,
+                                       int nc, int cs, const float* cosk, const float* sink,
+                                       float* band, float* pooled_x) {
+  const V8 c = At8(cosk), s = At8(sink);
+  const float unit = 1.0f / (12 * 255);
+  for (int x = 0; x < w; ++x) {
+    // Channels in RGB order (the release reads RGB; OpenCV gives BGR).
+    int dx[3], dy[3], m2[3], best = 0, pick = 0;
+    for (int ci = 0; ci < nc; ++ci) {
+      const int ch = nc == 3 ? 2 - ci : ci;
+      const uint8_t* p = padded + (x + 2) * nc + ch;
+      const int i = x * nc + ch;
+      dx[ci] = p[-2 * nc] - 8 * p[-nc] + 8 * p[nc] - p[2 * nc];
+      dy[ci] = rows[0][i] - 8 * rows[1][i] + 8 * rows[3][i] - rows[4][i];
+      m2[ci] = dx[ci] * dx[ci] + dy[ci] * dy[ci];
+      if (m2[ci] > best) {
+        best = m2[ci];
+        pick = ci;
+      }
+    }
+    // The release keeps the first channel of the largest double magnitude, whose order is the
+    // exact one but for equal squared magnitudes: there its rounding decides, which matters
+    // where the tied gradients differ (common where they are small).
+    bool differ = false;
+    for (int ci = pick + 1; ci < nc; ++ci) {
+      differ |= m2[ci] == best && (dx[ci] != dx[pick] || dy[ci] != dy[pick]);
+    }
+    if (differ) {
+      double top = -1;
+      for (int ci = 0; ci < nc; ++ci) {
+        if (m2[ci] != best) continue;
+        const double mag = ReleaseMagnitude(padded, rows, x, nc, nc == 3 ? 2 - ci : ci);
+        if (mag > top) {
+          top = mag;
+          pick = ci;
+        }
+      }
+    }
+    const int gx = dx[pick], gy = dy[pick];
+    V8 b = {};
+    if (best > 0) {
+      const float r = std::sqrt(static_cast<float>(best));
+      const V8 t0 = (static_cast<float>(gx) / r) * c + (static_cast<float>(gy) / r) * s;
+      const V8 t = t0 > 0 ? t0 : V8{};
+      const V8 t2 = t * t, t4 = t2 * t2, t8 = t4 * t4;
+      b = t8 * t * (r * unit);
+    }
+    At8(band + static_cast<size_t>(x) * kBins) = b;
+  }
+  // 0.25 at −cell, then 1 at −cell + 2 … +1 (clamped), in the release's order.
+  for (int x = 0; x < w; ++x) {
+    V8 acc = At8(band + static_cast<size_t>(std::max(x - cs, 0)) * kBins) * 0.25f;
+    for (int o = 2 - cs; o <= 1; ++o) {
+      acc += At8(band + static_cast<size_t>(std::clamp(x + o, 0, w - 1)) * kBins);
+    }
+    At8(pooled_x + static_cast<size_t>(x) * kBins) = acc;
+  }
+}
+
+// The cell filter along y on whole rows: out = 0.25 · in[0] + in[1] + … + in[n − 1], a tap at
+// a time over the row (which stays in cache), so the loops vectorise.
+RIVAGE_CLONES_AVX2 void ReleasePoolRow(const float* const* in, int n, size_t count, float* out) {
+  for (size_t i = 0; i < count; ++i) out[i] = in[0][i] * 0.25f;
+  for (int t = 1; t < n; ++t) {
+    const float* s = in[t];
+    for (size_t i = 0; i < count; ++i) out[i] += s[i];
+  }
+}
+
+// One row of descriptors: element (j·4 + i)·8 + b of pixel x is pooled row j's band b at
+// clamp(x + (i − 1)·cell), then v / (‖v‖₂ + 0.01) · 255 truncated to bytes.
+RIVAGE_CLONES_AVX2 void ReleaseDescribeRow(const float* const* pooled, int w, int cs,
+                                           uint8_t* out) {
+  for (int x = 0; x < w; ++x) {
+    V8 v[kCells * kCells];
+    V8 n2 = {};
+    for (int j = 0; j < kCells; ++j) {
+      for (int i = 0; i < kCells; ++i) {
+        const int cx = std::clamp(x + (i - 1) * cs, 0, w - 1);
+        const V8 e = At8(pooled[j] + static_cast<size_t>(cx) * kBins);
+        v[j * kCells + i] = e;
+        n2 += e * e;
+      }
+    }
+    float norm2 = 0;
+    for (int b = 0; b < kBins; ++b) norm2 += n2[b];
+    const float scale = 255.0f / (std::sqrt(norm2) + 0.01f);
+    uint8_t* o = out + static_cast<size_t>(x) * SiftImage::kDims;
+    for (int k = 0; k < kCells * kCells; ++k) {
+      V8 q = v[k] * scale;
+      q = q < 255.0f ? q : V8{} + 255.0f;
+      // Truncated to int, then narrowed (through 16 bits: packs, not lane by lane).
+      const VS8 q16 = __builtin_convertvector(__builtin_convertvector(q, VI8), VS8);
+      *reinterpret_cast<VB8*>(o + k * kBins) = __builtin_convertvector(q16, VB8);
     }
   }
+}
+
+// The release's descriptor (SiftDescriptor::kRelease), in float: internal::ReleaseDenseSiftExact's
+// definition (below), within one byte of it (dense_sift_test.cc measures how often it differs).
+SiftImage ReleaseDenseSift(const cv::Mat& image, const DenseSiftOptions& options, int threads) {
+  const cv::Mat src = BlurRelease(image, options);
+  const int w = src.cols, h = src.rows, nc = src.channels(), cs = options.cell_size;
+  const size_t row = static_cast<size_t>(w) * kBins;
+  float cosk[kBins], sink[kBins];
+  for (int k = 0; k < kBins; ++k) {
+    cosk[k] = static_cast<float>(std::cos(2 * CV_PI / kBins * k));
+    sink[k] = static_cast<float>(std::sin(2 * CV_PI / kBins * k));
+  }
+  std::vector<float> pooled_x(row * h), pooled(row * h);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    std::vector<uint8_t> padded(static_cast<size_t>(w + 4) * nc);
+    std::vector<float> band(row);
+#pragma omp for schedule(static)
+    for (int y = 0; y < h; ++y) {
+      const uint8_t* rows[5];
+      for (int t = 0; t < 5; ++t) rows[t] = src.ptr<uint8_t>(std::clamp(y + t - 2, 0, h - 1));
+      for (int x = -2; x < w + 2; ++x) {
+        std::memcpy(&padded[static_cast<size_t>(x + 2) * nc],
+                    rows[2] + static_cast<size_t>(std::clamp(x, 0, w - 1)) * nc, nc);
+      }
+      ReleaseBandRow(padded.data(), rows, w, nc, cs, cosk, sink, band.data(),
+                     pooled_x.data() + y * row);
+    }
+#pragma omp for schedule(static)
+    for (int y = 0; y < h; ++y) {
+      const float* in[kMaxCell + 1];
+      in[0] = pooled_x.data() + std::max(y - cs, 0) * row;
+      for (int o = 2 - cs; o <= 1; ++o) {
+        in[o - 1 + cs] = pooled_x.data() + std::clamp(y + o, 0, h - 1) * row;
+      }
+      ReleasePoolRow(in, cs + 1, row, pooled.data() + y * row);
+    }
+  }
+  SiftImage sift;
+  sift.width = w;
+  sift.height = h;
+  sift.data.resize(static_cast<size_t>(w) * h * SiftImage::kDims);
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (int y = 0; y < h; ++y) {
+    const float* rows[kCells];
+    for (int j = 0; j < kCells; ++j) {
+      rows[j] = pooled.data() + std::clamp(y + (j - 1) * cs, 0, h - 1) * row;
+    }
+    ReleaseDescribeRow(rows, w, cs, sift.at(0, y));
+  }
+  return sift;
+}
+
+}  // namespace
+
+namespace internal {
+
+// The release's descriptor (SiftDescriptor::kRelease) as the release computes it: the gradient
+// of the colour channel with the largest magnitude (5-tap derivative (1, −8, 0, 8, −1) / 12 on
+// the image scaled to [0, 1]), 8 orientation bands max(0, cos(θ − θ_k))⁹ · magnitude, pooled by
+// the release's cell filter (taps 0.25 at −cell and 1 at −cell+2 … +1 along each axis),
+// sampled at offsets −cell, 0, cell, 2·cell, then v / (‖v‖₂ + 0.01) · 255 truncated to bytes.
+// In double, in the release's order of operations.
+SiftImage ReleaseDenseSiftExact(const cv::Mat& image, const DenseSiftOptions& options,
+                                int num_threads) {
+  CheckInput(image, options);
+  const int threads = ResolveThreads(num_threads);
+  const cv::Mat src = BlurRelease(image, options);
   const int w = src.cols, h = src.rows, nc = src.channels();
   const size_t pixels = static_cast<size_t>(w) * h;
   // Orientation bands, pixel-interleaved (8 per pixel).
@@ -131,10 +328,10 @@ SiftImage ReleaseDenseSift(const cv::Mat& image, const DenseSiftOptions& options
   return sift;
 }
 
-}  // namespace
+}  // namespace internal
 
 void DenseSiftOptions::Check() const {
-  RIVAGE_CHECK(cell_size >= 1 && cell_size <= 16, "dense SIFT: cell_size must be in [1, 16]");
+  RIVAGE_CHECK(cell_size >= 1 && cell_size <= kMaxCell, "dense SIFT: cell_size must be in [1, 16]");
   RIVAGE_CHECK(blur_sigma >= 0, "dense SIFT: blur_sigma must be >= 0");
   RIVAGE_CHECK(blur_sigma == 0 || (blur_size >= 1 && blur_size % 2 == 1),
                "dense SIFT: blur_size must be odd");
@@ -142,10 +339,7 @@ void DenseSiftOptions::Check() const {
 }
 
 SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options, int num_threads) {
-  options.Check();
-  RIVAGE_CHECK(!image.empty(), "dense SIFT: empty image");
-  RIVAGE_CHECK(image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3),
-               "dense SIFT: expects an 8-bit gray or BGR image");
+  CheckInput(image, options);
   const int threads = internal::ResolveThreads(num_threads);
   if (options.descriptor == SiftDescriptor::kRelease)
     return ReleaseDenseSift(image, options, threads);
@@ -255,7 +449,8 @@ RIVAGE_CLONES_AVX2 void DownsampleRow(const SiftImage& in, const float* k, int y
   }
 }
 
-// One row of DownsampleSiftRelease's Gaussian: the five rows around y into `col`, then the five
+// One row of the release's Gaussian on descriptors, as the release computes it
+// (internal::DownsampleSiftReleaseExact): the five rows around y into `col`, then the five
 // columns around each x, each sum from 0 in tap order (the same double operations as the
 // release's two filter passes), rounded to bytes. Cloned for AVX2: the lanes run over the
 // 128 descriptor values, no FMA, so the same bytes on every CPU.
@@ -284,6 +479,78 @@ RIVAGE_CLONES_AVX2 void SmoothRowRelease(const SiftImage& in, const double* g, i
   }
 }
 
+// The same row in float (DownsampleSiftRelease), the symmetric taps paired (g₋₂ = g₂,
+// g₋₁ = g₁): within one byte of SmoothRowRelease, equal but at near-half sums. Plain loops on
+// unaliased pointers, which the compiler vectorises.
+inline __attribute__((always_inline)) void SmoothColumns(
+    const uint8_t* __restrict s0, const uint8_t* __restrict s1, const uint8_t* __restrict s2,
+    const uint8_t* __restrict s3, const uint8_t* __restrict s4, const float* g, size_t n,
+    float* __restrict col) {
+  const float g0 = g[0], g1 = g[1], g2 = g[2];
+  for (size_t i = 0; i < n; ++i) {
+    col[i] = g0 * (static_cast<float>(s0[i]) + static_cast<float>(s4[i])) +
+             g1 * (static_cast<float>(s1[i]) + static_cast<float>(s3[i])) +
+             g2 * static_cast<float>(s2[i]);
+  }
+}
+inline __attribute__((always_inline)) void SmoothPixel(
+    const float* __restrict c0, const float* __restrict c1, const float* __restrict c2,
+    const float* __restrict c3, const float* __restrict c4, const float* g, uint8_t* __restrict o) {
+  const float g0 = g[0], g1 = g[1], g2 = g[2];
+  for (int d = 0; d < SiftImage::kDims; ++d) {
+    const float v = g0 * (c0[d] + c4[d]) + g1 * (c1[d] + c3[d]) + g2 * c2[d] + 0.5f;
+    o[d] = static_cast<uint8_t>(static_cast<int>(v < 255.0f ? v : 255.0f));
+  }
+}
+RIVAGE_CLONES_AVX2 void SmoothRowReleaseFast(const SiftImage& in, const float* g, int y, float* col,
+                                             uint8_t* out) {
+  constexpr int kD = SiftImage::kDims;
+  const int w = in.width, h = in.height;
+  const uint8_t* src[5];
+  for (int t = 0; t < 5; ++t) src[t] = in.at(0, std::clamp(y + t - 2, 0, h - 1));
+  SmoothColumns(src[0], src[1], src[2], src[3], src[4], g, static_cast<size_t>(w) * kD, col);
+  for (int x = 0; x < w; ++x) {
+    const float* c[5];
+    for (int t = 0; t < 5; ++t) {
+      c[t] = col + static_cast<size_t>(std::clamp(x + t - 2, 0, w - 1)) * kD;
+    }
+    SmoothPixel(c[0], c[1], c[2], c[3], c[4], g, out + static_cast<size_t>(x) * kD);
+  }
+}
+
+// Rows computed on demand into a few slots (row r in slot r mod slots) by a thread walking
+// down an image: each row is computed once while the rows in use at a time span fewer rows
+// than there are slots, and no image-sized buffer is written and read back.
+template <typename T>
+class RowCache {
+ public:
+  RowCache(int slots, size_t row_size)
+      : row_size_(row_size), held_(slots, -1), data_(static_cast<size_t>(slots) * row_size) {}
+  // compute(r, row) fills row r.
+  template <typename Compute>
+  const T* Get(int r, const Compute& compute) {
+    const int slot = r % static_cast<int>(held_.size());
+    T* row = data_.data() + static_cast<size_t>(slot) * row_size_;
+    if (held_[slot] != r) {
+      compute(r, row);
+      held_[slot] = r;
+    }
+    return row;
+  }
+
+ private:
+  size_t row_size_;
+  std::vector<int> held_;
+  std::vector<T> data_;
+};
+
+// The release's 5-tap Gaussian (σ = 0.67), normalised.
+void ReleaseGaussian(double g[5]) {
+  double sum = 0;
+  for (int i = -2; i <= 2; ++i) sum += (g[i + 2] = std::exp(-(i * i) / (2 * 0.67 * 0.67)));
+  for (int i = 0; i < 5; ++i) g[i] /= sum;
+}
+
 }  // namespace
 
 SiftImage DownsampleSift(const SiftImage& in, int num_threads) {
@@ -309,14 +576,55 @@ SiftImage DownsampleSift(const SiftImage& in, int num_threads) {
 
 // One pyramid step of the release (PyramidModel::kRelease): the 5×5 Gaussian (σ = 0.67,
 // replicated borders) on the byte descriptors, rounded to bytes, then imresize(·, 0.5,
-// 'bicubic') (bicubic.h): ceil(w/2) × ceil(h/2), sample o centred at input 2o + 0.5.
+// 'bicubic') (bicubic.h): ceil(w/2) × ceil(h/2), sample o centred at input 2o + 0.5. In float;
+// internal::DownsampleSiftReleaseExact is the release's arithmetic.
 SiftImage DownsampleSiftRelease(const SiftImage& in, int num_threads) {
   RIVAGE_CHECK(!in.empty(), "SIFT pyramid: empty descriptor image");
   const int threads = internal::ResolveThreads(num_threads);
   constexpr int kD = SiftImage::kDims;
-  double g[5], sum = 0;
-  for (int i = -2; i <= 2; ++i) sum += (g[i + 2] = std::exp(-(i * i) / (2 * 0.67 * 0.67)));
-  for (double& v : g) v /= sum;
+  double gd[5];
+  ReleaseGaussian(gd);
+  float g[5];
+  for (int t = 0; t < 5; ++t) g[t] = static_cast<float>(gd[t]);
+  const int w = in.width, h = in.height;
+  SiftImage out;
+  out.width = (w + 1) / 2;
+  out.height = (h + 1) / 2;
+  out.data.resize(static_cast<size_t>(out.width) * out.height * kD);
+  // imresize's passes (y first: equal scales) row by row on the Gaussian's rows as they are
+  // needed. At scale ½ its weights are dyadic, so the float sums are exact: the same bytes as
+  // BicubicResize in double.
+  const FloatResizeTaps ty = BicubicFloatTaps(h, out.height, 0.5);
+  const FloatResizeTaps tx = BicubicFloatTaps(w, out.width, 0.5);
+  const size_t row = static_cast<size_t>(w) * kD;
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    std::vector<float> col(row);
+    std::vector<uint8_t> mid(row);
+    RowCache<uint8_t> smooth(ty.stride + 1, row);  // an output row's taps span < stride rows
+    const auto smooth_row = [&](int r, uint8_t* dst) {
+      SmoothRowReleaseFast(in, g, r, col.data(), dst);
+    };
+#pragma omp for schedule(static)
+    for (int y = 0; y < out.height; ++y) {
+      const uint8_t* rows[kMaxResizeTaps];
+      const size_t first = static_cast<size_t>(y) * ty.stride;
+      for (int t = 0; t < ty.count[y]; ++t) rows[t] = smooth.Get(ty.index[first + t], smooth_row);
+      WeightedBytes(rows, &ty.weight[first], ty.count[y], row, mid.data());
+      ResizeRowBytes(mid.data(), kD, tx, out.width, out.at(0, y));
+    }
+  }
+  return out;
+}
+
+namespace internal {
+
+SiftImage DownsampleSiftReleaseExact(const SiftImage& in, int num_threads) {
+  RIVAGE_CHECK(!in.empty(), "SIFT pyramid: empty descriptor image");
+  const int threads = ResolveThreads(num_threads);
+  constexpr int kD = SiftImage::kDims;
+  double g[5];
+  ReleaseGaussian(g);
   const int w = in.width, h = in.height;
   std::vector<uint8_t> smooth(in.data.size());
 #pragma omp parallel num_threads(threads) if (threads > 1)
@@ -331,8 +639,11 @@ SiftImage DownsampleSiftRelease(const SiftImage& in, int num_threads) {
   out.width = (w + 1) / 2;
   out.height = (h + 1) / 2;
   out.data.resize(static_cast<size_t>(out.width) * out.height * kD);
-  BicubicResize(smooth.data(), w, h, kD, out.width, out.height, 0.5, 0.5, out.data.data(), threads);
+  BicubicResizeExact(smooth.data(), w, h, kD, out.width, out.height, 0.5, 0.5, out.data.data(),
+                     threads);
   return out;
 }
+
+}  // namespace internal
 
 }  // namespace rivage::flow

@@ -15,8 +15,9 @@ namespace rivage::flow {
 
 // Which dense SIFT (DenseSiftOptions::descriptor).
 enum class SiftDescriptor {
-  // The original release's (Liu et al.'s mexDenseSIFT), byte for byte: colour gradients (the
-  // channel of largest magnitude), cos⁹ orientation bands, its cell filter, v / (‖v‖ + 0.01).
+  // The original release's (Liu et al.'s mexDenseSIFT): colour gradients (the channel of
+  // largest magnitude), cos⁹ orientation bands, its cell filter, v / (‖v‖ + 0.01); in float,
+  // within one byte of the release's bytes (internal::ReleaseDenseSiftExact has them exactly).
   kRelease,
   // Rivage's first descriptor (until 2026-12-15): gray, central differences, linear orientation
   // binning, triangular cells, Lowe's clipping at 0.2 with a contrast floor (norm_floor).
@@ -55,7 +56,7 @@ struct SiftImage {
   uint8_t* at(int x, int y) { return data.data() + (static_cast<size_t>(y) * width + x) * kDims; }
 };
 
-// image: 8-bit gray or BGR (converted to gray). num_threads 0 = all cores.
+// image: 8-bit gray or BGR (kLowe converts it to gray). num_threads 0 = all cores.
 SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options,
                            int num_threads = 0);
 
@@ -63,9 +64,19 @@ SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options
 // a 5×5 Gaussian (σ = 0.67) then ×0.5 decimation (coarse pixel x at fine 2x); size becomes
 // ceil(w/2) × ceil(h/2).
 SiftImage DownsampleSift(const SiftImage& sift, int num_threads = 0);
-// The release's step, byte for byte: the same Gaussian rounded to bytes, then MATLAB's
-// imresize(·, 0.5, 'bicubic') (bicubic.h): coarse pixel x centred at fine 2x + 0.5.
+// The release's step: the same Gaussian rounded to bytes, then MATLAB's imresize(·, 0.5,
+// 'bicubic') (bicubic.h): coarse pixel x centred at fine 2x + 0.5.
 SiftImage DownsampleSiftRelease(const SiftImage& sift, int num_threads = 0);
+
+namespace internal {
+// kRelease's descriptor and DownsampleSiftRelease as the release computes them (double,
+// scalar, its order of operations): byte for byte the release's output
+// (release_model_test.cc). The versions above compute in float, vectorised, and stay within
+// one byte of these; dense_sift_test.cc measures how many bytes differ.
+SiftImage ReleaseDenseSiftExact(const cv::Mat& image, const DenseSiftOptions& options,
+                                int num_threads = 0);
+SiftImage DownsampleSiftReleaseExact(const SiftImage& sift, int num_threads = 0);
+}  // namespace internal
 
 // L1 distance between two descriptors: eight SSE2 SADs (x86-64 baseline), inline because the
 // data term calls it n² times per pixel.

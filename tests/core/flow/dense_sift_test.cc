@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <random>
 #include <vector>
@@ -10,6 +11,7 @@
 
 #include "core/flow/bp_kernels.h"
 #include "core/util/error.h"
+#include "tests/core/flow/byte_agreement.h"
 #include "tests/core/flow/test_images.h"
 
 namespace rivage {
@@ -139,6 +141,88 @@ TEST(DenseSift, DescriptorKernelsMatchTheScalarDefinition) {
     k->describe_row(args);
     EXPECT_EQ(out, expected) << k->name;
   }
+}
+
+// A colour texture (three independent channels), with a flat patch, a saturated one, and a
+// stretch where the channels differ by a constant (equal gradients in all three: the ties of
+// the strongest-channel choice).
+cv::Mat ColourTexture(int width, int height, uint64_t seed) {
+  std::vector<cv::Mat> channels;
+  for (uint64_t c = 0; c < 3; ++c) channels.push_back(testing::Texture(width, height, seed + c));
+  cv::Mat image;
+  cv::merge(channels, image);
+  image(cv::Rect(2, 2, width / 4, height / 4)).setTo(cv::Scalar(90, 120, 200));
+  image(cv::Rect(width / 2, 2, width / 5, height / 5)).setTo(cv::Scalar(255, 255, 255));
+  for (int y = height / 2; y < height; ++y) {
+    for (int x = 0; x < width / 3; ++x) {
+      cv::Vec3b& p = image.at<cv::Vec3b>(y, x);
+      p[1] = static_cast<uint8_t>(std::min(255, p[0] + 20));
+      p[2] = static_cast<uint8_t>(std::min(255, p[0] + 40));
+    }
+  }
+  return image;
+}
+
+testing::ByteAgreement Agreement(const flow::SiftImage& a, const flow::SiftImage& b) {
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+  if (a.data.size() != b.data.size()) return {255, 0};
+  return testing::CompareBytes(a.data.data(), b.data.data(), a.data.size());
+}
+
+// The release's descriptor in float against its double definition (the release's bytes,
+// release_model_test.cc): never more than one apart, equal on at least 99 % of the bytes
+// (2026-12-23: at most 3 of 650 000–900 000 bytes differ here, by one; the test prints them).
+TEST(DenseSift, ReleaseDescriptorIsWithinAByteOfTheExactDefinition) {
+  flow::DenseSiftOptions options;
+  options.descriptor = flow::SiftDescriptor::kRelease;
+  const cv::Mat gray = testing::Texture(83, 61, 7);
+  for (const cv::Mat& image : {ColourTexture(97, 73, 11), gray}) {
+    for (int cell : {3, 4}) {
+      for (double blur : {1.0, 0.0}) {
+        options.cell_size = cell;
+        options.blur_sigma = blur;
+        const flow::SiftImage fast = flow::ComputeDenseSift(image, options, 2);
+        const flow::SiftImage exact = flow::internal::ReleaseDenseSiftExact(image, options, 2);
+        const testing::ByteAgreement a = Agreement(fast, exact);
+        std::printf(
+            "release descriptor, %d channel(s), cell %d, blur %.0f: %zu bytes of %zu differ, by at "
+            "most %d\n",
+            image.channels(), cell, blur, a.differing, fast.data.size(), a.max_difference);
+        EXPECT_LE(a.max_difference, 1) << image.channels() << " " << cell << " " << blur;
+        EXPECT_GE(a.equal_share, 0.99) << image.channels() << " " << cell << " " << blur;
+      }
+    }
+  }
+  // Not trivially so: the descriptors carry contrast.
+  const flow::SiftImage s = flow::ComputeDenseSift(gray, options, 1);
+  int top = 0;
+  for (uint8_t v : s.data) top = std::max(top, int{v});
+  EXPECT_GT(top, 100);
+}
+
+// The release's pyramid step in float against its double definition, on the release's
+// descriptors (odd sizes: the mirrored borders and the last half pixel).
+TEST(DenseSift, ReleasePyramidStepIsWithinAByteOfTheExactDefinition) {
+  flow::DenseSiftOptions options;
+  options.descriptor = flow::SiftDescriptor::kRelease;
+  flow::SiftImage level = flow::internal::ReleaseDenseSiftExact(ColourTexture(101, 77, 3), options);
+  while (level.width >= 8) {
+    const flow::SiftImage fast = flow::DownsampleSiftRelease(level, 2);
+    const flow::SiftImage exact = flow::internal::DownsampleSiftReleaseExact(level, 2);
+    EXPECT_EQ(exact.width, (level.width + 1) / 2);
+    const testing::ByteAgreement a = Agreement(fast, exact);
+    std::printf("release pyramid step from %dx%d: %zu bytes of %zu differ, by at most %d\n",
+                level.width, level.height, a.differing, fast.data.size(), a.max_difference);
+    EXPECT_LE(a.max_difference, 1) << level.width;
+    EXPECT_GE(a.equal_share, 0.99) << level.width;
+    level = exact;
+  }
+  // A constant field stays constant through the float Gaussian and resize.
+  flow::SiftImage c = level;
+  for (size_t i = 0; i < c.data.size(); ++i) c.data[i] = static_cast<uint8_t>(i % 128 * 2);
+  const flow::SiftImage dc = flow::DownsampleSiftRelease(c, 1);
+  for (size_t i = 0; i < dc.data.size(); ++i) ASSERT_EQ(dc.data[i], i % 128 * 2) << i;
 }
 
 }  // namespace
