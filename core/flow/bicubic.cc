@@ -25,28 +25,47 @@ inline uint8_t RoundByte(double v) {
 }
 inline double RoundValue(double v) { return v; }
 
-// One pass along y (dim 0) or x (dim 1) over `channels` values per pixel.
+// acc[i] += w · src[i]: a pass along y adds a whole input row per tap (a loop of its own, so
+// the compiler vectorises it; no FMA, so the same sums as one value at a time).
+template <typename T>
+RIVAGE_CLONES_AVX2 __attribute__((noinline)) void AddRow(const T* __restrict src, double w,
+                                                         size_t n, double* __restrict acc) {
+  for (size_t i = 0; i < n; ++i) acc[i] += w * static_cast<double>(src[i]);
+}
+
+// One pass along y (dim 0) or x (dim 1) over `channels` values per pixel: each output value is
+// the sum from 0, in tap order, of its non-zero taps' weight times input, in double.
 template <typename T, typename Round>
 void Pass(const T* in, int width, int height, int channels, bool along_y, const ResizeTaps& taps,
           int out_length, T* out, int threads, Round round) {
   const int ow = along_y ? width : out_length, oh = along_y ? out_length : height;
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-  for (int y = 0; y < oh; ++y) {
-    std::vector<double> acc(static_cast<size_t>(channels));
-    for (int x = 0; x < ow; ++x) {
-      const int o = along_y ? y : x;
+  const size_t n = static_cast<size_t>(ow) * channels;  // values per output row
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    std::vector<double> acc(n);
+#pragma omp for schedule(static)
+    for (int y = 0; y < oh; ++y) {
       std::fill(acc.begin(), acc.end(), 0.0);
-      for (int t = 0; t < taps.taps; ++t) {
-        const double w = taps.weight[static_cast<size_t>(o) * taps.taps + t];
-        if (w == 0) continue;
-        const int i = taps.index[static_cast<size_t>(o) * taps.taps + t];
-        const T* src = in + (along_y ? static_cast<size_t>(i) * width + x
-                                     : static_cast<size_t>(y) * width + i) *
-                                static_cast<size_t>(channels);
-        for (int c = 0; c < channels; ++c) acc[c] += w * static_cast<double>(src[c]);
+      if (along_y) {
+        for (int t = 0; t < taps.taps; ++t) {
+          const size_t k = static_cast<size_t>(y) * taps.taps + t;
+          if (taps.weight[k] != 0) AddRow(in + taps.index[k] * n, taps.weight[k], n, acc.data());
+        }
+      } else {
+        const T* row = in + static_cast<size_t>(y) * width * channels;
+        for (int x = 0; x < ow; ++x) {
+          double* a = acc.data() + static_cast<size_t>(x) * channels;
+          for (int t = 0; t < taps.taps; ++t) {
+            const size_t k = static_cast<size_t>(x) * taps.taps + t;
+            const double w = taps.weight[k];
+            if (w == 0) continue;
+            const T* src = row + static_cast<size_t>(taps.index[k]) * channels;
+            for (int c = 0; c < channels; ++c) a[c] += w * static_cast<double>(src[c]);
+          }
+        }
       }
-      T* dst = out + (static_cast<size_t>(y) * ow + x) * channels;
-      for (int c = 0; c < channels; ++c) dst[c] = static_cast<T>(round(acc[c]));
+      T* dst = out + static_cast<size_t>(y) * n;
+      for (size_t i = 0; i < n; ++i) dst[i] = static_cast<T>(round(acc[i]));
     }
   }
 }
@@ -93,8 +112,21 @@ inline __attribute__((always_inline)) unsigned char RoundFloatByte(float v) {
   const int q = static_cast<int>(v + 0.5f);  // |v| < 2^31: bytes times normalised weights
   return static_cast<unsigned char>(q < 0 ? 0 : q > 255 ? 255 : q);
 }
-// Up to eight taps (the pyramid's ½ has eight), summed in order in one loop; unused taps have
-// weight 0, which adds +0.
+// Whether eight weights are symmetric (w[t] = w[7 − t], as at every output of scale ½) and
+// multiples of 2⁻¹² below 1: then every product and partial sum with bytes is exact in float
+// (below 2²⁴ units of 2⁻¹²), in any order.
+inline bool IsDyadicSymmetric8(const float* w) {
+  for (int t = 0; t < 8; ++t) {
+    const float scaled = w[t] * 4096.0f;
+    if (w[t] != w[7 - t] || scaled != std::trunc(scaled) || !(std::fabs(w[t]) < 1)) return false;
+  }
+  return true;
+}
+
+// Up to eight taps (the pyramid's ½ has eight) in one loop: summed in order (unused taps have
+// weight 0, which adds +0), or kPaired, for IsDyadicSymmetric8 weights, with the mirrored
+// bytes added first in integers (half the conversions and products; exact, so the same sums).
+template <bool kPaired>
 inline __attribute__((always_inline)) void Sum8(
     const unsigned char* __restrict s0, const unsigned char* __restrict s1,
     const unsigned char* __restrict s2, const unsigned char* __restrict s3,
@@ -104,13 +136,23 @@ inline __attribute__((always_inline)) void Sum8(
   const float w0 = w[0], w1 = w[1], w2 = w[2], w3 = w[3], w4 = w[4], w5 = w[5], w6 = w[6],
               w7 = w[7];
   for (size_t i = 0; i < n; ++i) {
-    dst[i] = RoundFloatByte(w0 * s0[i] + w1 * s1[i] + w2 * s2[i] + w3 * s3[i] + w4 * s4[i] +
-                            w5 * s5[i] + w6 * s6[i] + w7 * s7[i]);
+    if (kPaired) {
+      const int p0 = s0[i] + s7[i], p1 = s1[i] + s6[i], p2 = s2[i] + s5[i], p3 = s3[i] + s4[i];
+      dst[i] = RoundFloatByte(w0 * static_cast<float>(p0) + w1 * static_cast<float>(p1) +
+                              w2 * static_cast<float>(p2) + w3 * static_cast<float>(p3));
+    } else {
+      dst[i] = RoundFloatByte(w0 * s0[i] + w1 * s1[i] + w2 * s2[i] + w3 * s3[i] + w4 * s4[i] +
+                              w5 * s5[i] + w6 * s6[i] + w7 * s7[i]);
+    }
   }
 }
 inline __attribute__((always_inline)) void WeightedBytesBody(const unsigned char* const* src,
                                                              const float* w, int n, size_t count,
                                                              unsigned char* dst) {
+  if (n == 8 && IsDyadicSymmetric8(w)) {
+    Sum8<true>(src[0], src[1], src[2], src[3], src[4], src[5], src[6], src[7], w, count, dst);
+    return;
+  }
   if (n <= 8) {
     const unsigned char* s[8];
     float w8[8];
@@ -118,7 +160,7 @@ inline __attribute__((always_inline)) void WeightedBytesBody(const unsigned char
       s[t] = src[t < n ? t : 0];
       w8[t] = t < n ? w[t] : 0.0f;
     }
-    Sum8(s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], w8, count, dst);
+    Sum8<false>(s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], w8, count, dst);
     return;
   }
   // More taps (scales below ½): the same sums, a tap at a time over a block.

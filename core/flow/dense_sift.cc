@@ -55,6 +55,32 @@ typedef uint8_t VB8 __attribute__((vector_size(8), aligned(1), may_alias));
 inline const V8U& At8(const float* p) { return *reinterpret_cast<const V8U*>(p); }
 inline V8U& At8(float* p) { return *reinterpret_cast<V8U*>(p); }
 
+// Rows computed on demand into a few slots (row r in slot r mod slots) by a thread walking
+// down an image: each row is computed once while the rows in use at a time span fewer rows
+// than there are slots, and no image-sized buffer is written and read back.
+template <typename T>
+class RowCache {
+ public:
+  RowCache(int slots, size_t row_size)
+      : row_size_(row_size), held_(slots, -1), data_(static_cast<size_t>(slots) * row_size) {}
+  // compute(r, row) fills row r.
+  template <typename Compute>
+  const T* Get(int r, const Compute& compute) {
+    const int slot = r % static_cast<int>(held_.size());
+    T* row = data_.data() + static_cast<size_t>(slot) * row_size_;
+    if (held_[slot] != r) {
+      compute(r, row);
+      held_[slot] = r;
+    }
+    return row;
+  }
+
+ private:
+  size_t row_size_;
+  std::vector<int> held_;
+  std::vector<T> data_;
+};
+
 // Channel ch's gradient magnitude at x in the release's double arithmetic (as
 // internal::ReleaseDenseSiftExact computes it).
 double ReleaseMagnitude(const uint8_t* padded, const uint8_t* const* rows, int x, int nc, int ch) {
@@ -180,43 +206,43 @@ SiftImage ReleaseDenseSift(const cv::Mat& image, const DenseSiftOptions& options
     cosk[k] = static_cast<float>(std::cos(2 * CV_PI / kBins * k));
     sink[k] = static_cast<float>(std::sin(2 * CV_PI / kBins * k));
   }
-  std::vector<float> pooled_x(row * h), pooled(row * h);
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  {
-    std::vector<uint8_t> padded(static_cast<size_t>(w + 4) * nc);
-    std::vector<float> band(row);
-#pragma omp for schedule(static)
-    for (int y = 0; y < h; ++y) {
-      const uint8_t* rows[5];
-      for (int t = 0; t < 5; ++t) rows[t] = src.ptr<uint8_t>(std::clamp(y + t - 2, 0, h - 1));
-      for (int x = -2; x < w + 2; ++x) {
-        std::memcpy(&padded[static_cast<size_t>(x + 2) * nc],
-                    rows[2] + static_cast<size_t>(std::clamp(x, 0, w - 1)) * nc, nc);
-      }
-      ReleaseBandRow(padded.data(), rows, w, nc, cs, cosk, sink, band.data(),
-                     pooled_x.data() + y * row);
-    }
-#pragma omp for schedule(static)
-    for (int y = 0; y < h; ++y) {
-      const float* in[kMaxCell + 1];
-      in[0] = pooled_x.data() + std::max(y - cs, 0) * row;
-      for (int o = 2 - cs; o <= 1; ++o) {
-        in[o - 1 + cs] = pooled_x.data() + std::clamp(y + o, 0, h - 1) * row;
-      }
-      ReleasePoolRow(in, cs + 1, row, pooled.data() + y * row);
-    }
-  }
   SiftImage sift;
   sift.width = w;
   sift.height = h;
   sift.data.resize(static_cast<size_t>(w) * h * SiftImage::kDims);
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-  for (int y = 0; y < h; ++y) {
-    const float* rows[kCells];
-    for (int j = 0; j < kCells; ++j) {
-      rows[j] = pooled.data() + std::clamp(y + (j - 1) * cs, 0, h - 1) * row;
+  // Each thread walks down its rows: bands pooled along x, then along y, as rows in small
+  // caches (no image-sized buffers), then the descriptors.
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    std::vector<uint8_t> padded(static_cast<size_t>(w + 4) * nc);
+    std::vector<float> band(row);
+    RowCache<float> pooled_x(cs + 3, row);    // a pooled row reads cs + 2 of them
+    RowCache<float> pooled(3 * cs + 2, row);  // a descriptor row reads 4 across 3·cell + 1
+    const auto pool_x = [&](int r, float* out) {
+      const uint8_t* rows[5];
+      for (int t = 0; t < 5; ++t) rows[t] = src.ptr<uint8_t>(std::clamp(r + t - 2, 0, h - 1));
+      for (int x = -2; x < w + 2; ++x) {
+        std::memcpy(&padded[static_cast<size_t>(x + 2) * nc],
+                    rows[2] + static_cast<size_t>(std::clamp(x, 0, w - 1)) * nc, nc);
+      }
+      ReleaseBandRow(padded.data(), rows, w, nc, cs, cosk, sink, band.data(), out);
+    };
+    const auto pool_y = [&](int r, float* out) {
+      const float* in[kMaxCell + 1];
+      in[0] = pooled_x.Get(std::max(r - cs, 0), pool_x);
+      for (int o = 2 - cs; o <= 1; ++o) {
+        in[o - 1 + cs] = pooled_x.Get(std::clamp(r + o, 0, h - 1), pool_x);
+      }
+      ReleasePoolRow(in, cs + 1, row, out);
+    };
+#pragma omp for schedule(static)
+    for (int y = 0; y < h; ++y) {
+      const float* rows[kCells];
+      for (int j = 0; j < kCells; ++j) {
+        rows[j] = pooled.Get(std::clamp(y + (j - 1) * cs, 0, h - 1), pool_y);
+      }
+      ReleaseDescribeRow(rows, w, cs, sift.at(0, y));
     }
-    ReleaseDescribeRow(rows, w, cs, sift.at(0, y));
   }
   return sift;
 }
@@ -488,9 +514,9 @@ inline __attribute__((always_inline)) void SmoothColumns(
     float* __restrict col) {
   const float g0 = g[0], g1 = g[1], g2 = g[2];
   for (size_t i = 0; i < n; ++i) {
-    col[i] = g0 * (static_cast<float>(s0[i]) + static_cast<float>(s4[i])) +
-             g1 * (static_cast<float>(s1[i]) + static_cast<float>(s3[i])) +
-             g2 * static_cast<float>(s2[i]);
+    const int p0 = s0[i] + s4[i], p1 = s1[i] + s3[i];  // exact in integers
+    col[i] =
+        g0 * static_cast<float>(p0) + g1 * static_cast<float>(p1) + g2 * static_cast<float>(s2[i]);
   }
 }
 inline __attribute__((always_inline)) void SmoothPixel(
@@ -517,32 +543,6 @@ RIVAGE_CLONES_AVX2 void SmoothRowReleaseFast(const SiftImage& in, const float* g
     SmoothPixel(c[0], c[1], c[2], c[3], c[4], g, out + static_cast<size_t>(x) * kD);
   }
 }
-
-// Rows computed on demand into a few slots (row r in slot r mod slots) by a thread walking
-// down an image: each row is computed once while the rows in use at a time span fewer rows
-// than there are slots, and no image-sized buffer is written and read back.
-template <typename T>
-class RowCache {
- public:
-  RowCache(int slots, size_t row_size)
-      : row_size_(row_size), held_(slots, -1), data_(static_cast<size_t>(slots) * row_size) {}
-  // compute(r, row) fills row r.
-  template <typename Compute>
-  const T* Get(int r, const Compute& compute) {
-    const int slot = r % static_cast<int>(held_.size());
-    T* row = data_.data() + static_cast<size_t>(slot) * row_size_;
-    if (held_[slot] != r) {
-      compute(r, row);
-      held_[slot] = r;
-    }
-    return row;
-  }
-
- private:
-  size_t row_size_;
-  std::vector<int> held_;
-  std::vector<T> data_;
-};
 
 // The release's 5-tap Gaussian (σ = 0.67), normalised.
 void ReleaseGaussian(double g[5]) {

@@ -194,6 +194,10 @@ TEST(DenseSift, ReleaseDescriptorIsWithinAByteOfTheExactDefinition) {
       }
     }
   }
+  // Each thread walks its own rows through small row caches: the same bytes on 1 or 3 threads.
+  const cv::Mat colour = ColourTexture(61, 47, 5);
+  EXPECT_EQ(flow::ComputeDenseSift(colour, options, 1).data,
+            flow::ComputeDenseSift(colour, options, 3).data);
   // Not trivially so: the descriptors carry contrast.
   const flow::SiftImage s = flow::ComputeDenseSift(gray, options, 1);
   int top = 0;
@@ -218,6 +222,10 @@ TEST(DenseSift, ReleasePyramidStepIsWithinAByteOfTheExactDefinition) {
     EXPECT_GE(a.equal_share, 0.99) << level.width;
     level = exact;
   }
+  // The same bytes on 1 or 3 threads (each with its own row cache).
+  const flow::SiftImage fine =
+      flow::internal::ReleaseDenseSiftExact(ColourTexture(45, 37, 9), options);
+  EXPECT_EQ(flow::DownsampleSiftRelease(fine, 1).data, flow::DownsampleSiftRelease(fine, 3).data);
   // A constant field stays constant through the float Gaussian and resize.
   flow::SiftImage c = level;
   for (size_t i = 0; i < c.data.size(); ++i) c.data[i] = static_cast<uint8_t>(i % 128 * 2);
