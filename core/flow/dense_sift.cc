@@ -528,19 +528,27 @@ inline __attribute__((always_inline)) void SmoothPixel(
     o[d] = static_cast<uint8_t>(static_cast<int>(v < 255.0f ? v : 255.0f));
   }
 }
-RIVAGE_CLONES_AVX2 void SmoothRowReleaseFast(const SiftImage& in, const float* g, int y, float* col,
+// Pixel p's (clamped) column sums of the five rows at src.
+inline __attribute__((always_inline)) void SmoothColumnsAt(const uint8_t* const* src,
+                                                           const float* g, int w, int p,
+                                                           float* col) {
+  const size_t at = static_cast<size_t>(std::clamp(p, 0, w - 1)) * SiftImage::kDims;
+  SmoothColumns(src[0] + at, src[1] + at, src[2] + at, src[3] + at, src[4] + at, g,
+                SiftImage::kDims, col);
+}
+RIVAGE_CLONES_AVX2 void SmoothRowReleaseFast(const SiftImage& in, const float* g, int y,
                                              uint8_t* out) {
   constexpr int kD = SiftImage::kDims;
   const int w = in.width, h = in.height;
   const uint8_t* src[5];
   for (int t = 0; t < 5; ++t) src[t] = in.at(0, std::clamp(y + t - 2, 0, h - 1));
-  SmoothColumns(src[0], src[1], src[2], src[3], src[4], g, static_cast<size_t>(w) * kD, col);
+  // The column sums of pixels x − 2 … x + 2 (clamped) in a ring of five, so they stay in L1.
+  float ring[5][kD];
+  for (int p = -2; p < 2; ++p) SmoothColumnsAt(src, g, w, p, ring[(p + 5) % 5]);
   for (int x = 0; x < w; ++x) {
-    const float* c[5];
-    for (int t = 0; t < 5; ++t) {
-      c[t] = col + static_cast<size_t>(std::clamp(x + t - 2, 0, w - 1)) * kD;
-    }
-    SmoothPixel(c[0], c[1], c[2], c[3], c[4], g, out + static_cast<size_t>(x) * kD);
+    SmoothColumnsAt(src, g, w, x + 2, ring[(x + 2) % 5]);
+    SmoothPixel(ring[(x + 3) % 5], ring[(x + 4) % 5], ring[x % 5], ring[(x + 1) % 5],
+                ring[(x + 2) % 5], g, out + static_cast<size_t>(x) * kD);
   }
 }
 
@@ -599,12 +607,9 @@ SiftImage DownsampleSiftRelease(const SiftImage& in, int num_threads) {
   const size_t row = static_cast<size_t>(w) * kD;
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
-    std::vector<float> col(row);
     std::vector<uint8_t> mid(row);
     RowCache<uint8_t> smooth(ty.stride + 1, row);  // an output row's taps span < stride rows
-    const auto smooth_row = [&](int r, uint8_t* dst) {
-      SmoothRowReleaseFast(in, g, r, col.data(), dst);
-    };
+    const auto smooth_row = [&](int r, uint8_t* dst) { SmoothRowReleaseFast(in, g, r, dst); };
 #pragma omp for schedule(static)
     for (int y = 0; y < out.height; ++y) {
       const uint8_t* rows[kMaxResizeTaps];
