@@ -26,11 +26,11 @@ inline uint8_t RoundByte(double v) {
 inline double RoundValue(double v) { return v; }
 
 // acc[i] += w · src[i]: a pass along y adds a whole input row per tap (a loop of its own, so
-// the compiler vectorises it; no FMA, so the same sums as one value at a time).
-template <typename T>
-RIVAGE_CLONES_AVX2 __attribute__((noinline)) void AddRow(const T* __restrict src, double w,
-                                                         size_t n, double* __restrict acc) {
-  for (size_t i = 0; i < n; ++i) acc[i] += w * static_cast<double>(src[i]);
+// the compiler vectorises it; no FMA, so the same sums as one value at a time). Passes over
+// doubles are the only ones on this path (bytes have theirs).
+RIVAGE_CLONES_AVX2 void AddRow(const double* __restrict src, double w, size_t n,
+                               double* __restrict acc) {
+  for (size_t i = 0; i < n; ++i) acc[i] += w * src[i];
 }
 
 // One pass along y (dim 0) or x (dim 1) over `channels` values per pixel: each output value is
