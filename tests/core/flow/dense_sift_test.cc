@@ -86,6 +86,25 @@ TEST(DenseSift, DownsampleHalvesAndSmooths) {
   for (int k = 0; k < 128; ++k) EXPECT_EQ(dc.at(10, 7)[k], k);
 }
 
+// The release's descriptor blurs a copy: its input stays as it was (it once blurred the
+// caller's image in place, so a second call, or the warp of that image, saw it blurred), and
+// the same image gives the same bytes on every call and any number of threads.
+TEST(DenseSift, ReleaseDescriptorLeavesItsInputAndRepeats) {
+  for (const int channels : {1, 3}) {
+    SCOPED_TRACE(channels);
+    cv::Mat image = testing::Texture(48, 36, 6);
+    if (channels == 3) cv::merge(std::vector<cv::Mat>{image, 255 - image, image / 2}, image);
+    const cv::Mat before = image.clone();
+    flow::DenseSiftOptions options;
+    options.descriptor = flow::SiftDescriptor::kRelease;
+    const flow::SiftImage first = flow::ComputeDenseSift(image, options, 1);
+    EXPECT_EQ(cv::norm(image, before, cv::NORM_INF), 0.0) << "the input image changed";
+    for (const int threads : {1, 2, 3}) {
+      EXPECT_EQ(flow::ComputeDenseSift(image, options, threads).data, first.data) << threads;
+    }
+  }
+}
+
 TEST(DenseSift, RejectsBadInput) {
   EXPECT_THROW(flow::ComputeDenseSift(cv::Mat(), flow::DenseSiftOptions()), Error);
   EXPECT_THROW(flow::ComputeDenseSift(cv::Mat(8, 8, CV_32F), flow::DenseSiftOptions()), Error);
