@@ -45,7 +45,9 @@ def main():
         best, best_score = None, -1
         for cm in [x / 100 for x in range(2, 31)]:
             for cp in [x / 100 for x in range(int(cm * 100), 61)]:
-                for ep in (1000, 1100, 1200, 1300, 1400, 1500, 1600, 1800, 2000, 1e9):
+                # Energies per pixel of the release's descriptor (SIFT Flow's default since
+                # 2026-12-23) reach 2500 on these pairs; Lowe's stayed under 2000.
+                for ep in list(range(1000, 3001, 100)) + [1e9]:
                     s = score(rows, cm, cp, ep)
                     if s > best_score + 1e-12:
                         best, best_score = (cm, cp, ep), s

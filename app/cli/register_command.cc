@@ -123,7 +123,7 @@ int RunRegister(int argc, char** argv) {
   args.AddOption("mask", "M.png",
                  "shore mask in A's frame: 8-bit, nonzero = shore (data term x1.5)");
   args.AddOption("size", "WxH", "resize both images to exactly WxH first (area interpolation)");
-  args.AddOption("levels", "N", "pyramid levels", "4");
+  args.AddOption("levels", "N", "pyramid levels (--release-model: 4, as the release)", "5");
   args.AddOption("threads", "N", "threads, 0 = all cores", "0");
   args.AddOption("tolerance", "T", "a level stops when its energy gains less than T (relative)",
                  "1e-3");
@@ -135,11 +135,15 @@ int RunRegister(int argc, char** argv) {
   args.AddFlag("no-multigrid", "start each level's BP from zero messages (before 2026-12-15)");
   args.AddFlag("release-model",
                "the original release's model: its descriptor, pyramid, window seeding, outside "
-               "cost, and --multigrid");
+               "cost, 4 levels and --multigrid");
   args.AddOption("descriptor", "lowe|release",
-                 "dense SIFT: Rivage's (gray, Lowe's clipping) or the release's (colour)");
+                 "dense SIFT: the release's (colour) or Rivage's earlier one (gray, Lowe's "
+                 "clipping); the default before 2026-12-23 was --descriptor lowe --pyramid "
+                 "decimate --levels 4",
+                 "release");
   args.AddOption("pyramid", "decimate|release",
-                 "descriptor pyramid and window seeding: Rivage's or the release's");
+                 "descriptor pyramid and window seeding: the release's or Rivage's earlier one",
+                 "release");
   args.AddOption("outside-cost", "median|release",
                  "cost of a match outside B: a sampled median or the release's rule");
   args.AddOption("grid-iterations", "N", "BP iterations of each grouped problem", "2");
@@ -170,6 +174,11 @@ int RunRegister(int argc, char** argv) {
   // flow free on their thread is then reused by the forward flow instead of staying in a
   // thread's own arena (peak RSS, measured in docs/benchmarks.md).
   mallopt(M_ARENA_MAX, 1);
+  // --release-model brings the release's four levels unless --levels says otherwise.
+  flow::SiftFlowOptions release;
+  release.UseReleaseModel();
+  const int levels = args.Has("levels") || !args.Flag("release-model") ? args.GetInt("levels", 1, 8)
+                                                                       : release.pyramid_levels;
   const std::string path_a = args.positional()[0], path_b = args.positional()[1];
   int w = 0, h = 0;
   if (args.Has("size")) ParseSize(args.Get("size"), &w, &h);
@@ -186,7 +195,7 @@ int RunRegister(int argc, char** argv) {
                              path_a.c_str(), a.cols, a.rows, path_b.c_str(), b.cols, b.rows));
   }
   // After the decoding, whose buffers are gone: the pages go to the pyramids and the flows.
-  PrefaultHeap(HeapFloor(a.cols, a.rows, args.GetInt("levels", 1, 8)));
+  PrefaultHeap(HeapFloor(a.cols, a.rows, levels));
   cv::Mat mask;
   if (args.Has("mask")) {
     const std::string path_m = args.Get("mask");
@@ -200,7 +209,6 @@ int RunRegister(int argc, char** argv) {
     }
   }
   flow::SiftFlowOptions options;
-  options.pyramid_levels = args.GetInt("levels", 1, 8);
   options.num_threads = args.GetInt("threads", 0, 1024);
   options.tolerance = args.GetDouble("tolerance", 0.0, 1.0);
   options.patience = args.GetInt("patience", 0, 1000);
@@ -213,6 +221,7 @@ int RunRegister(int argc, char** argv) {
   if (args.Flag("no-multigrid")) options.multigrid = false;
   if (args.Flag("release-model")) options.UseReleaseModel();
   // Each part of the model on its own (after --release-model, so they can override it).
+  options.pyramid_levels = levels;
   auto choice = [&](const char* name, const char* first, const char* second) {
     const std::string v = args.Get(name);
     if (v != first && v != second) {
@@ -357,6 +366,10 @@ int RunRegister(int argc, char** argv) {
       .Field("alpha", static_cast<double>(options.alpha))
       .Field("d", static_cast<double>(options.truncation))
       .Field("eta", static_cast<double>(options.eta))
+      .Field("descriptor",
+             options.sift.descriptor == flow::SiftDescriptor::kRelease ? "release" : "lowe")
+      .Field("pyramid",
+             options.pyramid == flow::SiftPyramidModel::kRelease ? "release" : "decimate")
       .Field("pyramid_levels", options.pyramid_levels)
       .Field("top_radius", options.top_radius)
       .Field("lower_radius", options.lower_radius)

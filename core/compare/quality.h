@@ -17,12 +17,13 @@ using PairQuality = project::Quality;
 // forward-backward consistency is high and its energy low, misaligned when its consistency is
 // low, coarse otherwise. The defaults were fitted on 202 simulated half-size (352 x 240) pairs
 // against the truth classes below (docs/compare.md, "Quality guess": bench/compare_calibration
-// and bench/compare_quality_fit.py), refitted 2026-12-15 for SIFT Flow's multigrid start and
-// half-resolution consistency check; the energy scale changes with the image size.
+// and bench/compare_quality_fit.py), refitted 2026-12-23 for SIFT Flow's combined model (the
+// release's descriptor, whose energies are larger than Lowe's, and pyramid, five levels); the
+// energy scale changes with the image size and the descriptor.
 struct QualityGuessOptions {
-  double precise_min_consistency = 0.26;
-  double precise_max_energy = 1600.0;  // SIFT Flow energy per pixel (normalized_energy)
-  double misaligned_max_consistency = 0.12;
+  double precise_min_consistency = 0.27;
+  double precise_max_energy = 2200.0;  // SIFT Flow energy per pixel (normalized_energy)
+  double misaligned_max_consistency = 0.10;
   void Check() const;
 };
 

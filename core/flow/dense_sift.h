@@ -18,16 +18,19 @@ enum class SiftDescriptor {
   // The original release's (Liu et al.'s mexDenseSIFT): colour gradients (the channel of
   // largest magnitude), cos⁹ orientation bands, its cell filter, v / (‖v‖ + 0.01); in float,
   // within one byte of the release's bytes (internal::ReleaseDenseSiftExact has them exactly).
+  // The default since 2026-12-23: nearly contrast-free, it holds under the light changes where
+  // kLowe falls below the original release (docs/benchmarks.md).
   kRelease,
-  // Rivage's first descriptor (until 2026-12-15): gray, central differences, linear orientation
-  // binning, triangular cells, Lowe's clipping at 0.2 with a contrast floor (norm_floor).
+  // Rivage's first descriptor (the default until 2026-12-23): gray, central differences, linear
+  // orientation binning, triangular cells, Lowe's clipping at 0.2 with a contrast floor
+  // (norm_floor).
   kLowe,
 };
 
 // Dense SIFT as in the SIFT Flow demo: one 128-D descriptor (4×4 cells × 8 orientations)
 // at every pixel, grid spacing 1.
 struct DenseSiftOptions {
-  SiftDescriptor descriptor = SiftDescriptor::kLowe;
+  SiftDescriptor descriptor = SiftDescriptor::kRelease;
   int cell_size = 3;  // pixels per cell side (the demo's value); a descriptor spans 4 cells
   // Pre-blur before gradients (the demo: 7×7 Gaussian, σ = 1; kRelease blurs the 8-bit image
   // per channel and rounds, as the demo's imfilter). It changes the energy scale a lot, so the

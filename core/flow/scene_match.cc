@@ -10,6 +10,7 @@ namespace {
 SiftFlowOptions FlowOptions(const SceneMatchOptions& o) {
   SiftFlowOptions f;
   f.sift = o.sift;
+  f.pyramid = o.pyramid;
   f.pyramid_levels = o.pyramid_levels;
   f.top_radius = o.radius;
   f.lower_radius = o.lower_radius;

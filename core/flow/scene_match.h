@@ -15,7 +15,10 @@ struct BpWorkspace;
 struct SceneMatchOptions {
   int width = 44;
   int height = 30;
-  DenseSiftOptions sift;
+  // Lowe's descriptor and the decimating pyramid, not SIFT Flow's default model: the coarse
+  // alignment's scores and its benchmarks were calibrated on them (docs/benchmarks.md).
+  DenseSiftOptions sift = {/*descriptor=*/SiftDescriptor::kLowe};
+  SiftPyramidModel pyramid = SiftPyramidModel::kDecimate;
   // Two levels: 22×15 with a radius-5 window, then 44×30 with radius 2; the coarse window
   // reaches ±10 px at 44×30, as the demo's radius-10 window would, at a quarter of the cost.
   int pyramid_levels = 2;

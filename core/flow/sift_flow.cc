@@ -294,7 +294,7 @@ std::string SiftFlowOptions::ModelKey() const {
          g(lower_iterations) + g(tolerance) + g(patience) + g(mask_weight) +
          g(consistency_threshold) + g(static_cast<int>(sift.descriptor)) +
          g(static_cast<int>(pyramid)) + g(release_outside_cost) + g(multigrid) + g(top_grids) +
-         g(grid_iterations) + g(consistency_level);
+         g(grid_iterations) + g(consistency_level) + g(sift.blur_size) + g(sift.norm_floor);
 }
 
 SiftPyramid BuildSiftPyramid(const cv::Mat& image, const SiftFlowOptions& options) {

@@ -17,47 +17,55 @@ namespace rivage::flow {
 struct BpWorkspace;
 
 // SIFT Flow (Liu, Yuen & Torralba, TPAMI 2011) as tailored in the paper (§6.2, §6.3).
-// Defaults are those of the original release's demo; see docs/benchmarks.md for what they
-// cost and how accurate they are.
+// The default model (since 2026-12-23) is the "combined" one: the release's descriptor and
+// pyramid on five levels, the multigrid start and a sampled-median outside cost, the only
+// model at or above the original release on every hard and cross-season pair of
+// docs/benchmarks.md. Rivage's earlier default (Lowe's descriptor, decimating pyramid, four
+// levels) stays reachable: `register --descriptor lowe --pyramid decimate --levels 4`.
 // How the coarse-to-fine pyramid is made and how a level seeds the next one's windows.
 enum class SiftPyramidModel {
-  // The release's: DownsampleSiftRelease, and windows centred on round(2 · bicubic-resized
-  // coarser flow) (imresize, pixel centres aligned).
+  // The release's (the default since 2026-12-23): DownsampleSiftRelease, and windows centred on
+  // round(2 · bicubic-resized coarser flow) (imresize, pixel centres aligned).
   kRelease,
-  // Rivage's first (until 2026-12-15): DownsampleSift (Gaussian, decimation), windows centred
-  // on round(2 · bilinear flow at x / 2).
+  // Rivage's first (the default until 2026-12-23): DownsampleSift (Gaussian, decimation),
+  // windows centred on round(2 · bilinear flow at x / 2).
   kDecimate,
 };
 
 struct SiftFlowOptions {
-  DenseSiftOptions sift;
-  SiftPyramidModel pyramid = SiftPyramidModel::kDecimate;
+  DenseSiftOptions sift;  // the release's descriptor by default (DenseSiftOptions)
+  SiftPyramidModel pyramid = SiftPyramidModel::kRelease;
   // The cost of a match outside image 2: the release's exact rule (its data-term histogram,
   // about the median plus the minimum in-image cost) instead of a sampled median.
   bool release_outside_cost = false;
-  int pyramid_levels = 4;             // coarse-to-fine levels, built on the descriptor images
+  // Coarse-to-fine levels, built on the descriptor images. Five (the release has four): the
+  // top level's window then reaches twice as far (e.g. 20×15 at 320×240), which large
+  // rotations need (fruits in docs/benchmarks.md); images need ≥ 25 px on each side.
+  int pyramid_levels = 5;
   float alpha = 2.0f * 255.0f;        // smoothness slope α, per pixel of flow difference
   float truncation = 40.0f * 255.0f;  // smoothness cap d
   float eta = 0.005f * 255.0f;        // small-displacement weight η (doubled per coarser level)
   // Data-term cap: min(‖s1 − s2‖₁, data_truncation); 0 = none (the release's default).
   float data_truncation = 0.0f;
   int top_radius = 10;  // search window radius at the coarsest level (centred on 0)
-  // At finer level k (0 = finest) the radius is lower_radius + k: 4, 3, 2 for 4 levels.
+  // At finer level k (0 = finest) the radius is lower_radius + k: 5, 4, 3, 2 for 5 levels.
   int lower_radius = 2;
   int top_iterations = 60;
   int lower_iterations = 30;
   // Early stop of a level's BP after `patience` iterations without lowering the best energy by
   // more than `tolerance` (relative). The release always runs every iteration (patience 0);
-  // on the aloe pair these defaults cost +0.2 % energy, the same EPE, 40 % less time.
+  // on the aloe pair these defaults cost +0.2 % energy, the same EPE, 40 % less time (measured
+  // with Lowe's descriptor on four levels).
   double tolerance = 1e-3;
   int patience = 3;
   // Multigrid start of each level's BP (the release's "hierarchy", BpProblem::grids): the
   // level's problem on 2×2-grouped pixels is solved first and starts it, from top_grids
-  // nested groupings at the top level and levels − 1 − k at finer level k (1, 2, 3 for 4
+  // nested groupings at the top level and levels − 1 − k at finer level k (1, 2, 3, 4 for 5
   // levels), each for grid_iterations. Without it BP misses large displacements (graffiti
-  // graf1 -> graf3: 38.5 % of the pixels within 3 px, with it 72.8 %, the release 62.2 %;
-  // docs/benchmarks.md). The default since 2026-12-15 (compare's quality guess was refitted
-  // with it); false gives the earlier zero start (`register --no-multigrid`).
+  // graf1 -> graf3, Lowe's descriptor on four levels: 38.5 % of the pixels within 3 px, with it
+  // 72.8 %, the release 62.2 %; docs/benchmarks.md). The default since 2026-12-15 (compare's
+  // quality guess was refitted with it); false gives the earlier zero start (`register
+  // --no-multigrid`).
   bool multigrid = true;
   int top_grids = 2;
   int grid_iterations = 2;
@@ -75,12 +83,21 @@ struct SiftFlowOptions {
   int num_threads = 0;  // 0 = all cores
 
   // Everything above as the original release defines it: its descriptor, pyramid, window
-  // seeding, outside cost and multigrid start (docs/benchmarks.md measures each).
+  // seeding, outside cost, multigrid start and four levels (docs/benchmarks.md measures each).
   void UseReleaseModel() {
     sift.descriptor = SiftDescriptor::kRelease;
     pyramid = SiftPyramidModel::kRelease;
     release_outside_cost = true;
     multigrid = true;
+    pyramid_levels = 4;
+  }
+  // Rivage's default until 2026-12-23: Lowe's descriptor, the decimating pyramid, four levels
+  // (the rest as now). Cheaper, but below the original release on pairs with large changes of
+  // light (docs/benchmarks.md).
+  void UsePreviousDefaultModel() {
+    sift.descriptor = SiftDescriptor::kLowe;
+    pyramid = SiftPyramidModel::kDecimate;
+    pyramid_levels = 4;
   }
   void Check() const;
   // Every option that changes the flow, as text (num_threads does not): a result stored under

@@ -39,7 +39,22 @@ TEST(CompareKeys, EverySiftFlowModelChoiceChangesTheComparisonKey) {
   EXPECT_TRUE(changed([](flow::SiftFlowOptions& f) { f.top_grids += 1; }));
   EXPECT_TRUE(changed([](flow::SiftFlowOptions& f) { f.grid_iterations += 1; }));
   EXPECT_TRUE(changed([](flow::SiftFlowOptions& f) { f.UseReleaseModel(); }));
+  // Pairs stored under the default before 2026-12-23 (Lowe's descriptor, decimating pyramid,
+  // four levels) are redone under the combined model, and each of its three parts alone
+  // changes the key too.
+  EXPECT_TRUE(changed([](flow::SiftFlowOptions& f) { f.UsePreviousDefaultModel(); }));
+  EXPECT_TRUE(
+      changed([](flow::SiftFlowOptions& f) { f.sift.descriptor = flow::SiftDescriptor::kLowe; }));
+  EXPECT_TRUE(
+      changed([](flow::SiftFlowOptions& f) { f.pyramid = flow::SiftPyramidModel::kDecimate; }));
+  EXPECT_TRUE(changed([](flow::SiftFlowOptions& f) { f.pyramid_levels = 4; }));
+  EXPECT_TRUE(changed([](flow::SiftFlowOptions& f) { f.sift.norm_floor *= 2; }));
+  EXPECT_TRUE(changed([](flow::SiftFlowOptions& f) { f.sift.blur_size += 2; }));
   EXPECT_FALSE(changed([](flow::SiftFlowOptions& f) { f.num_threads = 7; }));  // not a result
+  // The local search's model is in the key too.
+  CompareOptions previous_search = base;
+  previous_search.registration.local_search.flow.UsePreviousDefaultModel();
+  EXPECT_NE(ComparisonKey(previous_search), key);
 }
 
 // Two small simulated surveys three weeks apart (24 m of shore, 1 frame/s, 176 x 120: shorter
@@ -120,6 +135,38 @@ TEST_F(CompareSurveysTest, StoresEveryPairAndARerunReusesThem) {
   EXPECT_EQ(again.reused, s.selected);
   EXPECT_EQ(again.registered, s.registered);
   EXPECT_EQ(again.quality.precise, s.quality.precise);
+}
+
+// A comparison stored under the previous default model (Lowe's descriptor, decimating
+// pyramid; what a project made before 2026-12-23 holds) is not reused under the combined
+// model: its pairs are registered again, into a comparison of their own.
+TEST_F(CompareSurveysTest, PairsOfThePreviousDefaultModelAreRegisteredAgain) {
+  project::Project p = NewProject("previous.rivage");
+  engine::Engine engine;
+  CompareOptions previous = Options();
+  for (flow::SiftFlowOptions* f :
+       {&previous.registration.flow, &previous.registration.local_search.flow}) {
+    f->sift.descriptor = flow::SiftDescriptor::kLowe;
+    f->pyramid = flow::SiftPyramidModel::kDecimate;
+  }
+  const CompareSummary old = CompareSurveys(p, engine, "140616", "140707", previous);
+  EXPECT_EQ(old.reused, 0);
+  ASSERT_GE(old.registered, 2);
+  const CompareSummary now = CompareSurveys(p, engine, "140616", "140707", Options());
+  EXPECT_NE(now.comparison, old.comparison);
+  EXPECT_EQ(now.reused, 0);
+  EXPECT_EQ(now.registered, now.selected);
+  EXPECT_EQ(now.selected, old.selected);  // the same view set (it does not depend on the flow)
+  // The energies are in the new descriptor's units: the stored pairs are not the old ones.
+  const std::vector<project::PairRecord> a = p.Pairs(old.comparison), b = p.Pairs(now.comparison);
+  ASSERT_EQ(a.size(), b.size());
+  int differ = 0;
+  for (size_t k = 0; k < a.size(); ++k) differ += a[k].energy != b[k].energy;
+  EXPECT_GT(differ, 0);
+  // And the previous model once more: its stored pairs are reused, nothing is redone.
+  const CompareSummary again = CompareSurveys(p, engine, "140616", "140707", previous);
+  EXPECT_EQ(again.comparison, old.comparison);
+  EXPECT_EQ(again.reused, old.selected);
 }
 
 TEST_F(CompareSurveysTest, CancelledMidRunThenResumedEndsWithTheSameResult) {

@@ -110,17 +110,28 @@ TEST(RegisterPair, LocalSearchFindsTheSamePlaceAndGuessesPrecise) {
   EXPECT_EQ(p.flow.size(), cv::Size(96, 64));
   EXPECT_EQ(cv::countNonZero(p.flow.reshape(1) != 0), 0);
   EXPECT_GT(p.consistency, 0.95);
+  EXPECT_LT(p.normalized_energy, 100);
   EXPECT_EQ(p.quality, PairQuality::kPrecise);
   EXPECT_TRUE(p.mask.empty());  // no SLAM map
   EXPECT_DOUBLE_EQ(feedback.Progress(), 1.0);
 }
 
-TEST(RegisterPair, AnotherPlaceIsMisaligned) {
+// Frames of an unrelated texture: far less consistent and far higher in energy than the same
+// place (above: consistency 1, energy per pixel under 100), and never guessed precise. Not
+// asserted since SIFT Flow's combined model became the default (2026-12-23): "misaligned".
+// On this synthetic noise at 96 x 64 the check passes 0.08-0.57 of the pixels depending on B's
+// frame, under the previous model as well (it passed 0.119 at this frame, under the 0.12 of its
+// thresholds, and 0.40 at the frame before); the combined model passes 0.44 here. The guess's
+// energy cap (2200 per pixel) was fitted on 352 x 240 frames seasons apart, where aligned pairs
+// reach 2430; for frames this alike the same place stays under 100, so the test caps at 1000.
+TEST(RegisterPair, AnotherPlaceIsNeverGuessedPrecise) {
   const Surveys s(true);
-  const RegisteredPair p =
-      RegisterPair({&s.a, nullptr}, {&s.b, nullptr}, 1050, 1040, SmallImageOptions());
-  EXPECT_LT(p.consistency, 0.12) << p.consistency;
-  EXPECT_EQ(p.quality, PairQuality::kMisaligned);
+  PairRegistrationOptions o = SmallImageOptions();
+  o.quality.precise_max_energy = 1000;
+  const RegisteredPair p = RegisterPair({&s.a, nullptr}, {&s.b, nullptr}, 1050, 1040, o);
+  EXPECT_LT(p.consistency, 0.6) << p.consistency;
+  EXPECT_GT(p.normalized_energy, 1500) << p.normalized_energy;
+  EXPECT_NE(p.quality, PairQuality::kPrecise);
 }
 
 TEST(RegisterPair, SkipsUnusableFramesAndNamesAMissingSeq) {

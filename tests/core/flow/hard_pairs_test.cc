@@ -25,24 +25,36 @@ flow::FlowErrorStats Register(const cv::Mat& a, const cv::Mat& b, const cv::Mat&
   return flow::EvaluateAgainstFlow(r.flow, truth);
 }
 
-// With the multigrid start (SiftFlowOptions::multigrid), as the release runs.
+// The default model (the combined one below since 2026-12-23), forward flow only.
 flow::SiftFlowOptions ForwardOnly() {
   flow::SiftFlowOptions options;
   options.consistency_threshold = 0;
-  options.multigrid = true;
+  return options;
+}
+
+// The default until 2026-12-23: Lowe's descriptor, the decimating pyramid, four levels (with
+// the multigrid start, as the release runs).
+flow::SiftFlowOptions Previous() {
+  flow::SiftFlowOptions options = ForwardOnly();
+  options.UsePreviousDefaultModel();
   return options;
 }
 
 // The release's descriptor and pyramid with a fifth pyramid level (`register --descriptor
-// release --pyramid release --levels 5`): at or above the original release's within 3 px on
-// every hard pair, the three where today's default falls below it (lake, leuven, fruits)
-// included. Not the default: it costs about twice the default's CPU (docs/benchmarks.md).
+// release --pyramid release --levels 5`), built here part by part from the previous default:
+// at or above the original release's within 3 px on every hard pair, the three where the
+// previous default falls below it (lake, leuven, fruits) included.
 flow::SiftFlowOptions Combined() {
-  flow::SiftFlowOptions options = ForwardOnly();
+  flow::SiftFlowOptions options = Previous();
   options.sift.descriptor = flow::SiftDescriptor::kRelease;
   options.pyramid = flow::SiftPyramidModel::kRelease;
   options.pyramid_levels = 5;
   return options;
+}
+
+TEST(HardPairs, TheDefaultIsTheCombinedModel) {
+  EXPECT_EQ(ForwardOnly().ModelKey(), Combined().ModelKey());
+  EXPECT_NE(Previous().ModelKey(), Combined().ModelKey());
 }
 
 TEST(HardPairs, GraffitiAsTheOriginalRelease) {
@@ -54,17 +66,19 @@ TEST(HardPairs, GraffitiAsTheOriginalRelease) {
   ASSERT_FALSE(a.empty() || b.empty() || h.empty());
   // H maps 800x640 pixels; the pair is registered at 320x240.
   const cv::Mat truth = flow::HomographyFlow(cv::Matx33d(h), 320, 240, 800.0 / 320, 640.0 / 240);
+  // The original release: median 2.26 px, 62.2 % within 3 px.
   const flow::FlowErrorStats s = Register(a, b, truth, ForwardOnly());
   EXPECT_GT(s.pixels, 70000);
-  // The original release: median 2.26 px, 62.2 % within 3 px.
-  EXPECT_GE(s.within_3px, 0.70);
-  EXPECT_LE(s.median_epe, 2.0);
+  EXPECT_GE(s.within_3px, 0.622);
+  EXPECT_LE(s.median_epe, 2.26);
+  // The previous default (Lowe's descriptor) is further above it here (72.8 %, docs/benchmarks.md).
+  const flow::FlowErrorStats previous = Register(a, b, truth, Previous());
+  EXPECT_GE(previous.within_3px, 0.70);
+  EXPECT_LE(previous.median_epe, 2.0);
   // Why: without the multigrid start, BP settles near its zero start (38 % before it came).
-  flow::SiftFlowOptions plain = ForwardOnly();
+  flow::SiftFlowOptions plain = Previous();
   plain.multigrid = false;
   EXPECT_LT(Register(a, b, truth, plain).within_3px, 0.5);
-  // The combined model stays above the original too.
-  EXPECT_GE(Register(a, b, truth, Combined()).within_3px, 0.622);
 }
 
 struct WarpCase {
@@ -89,9 +103,10 @@ TEST(HardPairs, WarpedPhotosAsTheOriginalRelease) {
       {"home.jpg", 20, 1.0, -5e-4, 0, 0, 0.7, 1.0, 30, 0.759},
       {"aero1.jpg", 5, 1.3, 0, -5e-4, 10, 1.1, 1.3, 0, 0.949},
   };
+  // The previous default reaches the original on these three (not on leuven and fruits).
   for (const WarpCase& c : cases) {
     SCOPED_TRACE(c.image);
-    const flow::FlowErrorStats s = RegisterWarped(c, ForwardOnly());
+    const flow::FlowErrorStats s = RegisterWarped(c, Previous());
     EXPECT_GT(s.pixels, 40000);
     EXPECT_GE(s.within_3px, c.original_within_3px);
   }
@@ -114,8 +129,8 @@ TEST(HardPairs, CombinedModelReachesTheOriginalOnEveryWarpedPhoto) {
 }
 
 TEST(HardPairs, CombinedModelReachesTheOriginalOnTheLakeFrame) {
-  // A Symphony frame turned 10 degrees, scaled 1.15, darker: the default reaches 0.828 within
-  // 3 px, the original release 0.975 (bench/flow_hard_table.sh).
+  // A Symphony frame turned 10 degrees, scaled 1.15, darker: the previous default reaches 0.828
+  // within 3 px, the original release 0.975 (bench/flow_hard_table.sh).
   const cv::Mat a = flow::ResizeArea(
       cv::imread(testing::SourceDir() + "/resources/data/symphony-sample/140106/0005/0785.jpg"),
       320, 240);

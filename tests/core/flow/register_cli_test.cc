@@ -164,19 +164,28 @@ TEST(RegisterCli, ClearErrors) {
   EXPECT_EQ(r.code, 2);
 }
 
+// Writes DIR_a.png and DIR_b.png, 80 x 60 crops of one texture at (10, 10) and (bx, by), and
+// returns register's arguments for them, forward flow only, up to the output folder's suffix.
+std::string ShiftedPair(const std::string& dir, uint64_t seed, int bx, int by) {
+  const cv::Mat big = testing::Texture(120, 90, seed);
+  cv::imwrite(dir + "_a.png", testing::Crop(big, 10, 10, 80, 60));
+  cv::imwrite(dir + "_b.png", testing::Crop(big, bx, by, 80, 60));
+  return dir + "_a.png " + dir + "_b.png --quiet --no-consistency --out " + dir;
+}
+
 // The model's parts one by one make --release-model's flow; one part alone makes another.
 TEST(RegisterCli, ModelPartsAddUpToTheReleaseModel) {
   const std::string dir = ::testing::TempDir() + "/register_parts";
-  const cv::Mat big = testing::Texture(120, 90, 41);
-  cv::imwrite(dir + "_a.png", testing::Crop(big, 10, 10, 80, 60));
-  cv::imwrite(dir + "_b.png", testing::Crop(big, 14, 8, 80, 60));
-  const std::string pair = dir + "_a.png " + dir + "_b.png --quiet --no-consistency --out " + dir;
+  const std::string pair = ShiftedPair(dir, 41, 14, 8);
   ASSERT_EQ(Cli(pair + "_r --release-model").code, 0);
-  ASSERT_EQ(Cli(pair + "_p --descriptor release --pyramid release --outside-cost release").code, 0);
-  ASSERT_EQ(Cli(pair + "_d --descriptor release").code, 0);
+  ASSERT_EQ(Cli(pair + "_p --descriptor release --pyramid release --outside-cost release "
+                       "--levels 4")
+                .code,
+            0);
+  ASSERT_EQ(Cli(pair + "_d --descriptor lowe").code, 0);
   ASSERT_EQ(Cli(pair + "_l").code, 0);
   EXPECT_EQ(Slurp(dir + "_p/flow.flo"), Slurp(dir + "_r/flow.flo"));
-  // The descriptor alone changes the energy's definition (the default is Lowe's descriptor).
+  // The descriptor alone changes the energy's definition (the default is the release's).
   auto energy = [&](const std::string& run) {
     const std::string report = Slurp(dir + run + "/report.json");
     const size_t at = report.find("\"energy\":");
@@ -185,6 +194,39 @@ TEST(RegisterCli, ModelPartsAddUpToTheReleaseModel) {
   EXPECT_GT(energy("_d"), 0.0);
   EXPECT_GT(energy("_l"), 0.0);
   EXPECT_NE(energy("_d"), energy("_l"));
+}
+
+// The default is the combined model (the release's descriptor and pyramid on five levels);
+// the previous default stays reachable by its three options, and --release-model brings the
+// release's four levels unless --levels is given. report.json says which model ran.
+TEST(RegisterCli, DefaultIsTheCombinedModelAndThePreviousOneStaysReachable) {
+  const std::string dir = ::testing::TempDir() + "/register_model";
+  const std::string pair = ShiftedPair(dir, 43, 13, 9);
+  ASSERT_EQ(Cli(pair + "_default").code, 0);
+  ASSERT_EQ(Cli(pair + "_combined --descriptor release --pyramid release --levels 5").code, 0);
+  ASSERT_EQ(Cli(pair + "_previous --descriptor lowe --pyramid decimate --levels 4").code, 0);
+  ASSERT_EQ(Cli(pair + "_release --release-model").code, 0);
+  ASSERT_EQ(Cli(pair + "_release5 --release-model --levels 5").code, 0);
+  // The text of report.json's first "key": value.
+  auto value = [&](const std::string& run, const std::string& key) {
+    const std::string report = Slurp(dir + run + "/report.json");
+    const size_t at = report.find("\"" + key + "\": ");
+    if (at == std::string::npos) return std::string("?");
+    const size_t from = at + key.size() + 4;
+    return report.substr(from, report.find_first_of(",\n", from) - from);
+  };
+  auto model = [&](const std::string& run) {
+    return value(run, "descriptor") + " " + value(run, "pyramid") + " " +
+           value(run, "pyramid_levels");
+  };
+  EXPECT_EQ(model("_default"), "\"release\" \"release\" 5");
+  EXPECT_EQ(model("_combined"), model("_default"));
+  EXPECT_EQ(Slurp(dir + "_combined/flow.flo"), Slurp(dir + "_default/flow.flo"));
+  EXPECT_EQ(value("_combined", "energy"), value("_default", "energy"));
+  EXPECT_EQ(model("_previous"), "\"lowe\" \"decimate\" 4");
+  EXPECT_NE(value("_previous", "energy"), value("_default", "energy"));
+  EXPECT_EQ(model("_release"), "\"release\" \"release\" 4");
+  EXPECT_EQ(model("_release5"), "\"release\" \"release\" 5");
 }
 
 }  // namespace
