@@ -35,6 +35,31 @@ uint32_t BigEndian32(const unsigned char* p) {
   return (uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) | (uint32_t{p[2]} << 8) | p[3];
 }
 
+// The checks of CheckFileHeader on the file's first bytes (up to 100) and its size.
+// `wal_pending`: a non-empty write-ahead log lies beside it, which SQLite replays, so the
+// file's size proves nothing then.
+void CheckHeader(const std::string& name, const unsigned char* bytes, size_t available,
+                 uintmax_t size, bool wal_pending) {
+  if (size == 0) throw Error(name + ": empty file, not a Rivage project");
+  static const char kMagic[] = "SQLite format 3";  // and its terminating NUL
+  if (available < 100 || std::memcmp(bytes, kMagic, sizeof(kMagic)) != 0)
+    throw Error(name + ": not a Rivage project (not an SQLite database, or its header is damaged)");
+  uint32_t page_size = (uint32_t{bytes[16]} << 8) | bytes[17];
+  if (page_size == 1) page_size = 65536;
+  if (page_size < 512 || (page_size & (page_size - 1)) != 0)
+    throw Error(name + ": the file is damaged (page size " + std::to_string(page_size) + ")");
+  if (wal_pending) return;
+  if (size % page_size != 0)
+    throw Error(name + ": truncated or damaged (" + std::to_string(size) +
+                " bytes, not a whole number of " + std::to_string(page_size) + "-byte pages)");
+  const uint32_t change_counter = BigEndian32(bytes + 24);
+  const uint32_t pages = BigEndian32(bytes + 28);
+  const uint32_t valid_for = BigEndian32(bytes + 92);
+  if (pages != 0 && valid_for == change_counter && uintmax_t{pages} * page_size > size)
+    throw Error(name + ": truncated (" + std::to_string(size) + " bytes; its header says " +
+                std::to_string(uintmax_t{pages} * page_size) + ")");
+}
+
 // What SQLite would only find at the first query, with a message a person can act on: a
 // missing, empty, foreign or cut-off file. Reads, never writes.
 void CheckFileHeader(const std::string& path) {
@@ -49,26 +74,9 @@ void CheckFileHeader(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot read the file");
   in.read(reinterpret_cast<char*>(header), sizeof(header));
-  static const char kMagic[] = "SQLite format 3";  // and its terminating NUL
-  if (in.gcount() < 100 || std::memcmp(header, kMagic, sizeof(kMagic)) != 0)
-    throw Error(path + ": not a Rivage project (not an SQLite database, or its header is damaged)");
-  uint32_t page_size = (uint32_t{header[16]} << 8) | header[17];
-  if (page_size == 1) page_size = 65536;
-  if (page_size < 512 || (page_size & (page_size - 1)) != 0)
-    throw Error(path + ": the file is damaged (page size " + std::to_string(page_size) + ")");
-  // A non-empty write-ahead log may still hold pages a checkpoint was writing when the
-  // process died; SQLite replays it, so the file's size proves nothing then.
   const std::string wal = path + "-wal";
-  if (FileExists(wal) && std::filesystem::file_size(wal, ec) > 0 && !ec) return;
-  if (size % page_size != 0)
-    throw Error(path + ": truncated or damaged (" + std::to_string(size) +
-                " bytes, not a whole number of " + std::to_string(page_size) + "-byte pages)");
-  const uint32_t change_counter = BigEndian32(header + 24);
-  const uint32_t pages = BigEndian32(header + 28);
-  const uint32_t valid_for = BigEndian32(header + 92);
-  if (pages != 0 && valid_for == change_counter && uintmax_t{pages} * page_size > size)
-    throw Error(path + ": truncated (" + std::to_string(size) + " bytes; its header says " +
-                std::to_string(uintmax_t{pages} * page_size) + ")");
+  const bool wal_pending = FileExists(wal) && std::filesystem::file_size(wal, ec) > 0 && !ec;
+  CheckHeader(path, header, static_cast<size_t>(in.gcount()), size, wal_pending);
 }
 
 int ReadSchemaVersion(sql::Database& db, const std::string& module) {
@@ -215,6 +223,7 @@ struct Project::State {
   bool read_only = false;
   std::string notice;
   int lock_fd = -1;
+  bool in_memory = false;  // OpenBytes: no file, no cache folder, no lock
   std::unique_ptr<sql::Database> db;
   std::recursive_mutex mutex;
 
@@ -311,8 +320,30 @@ Project Project::Open(const std::string& path, OpenMode mode) {
   return Project(std::move(state));
 }
 
+Project Project::OpenBytes(std::string_view bytes, const std::string& name, OpenMode mode) {
+  CheckHeader(name, reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(),
+              bytes.size(), false);
+  {
+    sql::Database probe = sql::Database::FromBytes(bytes, name, sql::Database::Access::kReadOnly);
+    ValidateContents(probe);
+  }
+  auto state = std::make_unique<State>();
+  state->path = name;
+  state->read_only = mode == OpenMode::kReadOnly;
+  state->in_memory = true;
+  state->db = std::make_unique<sql::Database>(sql::Database::FromBytes(
+      bytes, name,
+      state->read_only ? sql::Database::Access::kReadOnly : sql::Database::Access::kReadWrite));
+  state->db->Exec("PRAGMA foreign_keys = ON");
+  if (!state->read_only) ApplyMigrations(*state->db, CoreSchema());
+  return Project(std::move(state));
+}
+
 const std::string& Project::path() const { return state_->path; }
-std::string Project::cache_dir() const { return state_->path + kCacheSuffix; }
+std::string Project::cache_dir() const {
+  if (state_->in_memory) throw Error(state_->path + ": held in memory, it has no cache folder");
+  return state_->path + kCacheSuffix;
+}
 std::string Project::CachePath(const std::string& relative) const {
   return JoinPath(cache_dir(), relative);
 }

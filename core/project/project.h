@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/project/records.h"
@@ -41,6 +42,11 @@ class Project {
   static Project Open(const std::string& path, OpenMode mode = OpenMode::kReadWrite);
   // Opens `path` read-write, creating it when it does not exist.
   static Project OpenOrCreate(const std::string& path);
+  // A project file's bytes, opened as Open opens the file (the same checks, and the migrations
+  // for a writer) on a private in-memory copy named `name` in messages: writes change the copy
+  // only, and there is no cache folder. For reading a project that is not on disk, and for the
+  // project_opener fuzz target, which would otherwise spend its time in file system calls.
+  static Project OpenBytes(std::string_view bytes, const std::string& name, OpenMode mode);
 
   Project(Project&&) noexcept;
   Project& operator=(Project&&) noexcept;

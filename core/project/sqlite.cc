@@ -2,6 +2,9 @@
 
 #include <sqlite3.h>
 
+#include <cstring>
+#include <utility>
+
 #include "core/util/error.h"
 
 namespace rivage::sql {
@@ -39,6 +42,40 @@ Database::Database(const std::string& path, Access access, int busy_timeout_ms)
   }
   sqlite3_extended_result_codes(db_, 1);
   sqlite3_busy_timeout(db_, busy_timeout_ms);
+}
+
+Database::Database(std::string path, Access access, sqlite3* db)
+    : path_(std::move(path)), access_(access), db_(db) {}
+
+Database::Database(Database&& other) noexcept
+    : path_(std::move(other.path_)), access_(other.access_), db_(other.db_) {
+  other.db_ = nullptr;
+}
+
+Database Database::FromBytes(std::string_view bytes, const std::string& name, Access access) {
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(":memory:", &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX, nullptr) !=
+      SQLITE_OK) {
+    sqlite3_close(db);
+    throw Error(name + ": cannot open an in-memory database");
+  }
+  Database result(name, access, db);
+  sqlite3_extended_result_codes(db, 1);
+  // SQLite owns (and may grow) the copy; it frees it with the connection.
+  auto* copy = static_cast<unsigned char*>(sqlite3_malloc64(bytes.size() > 0 ? bytes.size() : 1));
+  if (copy == nullptr) throw Error(name + ": out of memory");
+  if (!bytes.empty()) std::memcpy(copy, bytes.data(), bytes.size());
+  // A file last written in WAL mode says so in its header (read and write versions 2); memory
+  // has no WAL, and SQLite refuses to open such bytes, so the copy says rollback journal (1),
+  // which is what the file is without a -wal file beside it.
+  if (bytes.size() >= 20 && copy[18] == 2 && copy[19] == 2) copy[18] = copy[19] = 1;
+  unsigned flags = SQLITE_DESERIALIZE_FREEONCLOSE;
+  flags |=
+      access == Access::kReadOnly ? SQLITE_DESERIALIZE_READONLY : SQLITE_DESERIALIZE_RESIZEABLE;
+  const int rc = sqlite3_deserialize(db, "main", copy, static_cast<sqlite3_int64>(bytes.size()),
+                                     static_cast<sqlite3_int64>(bytes.size()), flags);
+  if (rc != SQLITE_OK) result.Fail(rc, "loading the bytes");
+  return result;
 }
 
 Database::~Database() {

@@ -22,9 +22,14 @@ class Database {
   // fails on the first statement, not here. busy_timeout_ms: how long a write waits for
   // another writer (readers never wait in WAL mode).
   Database(const std::string& path, Access access, int busy_timeout_ms = 5000);
+  // A private in-memory copy of a database file's bytes (SQLite's deserialize), named `name`
+  // in messages. kReadOnly refuses writes; otherwise writes change the copy only.
+  static Database FromBytes(std::string_view bytes, const std::string& name, Access access);
+  Database(Database&& other) noexcept;
   ~Database();
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;
+  Database& operator=(Database&&) = delete;
 
   const std::string& path() const { return path_; }
   bool read_only() const { return access_ == Access::kReadOnly; }
@@ -44,6 +49,8 @@ class Database {
   sqlite3* handle() { return db_; }
 
  private:
+  Database(std::string path, Access access, sqlite3* db);
+
   std::string path_;
   Access access_;
   sqlite3* db_ = nullptr;

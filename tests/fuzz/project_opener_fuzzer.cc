@@ -1,14 +1,16 @@
-// libFuzzer: the project file opener (core/project). Any bytes as P.rivage: opened read-only
-// (as `project info` and the workstation do) and read through every listing, then opened as
-// the writer (migrations run) and counted. A corrupt file must be an Error, never a crash.
+// libFuzzer: the project file opener (core/project). Any bytes as a project file: opened
+// read-only (as `project info` and the workstation do) and read through every listing, then
+// opened as the writer (migrations run) and checked. A corrupt file must be an Error, never a
+// crash. The bytes go through Project::OpenBytes (the same header checks, validation and
+// migrations as Open, on an in-memory copy): on a file, each input cost ~1 ms of file system
+// calls (opens, locks, the WAL and its shared memory), ~900 executions/s at best.
+// tests/core/project/project_test.cc checks that OpenBytes and Open agree on the corpus.
 #include <cstddef>
 #include <cstdint>
-#include <filesystem>
-#include <string>
+#include <string_view>
 
 #include "core/project/project.h"
 #include "core/util/error.h"
-#include "tests/fuzz/fuzz_support.h"
 
 namespace {
 
@@ -28,19 +30,16 @@ void ReadAll(rivage::project::Project& project) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace rivage;
-  namespace fs = std::filesystem;
-  const std::string dir = fuzz::WorkDir() + "/project";
-  std::error_code ec;
-  fs::remove_all(dir, ec);  // the previous input's WAL, shared memory and cache folder
-  const std::string bytes(reinterpret_cast<const char*>(data), size);
-  const std::string path = fuzz::WriteInput("project/p.rivage", bytes);
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
   try {
-    project::Project reader = project::Project::Open(path, project::OpenMode::kReadOnly);
+    project::Project reader =
+        project::Project::OpenBytes(bytes, "p.rivage", project::OpenMode::kReadOnly);
     ReadAll(reader);
   } catch (const Error&) {
   }
   try {
-    project::Project writer = project::Project::Open(path, project::OpenMode::kReadWrite);
+    project::Project writer =
+        project::Project::OpenBytes(bytes, "p.rivage", project::OpenMode::kReadWrite);
     ReadAll(writer);
     writer.CheckIntegrity();
   } catch (const Error&) {

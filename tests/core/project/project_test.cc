@@ -15,6 +15,7 @@
 #include "core/util/error.h"
 #include "core/util/file.h"
 #include "tests/support/temp_dir.h"
+#include "tests/support/test_paths.h"
 #include "tests/support/time_budget.h"
 
 namespace rivage::project {
@@ -282,6 +283,85 @@ TEST(Project, RefusesADamagedOrTruncatedFileWithoutTouchingIt) {
   EXPECT_NE(damage, "");
   EXPECT_EQ(damage.rfind(path + ": ", 0), 0u) << damage;
   EXPECT_EQ(ReadBytes(path), damaged);
+}
+
+// OpenBytes opens a file's bytes as Open opens the file: the same records, the same refusals
+// (messages naming the given name), writes that stay in memory.
+TEST(Project, OpenBytesReadsAndRefusesAsOpenDoes) {
+  testing::TempDir dir;
+  const std::string path = dir / "p.rivage";
+  int64_t c = 0;
+  {
+    Project project = Project::Create(path);
+    c = Populate(&project, 30);
+  }
+  const std::string good = ReadBytes(path);
+  {
+    Project from_file = Project::Open(path, OpenMode::kReadOnly);
+    Project from_bytes = Project::OpenBytes(good, "copy.rivage", OpenMode::kReadOnly);
+    EXPECT_TRUE(from_bytes.read_only());
+    EXPECT_EQ(from_bytes.path(), "copy.rivage");
+    ASSERT_EQ(from_bytes.Surveys().size(), 2u);
+    EXPECT_EQ(from_bytes.Surveys()[1].id, from_file.Surveys()[1].id);
+    EXPECT_EQ(from_bytes.Pairs(c).size(), 30u);
+    EXPECT_EQ(from_bytes.CountQuality(c).precise, from_file.CountQuality(c).precise);
+    EXPECT_EQ(ErrorOf([&] { from_bytes.cache_dir(); }),
+              "copy.rivage: held in memory, it has no cache folder");
+  }
+  {
+    Project writer = Project::OpenBytes(good, "copy.rivage", OpenMode::kReadWrite);
+    writer.StoreSurvey(Survey("140203"));
+    EXPECT_EQ(writer.Surveys().size(), 3u);
+    EXPECT_EQ(writer.CheckIntegrity(), "ok");
+  }
+  EXPECT_EQ(ReadBytes(path), good);  // the file is not the copy
+
+  const std::string truncated = good.substr(0, good.size() - 100);
+  EXPECT_EQ(ErrorOf([&] {
+              Project::OpenBytes(truncated, "t.rivage", OpenMode::kReadOnly);
+            }).rfind("t.rivage: truncated or damaged", 0),
+            0u);
+  EXPECT_EQ(ErrorOf([&] { Project::OpenBytes("", "e.rivage", OpenMode::kReadOnly); }),
+            "e.rivage: empty file, not a Rivage project");
+  EXPECT_EQ(ErrorOf([&] { Project::OpenBytes(std::string(4096, 'x'), "x", OpenMode::kReadWrite); }),
+            "x: not a Rivage project (not an SQLite database, or its header is damaged)");
+  std::string newer_path = dir / "newer.rivage";
+  { Project::Create(newer_path); }
+  {
+    sql::Database db(newer_path, sql::Database::Access::kReadWrite);
+    db.Exec("UPDATE rivage_schema SET version = 99 WHERE module = 'core'");
+    db.Exec("PRAGMA journal_mode = DELETE");
+  }
+  EXPECT_EQ(ErrorOf([&] {
+              Project::OpenBytes(ReadBytes(newer_path), "n.rivage", OpenMode::kReadWrite);
+            }).rfind("n.rivage: written by a newer version of Rivage (core schema version 99", 0),
+            0u);
+}
+
+// The fuzz target goes through OpenBytes: on every input of its corpus (real, damaged and
+// found projects) the file opener and OpenBytes must succeed or fail alike, with the same
+// message but for the name.
+TEST(Project, OpenBytesAgreesWithOpenOnTheFuzzCorpus) {
+  testing::TempDir dir;
+  int compared = 0, opened = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(
+           testing::SourceDir() + "/tests/fuzz/corpus/project_opener")) {
+    const std::string bytes = ReadBytes(entry.path().string());
+    const std::string path = dir / "p.rivage";
+    std::filesystem::remove_all(path + "-cache");
+    for (OpenMode mode : {OpenMode::kReadOnly, OpenMode::kReadWrite}) {
+      WriteBytes(path, bytes);
+      std::filesystem::remove(path + "-wal");
+      std::string file_error = ErrorOf([&] { Project::Open(path, mode).Counts(); });
+      std::string bytes_error = ErrorOf([&] { Project::OpenBytes(bytes, path, mode).Counts(); });
+      EXPECT_EQ(bytes_error, file_error)
+          << entry.path() << (mode == OpenMode::kReadOnly ? " read-only" : " writer");
+      ++compared;
+      opened += file_error.empty();
+    }
+  }
+  EXPECT_GE(compared, 10);
+  EXPECT_GE(opened, 2);  // the corpus holds real projects, not only broken ones
 }
 
 TEST(Project, RefusesANewerSchemaWithoutTouchingIt) {
