@@ -40,11 +40,15 @@ void JpegErrorExit(j_common_ptr cinfo) {
 
 void JpegSilent(j_common_ptr, int) {}
 
-// Decoding: libjpeg only warns at a premature end of file and fills the rest grey; such an
-// image is refused (a truncated copy once went into registration and SLAM unnoticed). Other
-// warnings (extraneous bytes before a marker, as some cameras write) are harmless.
+// Decoding: libjpeg only warns when the image data ends early — at the end of the file, or at
+// a marker that cuts the data short (a copy cut and closed by an end marker) — and fills the
+// rest grey; such an image is refused (a truncated copy once went into registration and SLAM
+// unnoticed), and at once: a 200-byte file claiming 57,536 × 2,818 pixels took seconds to fill.
+// Other warnings (extraneous bytes before a marker, as some cameras write) are harmless.
 void JpegWarnTruncation(j_common_ptr cinfo, int level) {
-  if (level < 0 && cinfo->err->msg_code == JWRN_JPEG_EOF) JpegErrorExit(cinfo);
+  if (level < 0 &&
+      (cinfo->err->msg_code == JWRN_JPEG_EOF || cinfo->err->msg_code == JWRN_HIT_MARKER))
+    JpegErrorExit(cinfo);
 }
 
 // Where a decoder reads from: an open file (headers only: the whole file is not needed) or
@@ -57,6 +61,11 @@ struct Source {
 
 // More pixels than any camera gives: a corrupt or hostile header, refused before allocating.
 constexpr double kMaxImagePixels = 1 << 28;
+// The whole image is allocated before any data is decoded (and a progressive JPEG's decoder
+// clears all its coefficients first), so a few bytes that claim many pixels would cost their
+// full size at once. Photographs compress to a few pixels per byte; a flat colour, even with
+// optimised Huffman tables, to under 300 (2 bits per 8 × 8 block): 1,024 leaves room.
+constexpr double kMaxJpegPixelsPerByte = 1024;
 // With `header_size`, only the header is read and its size returned there. No C++ object
 // with a destructor may live across the setjmp below.
 bool DecodeJpeg(const Source& source, ImageMode mode, cv::Mat* out, cv::Size* header_size,
@@ -86,6 +95,14 @@ bool DecodeJpeg(const Source& source, ImageMode mode, cv::Mat* out, cv::Size* he
   if (static_cast<double>(cinfo.image_width) * cinfo.image_height > kMaxImagePixels) {
     std::snprintf(err.message, sizeof(err.message), "%ux%u pixels is more than an image may have",
                   cinfo.image_width, cinfo.image_height);
+    std::longjmp(err.jump, 1);
+  }
+  if (source.data != nullptr && static_cast<double>(cinfo.image_width) * cinfo.image_height >
+                                    kMaxJpegPixelsPerByte * static_cast<double>(source.size)) {
+    std::snprintf(err.message, sizeof(err.message),
+                  "%ux%u pixels from %zu bytes: more than a photograph compresses to "
+                  "(damaged header?)",
+                  cinfo.image_width, cinfo.image_height, source.size);
     std::longjmp(err.jump, 1);
   }
   const bool gray = mode == ImageMode::kGray;

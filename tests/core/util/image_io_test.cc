@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <string>
 
@@ -12,6 +13,7 @@
 #include "core/util/error.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/test_paths.h"
+#include "tests/support/time_budget.h"
 
 namespace rivage {
 namespace {
@@ -108,6 +110,16 @@ std::string ReadError(const std::string& path) {
   return "no error";
 }
 
+std::string ReadErrorOfBytes(const std::string& bytes) {
+  try {
+    DecodeImage(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), "p.jpg",
+                ImageMode::kColor);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST(ImageIo, TruncatedJpegIsRefusedNotFilledGrey) {
   const std::string jpeg = testing::ReadBytes(
       testing::SourceDir() + "/resources/data/symphony-sample/140106/0005/0784.jpg");
@@ -120,6 +132,56 @@ TEST(ImageIo, TruncatedJpegIsRefusedNotFilledGrey) {
   EXPECT_EQ(ReadImage(path).cols, 704);
   EXPECT_EQ(ReadImageSize(path), cv::Size(704, 480));
   std::remove(path.c_str());
+}
+
+// Cut short and closed by an end-of-image marker, as a copy tool may leave it: libjpeg reaches
+// the marker before the image is complete and only warns (then fills the rest grey).
+TEST(ImageIo, JpegCutAndClosedByAMarkerIsRefused) {
+  const std::string jpeg = testing::ReadBytes(
+      testing::SourceDir() + "/resources/data/symphony-sample/140106/0005/0784.jpg");
+  const std::string path = TempPath("cut.jpg");
+  Spit(path, jpeg.substr(0, 20000) + "\xFF\xD9");
+  EXPECT_EQ(ReadError(path),
+            path + ": cannot read image (Corrupt JPEG data: premature end of data segment)");
+  std::remove(path.c_str());
+}
+
+// Decompression bombs the fuzzer found (tests/fuzz/corpus/image_reader/timeout-*): a few
+// hundred bytes claiming 57,536 × 2,818 pixels decoded for seconds. A header that claims far
+// more pixels than its bytes can hold is refused before the image is allocated.
+TEST(ImageIo, TinyFilesClaimingHugeImagesAreRefusedAtOnce) {
+  const std::string bomb = testing::ReadBytes(
+      testing::SourceDir() +
+      "/tests/fuzz/corpus/image_reader/timeout-89499ffa6ee944988b8bdebea39a2c09ba4295f4");
+  ASSERT_EQ(bomb.size(), 261u);
+  const auto* bytes = reinterpret_cast<const unsigned char*>(bomb.data());
+  const auto started = std::chrono::steady_clock::now();
+  for (const ImageMode mode : {ImageMode::kColor, ImageMode::kGray}) {
+    try {
+      DecodeImage(bytes, bomb.size(), "bomb.jpg", mode);
+      ADD_FAILURE() << "decoded";
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "bomb.jpg: cannot read image (57536x2818 pixels from 261 bytes: more than a "
+                "photograph compresses to (damaged header?))");
+    }
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - started,
+            testing::TimeBudget(std::chrono::seconds(2)));  // was seconds
+
+  // A real progressive JPEG (88 × 60) whose header is made to claim 8,800 × 6,000 pixels.
+  std::string progressive = testing::ReadBytes(
+      testing::SourceDir() + "/tests/fuzz/corpus/image_reader/progressive_88x60.jpg");
+  const size_t sof = progressive.find("\xFF\xC2");
+  ASSERT_NE(sof, std::string::npos);
+  progressive[sof + 5] = '\x17';  // height 6000 = 0x1770
+  progressive[sof + 6] = '\x70';
+  progressive[sof + 7] = '\x22';  // width 8800 = 0x2260
+  progressive[sof + 8] = '\x60';
+  EXPECT_EQ(ReadErrorOfBytes(progressive),
+            "p.jpg: cannot read image (8800x6000 pixels from " +
+                std::to_string(progressive.size()) +
+                " bytes: more than a photograph compresses to (damaged header?))");
 }
 
 TEST(ImageIo, HugeDimensionsAreRefusedBeforeAllocating) {
