@@ -310,7 +310,9 @@ struct FileState {
 // (Ctrl+Shift+Z) in the file, then all undone in reverse order after closing and reopening
 // the window: one stack, the order of the actions across the tools.
 TEST_F(LabelsWindowTest, EveryActionIsUndoneAndRedoneInTheFileAndAfterReopening) {
-  const auto [strong, weak] = StoreTwoCandidates();
+  // Plain variables, not a structured binding: C++17 lambdas cannot capture those (clang).
+  const std::pair<int64_t, int64_t> candidates = StoreTwoCandidates();
+  const int64_t strong = candidates.first, weak = candidates.second;
   const auto read = [&] {
     project::Project reader = project::Project::Open(path_, project::OpenMode::kReadOnly);
     LabelStore store(&reader);
