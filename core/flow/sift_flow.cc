@@ -498,14 +498,17 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
         std::min(options.consistency_level, static_cast<int>(pb.levels.size()) - 1);
     // The two flows side by side, each on its own share of the cores: inside one flow, two
     // threads meet at a barrier per sweep, where OpenMP's waiting threads spin (measured: most
-    // of the process's CPU time on a loaded machine). Progress and cancellation go through the
-    // forward job (a Feedback listener runs on the worker's thread); a cancel is raised once
-    // the backward job is done too. The shore mask lives in image 1; the backward flow runs
-    // unbiased.
+    // of the process's CPU time on a loaded machine). Progress goes through the forward job
+    // (a Feedback listener runs on the worker's thread); the backward job only watches for a
+    // cancel, so both stop at their next check (under a sanitizer the backward flow alone
+    // could run for a minute after a Ctrl-C). The shore mask lives in image 1; the backward
+    // flow runs unbiased.
+    Feedback back_watch = feedback != nullptr ? feedback->Watch() : Feedback();
+    Feedback* back_feedback = feedback != nullptr ? &back_watch : nullptr;
     if (back_level == 0) {
       RunBoth(
           split, [&] { result = SiftFlowOnPyramids(pa, pb, mask, job, 0, &fwd_stage); },
-          [&] { back = SiftFlowOnPyramids(pb, pa, cv::Mat(), job, 0, nullptr); });
+          [&] { back = SiftFlowOnPyramids(pb, pa, cv::Mat(), job, 0, back_feedback); });
     } else {
       // The backward flow ends at level back_level ≥ 1, so the forward one is cut in two: its
       // coarse levels beside the backward flow (the same sizes: they end together), then its
@@ -519,7 +522,7 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
       SiftFlowResult coarse;
       RunBoth(
           split, [&] { coarse = SiftFlowOnPyramids(pa, pb, mask, job, 1, &coarse_stage); },
-          [&] { back = SiftFlowOnPyramids(pb, pa, cv::Mat(), job, back_level, nullptr); });
+          [&] { back = SiftFlowOnPyramids(pb, pa, cv::Mat(), job, back_level, back_feedback); });
       Feedback fine_stage(&fwd_stage, coarse_share, 1.0);
       auto release = [&](int k) {
         if (k != 0) return;

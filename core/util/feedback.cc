@@ -18,7 +18,8 @@ void Feedback::SetProgress(double fraction, const std::string& message) {
     message_ = message;
   }
   if (listener_) listener_(fraction, message);
-  if (parent_ != nullptr) parent_->SetProgress(begin_ + (end_ - begin_) * fraction, message);
+  if (parent_ != nullptr && reports_)
+    parent_->SetProgress(begin_ + (end_ - begin_) * fraction, message);
 }
 
 std::string Feedback::Message() const {

@@ -30,6 +30,10 @@ class Feedback {
 
   // The stage [begin, end] of this feedback (guaranteed copy elision: no move needed).
   Feedback Sub(double begin, double end) { return Feedback(this, begin, end); }
+  // A feedback cancelled whenever this one is, that reports no progress to it: for a job that
+  // runs beside the one that reports (on another thread, where this one's listener must not
+  // be called).
+  Feedback Watch() { return Feedback(this, 0.0, 0.0, false); }
 
   void Cancel() { cancelled_.store(true); }
   // True when this feedback or any feedback it is a stage of was cancelled.
@@ -47,10 +51,14 @@ class Feedback {
   std::string Message() const;
 
  private:
+  Feedback(Feedback* parent, double begin, double end, bool reports)
+      : parent_(parent), begin_(begin), end_(end), reports_(reports) {}
+
   Listener listener_;
   Feedback* parent_ = nullptr;
   double begin_ = 0.0;
   double end_ = 1.0;
+  bool reports_ = true;  // false: a Watch(), which passes no progress to its parent
   std::atomic<bool> cancelled_{false};
   std::atomic<double> progress_{0.0};
   mutable std::mutex message_mutex_;

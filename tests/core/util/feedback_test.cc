@@ -70,5 +70,22 @@ TEST(FeedbackSub, NullParentIsAStandaloneFeedback) {
   EXPECT_THROW(stage.ThrowIfCancelled(), Cancelled);
 }
 
+// The backward flow of SIFT Flow's check runs beside the forward one on another thread with a
+// Watch(): it must stop on a cancel of the whole job, and never call the job's listener.
+TEST(FeedbackWatch, SharesCancellationButReportsNothing) {
+  std::vector<double> seen;
+  Feedback feedback([&](double f, const std::string&) { seen.push_back(f); });
+  Feedback stage = feedback.Sub(0.5, 1.0);
+  Feedback watch = stage.Watch();
+  watch.SetProgress(0.75, "backward");
+  EXPECT_DOUBLE_EQ(watch.Progress(), 0.75);
+  EXPECT_TRUE(seen.empty());
+  EXPECT_DOUBLE_EQ(feedback.Progress(), 0.0);
+  EXPECT_EQ(feedback.Message(), "");
+  EXPECT_FALSE(watch.IsCancelled());
+  feedback.Cancel();
+  EXPECT_THROW(watch.ThrowIfCancelled(), Cancelled);
+}
+
 }  // namespace
 }  // namespace rivage
