@@ -136,14 +136,22 @@ TEST(CliInterrupt, SigtermCancelsRegisterAndKeepsTheEarlierResult) {
             0);
   const std::string flow = testing::ReadBytes(out + "/flow.flo");
   // Upscaled and without the early stop, so that the flow takes seconds even on a quiet machine
-  // and the signal lands while it runs, not after a (now fast) run has finished.
+  // and the signal lands while it runs, not after a (now fast) run has finished: once the
+  // progress says the descriptors are made (building them has no cancel point; under a
+  // sanitizer on a loaded machine that alone took 50 s), the two flows are running.
+  const std::string log = dir / "register.log";
   const pid_t pid = testing::Spawn(
-      {Cli(), "register", a, b, "--size", "1056x720", "--patience", "0", "--out", out});
+      {Cli(), "register", a, b, "--size", "1056x720", "--patience", "0", "--out", out}, log);
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(WaitForStaging(dir.path()));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  while (testing::ReadBytes(log).find("dense SIFT") == std::string::npos &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ::kill(pid, SIGTERM);
   EXPECT_EQ(testing::WaitExit(pid, std::chrono::seconds(60)), 4);
   EXPECT_TRUE(testing::ReadBytes(out + "/flow.flo") == flow) << "the earlier flow.flo is kept";
+  fs::remove(log);
   size_t entries = 0;
   for (const auto& e : fs::directory_iterator(dir.path())) entries += !e.path().empty();
   EXPECT_EQ(entries, 1u) << "the staging folder is removed";

@@ -5,22 +5,24 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <string>
 #include <thread>
 #include <vector>
 
 namespace rivage::testing {
 
-// Starts a program (no shell), its output to /dev/null; returns its pid, -1 on failure.
-inline pid_t Spawn(const std::vector<std::string>& args) {
+// Starts a program (no shell), its output (stdout and stderr) to `output`; returns its pid, -1
+// on failure.
+inline pid_t Spawn(const std::vector<std::string>& args, const std::string& output = "/dev/null") {
   const pid_t pid = ::fork();
   if (pid != 0) return pid;
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  if (FILE* null = std::fopen("/dev/null", "w")) {
-    ::dup2(fileno(null), STDOUT_FILENO);
-    ::dup2(fileno(null), STDERR_FILENO);
+  if (FILE* out = std::fopen(output.c_str(), "w")) {
+    ::dup2(fileno(out), STDOUT_FILENO);
+    ::dup2(fileno(out), STDERR_FILENO);
   }
   ::execv(argv[0], argv.data());
   ::_exit(127);
