@@ -126,7 +126,9 @@ MainWindow::MainWindow(QWidget* parent)
   restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
 }
 
-MainWindow::~MainWindow() = default;
+// A running comparison uses the task manager's engine from its own thread: it stops before the
+// members go.
+MainWindow::~MainWindow() { stopComparison(); }
 
 QDockWidget* MainWindow::addPanel(const QString& name, const QString& title, QWidget* widget,
                                   Qt::DockWidgetArea area) {

@@ -117,6 +117,8 @@ class MainWindow : public QMainWindow {
   void showJob(qint64 id);
 
   struct CompareRun;
+  // Cancels a running comparison and waits for its thread to end (at once when none runs).
+  void stopComparison();
   SurveyModel* model_;
   TaskManager* tasks_;
   TimeCursor* cursor_;

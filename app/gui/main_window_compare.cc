@@ -5,6 +5,8 @@
 #include <QPointer>
 #include <QStatusBar>
 #include <QThreadPool>
+#include <condition_variable>
+#include <mutex>
 
 #include "app/gui/compare_job.h"
 #include "app/gui/comparison_controller.h"
@@ -56,8 +58,20 @@ struct MainWindow::CompareRun {
   Feedback feedback;
   QString a;
   QString b;
-  bool running = false;
+  bool running = false;  // GUI thread only
+  // Set by the comparison's thread as its last act: the window must not destroy the engine
+  // the thread uses before then (a window closed mid-comparison freed it under the thread).
+  std::mutex mutex;
+  std::condition_variable ended;
+  bool thread_done = false;
 };
+
+void MainWindow::stopComparison() {
+  if (!run_) return;
+  run_->feedback.Cancel();
+  std::unique_lock<std::mutex> lock(run_->mutex);
+  run_->ended.wait(lock, [&] { return run_->thread_done; });
+}
 
 void MainWindow::showJob(qint64 id) {
   if (const engine::TaskStatus* status = tasks_->status(id)) jobs_->setJob(RowOf(*status));
@@ -109,6 +123,9 @@ void MainWindow::startComparison() {
       if (error.isEmpty() && !cancelled) self->comparisons_->showComparison(run->a, run->b, 0);
       emit self->comparisonFinished(error.isEmpty() && !cancelled, cancelled, error);
     });
+    std::lock_guard<std::mutex> lock(run->mutex);
+    run->thread_done = true;
+    run->ended.notify_all();
   });
 }
 

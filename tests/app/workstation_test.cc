@@ -108,11 +108,7 @@ class WorkstationTest : public ::testing::Test {
   }
 
   static bool WaitFor(const std::function<bool()>& condition, int timeout_ms = 10000) {
-    QElapsedTimer timer;
-    timer.start();
-    while (!condition() && timer.elapsed() < timeout_ms)
-      QApplication::processEvents(QEventLoop::AllEvents, 20);
-    return condition();
+    return testing::WaitFor(condition, timeout_ms);
   }
 
   // A left click (press and release in place) at a widget point.

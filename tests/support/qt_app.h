@@ -4,6 +4,7 @@
 #include <QElapsedTimer>
 #include <functional>
 
+#include "tests/support/time_budget.h"
 #include "widgets/vtk/vtk_opengl_widget.h"
 
 namespace rivage::testing {
@@ -23,11 +24,12 @@ inline QApplication* App() {
   return app;
 }
 
-// Runs the event loop until `condition` holds or timeout_ms passed; returns the condition.
+// Runs the event loop until `condition` holds or timeout_ms passed (kTimeBudgetScale times it
+// under sanitizers); returns the condition.
 inline bool WaitFor(const std::function<bool()>& condition, int timeout_ms = 10000) {
   QElapsedTimer timer;
   timer.start();
-  while (!condition() && timer.elapsed() < timeout_ms)
+  while (!condition() && timer.elapsed() < qint64{timeout_ms} * kTimeBudgetScale)
     QApplication::processEvents(QEventLoop::AllEvents, 20);
   return condition();
 }
