@@ -5,15 +5,30 @@
 #include <QColor>
 #include <QImage>
 #include <QSet>
+#include <cstdlib>
 
 #include "tests/support/run_process.h"
 #include "tests/support/temp_dir.h"
+#include "tests/support/time_budget.h"
 
 namespace rivage {
 namespace {
 
 using testing::BinaryPath;
 using testing::RunProcess;
+
+// The workstation's command line. Under the sanitizers its process runs without the leak check
+// at exit: when QApplication closes the X display, Mesa unloads its GL driver, and LeakSanitizer
+// then reports the driver's last allocations (112 bytes) from an unknown module that no
+// suppression can name. The in-process GUI tests (one QApplication that is never destroyed)
+// keep the leak check.
+std::string Rivage() {
+  const std::string binary = BinaryPath("rivage");
+  if (!testing::kSanitized) return binary;
+  const char* options = std::getenv("ASAN_OPTIONS");
+  return "ASAN_OPTIONS='" + std::string(options != nullptr ? options : "") + ":detect_leaks=0' " +
+         binary;
+}
 using testing::TempDir;
 
 int CountNear(const QImage& image, const QRect& area, QColor colour, int tolerance) {
@@ -32,8 +47,7 @@ int CountNear(const QImage& image, const QRect& area, QColor colour, int toleran
 TEST(GuiApp, ScreenshotShowsTheSampleTrajectory) {
   TempDir dir;
   const std::string shot = dir / "shot.png";
-  const auto r =
-      RunProcess(BinaryPath("rivage") + " " + testing::SymphonySample() + " --screenshot " + shot);
+  const auto r = RunProcess(Rivage() + " " + testing::SymphonySample() + " --screenshot " + shot);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   QImage image(QString::fromStdString(shot));
   ASSERT_FALSE(image.isNull());
@@ -60,8 +74,7 @@ TEST(GuiApp, ScreenshotShowsTheSampleTrajectory) {
 TEST(GuiApp, UnreadableFolderStillOpensAndSaysWhy) {
   TempDir dir;
   const std::string shot = dir / "none.png";
-  const auto r =
-      RunProcess(BinaryPath("rivage") + " " + (dir / "missing") + " --screenshot " + shot);
+  const auto r = RunProcess(Rivage() + " " + (dir / "missing") + " --screenshot " + shot);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_FALSE(QImage(QString::fromStdString(shot)).isNull());
   // The why: the folder, and what is wrong with it.
