@@ -41,6 +41,14 @@ std::string ErrorOf(F&& fn) {
   return "";
 }
 
+// A project whose core schema claims version 99, checkpointed into the one file.
+void MakeNewerSchemaProject(const std::string& path) {
+  { Project::Create(path); }
+  sql::Database db(path, sql::Database::Access::kReadWrite);
+  db.Exec("UPDATE rivage_schema SET version = 99 WHERE module = 'core'");
+  db.Exec("PRAGMA journal_mode = DELETE");
+}
+
 SurveyRecord Survey(const std::string& id) {
   SurveyRecord s;
   s.id = id;
@@ -325,13 +333,8 @@ TEST(Project, OpenBytesReadsAndRefusesAsOpenDoes) {
             "e.rivage: empty file, not a Rivage project");
   EXPECT_EQ(ErrorOf([&] { Project::OpenBytes(std::string(4096, 'x'), "x", OpenMode::kReadWrite); }),
             "x: not a Rivage project (not an SQLite database, or its header is damaged)");
-  std::string newer_path = dir / "newer.rivage";
-  { Project::Create(newer_path); }
-  {
-    sql::Database db(newer_path, sql::Database::Access::kReadWrite);
-    db.Exec("UPDATE rivage_schema SET version = 99 WHERE module = 'core'");
-    db.Exec("PRAGMA journal_mode = DELETE");
-  }
+  const std::string newer_path = dir / "newer.rivage";
+  MakeNewerSchemaProject(newer_path);
   EXPECT_EQ(ErrorOf([&] {
               Project::OpenBytes(ReadBytes(newer_path), "n.rivage", OpenMode::kReadWrite);
             }).rfind("n.rivage: written by a newer version of Rivage (core schema version 99", 0),
@@ -367,12 +370,7 @@ TEST(Project, OpenBytesAgreesWithOpenOnTheFuzzCorpus) {
 TEST(Project, RefusesANewerSchemaWithoutTouchingIt) {
   testing::TempDir dir;
   const std::string path = dir / "p.rivage";
-  { Project::Create(path); }
-  {
-    sql::Database db(path, sql::Database::Access::kReadWrite);
-    db.Exec("UPDATE rivage_schema SET version = 99 WHERE module = 'core'");
-    db.Exec("PRAGMA journal_mode = DELETE");
-  }
+  MakeNewerSchemaProject(path);
   const std::string before = ReadBytes(path);
   for (OpenMode mode : {OpenMode::kReadWrite, OpenMode::kReadOnly}) {
     EXPECT_EQ(ErrorOf([&] { Project::Open(path, mode); }),
