@@ -158,6 +158,16 @@ void ParseGenericCsv(std::string_view text, const std::string& csv,
         }
         f.x = e - survey.origin.easting;
         f.y = n - survey.origin.northing;
+        // The survey is projected in its first position's UTM zone, which diverges 90° of
+        // longitude away (the fuzzer's lon 96° against a first row at 6°: x = -inf).
+        if (!(std::abs(f.x) <= kMaxCoordinateM && std::abs(f.y) <= kMaxCoordinateM)) {
+          report->diagnostics.Fail(
+              csv, line_number,
+              StringPrintf("lat, lon %g, %g is too far from the survey's first position (UTM "
+                           "zone %d) to be mapped with it",
+                           lat, lon, survey.origin.utm_zone));
+          ok = false;
+        }
       }
     } else {
       f.x = number("x", 0.0, &ok);

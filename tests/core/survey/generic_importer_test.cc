@@ -126,6 +126,19 @@ TEST(GenericImporter, DuplicatesBomAndImplausibleValuesAreReported) {
   ImportReport geo;
   EXPECT_TRUE(LoadSurvey(dir / "geo", &geo).frames.empty());
   EXPECT_TRUE(Has(geo.diagnostics.errors(), 2, "lat, lon 91, 6.1 is not a place on Earth"));
+
+  // A row a quarter of the Earth away from the first (found by the fuzzer): the first row's UTM
+  // zone cannot map it (the projection diverges: x was -inf, y NaN).
+  dir.Write("far/survey.csv",
+            "t,image,lat,lon,yaw,pan,tilt\n"
+            "0,a.jpg,0.5,6.17,0,1.57,0.2\n"
+            "1,b.jpg,0,99,0,1.57,0.2\n");
+  ImportReport far;
+  const Survey far_survey = LoadSurvey(dir / "far", &far);
+  ASSERT_EQ(far_survey.frames.size(), 1u);
+  EXPECT_TRUE(std::isfinite(far_survey.frames[0].x));
+  EXPECT_TRUE(Has(far.diagnostics.errors(), 3,
+                  "lat, lon 0, 99 is too far from the survey's first position (UTM zone 32)"));
 }
 
 TEST(SurveyLoader, RejectsFoldersOfNeitherFormat) {
