@@ -323,10 +323,6 @@ Project Project::Open(const std::string& path, OpenMode mode) {
 Project Project::OpenBytes(std::string_view bytes, const std::string& name, OpenMode mode) {
   CheckHeader(name, reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(),
               bytes.size(), false);
-  {
-    sql::Database probe = sql::Database::FromBytes(bytes, name, sql::Database::Access::kReadOnly);
-    ValidateContents(probe);
-  }
   auto state = std::make_unique<State>();
   state->path = name;
   state->read_only = mode == OpenMode::kReadOnly;
@@ -334,6 +330,9 @@ Project Project::OpenBytes(std::string_view bytes, const std::string& name, Open
   state->db = std::make_unique<sql::Database>(sql::Database::FromBytes(
       bytes, name,
       state->read_only ? sql::Database::Access::kReadOnly : sql::Database::Access::kReadWrite));
+  // Open validates through a read-only probe so that a refused file is never written; a
+  // private copy cannot be harmed, so its own connection is validated (before any migration).
+  ValidateContents(*state->db);
   state->db->Exec("PRAGMA foreign_keys = ON");
   if (!state->read_only) ApplyMigrations(*state->db, CoreSchema());
   return Project(std::move(state));
