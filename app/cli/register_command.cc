@@ -395,7 +395,7 @@ int RunRegister(int argc, char** argv) {
     json.EndArray();
   }
   json.EndObject();
-  WriteTextFile(out.File("report.json"), json.str() + "\n");
+  out.WriteFile("report.json", json.str() + "\n");
   feedback.ThrowIfCancelled();
   out.Commit();
   if (!args.Flag("bench")) {

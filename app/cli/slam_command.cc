@@ -86,7 +86,7 @@ int RunSlam(int argc, char** argv) {
   if (args.Flag("reuse-tracks") && FileExists(tracks_path)) {
     const std::string text = ReadTextFile(tracks_path);
     tracks = slam::ParseTracksCsv(text, tracks_path, selection.frames);
-    WriteTextFile(out.File(slam::kSlamTracksFile), text);
+    out.WriteFile(slam::kSlamTracksFile, text);
     context.tracks_reused = true;
   } else {
     slam::TrackingStats stats;
@@ -97,7 +97,7 @@ int RunSlam(int argc, char** argv) {
     context.images_unreadable = stats.images_unreadable;
     context.tracking_s = stats.tracking_s;
     unreadable = stats.unreadable_messages;
-    WriteTextFile(out.File(slam::kSlamTracksFile), slam::FormatTracksCsv(selection.frames, tracks));
+    out.WriteFile(slam::kSlamTracksFile, slam::FormatTracksCsv(selection.frames, tracks));
   }
 
   // The back end reports into the second half of the bar.
@@ -118,10 +118,10 @@ int RunSlam(int argc, char** argv) {
   context.time_s = timer.ElapsedSeconds();
   context.peak_rss_kb = PeakRssKb();
 
-  WriteTextFile(out.File(slam::kSlamPosesFile), slam::FormatPosesCsv(result));
-  WriteTextFile(out.File(slam::kSlamLandmarksFile), slam::FormatLandmarksCsv(result));
-  WriteTextFile(out.File(slam::kSlamReprojectionFile), slam::FormatReprojectionCsv(result));
-  WriteTextFile(out.File(slam::kSlamReportFile), slam::FormatSlamReport(result, context));
+  out.WriteFile(slam::kSlamPosesFile, slam::FormatPosesCsv(result));
+  out.WriteFile(slam::kSlamLandmarksFile, slam::FormatLandmarksCsv(result));
+  out.WriteFile(slam::kSlamReprojectionFile, slam::FormatReprojectionCsv(result));
+  out.WriteFile(slam::kSlamReportFile, slam::FormatSlamReport(result, context));
   feedback.ThrowIfCancelled();
   back_end.ThrowIfCancelled();
   out.Commit();

@@ -94,7 +94,7 @@ int RunViewSet(int argc, char** argv) {
   const std::string json = cover::ViewSetReportJson(vs, options, a.id, b.id);
   cover::WriteViewSetCsv(out.File("viewset.csv"), vs);
   cover::WriteShoreCellsCsv(out.File("shore.csv"), vs);
-  WriteTextFile(out.File("report.json"), json);
+  out.WriteFile("report.json", json);
   feedback.ThrowIfCancelled();
   out.Commit();
 

@@ -197,9 +197,28 @@ OutputFolder::~OutputFolder() {
 
 std::string OutputFolder::File(const std::string& name) const { return JoinPath(staging_, name); }
 
+void OutputFolder::WriteFile(const std::string& name, std::string_view contents) const {
+  const std::string path = File(name);
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error(path + ": cannot write: " + ErrnoText());
+  size_t done = 0;
+  while (done < contents.size()) {
+    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const std::string message = path + ": write error: " + ErrnoText();
+      ::close(fd);
+      throw Error(message);
+    }
+    done += static_cast<size_t>(n);
+  }
+  if (::close(fd) != 0) throw Error(path + ": write error: " + ErrnoText());
+}
+
 void OutputFolder::Commit() {
   if (committed_) throw Error(path_ + ": committed twice");
-  WriteFileAtomically(File(kOutputCompleteMarker), command_ + "\n");
+  // Last, so that a folder with the marker holds every output; the syncfs below covers it.
+  WriteFile(kOutputCompleteMarker, command_ + "\n");
   // One syncfs for every file written below staging (hundreds of images for a survey).
   const int fd = ::open(staging_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0 || ::syncfs(fd) != 0) {

@@ -136,6 +136,35 @@ TEST(OutputFolder, AppearsOnlyOnCommitWithItsMarker) {
   EXPECT_EQ(Names(dir / "new/deeper"), std::vector<std::string>{"out"});
 }
 
+TEST(OutputFolder, WriteFileWritesIntoStagingAndShowsOnlyAfterCommit) {
+  TempDir dir;
+  const std::string out = dir / "out";
+  {
+    OutputFolder folder(out, "register");
+    folder.WriteFile("report.json", "{}\n");
+    folder.WriteFile("report.json", "{\"a\": 1}\n");  // rewritten whole, not appended
+    EXPECT_EQ(ReadTextFile(folder.File("report.json")), "{\"a\": 1}\n");
+    EXPECT_FALSE(fs::exists(out));
+    // No temporary beside it: the staging folder holds the file alone until the marker.
+    EXPECT_EQ(Names(folder.staging()), std::vector<std::string>{"report.json"});
+    // A name it cannot create is refused, naming the file.
+    fs::create_directory(folder.File("taken"));
+    try {
+      folder.WriteFile("taken", "x");
+      ADD_FAILURE() << "writing over a folder did not throw";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(folder.File("taken") + ": cannot write"),
+                std::string::npos)
+          << e.what();
+    }
+    fs::remove(folder.File("taken"));
+    folder.Commit();
+  }
+  EXPECT_EQ(ReadTextFile(out + "/report.json"), "{\"a\": 1}\n");
+  EXPECT_EQ(Names(out), (std::vector<std::string>{".rivage-complete", "report.json"}));
+  EXPECT_EQ(OutputFolderCreator(out), "register");
+}
+
 TEST(OutputFolder, FailureRemovesStagingAndTheParentsItCreated) {
   TempDir dir;
   {
