@@ -17,6 +17,7 @@
 #include "app/cli/interrupt.h"
 #include "app/cli/opencv_flows.h"
 #include "app/cli/progress_bar.h"
+#include "core/flow/big_block_arena.h"
 #include "core/flow/flicker_gif.h"
 #include "core/flow/flo_io.h"
 #include "core/flow/flow_eval.h"
@@ -59,23 +60,22 @@ struct BenchRow {
   bool has_error = false;
 };
 
-// A lower bound of the heap a registration of w × h images uses at its peak: both descriptor
-// pyramids (128 bytes a pixel, all live at once) and half as much again, the coarse levels'
-// solver memory that lives beside them (measured peaks: 1.1-1.4 times this bound at 320x240 and
-// 704x480).
-size_t HeapFloor(int w, int h, int levels) {
+// A lower bound of the engine's big buffers at a registration's peak: both descriptor pyramids
+// (128 bytes a pixel, all live at once while they are made; ComputeSiftFlow drops the
+// full-resolution ones while the coarse levels' solvers hold theirs).
+size_t ArenaFloor(int w, int h, int levels) {
   size_t pixels = 0;
   for (int k = 0; k < levels; ++k, w = (w + 1) / 2, h = (h + 1) / 2) {
     pixels += static_cast<size_t>(w) * h;
   }
-  return pixels * 128 * 2 * 3 / 2;
+  return pixels * 128 * 2;
 }
 
-// Faults in `bytes` of heap in one call, in transparent huge pages where the kernel gives them,
-// and hands them back to malloc, which keeps them (M_TRIM_THRESHOLD above) for the run's
-// buffers. Page by page, a 320x240 registration took ~5,500 faults of ~6 µs each on this
-// project's VMs, and its buffers ran on 4 kB pages (docs/benchmarks.md). Best effort: when the
-// kernel refuses, the pages fault in as before.
+// Faults in `bytes` of the process heap in one call, in transparent huge pages where the kernel
+// gives them, and hands them back to malloc, which keeps them (M_TRIM_THRESHOLD above) for the
+// run's small buffers (images, flows, encoders: ~66 bytes a pixel at the peak, massif); the
+// engine's big ones have the BigBlockArena. Best effort: when the kernel refuses, the pages
+// fault in as before.
 void PrefaultHeap(size_t bytes) {
   constexpr uintptr_t kHuge = uintptr_t{2} << 20;
   char* p = static_cast<char*>(std::malloc(bytes));
@@ -194,8 +194,15 @@ int RunRegister(int argc, char** argv) {
     throw Error(StringPrintf("%s is %dx%d but %s is %dx%d: give --size WxH to register them",
                              path_a.c_str(), a.cols, a.rows, path_b.c_str(), b.cols, b.rows));
   }
-  // After the decoding, whose buffers are gone: the pages go to the pyramids and the flows.
-  PrefaultHeap(HeapFloor(a.cols, a.rows, levels));
+  // After the decoding: the engine's big buffers take pages faulted in at once, in
+  // transparent huge pages where the kernel gives them (page by page, a 320x240 registration
+  // took ~5,500 faults of ~6 µs each on this project's VMs, docs/benchmarks.md), and keep
+  // them from one phase to the next.
+  if (flow::kBigBlockArenaInUse) {
+    flow::BigBlockArena::Get().SetRetain(true);
+    flow::BigBlockArena::Get().Reserve(ArenaFloor(a.cols, a.rows, levels));
+  }
+  PrefaultHeap(static_cast<size_t>(a.cols) * a.rows * 64);
   cv::Mat mask;
   if (args.Has("mask")) {
     const std::string path_m = args.Get("mask");

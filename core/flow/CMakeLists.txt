@@ -3,6 +3,7 @@ find_package(OpenMP REQUIRED)
 rivage_add_library(rivage_flow
   SOURCES
     bicubic.cc
+    big_block_arena.cc
     bp_kernels.cc
     bp_kernels_portable.cc
     dense_sift.cc

@@ -516,19 +516,38 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
       // descriptor images once its data cost is built, and its messages then take their
       // memory (already faulted in) instead of fresh pages: less time and peak memory, the
       // same bits.
+      //
+      // The peak of memory is a cost too: every fresh MB costs ~1.2 ms on this project's VMs,
+      // whose host takes freed pages back (docs/benchmarks.md). The full-resolution
+      // descriptors (3/4 of both pyramids) are idle from the making of the coarser levels to
+      // the finest level: they are dropped while the coarse flows hold their solvers' memory,
+      // and made again (the same bytes) for the finest level once the coarse levels are
+      // dropped in turn, which costs one descriptor image per core.
       const int levels = static_cast<int>(pa.levels.size());
+      auto drop = [](SiftImage* level) {
+        std::vector<uint8_t, HugePageAllocator<uint8_t>>().swap(level->data);
+      };
+      drop(&pa.levels[0]);
+      drop(&pb.levels[0]);
       const double coarse_share = (std::pow(4.0, levels - 1) - 1) / (std::pow(4.0, levels) - 1);
       Feedback coarse_stage(&fwd_stage, 0.0, coarse_share);
       SiftFlowResult coarse;
       RunBoth(
           split, [&] { coarse = SiftFlowOnPyramids(pa, pb, mask, job, 1, &coarse_stage); },
           [&] { back = SiftFlowOnPyramids(pb, pa, cv::Mat(), job, back_level, back_feedback); });
+      if (feedback != nullptr) feedback->ThrowIfCancelled();
+      for (int k = 1; k < levels; ++k) {
+        drop(&pa.levels[k]);
+        drop(&pb.levels[k]);
+      }
+      RunBoth(
+          split, [&] { pa.levels[0] = ComputeDenseSift(image1, half.sift, half.num_threads); },
+          [&] { pb.levels[0] = ComputeDenseSift(image2, half.sift, half.num_threads); });
       Feedback fine_stage(&fwd_stage, coarse_share, 1.0);
       auto release = [&](int k) {
         if (k != 0) return;
-        for (SiftPyramid* p : {&pa, &pb}) {
-          std::vector<uint8_t, HugePageAllocator<uint8_t>>().swap(p->levels[0].data);
-        }
+        drop(&pa.levels[0]);
+        drop(&pb.levels[0]);
       };
       result = SiftFlowOnPyramids(pa, pb, mask, options, 0, &fine_stage, nullptr, &coarse, release);
     }

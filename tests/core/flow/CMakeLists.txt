@@ -1,6 +1,7 @@
 rivage_add_test(rivage_flow_tests
   SOURCES
     bicubic_test.cc
+    big_block_arena_test.cc
     dense_sift_test.cc
     dual_layer_bp_test.cc
     flicker_gif_test.cc
