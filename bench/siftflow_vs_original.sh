@@ -2,7 +2,8 @@
 # Speed side by side, as whole processes: the original SIFT Flow release (Ce Liu, 2010, one
 # thread; ../shared/reference/siftflow-original, built outside the project) against Rivage's
 # default `rivage-cli register` (both flows, the consistency map, every output file) on the same
-# frames (shipped in resources/) at 320x240 and 704x480, runs alternating (original, Rivage).
+# frames (shipped in resources/) at 320x240 and 704x480, runs alternating (original, Rivage;
+# original, baseline).
 # Prints wall and CPU (user + sys) medians, peak RSS and the ratios, as a Markdown table.
 #
 #   nice bench/siftflow_vs_original.sh [RUNS]          (default 5 runs of each, per size)
@@ -40,13 +41,21 @@ echo "rivage: $CLI register A B --out DIR --quiet ${RIVAGE_ARGS:-}; original: $O
 for size in 320x240 704x480; do
   "$RESIZE" "$SYM/$FA.jpg" "$OUT/a$size.png" "$size"
   "$RESIZE" "$SYM/$FB.jpg" "$OUT/b$size.png" "$size"
-  for ((i = 0; i < RUNS; ++i)); do
+  # Each Rivage run comes right after an original run, baseline included: a process that
+  # follows another that freed huge pages a moment ago gets them cheaply, one that follows the
+  # original gets pages the VM's host took back (docs/benchmarks.md), so "baseline right after
+  # rivage" would favour the baseline.
+  original_run() {
     /usr/bin/time -a -o "$OUT/times" -f "$size original %e %U %S %M" \
       "$ORIGINAL" --quiet --out "$OUT/ref" "$OUT/a$size.png" "$OUT/b$size.png" >/dev/null
+  }
+  for ((i = 0; i < RUNS; ++i)); do
+    original_run
     # shellcheck disable=SC2086  # RIVAGE_ARGS is a list of options
     /usr/bin/time -a -o "$OUT/times" -f "$size rivage %e %U %S %M" \
       "$CLI" register "$OUT/a$size.png" "$OUT/b$size.png" --out "$OUT/reg" --quiet ${RIVAGE_ARGS:-} >/dev/null
     if [ -n "${RIVAGE_BASELINE_CLI:-}" ]; then
+      original_run
       /usr/bin/time -a -o "$OUT/times" -f "$size baseline %e %U %S %M" \
         "$RIVAGE_BASELINE_CLI" register "$OUT/a$size.png" "$OUT/b$size.png" --out "$OUT/base" --quiet >/dev/null
     fi

@@ -262,13 +262,12 @@ int RunRegister(int argc, char** argv) {
   OutputFolder out(args.Get("out"), "register", args.Flag("force"));
   const flow::SiftFlowResult result = flow::ComputeSiftFlow(a, b, mask, options, &feedback);
   if (!quiet) bar.Finish();
-  // The outputs, on two threads: the warp and what shows it, then the rest.
-  cv::Mat warped;
-  std::future<void> writing = std::async(std::launch::async, [&] {
-    warped = flow::WarpByFlow(b, result.flow);
-    WriteImage(out.File("warped.png"), warped);
-    flow::WriteFlickerGif(out.File("flicker.gif"), {a, warped}, 50);
-  });
+  // The outputs, on two threads: the warped image's PNG (the largest to deflate: 20 ms at
+  // 704x480) on one, the GIF, the flow and the small PNGs on the other.
+  const cv::Mat warped = flow::WarpByFlow(b, result.flow);
+  std::future<void> writing =
+      std::async(std::launch::async, [&] { WriteImage(out.File("warped.png"), warped); });
+  flow::WriteFlickerGif(out.File("flicker.gif"), {a, warped}, 50);
   flow::WriteFlo(out.File("flow.flo"), result.flow);
   // Full scale 4000: a poor match of two unit-norm 128-D descriptors scaled by 255.
   WriteImage(out.File("cost.png"), flow::CostToImage(result.cost, 4000.0f));

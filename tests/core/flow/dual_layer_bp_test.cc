@@ -278,6 +278,11 @@ TEST(DualLayerBp, DistancesAndTransposesOfEveryBuildMatchPlainLoops) {
     std::vector<unsigned short> out(37 * 2, 9);
     k->distances({a.data(), b.data(), 37, out.data(), 2});
     for (int i = 0; i < 37; ++i) EXPECT_EQ(out[i * 2], expected[i]) << k->name << " " << i;
+    // The largest distance, 128 · 255, in every position of a group of four and the tail.
+    const std::vector<unsigned char> white(128, 255), black(128 * 7, 0);
+    std::vector<unsigned short> far(7, 0);
+    k->distances({white.data(), black.data(), 7, far.data(), 1});
+    EXPECT_EQ(far, std::vector<unsigned short>(7, 32640)) << k->name;
     std::vector<float> dst(w * h, -1);
     k->transpose(src.data(), w, h, w, dst.data(), h);
     for (int y = 0; y < h; ++y) {
