@@ -76,8 +76,11 @@ class DualLayerSolver {
   // in the same memory spares the fresh pages of a workspace of its own.
   void StartFromGrouped(int cw) {
     const size_t cp = static_cast<size_t>(cw) * ((h_ + 1) / 2);
-    for (int layer = 0; layer < 2; ++layer) {
-      for (int d = 0; d < 4; ++d) {
+    // The eight buffers are independent: dealt out to the threads (at 704x480 the copy is
+    // 13.5 M values, ~10 ms on one core).
+    internal::ParallelFor(std::min(threads_, 8), [&](int chunk) {
+      for (int buf = chunk; buf < 8; buf += std::min(threads_, 8)) {
+        const int layer = buf / 4, d = buf % 4;
         float* buffer = msg_[layer][d]->data();
         for (int l = n_ - 1; l >= 0; --l) {
           for (int y = h_ - 1; y >= 0; --y) {
@@ -92,7 +95,7 @@ class DualLayerSolver {
           }
         }
       }
-    }
+    });
   }
 
   BpSolution Solve(Feedback* stage, double begin, double end) {
