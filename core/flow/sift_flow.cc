@@ -174,20 +174,24 @@ void UpsampleCentres(const std::vector<int>& fu, const std::vector<int>& fv, int
 }
 
 // Window centres at level k from the flow of level k+1 (PyramidModel::kRelease): twice the
-// coarser flow resized by imresize(·, [h w], 'bicubic'), rounded half away from zero.
+// coarser flow resized by imresize(·, [h w], 'bicubic'), rounded half away from zero. The two
+// components on two threads when there are (~5 ms each at 704x480).
 void UpsampleCentresRelease(const std::vector<int>& fu, const std::vector<int>& fv, int cw, int ch,
-                            int w, int h, std::vector<int>* cu, std::vector<int>* cv) {
+                            int w, int h, int threads, std::vector<int>* cu, std::vector<int>* cv) {
   const size_t n = static_cast<size_t>(w) * h;
-  std::vector<double> in(static_cast<size_t>(cw) * ch), out(n);
-  for (int layer = 0; layer < 2; ++layer) {
-    const std::vector<int>& f = layer == 0 ? fu : fv;
-    std::vector<int>* c = layer == 0 ? cu : cv;
-    std::copy(f.begin(), f.end(), in.begin());
-    BicubicResize(in.data(), cw, ch, w, h, static_cast<double>(w) / cw, static_cast<double>(h) / ch,
-                  out.data());
-    c->resize(n);
-    for (size_t p = 0; p < n; ++p) (*c)[p] = static_cast<int>(std::round(2 * out[p]));
-  }
+  cu->resize(n);
+  cv->resize(n);
+  internal::ParallelFor(threads >= 2 ? 2 : 1, [&](int chunk) {
+    std::vector<double> in(static_cast<size_t>(cw) * ch), out(n);
+    for (int layer = chunk; layer < 2; layer += threads >= 2 ? 2 : 1) {
+      const std::vector<int>& f = layer == 0 ? fu : fv;
+      std::vector<int>& c = layer == 0 ? *cu : *cv;
+      std::copy(f.begin(), f.end(), in.begin());
+      BicubicResize(in.data(), cw, ch, w, h, static_cast<double>(w) / cw,
+                    static_cast<double>(h) / ch, out.data());
+      for (size_t p = 0; p < n; ++p) c[p] = static_cast<int>(std::round(2 * out[p]));
+    }
+  });
 }
 
 // Runs two jobs, concurrently when `parallel` (the second on a thread of its own); an exception
@@ -381,7 +385,7 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
       cu.assign(static_cast<size_t>(w) * h, 0);
       cv.assign(static_cast<size_t>(w) * h, 0);
     } else if (options.pyramid == SiftPyramidModel::kRelease) {
-      UpsampleCentresRelease(fu, fv, fw, fh, w, h, &cu, &cv);
+      UpsampleCentresRelease(fu, fv, fw, fh, w, h, threads, &cu, &cv);
     } else {
       UpsampleCentres(fu, fv, fw, fh, w, h, &cu, &cv);
     }
