@@ -14,6 +14,9 @@ target_compile_definitions(flow_bench PRIVATE RIVAGE_SOURCE_DIR="${PROJECT_SOURC
 # (siftflow_vs_original.sh) to give the original release.
 rivage_add_executable(resize_image SOURCES resize_image.cc LINK rivage_flow rivage_image_io)
 set_target_properties(resize_image PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+# What fresh memory costs (huge or 4 kB pages), behind the engine's arena (docs/benchmarks.md).
+rivage_add_executable(page_cost SOURCES page_cost.cc)
+set_target_properties(page_cost PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 # The hard pairs of the SIFT Flow accuracy table (flow_hard_table.sh), as files.
 rivage_add_executable(hard_pairs SOURCES hard_pairs.cc LINK rivage_flow rivage_image_io)
 target_include_directories(hard_pairs PRIVATE ${PROJECT_SOURCE_DIR})
