@@ -73,7 +73,7 @@ size_t ArenaFloor(int w, int h, int levels) {
 
 // Faults in `bytes` of the process heap in one call, in transparent huge pages where the kernel
 // gives them, and hands them back to malloc, which keeps them (M_TRIM_THRESHOLD above) for the
-// run's small buffers (images, flows, encoders: ~66 bytes a pixel at the peak, massif); the
+// run's small buffers (images, flows, labels: 54 bytes a pixel at 704x480's peak, massif); the
 // engine's big ones have the BigBlockArena. Best effort: when the kernel refuses, the pages
 // fault in as before.
 void PrefaultHeap(size_t bytes) {
@@ -202,7 +202,7 @@ int RunRegister(int argc, char** argv) {
     flow::BigBlockArena::Get().SetRetain(true);
     flow::BigBlockArena::Get().Reserve(ArenaFloor(a.cols, a.rows, levels));
   }
-  PrefaultHeap(static_cast<size_t>(a.cols) * a.rows * 64);
+  PrefaultHeap(static_cast<size_t>(a.cols) * a.rows * 56);
   cv::Mat mask;
   if (args.Has("mask")) {
     const std::string path_m = args.Get("mask");

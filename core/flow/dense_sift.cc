@@ -32,14 +32,28 @@ void CheckInput(const cv::Mat& image, const DenseSiftOptions& options) {
 cv::Mat BlurRelease(const cv::Mat& image, const DenseSiftOptions& options) {
   if (options.blur_sigma <= 0) return image;
   const cv::Mat k = cv::getGaussianKernel(options.blur_size, options.blur_sigma, CV_64F);
-  cv::Mat f;
-  image.convertTo(f, CV_64F);
-  cv::sepFilter2D(f, f, CV_64F, k, k, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+  const int margin = options.blur_size / 2;
   cv::Mat src(image.size(), image.type());
-  const double* in = f.ptr<double>();
-  uint8_t* out = src.ptr<uint8_t>();
-  for (size_t i = 0; i < f.total() * f.channels(); ++i) {
-    out[i] = static_cast<uint8_t>(std::min(255.0, std::floor(in[i] + 0.5)));
+  // In strips of rows, each converted to double with `margin` rows of the image around it
+  // (replicated only beyond the image's top and bottom, as for the whole image): the same sums
+  // as one pass over the whole image, whose filter computes each row from its neighbours
+  // alone (register's outputs are cmp-identical), without a double copy of the image (8 MB of
+  // fresh pages per image at 704x480).
+  constexpr int kStrip = 64;
+  cv::Mat f, g;
+  const int values = image.cols * image.channels();
+  for (int y0 = 0; y0 < image.rows; y0 += kStrip) {
+    const int y1 = std::min(image.rows, y0 + kStrip);
+    const int m0 = std::max(0, y0 - margin), m1 = std::min(image.rows, y1 + margin);
+    image.rowRange(m0, m1).convertTo(f, CV_64F);
+    cv::sepFilter2D(f, g, CV_64F, k, k, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
+    for (int y = y0; y < y1; ++y) {
+      const double* in = g.ptr<double>(y - m0);
+      uint8_t* out = src.ptr<uint8_t>(y);
+      for (int i = 0; i < values; ++i) {
+        out[i] = static_cast<uint8_t>(std::min(255.0, std::floor(in[i] + 0.5)));
+      }
+    }
   }
   return src;
 }
