@@ -64,6 +64,16 @@ TEST(SiftFlow, HalfResolutionBackwardFlowKeepsTheCheck) {
   const flow::SiftFlowResult r0 = flow::ComputeSiftFlow(a, b, cv::Mat(), full);
   const flow::SiftFlowResult r1 = flow::ComputeSiftFlow(a, b, cv::Mat(), SmallOptions());
   EXPECT_EQ(cv::norm(r0.flow, r1.flow, cv::NORM_INF), 0.0);  // the forward flow is the same
+  // ...as without the check, where the full-resolution descriptors are made once (with the
+  // half-resolution check they are dropped during the coarse levels and made again).
+  flow::SiftFlowOptions none = SmallOptions();
+  none.consistency_threshold = 0;
+  const flow::SiftFlowResult rn = flow::ComputeSiftFlow(a, b, cv::Mat(), none);
+  EXPECT_EQ(cv::norm(rn.flow, r1.flow, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(rn.cost, r1.cost, cv::NORM_INF), 0.0);
+  EXPECT_EQ(rn.energy, r1.energy);
+  EXPECT_EQ(rn.data_energy, r1.data_energy);
+  EXPECT_TRUE(rn.consistency.empty());
   EXPECT_GT(r0.consistent_fraction, 0.9);
   EXPECT_GT(r1.consistent_fraction, 0.9);
   EXPECT_NEAR(r1.consistent_fraction, r0.consistent_fraction, 0.05);
