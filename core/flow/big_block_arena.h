@@ -22,7 +22,7 @@ namespace rivage::flow {
 inline constexpr bool kBigBlockArenaInUse = RIVAGE_BIG_BLOCK_ARENA;
 
 // Where the flow engine's big buffers live (descriptor images, BP messages, data costs:
-// HugePageAllocator's blocks of 1 MB and more): regions mapped for transparent huge pages,
+// HugePageAllocator's blocks of 256 kB and more): regions mapped for transparent huge pages,
 // carved first-fit, lowest address first, with free neighbours merged. Apart from the process
 // heap, whose small long-lived blocks (flows, results) would split a freed descriptor image so
 // that the next one of its size takes fresh pages: on this project's VMs a fresh MB costs
@@ -46,7 +46,8 @@ class BigBlockArena {
   // `p` from Allocate (nullptr is ignored).
   void Free(void* p);
   // Maps one region of at least `bytes` now and faults it in (MADV_POPULATE_WRITE, best
-  // effort), for a run that knows its peak: its blocks then take pages already there.
+  // effort), for a run that knows its peak: its blocks then take pages already there. Unless
+  // SetRetain(true), the region, empty, goes at the next Free.
   void Reserve(size_t bytes);
   // true: regions stay mapped when all their blocks are freed (a one-shot process such as
   // rivage-cli register, whose next phase would pay the pages again). false (the default, for

@@ -78,8 +78,9 @@ class DualLayerSolver {
     const size_t cp = static_cast<size_t>(cw) * ((h_ + 1) / 2);
     // The eight buffers are independent: dealt out to the threads (at 704x480 the copy is
     // 13.5 M values, ~10 ms on one core).
-    internal::ParallelFor(std::min(threads_, 8), [&](int chunk) {
-      for (int buf = chunk; buf < 8; buf += std::min(threads_, 8)) {
+    const int jobs = std::min(threads_, 8);
+    internal::ParallelFor(jobs, [&](int chunk) {
+      for (int buf = chunk; buf < 8; buf += jobs) {
         const int layer = buf / 4, d = buf % 4;
         float* buffer = msg_[layer][d]->data();
         for (int l = n_ - 1; l >= 0; --l) {

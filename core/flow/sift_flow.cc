@@ -181,9 +181,10 @@ void UpsampleCentresRelease(const std::vector<int>& fu, const std::vector<int>& 
   const size_t n = static_cast<size_t>(w) * h;
   cu->resize(n);
   cv->resize(n);
-  internal::ParallelFor(threads >= 2 ? 2 : 1, [&](int chunk) {
+  const int jobs = std::clamp(threads, 1, 2);
+  internal::ParallelFor(jobs, [&](int chunk) {
     std::vector<double> in(static_cast<size_t>(cw) * ch), out(n);
-    for (int layer = chunk; layer < 2; layer += threads >= 2 ? 2 : 1) {
+    for (int layer = chunk; layer < 2; layer += jobs) {
       const std::vector<int>& f = layer == 0 ? fu : fv;
       std::vector<int>& c = layer == 0 ? *cu : *cv;
       std::copy(f.begin(), f.end(), in.begin());

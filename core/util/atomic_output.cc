@@ -66,6 +66,18 @@ std::string ParentOf(const std::string& path) {
 
 bool IsProcessAlive(long pid) { return pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM); }
 
+// Writes all of `contents` to `fd`, retrying interrupted writes; false (errno set) on error.
+bool WriteAll(int fd, std::string_view contents) {
+  size_t done = 0;
+  while (done < contents.size()) {
+    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return false;
+    done += static_cast<size_t>(n);
+  }
+  return true;
+}
+
 }  // namespace
 
 void WriteFileAtomically(const std::string& path, std::string_view contents) {
@@ -78,13 +90,7 @@ void WriteFileAtomically(const std::string& path, std::string_view contents) {
     ::unlink(temp.c_str());
     throw Error(message);
   };
-  size_t done = 0;
-  while (done < contents.size()) {
-    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) fail("write error");
-    done += static_cast<size_t>(n);
-  }
+  if (!WriteAll(fd, contents)) fail("write error");
   if (::fsync(fd) != 0) fail("cannot sync");
   if (::close(fd) != 0) {
     const std::string message = path + ": write error: " + ErrnoText();
@@ -201,16 +207,10 @@ void OutputFolder::WriteFile(const std::string& name, std::string_view contents)
   const std::string path = File(name);
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw Error(path + ": cannot write: " + ErrnoText());
-  size_t done = 0;
-  while (done < contents.size()) {
-    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const std::string message = path + ": write error: " + ErrnoText();
-      ::close(fd);
-      throw Error(message);
-    }
-    done += static_cast<size_t>(n);
+  if (!WriteAll(fd, contents)) {
+    const std::string message = path + ": write error: " + ErrnoText();
+    ::close(fd);
+    throw Error(message);
   }
   if (::close(fd) != 0) throw Error(path + ": write error: " + ErrnoText());
 }
