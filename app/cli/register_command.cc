@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <future>
 #include <string>
 #include <vector>
@@ -60,38 +61,27 @@ struct BenchRow {
   bool has_error = false;
 };
 
-// A lower bound of the engine's big buffers at a registration's peak: both descriptor pyramids
-// (128 bytes a pixel, all live at once while they are made; ComputeSiftFlow drops the
-// full-resolution ones while the coarse levels' solvers hold theirs).
-size_t ArenaFloor(int w, int h, int levels) {
-  size_t pixels = 0;
-  for (int k = 0; k < levels; ++k, w = (w + 1) / 2, h = (h + 1) / 2) {
-    pixels += static_cast<size_t>(w) * h;
-  }
-  return pixels * 128 * 2;
-}
-
-// Faults in `bytes` of the process heap in one call, in transparent huge pages where the kernel
-// gives them, and hands them back to malloc, which keeps them (M_TRIM_THRESHOLD above) for the
-// run's small buffers (images, flows, labels: 54 bytes a pixel at 704x480's peak, massif); the
-// engine's big ones have the BigBlockArena. Best effort: when the kernel refuses, the pages
-// fault in as before.
-void PrefaultHeap(size_t bytes) {
+// Grows the process heap by `bytes` (marked for transparent huge pages) and hands them back to
+// malloc, which keeps them (M_TRIM_THRESHOLD above) for the run's small buffers (images, flows,
+// labels: 54 bytes a pixel at 704x480's peak, massif); the engine's big ones have the
+// BigBlockArena. Returns the span to fault in: growing the heap takes the address space's lock
+// for writing, so it is done here, before another thread faults pages in.
+flow::BigBlockArena::Span GrowHeap(size_t bytes) {
   constexpr uintptr_t kHuge = uintptr_t{2} << 20;
   char* p = static_cast<char*>(std::malloc(bytes));
-  if (p == nullptr) return;
+  if (p == nullptr) return {};
   const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1),
                   end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~uintptr_t{4095};
+  flow::BigBlockArena::Span span;
   if (end > begin) {
-    void* start = reinterpret_cast<void*>(begin);
+    span.start = reinterpret_cast<char*>(begin);
+    span.size = end - begin;
 #ifdef MADV_HUGEPAGE
-    madvise(start, end - begin, MADV_HUGEPAGE);
-#endif
-#ifdef MADV_POPULATE_WRITE
-    madvise(start, end - begin, MADV_POPULATE_WRITE);
+    madvise(span.start, span.size, MADV_HUGEPAGE);
 #endif
   }
   std::free(p);
+  return span;
 }
 
 template <typename F>
@@ -194,15 +184,6 @@ int RunRegister(int argc, char** argv) {
     throw Error(StringPrintf("%s is %dx%d but %s is %dx%d: give --size WxH to register them",
                              path_a.c_str(), a.cols, a.rows, path_b.c_str(), b.cols, b.rows));
   }
-  // After the decoding: the engine's big buffers take pages faulted in at once, in
-  // transparent huge pages where the kernel gives them (page by page, a 320x240 registration
-  // took ~5,500 faults of ~6 µs each on this project's VMs, docs/benchmarks.md), and keep
-  // them from one phase to the next.
-  if (flow::kBigBlockArenaInUse) {
-    flow::BigBlockArena::Get().SetRetain(true);
-    flow::BigBlockArena::Get().Reserve(ArenaFloor(a.cols, a.rows, levels));
-  }
-  PrefaultHeap(static_cast<size_t>(a.cols) * a.rows * 56);
   cv::Mat mask;
   if (args.Has("mask")) {
     const std::string path_m = args.Get("mask");
@@ -260,7 +241,25 @@ int RunRegister(int argc, char** argv) {
   // The outputs are written into a staging folder that replaces DIR whole at the end: a kill
   // leaves DIR as it was (one earlier run's outputs) or this run's, never a mix.
   OutputFolder out(args.Get("out"), "register", args.Flag("force"));
-  const flow::SiftFlowResult result = flow::ComputeSiftFlow(a, b, mask, options, &feedback);
+  // The engine's big buffers (SiftFlowArenaPeak of them) and the heap take pages faulted in
+  // ahead, in transparent huge pages where the kernel gives them (page by page, a 320x240
+  // registration took ~5,500 faults of ~6 µs each on this project's VMs), kept from one phase
+  // to the next. Faulting in costs ~1.3 ms per MB here (the host's time, docs/benchmarks.md):
+  // it runs on a core of its own while the descriptor pyramids are made on the other, where it
+  // used to come first.
+  flow::BigBlockArena::Span reserve;
+  if (flow::kBigBlockArenaInUse) {
+    flow::BigBlockArena::Get().SetRetain(true);
+    reserve =
+        flow::BigBlockArena::Get().MapReserve(flow::SiftFlowArenaPeak(a.cols, a.rows, options));
+  }
+  const flow::BigBlockArena::Span heap = GrowHeap(static_cast<size_t>(a.cols) * a.rows * 56);
+  const auto fault_in = [&] {
+    flow::BigBlockArena::FaultIn(heap);  // first: the pyramids' first rows live there
+    flow::BigBlockArena::FaultIn(reserve);
+  };
+  const flow::SiftFlowResult result =
+      flow::ComputeSiftFlow(a, b, mask, options, &feedback, fault_in);
   if (!quiet) bar.Finish();
   // The outputs, on two threads: the warped image's PNG (the largest to deflate: 20 ms at
   // 704x480) on one, the GIF, the flow and the small PNGs on the other.

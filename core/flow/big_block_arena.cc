@@ -62,6 +62,7 @@ void* BigBlockArena::Allocate(size_t bytes) {
   if (rest > 0) free_[block + length] = rest;
   used_[block] = length;
   used_bytes_ += length;
+  peak_used_bytes_ = std::max(peak_used_bytes_, used_bytes_);
   return block;
 }
 
@@ -98,15 +99,26 @@ void BigBlockArena::Free(void* p) {
   if (!retain_) ReleaseEmptyRegions();
 }
 
-void BigBlockArena::Reserve(size_t bytes) {
+void BigBlockArena::Reserve(size_t bytes) { FaultIn(MapReserve(bytes)); }
+
+BigBlockArena::Span BigBlockArena::MapReserve(size_t bytes) {
   std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& [start, length] : free_) {
-    if (length >= bytes) return;  // room enough already
+    if (length >= bytes) return {};  // room enough already
   }
   char* region = MapRegion(bytes);
-  if (region == nullptr) return;
+  if (region == nullptr) return {};
+  return {region, free_[region]};
+}
+
+void BigBlockArena::FaultIn(Span span) {
 #ifdef MADV_POPULATE_WRITE
-  ::madvise(region, free_[region], MADV_POPULATE_WRITE);
+  // A huge page at a time: pages a block's owner has written meanwhile are left as they are.
+  for (size_t done = 0; done < span.size; done += kHugePage) {
+    ::madvise(span.start + done, std::min(kHugePage, span.size - done), MADV_POPULATE_WRITE);
+  }
+#else
+  (void)span;
 #endif
 }
 
@@ -140,6 +152,16 @@ size_t BigBlockArena::mapped_bytes() const {
 size_t BigBlockArena::used_bytes() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return used_bytes_;
+}
+
+size_t BigBlockArena::peak_used_bytes() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return peak_used_bytes_;
+}
+
+void BigBlockArena::ResetPeak() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  peak_used_bytes_ = used_bytes_;
 }
 
 size_t BigBlockArena::region_count() const {

@@ -49,6 +49,17 @@ class BigBlockArena {
   // effort), for a run that knows its peak: its blocks then take pages already there. Unless
   // SetRetain(true), the region, empty, goes at the next Free.
   void Reserve(size_t bytes);
+  // Reserve's two steps apart, so that the faulting in can run on a thread of its own while
+  // the first blocks are in use (a fresh MB costs this project's VMs ~1.3 ms of the faulting
+  // thread's time, not of the other cores'): MapReserve maps the region (nothing when there is
+  // room enough) and returns it; FaultIn faults a span in, lowest address first (where
+  // Allocate carves first), without the arena's lock.
+  struct Span {
+    char* start = nullptr;
+    size_t size = 0;
+  };
+  Span MapReserve(size_t bytes);
+  static void FaultIn(Span span);
   // true: regions stay mapped when all their blocks are freed (a one-shot process such as
   // rivage-cli register, whose next phase would pay the pages again). false (the default, for
   // the workstation): a region with no block left is unmapped.
@@ -56,6 +67,8 @@ class BigBlockArena {
 
   size_t mapped_bytes() const;
   size_t used_bytes() const;
+  size_t peak_used_bytes() const;  // the most used_bytes() has been (since ResetPeak)
+  void ResetPeak();
   size_t region_count() const;
 
  private:
@@ -71,6 +84,7 @@ class BigBlockArena {
   std::map<char*, size_t> free_;  // start -> length of free spans (merged within a region)
   std::map<char*, size_t> used_;  // start -> length of blocks handed out
   size_t used_bytes_ = 0;
+  size_t peak_used_bytes_ = 0;
   bool retain_ = false;
 };
 

@@ -9,6 +9,7 @@
 #include "core/flow/bicubic.h"
 #include "core/flow/bp_kernels.h"
 #include "core/flow/parallel.h"
+#include "core/flow/row_cache.h"
 #include "core/util/error.h"
 #include "core/util/simd.h"
 
@@ -69,31 +70,7 @@ typedef uint8_t VB8 __attribute__((vector_size(8), aligned(1), may_alias));
 inline const V8U& At8(const float* p) { return *reinterpret_cast<const V8U*>(p); }
 inline V8U& At8(float* p) { return *reinterpret_cast<V8U*>(p); }
 
-// Rows computed on demand into a few slots (row r in slot r mod slots) by a thread walking
-// down an image: each row is computed once while the rows in use at a time span fewer rows
-// than there are slots, and no image-sized buffer is written and read back.
-template <typename T>
-class RowCache {
- public:
-  RowCache(int slots, size_t row_size)
-      : row_size_(row_size), held_(slots, -1), data_(static_cast<size_t>(slots) * row_size) {}
-  // compute(r, row) fills row r.
-  template <typename Compute>
-  const T* Get(int r, const Compute& compute) {
-    const int slot = r % static_cast<int>(held_.size());
-    T* row = data_.data() + static_cast<size_t>(slot) * row_size_;
-    if (held_[slot] != r) {
-      compute(r, row);
-      held_[slot] = r;
-    }
-    return row;
-  }
-
- private:
-  size_t row_size_;
-  std::vector<int> held_;
-  std::vector<T> data_;
-};
+using internal::RowCache;
 
 // Channel ch's gradient magnitude at x in the release's double arithmetic (as
 // internal::ReleaseDenseSiftExact computes it).
@@ -209,59 +186,74 @@ RIVAGE_CLONES_AVX2 void ReleaseDescribeRow(const float* const* pooled, int w, in
   }
 }
 
-// The release's descriptor (SiftDescriptor::kRelease), in float: internal::ReleaseDenseSiftExact's
-// definition (below), within one byte of it (dense_sift_test.cc measures how often it differs).
-SiftImage ReleaseDenseSift(const cv::Mat& image, const DenseSiftOptions& options, int threads) {
-  const cv::Mat src = BlurRelease(image, options);
-  const int w = src.cols, h = src.rows, nc = src.channels(), cs = options.cell_size;
-  const size_t row = static_cast<size_t>(w) * kBins;
-  float cosk[kBins], sink[kBins];
+}  // namespace
+
+// The release's descriptor in float: internal::ReleaseDenseSiftExact's definition (below), within
+// one byte of it (dense_sift_test.cc measures how often it differs).
+ReleaseSiftRows::ReleaseSiftRows(const cv::Mat& image, const DenseSiftOptions& options)
+    : cell_size_(options.cell_size) {
+  CheckInput(image, options);
+  RIVAGE_CHECK(options.descriptor == SiftDescriptor::kRelease,
+               "dense SIFT: rows on demand are the release's descriptor's");
+  blurred_ = BlurRelease(image, options);
   for (int k = 0; k < kBins; ++k) {
-    cosk[k] = static_cast<float>(std::cos(2 * CV_PI / kBins * k));
-    sink[k] = static_cast<float>(std::sin(2 * CV_PI / kBins * k));
+    cosk_[k] = static_cast<float>(std::cos(2 * CV_PI / kBins * k));
+    sink_[k] = static_cast<float>(std::sin(2 * CV_PI / kBins * k));
   }
+}
+
+SiftImage ReleaseSiftRows::DescribeAll(int num_threads) const {
+  const int threads = internal::ResolveThreads(num_threads);
   SiftImage sift;
-  sift.width = w;
-  sift.height = h;
-  sift.data.resize(static_cast<size_t>(w) * h * SiftImage::kDims);
-  // Each thread walks down its rows: bands pooled along x, then along y, as rows in small
-  // caches (no image-sized buffers), then the descriptors.
+  sift.width = width();
+  sift.height = height();
+  sift.data.resize(static_cast<size_t>(width()) * height() * SiftImage::kDims);
+  // Each thread walks down its rows.
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
-    std::vector<uint8_t> padded(static_cast<size_t>(w + 4) * nc);
-    std::vector<float> band(row);
-    RowCache<float> pooled_x(cs + 3, row);    // a pooled row reads cs + 2 of them
-    RowCache<float> pooled(3 * cs + 2, row);  // a descriptor row reads 4 across 3·cell + 1
-    const auto pool_x = [&](int r, float* out) {
-      const uint8_t* rows[5];
-      for (int t = 0; t < 5; ++t) rows[t] = src.ptr<uint8_t>(std::clamp(r + t - 2, 0, h - 1));
-      for (int x = -2; x < w + 2; ++x) {
-        std::memcpy(&padded[static_cast<size_t>(x + 2) * nc],
-                    rows[2] + static_cast<size_t>(std::clamp(x, 0, w - 1)) * nc, nc);
-      }
-      ReleaseBandRow(padded.data(), rows, w, nc, cs, cosk, sink, band.data(), out);
-    };
-    const auto pool_y = [&](int r, float* out) {
-      const float* in[kMaxCell + 1];
-      in[0] = pooled_x.Get(std::max(r - cs, 0), pool_x);
-      for (int o = 2 - cs; o <= 1; ++o) {
-        in[o - 1 + cs] = pooled_x.Get(std::clamp(r + o, 0, h - 1), pool_x);
-      }
-      ReleasePoolRow(in, cs + 1, row, out);
-    };
+    Cursor cursor(*this);
 #pragma omp for schedule(static)
-    for (int y = 0; y < h; ++y) {
-      const float* rows[kCells];
-      for (int j = 0; j < kCells; ++j) {
-        rows[j] = pooled.Get(std::clamp(y + (j - 1) * cs, 0, h - 1), pool_y);
-      }
-      ReleaseDescribeRow(rows, w, cs, sift.at(0, y));
-    }
+    for (int y = 0; y < height(); ++y) cursor.Describe(y, sift.at(0, y));
   }
   return sift;
 }
 
-}  // namespace
+// Bands pooled along x, then along y, as rows in small caches, then the descriptors.
+ReleaseSiftRows::Cursor::Cursor(const ReleaseSiftRows& rows)
+    : rows_(rows),
+      padded_(static_cast<size_t>(rows.width() + 4) * rows.blurred_.channels()),
+      band_(static_cast<size_t>(rows.width()) * kBins),
+      pooled_x_(rows.cell_size_ + 3, band_.size()),  // a pooled row reads cell + 2 of them
+      pooled_(3 * rows.cell_size_ + 2, band_.size()) {
+}  // a descriptor row reads 4 across 3·cell + 1
+
+void ReleaseSiftRows::Cursor::Describe(int y, uint8_t* out) {
+  const cv::Mat& src = rows_.blurred_;
+  const int w = src.cols, h = src.rows, nc = src.channels(), cs = rows_.cell_size_;
+  const size_t row = band_.size();
+  const auto pool_x = [&](int r, float* dst) {
+    const uint8_t* rows[5];
+    for (int t = 0; t < 5; ++t) rows[t] = src.ptr<uint8_t>(std::clamp(r + t - 2, 0, h - 1));
+    for (int x = -2; x < w + 2; ++x) {
+      std::memcpy(&padded_[static_cast<size_t>(x + 2) * nc],
+                  rows[2] + static_cast<size_t>(std::clamp(x, 0, w - 1)) * nc, nc);
+    }
+    ReleaseBandRow(padded_.data(), rows, w, nc, cs, rows_.cosk_, rows_.sink_, band_.data(), dst);
+  };
+  const auto pool_y = [&](int r, float* dst) {
+    const float* in[kMaxCell + 1];
+    in[0] = pooled_x_.Get(std::max(r - cs, 0), pool_x);
+    for (int o = 2 - cs; o <= 1; ++o) {
+      in[o - 1 + cs] = pooled_x_.Get(std::clamp(r + o, 0, h - 1), pool_x);
+    }
+    ReleasePoolRow(in, cs + 1, row, dst);
+  };
+  const float* rows[kCells];
+  for (int j = 0; j < kCells; ++j) {
+    rows[j] = pooled_.Get(std::clamp(y + (j - 1) * cs, 0, h - 1), pool_y);
+  }
+  ReleaseDescribeRow(rows, w, cs, out);
+}
 
 namespace internal {
 
@@ -382,7 +374,7 @@ SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options
   CheckInput(image, options);
   const int threads = internal::ResolveThreads(num_threads);
   if (options.descriptor == SiftDescriptor::kRelease)
-    return ReleaseDenseSift(image, options, threads);
+    return ReleaseSiftRows(image, options).DescribeAll(threads);
   cv::Mat gray;
   if (image.channels() == 3) {
     cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
@@ -550,12 +542,10 @@ inline __attribute__((always_inline)) void SmoothColumnsAt(const uint8_t* const*
   SmoothColumns(src[0] + at, src[1] + at, src[2] + at, src[3] + at, src[4] + at, g,
                 SiftImage::kDims, col);
 }
-RIVAGE_CLONES_AVX2 void SmoothRowReleaseFast(const SiftImage& in, const float* g, int y,
+// One smoothed row from the five descriptor rows around it (clamped), each w pixels.
+RIVAGE_CLONES_AVX2 void SmoothRowReleaseFast(const uint8_t* const* src, int w, const float* g,
                                              uint8_t* out) {
   constexpr int kD = SiftImage::kDims;
-  const int w = in.width, h = in.height;
-  const uint8_t* src[5];
-  for (int t = 0; t < 5; ++t) src[t] = in.at(0, std::clamp(y + t - 2, 0, h - 1));
   // The column sums of pixels x − 2 … x + 2 (clamped) in a ring of five, so they stay in L1.
   float ring[5][kD];
   for (int p = -2; p < 2; ++p) SmoothColumnsAt(src, g, w, p, ring[(p + 5) % 5]);
@@ -596,19 +586,22 @@ SiftImage DownsampleSift(const SiftImage& in, int num_threads) {
   return out;
 }
 
+namespace {
+
 // One pyramid step of the release (PyramidModel::kRelease): the 5×5 Gaussian (σ = 0.67,
 // replicated borders) on the byte descriptors, rounded to bytes, then imresize(·, 0.5,
 // 'bicubic') (bicubic.h): ceil(w/2) × ceil(h/2), sample o centred at input 2o + 0.5. In float;
-// internal::DownsampleSiftReleaseExact is the release's arithmetic.
-SiftImage DownsampleSiftRelease(const SiftImage& in, int num_threads) {
-  RIVAGE_CHECK(!in.empty(), "SIFT pyramid: empty descriptor image");
+// internal::DownsampleSiftReleaseExact is the release's arithmetic. The input's rows come from
+// make_rows(), one per thread: its Row(r) gives row r, valid while fewer than five other rows
+// have been asked since.
+template <typename MakeRows>
+SiftImage DownsampleRelease(int w, int h, int num_threads, const MakeRows& make_rows) {
   const int threads = internal::ResolveThreads(num_threads);
   constexpr int kD = SiftImage::kDims;
   double gd[5];
   ReleaseGaussian(gd);
   float g[5];
   for (int t = 0; t < 5; ++t) g[t] = static_cast<float>(gd[t]);
-  const int w = in.width, h = in.height;
   SiftImage out;
   out.width = (w + 1) / 2;
   out.height = (h + 1) / 2;
@@ -621,19 +614,54 @@ SiftImage DownsampleSiftRelease(const SiftImage& in, int num_threads) {
   const size_t row = static_cast<size_t>(w) * kD;
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
+    auto rows = make_rows();
     std::vector<uint8_t> mid(row);
     RowCache<uint8_t> smooth(ty.stride + 1, row);  // an output row's taps span < stride rows
-    const auto smooth_row = [&](int r, uint8_t* dst) { SmoothRowReleaseFast(in, g, r, dst); };
+    const auto smooth_row = [&](int r, uint8_t* dst) {
+      const uint8_t* src[5];
+      for (int t = 0; t < 5; ++t) src[t] = rows.Row(std::clamp(r + t - 2, 0, h - 1));
+      SmoothRowReleaseFast(src, w, g, dst);
+    };
 #pragma omp for schedule(static)
     for (int y = 0; y < out.height; ++y) {
-      const uint8_t* rows[kMaxResizeTaps];
+      const uint8_t* taps[kMaxResizeTaps];
       const size_t first = static_cast<size_t>(y) * ty.stride;
-      for (int t = 0; t < ty.count[y]; ++t) rows[t] = smooth.Get(ty.index[first + t], smooth_row);
-      WeightedBytes(rows, &ty.weight[first], ty.count[y], row, mid.data());
+      for (int t = 0; t < ty.count[y]; ++t) taps[t] = smooth.Get(ty.index[first + t], smooth_row);
+      WeightedBytes(taps, &ty.weight[first], ty.count[y], row, mid.data());
       ResizeRowBytes(mid.data(), kD, tx, out.width, out.at(0, y));
     }
   }
   return out;
+}
+
+// Rows of a whole descriptor image.
+struct WholeRows {
+  const SiftImage* in;
+  const uint8_t* Row(int r) const { return in->at(0, r); }
+};
+
+// Rows made on demand, into a cache of eight: a smoothed row reads five consecutive ones, and
+// the smoothed rows are asked in increasing order.
+struct MadeRows {
+  explicit MadeRows(const ReleaseSiftRows& rows)
+      : cursor(rows), cache(8, static_cast<size_t>(rows.width()) * SiftImage::kDims) {}
+  const uint8_t* Row(int r) {
+    return cache.Get(r, [&](int y, uint8_t* out) { cursor.Describe(y, out); });
+  }
+  ReleaseSiftRows::Cursor cursor;
+  RowCache<uint8_t> cache;
+};
+
+}  // namespace
+
+SiftImage DownsampleSiftRelease(const SiftImage& in, int num_threads) {
+  RIVAGE_CHECK(!in.empty(), "SIFT pyramid: empty descriptor image");
+  return DownsampleRelease(in.width, in.height, num_threads, [&] { return WholeRows{&in}; });
+}
+
+SiftImage DownsampleSiftRelease(const ReleaseSiftRows& rows, int num_threads) {
+  return DownsampleRelease(rows.width(), rows.height(), num_threads,
+                           [&] { return MadeRows(rows); });
 }
 
 namespace internal {

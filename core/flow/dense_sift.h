@@ -6,6 +6,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "core/flow/huge_page_allocator.h"
+#include "core/flow/row_cache.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -63,6 +64,39 @@ struct SiftImage {
 SiftImage ComputeDenseSift(const cv::Mat& image, const DenseSiftOptions& options,
                            int num_threads = 0);
 
+// The release's descriptor (SiftDescriptor::kRelease) row by row, for a descriptor image that
+// is never whole in memory (the finest level of ComputeSiftFlow's pyramids): the image's
+// blurred copy, shared by the threads, each with a Cursor of its own.
+class ReleaseSiftRows {
+ public:
+  ReleaseSiftRows(const cv::Mat& image, const DenseSiftOptions& options);
+  int width() const { return blurred_.cols; }
+  int height() const { return blurred_.rows; }
+  // Every row: ComputeDenseSift's image.
+  SiftImage DescribeAll(int num_threads = 0) const;
+
+  // One thread's rows: in increasing order each costs one row's arithmetic (the rows of bands
+  // it shares with its neighbours are kept in small caches); in any order, the same bytes.
+  class Cursor {
+   public:
+    explicit Cursor(const ReleaseSiftRows& rows);
+    void Describe(int y, uint8_t* out);  // width() × 128 bytes
+
+   private:
+    const ReleaseSiftRows& rows_;
+    std::vector<uint8_t> padded_;
+    std::vector<float> band_;
+    internal::RowCache<float> pooled_x_;
+    internal::RowCache<float> pooled_;
+  };
+
+ private:
+  cv::Mat blurred_;
+  int cell_size_ = 0;
+  float cosk_[8] = {};
+  float sink_[8] = {};
+};
+
 // One pyramid step on descriptors (as the original builds its pyramid on SIFT images):
 // a 5×5 Gaussian (σ = 0.67) then ×0.5 decimation (coarse pixel x at fine 2x); size becomes
 // ceil(w/2) × ceil(h/2).
@@ -70,6 +104,8 @@ SiftImage DownsampleSift(const SiftImage& sift, int num_threads = 0);
 // The release's step: the same Gaussian rounded to bytes, then MATLAB's imresize(·, 0.5,
 // 'bicubic') (bicubic.h): coarse pixel x centred at fine 2x + 0.5.
 SiftImage DownsampleSiftRelease(const SiftImage& sift, int num_threads = 0);
+// The same step on the descriptor image `rows` makes, which is never whole (the same bytes).
+SiftImage DownsampleSiftRelease(const ReleaseSiftRows& rows, int num_threads = 0);
 
 namespace internal {
 // kRelease's descriptor and DownsampleSiftRelease as the release computes them (double,

@@ -1,6 +1,7 @@
 #include "core/flow/sift_flow.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <exception>
 #include <thread>
@@ -71,20 +72,25 @@ uint16_t OutsideCost(const uint16_t* cost, size_t count) {
 // The integer part of D_p(l_u, l_v) = weight_p · min(‖a(p) − b(p + c_p + l − r)‖₁, cap), one
 // plane of pixels per label pair (dual_layer_bp.h); the weights and the cap are applied by
 // the solver. A match outside b costs the median in-image cost (the release's rule), so
-// borders neither attract nor repel.
-void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int>& cu,
-                   const std::vector<int>& cv, int radius, int threads, bool release_rule,
-                   std::vector<uint16_t, HugePageAllocator<uint16_t>>* cost) {
+// borders neither attract nor repel. a_rows (optional): where a's descriptors are not kept,
+// their maker (a gives the size only).
+void BuildDataCost(const SiftImage& a, const ReleaseSiftRows* a_rows, const SiftImage& b,
+                   const std::vector<int>& cu, const std::vector<int>& cv, int radius, int threads,
+                   bool release_rule, std::vector<uint16_t, HugePageAllocator<uint16_t>>* cost) {
   constexpr uint16_t kOutside = 0xffff;  // above any distance (128 · 255)
   const int w = a.width, h = a.height, n = 2 * radius + 1, nn = n * n;
+  const bool made = a.empty();
+  RIVAGE_CHECK(
+      !b.empty() && (!made || (a_rows != nullptr && a_rows->width() == w && a_rows->height() == h)),
+      "SIFT Flow: no descriptors for the data term");
   const size_t plane = static_cast<size_t>(w) * h;
   cost->resize(plane * nn);
   uint16_t* out = cost->data();
   const bp_kernels::Kernels& kernels = bp_kernels::BestKernels();
-  auto cost_row = [&](int y) {
+  auto cost_row = [&](int y, const uint8_t* row_a) {
     for (int x = 0; x < w; ++x) {
       const size_t p = static_cast<size_t>(y) * w + x;
-      const uint8_t* da = a.at(x, y);
+      const uint8_t* da = row_a + static_cast<size_t>(x) * SiftImage::kDims;
       const int bx0 = x + cu[p] - radius, by0 = y + cv[p] - radius;
       for (int lv = 0; lv < n; ++lv) {
         const int by = by0 + lv;
@@ -106,14 +112,26 @@ void BuildDataCost(const SiftImage& a, const SiftImage& b, const std::vector<int
       }
     }
   };
-  // Rows in blocks of 4 dealt out to the chunks in turn, so that each gets its share of the
-  // rows whose windows cross b's border (cheaper).
   const int chunks = std::min(threads, h);
-  internal::ParallelFor(chunks, [&](int t) {
-    for (int y0 = 4 * t; y0 < h; y0 += 4 * chunks) {
-      for (int y = y0; y < std::min(h, y0 + 4); ++y) cost_row(y);
-    }
-  });
+  if (made) {
+    // Each chunk walks down rows of its own, making a's as it goes.
+    internal::ParallelFor(chunks, [&](int t) {
+      ReleaseSiftRows::Cursor cursor(*a_rows);
+      std::vector<uint8_t> row_a(static_cast<size_t>(w) * SiftImage::kDims);
+      for (int y = h * t / chunks; y < h * (t + 1) / chunks; ++y) {
+        cursor.Describe(y, row_a.data());
+        cost_row(y, row_a.data());
+      }
+    });
+  } else {
+    // Rows in blocks of 4 dealt out to the chunks in turn, so that each gets its share of the
+    // rows whose windows cross b's border (cheaper).
+    internal::ParallelFor(chunks, [&](int t) {
+      for (int y0 = 4 * t; y0 < h; y0 += 4 * chunks) {
+        for (int y = y0; y < std::min(h, y0 + 4); ++y) cost_row(y, a.at(0, y));
+      }
+    });
+  }
   uint16_t median = 0;
   if (release_rule) {
     median = OutsideCost(out, cost->size());
@@ -302,11 +320,26 @@ std::string SiftFlowOptions::ModelKey() const {
          g(grid_iterations) + g(consistency_level) + g(sift.blur_size) + g(sift.norm_floor);
 }
 
-SiftPyramid BuildSiftPyramid(const cv::Mat& image, const SiftFlowOptions& options) {
+SiftPyramid BuildSiftPyramid(const cv::Mat& image, const SiftFlowOptions& options,
+                             bool keep_finest) {
   options.Check();
   SiftPyramid pyr;
-  pyr.levels.push_back(ComputeDenseSift(image, options.sift, options.num_threads));
-  for (int k = 1; k < options.pyramid_levels; ++k) {
+  if (!keep_finest && options.sift.descriptor == SiftDescriptor::kRelease &&
+      options.pyramid == SiftPyramidModel::kRelease) {
+    pyr.finest_rows = std::make_shared<const ReleaseSiftRows>(image, options.sift);
+    SiftImage& finest = pyr.levels.emplace_back();
+    finest.width = image.cols;
+    finest.height = image.rows;
+    if (options.pyramid_levels > 1) {
+      RIVAGE_CHECK(image.cols >= 4 && image.rows >= 4, "SIFT Flow: image too small for " +
+                                                           std::to_string(options.pyramid_levels) +
+                                                           " pyramid levels");
+      pyr.levels.push_back(DownsampleSiftRelease(*pyr.finest_rows, options.num_threads));
+    }
+  } else {
+    pyr.levels.push_back(ComputeDenseSift(image, options.sift, options.num_threads));
+  }
+  for (int k = static_cast<int>(pyr.levels.size()); k < options.pyramid_levels; ++k) {
     const SiftImage& prev = pyr.levels.back();
     RIVAGE_CHECK(prev.width >= 4 && prev.height >= 4, "SIFT Flow: image too small for " +
                                                           std::to_string(options.pyramid_levels) +
@@ -392,7 +425,8 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
     }
     const int radius = options.RadiusAt(k, levels);
     weights = MaskWeights(mask, w, h, options.mask_weight);
-    BuildDataCost(sa, sb, cu, cv, radius, threads, options.release_outside_cost, &cost);
+    BuildDataCost(sa, k == 0 ? a.finest_rows.get() : nullptr, sb, cu, cv, radius, threads,
+                  options.release_outside_cost, &cost);
     if (costed) costed(k);
     if (k == start) {
       // Reserved after `costed`, so the messages may take what it freed.
@@ -474,8 +508,73 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
   return result;
 }
 
+size_t SiftFlowArenaPeak(int width, int height, const SiftFlowOptions& options) {
+  options.Check();
+  const int levels = options.pyramid_levels;
+  const int threads = internal::ResolveThreads(options.num_threads);
+  const int flow_threads = threads >= 2 ? threads / 2 : threads;  // each of two flows at once
+  // A block as the arena hands it out (smaller ones come from the heap: HugePageAllocator).
+  const auto block = [](size_t bytes) -> size_t {
+    return bytes < HugePageAllocator<char>::kBig ? 0 : (bytes + 4095) / 4096 * 4096;
+  };
+  std::vector<size_t> desc(levels), msgs(levels), cost(levels), grouped(levels), band(levels);
+  for (int k = 0, w = width, h = height; k < levels; ++k, w = (w + 1) / 2, h = (h + 1) / 2) {
+    const size_t p = static_cast<size_t>(w) * h, n = 2 * options.RadiusAt(k, levels) + 1;
+    desc[k] = block(p * SiftImage::kDims);
+    msgs[k] = BpWorkspace::kBuffers * block(p * n * sizeof(float));
+    cost[k] = block(p * n * n * sizeof(uint16_t));
+    // The nested 2×2 groupings that start a level, all alive while the coarsest is solved.
+    grouped[k] = 0;
+    for (int g = 0, gw = w, gh = h; g < options.GridsAt(k, levels) && gw > 1 && gh > 1; ++g) {
+      gw = (gw + 1) / 2;
+      gh = (gh + 1) / 2;
+      grouped[k] += block(static_cast<size_t>(gw) * gh * n * n * sizeof(uint16_t));
+    }
+    band[k] = block(4 * n * 32 * static_cast<size_t>(w) * sizeof(float));  // per thread
+  }
+  // One flow's solver over levels [first, levels): its messages and costs are sized for the
+  // largest level at the start; its threads' bands grow level by level, one after the other,
+  // each old one freed after the new one is made.
+  const auto solver = [&](int first, int solver_threads) {
+    size_t m = 0, c = 0, g = 0, b = 0, bands = 0;
+    for (int k = levels - 1; k >= first; --k) {
+      m = std::max(m, msgs[k]);
+      c = std::max(c, cost[k]);
+      g = std::max(g, grouped[k]);
+      if (band[k] > b) {
+        bands = std::max(bands, solver_threads * band[k] + b);
+        b = band[k];
+      }
+    }
+    return m + c + g + bands;
+  };
+  size_t pyramids = 0;
+  for (int k = 0; k < levels; ++k) pyramids += 2 * desc[k];
+  const bool backward = options.consistency_threshold > 0;
+  const int back_level = std::min(options.consistency_level, levels - 1);
+  size_t peak = 0;
+  if (!backward) {
+    peak = pyramids + solver(0, threads);
+  } else if (back_level == 0) {
+    peak = pyramids + 2 * solver(0, flow_threads);
+  } else {
+    // ComputeSiftFlow's cut flows: the pyramids (without their finest levels while the coarse
+    // flows run, or ever: finest_rows), the two coarse flows, then the finest level alone.
+    const bool streamed = options.sift.descriptor == SiftDescriptor::kRelease &&
+                          options.pyramid == SiftPyramidModel::kRelease;
+    const size_t coarse =
+        pyramids - 2 * desc[0] + solver(1, flow_threads) + solver(back_level, flow_threads);
+    const size_t costing = (streamed ? 1 : 2) * desc[0] + cost[0];
+    const size_t finest = cost[0] + msgs[0] + grouped[0] + band[0] * threads;
+    peak = std::max({streamed ? coarse : pyramids, coarse, costing, finest});
+  }
+  // A margin for what the sums above leave out (the groupings' own bands, rounding).
+  return peak + peak / 64 + (size_t{256} << 10);
+}
+
 SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, const cv::Mat& mask,
-                               const SiftFlowOptions& options, Feedback* feedback) {
+                               const SiftFlowOptions& options, Feedback* feedback,
+                               const std::function<void()>& beside_pyramids) {
   options.Check();
   RIVAGE_CHECK(!image1.empty() && !image2.empty(), "SIFT Flow: empty image");
   RIVAGE_CHECK(image1.size() == image2.size(),
@@ -489,18 +588,42 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
   const bool split = threads >= 2;
   SiftFlowOptions half = options;
   half.num_threads = split ? threads / 2 : threads;
+  // The backward flow of the check ends at back_level; when that is coarser than the forward
+  // flow's, the full-resolution descriptors are needed only by the forward flow's finest level,
+  // which makes image 1's row by row as it reads them and image 2's again just before (below):
+  // the pyramids leave them out.
+  const int back_level = std::min(options.consistency_level, options.pyramid_levels - 1);
+  const bool keep_finest = !backward || back_level == 0;
   SiftPyramid pa, pb;
-  RunBoth(
-      split, [&] { pa = BuildSiftPyramid(image1, half); },
-      [&] { pb = BuildSiftPyramid(image2, half); });
+  if (beside_pyramids) {
+    // The caller's work on one core, image 1's pyramid on the other, and image 2's on whichever
+    // is free first: beside work that takes long (fresh memory on this project's VMs), both
+    // pyramids come one after the other, beside work that takes no time, side by side.
+    std::atomic<bool> second_taken{false};
+    const auto second = [&] {
+      if (!second_taken.exchange(true)) pb = BuildSiftPyramid(image2, half, keep_finest);
+    };
+    RunBoth(
+        split,
+        [&] {
+          pa = BuildSiftPyramid(image1, half, keep_finest);
+          second();
+        },
+        [&] {
+          beside_pyramids();
+          second();
+        });
+  } else {
+    RunBoth(
+        split, [&] { pa = BuildSiftPyramid(image1, half, keep_finest); },
+        [&] { pb = BuildSiftPyramid(image2, half, keep_finest); });
+  }
   const double sift_seconds = timer.ElapsedSeconds();
   if (feedback != nullptr) feedback->SetProgress(0.1, "dense SIFT");
   SiftFlowResult result, back;
   Feedback fwd_stage(feedback, 0.1, 1.0);
   const SiftFlowOptions& job = split ? half : options;
   if (backward) {
-    const int back_level =
-        std::min(options.consistency_level, static_cast<int>(pb.levels.size()) - 1);
     // The two flows side by side, each on its own share of the cores: inside one flow, two
     // threads meet at a barrier per sweep, where OpenMP's waiting threads spin (measured: most
     // of the process's CPU time on a loaded machine). Progress goes through the forward job
@@ -517,17 +640,17 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
     } else {
       // The backward flow ends at level back_level ≥ 1, so the forward one is cut in two: its
       // coarse levels beside the backward flow (the same sizes: they end together), then its
-      // finest level alone on every core. The finest level frees both full-resolution
-      // descriptor images once its data cost is built, and its messages then take their
-      // memory (already faulted in) instead of fresh pages: less time and peak memory, the
-      // same bits.
+      // finest level alone on every core. The finest level frees image 2's full-resolution
+      // descriptors once its data cost is built, and its messages then take their memory
+      // (already faulted in) instead of fresh pages: less time and peak memory, the same bits.
       //
-      // The peak of memory is a cost too: every fresh MB costs ~1.2 ms on this project's VMs,
+      // The peak of memory is a cost too: every fresh MB costs ~1.3 ms on this project's VMs,
       // whose host takes freed pages back (docs/benchmarks.md). The full-resolution
       // descriptors (3/4 of both pyramids) are idle from the making of the coarser levels to
-      // the finest level: they are dropped while the coarse flows hold their solvers' memory,
-      // and made again (the same bytes) for the finest level once the coarse levels are
-      // dropped in turn, which costs one descriptor image per core.
+      // the finest level: the pyramids leave them out (the default model: `finest_rows`) or
+      // they are dropped here, and image 2's are made again (the same bytes) once the coarse
+      // levels are dropped in turn; image 1's are made row by row by the data term (or again
+      // beside image 2's, when they cannot be).
       const int levels = static_cast<int>(pa.levels.size());
       auto drop = [](SiftImage* level) {
         std::vector<uint8_t, HugePageAllocator<uint8_t>>().swap(level->data);
@@ -545,9 +668,13 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
         drop(&pa.levels[k]);
         drop(&pb.levels[k]);
       }
-      RunBoth(
-          split, [&] { pa.levels[0] = ComputeDenseSift(image1, half.sift, half.num_threads); },
-          [&] { pb.levels[0] = ComputeDenseSift(image2, half.sift, half.num_threads); });
+      if (pb.finest_rows != nullptr) {
+        pb.levels[0] = pb.finest_rows->DescribeAll(threads);
+      } else {
+        RunBoth(
+            split, [&] { pa.levels[0] = ComputeDenseSift(image1, half.sift, half.num_threads); },
+            [&] { pb.levels[0] = ComputeDenseSift(image2, half.sift, half.num_threads); });
+      }
       Feedback fine_stage(&fwd_stage, coarse_share, 1.0);
       auto release = [&](int k) {
         if (k != 0) return;
@@ -596,7 +723,7 @@ double SiftFlowEnergyOf(const SiftImage& a, const SiftImage& b, const cv::Mat& f
   const int r = options.RadiusAt(0, options.pyramid_levels);
   std::vector<uint16_t, HugePageAllocator<uint16_t>> cost;
   const cv::Mat weights = MaskWeights(mask, w, h, options.mask_weight);
-  BuildDataCost(a, b, cu, cv, r, internal::ResolveThreads(options.num_threads),
+  BuildDataCost(a, nullptr, b, cu, cv, r, internal::ResolveThreads(options.num_threads),
                 options.release_outside_cost, &cost);
   std::fill(zero.begin(), zero.end(), r);
   const BpProblem pb =

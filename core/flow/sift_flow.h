@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -140,13 +141,28 @@ struct SiftFlowResult {
 // The descriptor pyramid of one image: levels[0] is full resolution.
 struct SiftPyramid {
   std::vector<SiftImage> levels;
+  // Set when levels[0] is made row by row where it is read instead of kept (its data empty,
+  // its size set): 128 bytes a pixel that are never whole in memory.
+  std::shared_ptr<const ReleaseSiftRows> finest_rows;
 };
-SiftPyramid BuildSiftPyramid(const cv::Mat& image, const SiftFlowOptions& options);
+// keep_finest false: levels[0] is streamed (finest_rows) where the options allow it (the
+// release's descriptor and pyramid, the defaults), else kept.
+SiftPyramid BuildSiftPyramid(const cv::Mat& image, const SiftFlowOptions& options,
+                             bool keep_finest = true);
 
 // Registers image2 onto image1 (both 8-bit gray or BGR, same size). mask: empty or an 8-bit
 // image of image1's size, nonzero = shore (weighted by mask_weight). feedback may be null.
+// beside_pyramids (optional): the caller's work to run on a core of its own while the
+// descriptor pyramids are made on the others, the second by whichever core is free first
+// (rivage-cli register faults its memory in there).
 SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, const cv::Mat& mask,
-                               const SiftFlowOptions& options, Feedback* feedback = nullptr);
+                               const SiftFlowOptions& options, Feedback* feedback = nullptr,
+                               const std::function<void()>& beside_pyramids = {});
+
+// What ComputeSiftFlow's big buffers (BigBlockArena's blocks) come to at their peak, for images
+// of width × height: a little above what they reach (sift_flow_test.cc measures it), so that a
+// caller can have the memory faulted in ahead (rivage-cli register).
+size_t SiftFlowArenaPeak(int width, int height, const SiftFlowOptions& options);
 
 // The same on prebuilt pyramids (local search reuses them). first_level > 0 stops early at
 // that level (e.g. first_level = levels − 1: top level only); the flow is then at that

@@ -124,6 +124,38 @@ TEST(BigBlockArena, ThreadsGetDisjointBlocks) {
 
 // The engine's vectors: big ones from the process arena (unless under AddressSanitizer), small
 // ones from the heap; both hand back what they took.
+// Reserve in two steps (rivage-cli register faults the region in on a thread of its own while
+// the first blocks are in use): the mapped span holds the blocks that follow, a second reserve
+// with room enough maps nothing, and the peak of what was in use is kept until reset.
+TEST(BigBlockArena, MapReserveThenFaultInHoldsTheBlocksThatFollow) {
+  BigBlockArena arena;
+  arena.SetRetain(true);
+  const BigBlockArena::Span span = arena.MapReserve(40 * kMB);
+  ASSERT_NE(span.start, nullptr);
+  EXPECT_GE(span.size, 40 * kMB);
+  EXPECT_EQ(arena.region_count(), 1u);
+  std::thread fault([&] { BigBlockArena::FaultIn(span); });
+  char* a = static_cast<char*>(arena.Allocate(10 * kMB));
+  std::memset(a, 0x11, 10 * kMB);  // written while the other thread faults pages in
+  fault.join();
+  char* b = static_cast<char*>(arena.Allocate(25 * kMB));
+  for (char* p : {a, b}) {
+    EXPECT_GE(p, span.start);
+    EXPECT_LE(p + 10 * kMB, span.start + span.size);
+  }
+  EXPECT_EQ(a[0], 0x11);  // faulting in leaves written pages as they are
+  EXPECT_EQ(a[10 * kMB - 1], 0x11);
+  EXPECT_EQ(arena.MapReserve(4 * kMB).start, nullptr);  // 5 MB still free
+  EXPECT_EQ(arena.region_count(), 1u);
+  EXPECT_EQ(arena.peak_used_bytes(), 35 * kMB);
+  arena.Free(b);
+  EXPECT_EQ(arena.peak_used_bytes(), 35 * kMB);
+  arena.ResetPeak();
+  EXPECT_EQ(arena.peak_used_bytes(), 10 * kMB);
+  arena.Free(a);
+  BigBlockArena::FaultIn({});  // nothing to do
+}
+
 TEST(HugePageAllocator, BigVectorsLiveInTheArenaSmallOnesDoNot) {
   BigBlockArena& arena = BigBlockArena::Get();
   const size_t before = arena.used_bytes();

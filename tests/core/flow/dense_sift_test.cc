@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -250,6 +252,45 @@ TEST(DenseSift, ReleasePyramidStepIsWithinAByteOfTheExactDefinition) {
   for (size_t i = 0; i < c.data.size(); ++i) c.data[i] = static_cast<uint8_t>(i % 128 * 2);
   const flow::SiftImage dc = flow::DownsampleSiftRelease(c, 1);
   for (size_t i = 0; i < dc.data.size(); ++i) ASSERT_EQ(dc.data[i], i % 128 * 2) << i;
+}
+
+// Rows on demand (ComputeSiftFlow's finest level, never whole): ComputeDenseSift's bytes in any
+// order of rows and on any number of threads, and the pyramid step made from them is the one
+// made from the whole image.
+TEST(DenseSift, RowsOnDemandAreTheWholeImagesRows) {
+  flow::DenseSiftOptions options;
+  options.descriptor = flow::SiftDescriptor::kRelease;
+  for (const auto& [w, h] : {std::pair{45, 37}, std::pair{64, 9}, std::pair{7, 20}}) {
+    SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
+    const cv::Mat image = ColourTexture(w, h, 11);
+    const flow::SiftImage whole = flow::ComputeDenseSift(image, options, 1);
+    const flow::ReleaseSiftRows rows(image, options);
+    ASSERT_EQ(rows.width(), w);
+    ASSERT_EQ(rows.height(), h);
+    for (const int threads : {1, 3}) EXPECT_EQ(rows.DescribeAll(threads).data, whole.data);
+    // Down, up, then jumps: one cursor, whose caches must not hand out a stale row.
+    std::vector<int> order;
+    for (int y = 0; y < h; ++y) order.push_back(y);
+    for (int y = h - 1; y >= 0; --y) order.push_back(y);
+    std::mt19937 random(5);
+    for (int i = 0; i < 2 * h; ++i) order.push_back(static_cast<int>(random() % h));
+    flow::ReleaseSiftRows::Cursor cursor(rows);
+    std::vector<uint8_t> row(static_cast<size_t>(w) * flow::SiftImage::kDims);
+    for (const int y : order) {
+      cursor.Describe(y, row.data());
+      ASSERT_TRUE(std::equal(row.begin(), row.end(), whole.at(0, y))) << "row " << y;
+    }
+    if (w >= 4 && h >= 4) {
+      for (const int threads : {1, 2}) {
+        EXPECT_EQ(flow::DownsampleSiftRelease(rows, threads).data,
+                  flow::DownsampleSiftRelease(whole, 1).data)
+            << threads;
+      }
+    }
+  }
+  flow::DenseSiftOptions lowe;
+  lowe.descriptor = flow::SiftDescriptor::kLowe;
+  EXPECT_THROW(flow::ReleaseSiftRows(ColourTexture(20, 20, 1), lowe), Error);
 }
 
 }  // namespace

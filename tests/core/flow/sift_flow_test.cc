@@ -1,10 +1,14 @@
 #include "core/flow/sift_flow.h"
 
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include "core/flow/big_block_arena.h"
 #include "core/flow/dual_layer_bp.h"
 #include "core/flow/flow_eval.h"
 #include "core/flow/flow_tools.h"
@@ -199,6 +203,112 @@ TEST(SiftFlow, ContinuedFromACoarserLevelGivesTheOneCallFlow) {
   flow::SiftFlowResult wrong;
   wrong.flow = cv::Mat::zeros(5, 5, CV_32FC2);
   EXPECT_THROW(flow::SiftFlowOnPyramids(pa, pb, cv::Mat(), o, 0, nullptr, nullptr, &wrong), Error);
+}
+
+// The finest level made row by row where the data term reads it (BuildSiftPyramid with
+// keep_finest false, ComputeSiftFlow's default) gives the flow of the kept one to the bit.
+TEST(SiftFlow, StreamedFinestLevelGivesTheKeptOnesFlow) {
+  const cv::Mat a = testing::Texture(97, 70, 21, 2.0);
+  const cv::Mat m = cv::getRotationMatrix2D(cv::Point2f(40, 30), -2.0, 1.03);
+  cv::Mat b;
+  cv::warpAffine(a, b, m, a.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+  flow::SiftFlowOptions o = SmallOptions();
+  o.consistency_threshold = 0;
+  const flow::SiftPyramid kept = flow::BuildSiftPyramid(a, o), pb = flow::BuildSiftPyramid(b, o);
+  const flow::SiftPyramid streamed = flow::BuildSiftPyramid(a, o, /*keep_finest=*/false);
+  ASSERT_NE(streamed.finest_rows, nullptr);
+  EXPECT_TRUE(streamed.levels[0].empty());
+  EXPECT_EQ(streamed.levels[0].width, 97);
+  EXPECT_EQ(streamed.levels[0].height, 70);
+  ASSERT_EQ(streamed.levels.size(), kept.levels.size());
+  for (size_t k = 1; k < kept.levels.size(); ++k) {
+    EXPECT_EQ(streamed.levels[k].data, kept.levels[k].data) << k;
+  }
+  for (const int threads : {1, 2}) {
+    o.num_threads = threads;
+    const flow::SiftFlowResult one = flow::SiftFlowOnPyramids(kept, pb, cv::Mat(), o, 0, nullptr);
+    const flow::SiftFlowResult two =
+        flow::SiftFlowOnPyramids(streamed, pb, cv::Mat(), o, 0, nullptr);
+    EXPECT_EQ(cv::norm(one.flow, two.flow, cv::NORM_INF), 0.0) << threads;
+    EXPECT_EQ(one.energy, two.energy) << threads;
+    EXPECT_EQ(cv::norm(one.cost, two.cost, cv::NORM_INF), 0.0) << threads;
+  }
+  // Image 2's descriptors cannot be streamed: the data term reads them anywhere.
+  EXPECT_THROW(flow::SiftFlowOnPyramids(kept, streamed, cv::Mat(), o, 0, nullptr), Error);
+  // Rivage's earlier descriptor has no rows on demand: its level 0 is kept.
+  flow::SiftFlowOptions lowe = o;
+  lowe.sift.descriptor = flow::SiftDescriptor::kLowe;
+  const flow::SiftPyramid lp = flow::BuildSiftPyramid(a, lowe, false);
+  EXPECT_EQ(lp.finest_rows, nullptr);
+  EXPECT_FALSE(lp.levels[0].empty());
+}
+
+// The caller's work beside the pyramids (rivage-cli register faults its memory in there) runs
+// once and changes nothing in the result, on one thread or two.
+TEST(SiftFlow, WorkBesideThePyramidsRunsOnceAndChangesNothing) {
+  const cv::Mat a = testing::Texture(96, 72, 23, 2.0);
+  const cv::Mat b = testing::Crop(testing::Texture(120, 96, 23, 2.0), 3, 5, 96, 72);
+  for (const int threads : {1, 2}) {
+    flow::SiftFlowOptions o = SmallOptions();
+    o.num_threads = threads;
+    const flow::SiftFlowResult plain = flow::ComputeSiftFlow(a, b, cv::Mat(), o);
+    int calls = 0;
+    const flow::SiftFlowResult beside =
+        flow::ComputeSiftFlow(a, b, cv::Mat(), o, nullptr, [&] { ++calls; });
+    EXPECT_EQ(calls, 1) << threads;
+    EXPECT_EQ(cv::norm(plain.flow, beside.flow, cv::NORM_INF), 0.0) << threads;
+    EXPECT_EQ(plain.energy, beside.energy) << threads;
+    EXPECT_EQ(cv::norm(plain.consistency, beside.consistency, cv::NORM_INF), 0.0) << threads;
+  }
+}
+
+// SiftFlowArenaPeak, what register faults in ahead, covers what ComputeSiftFlow's big blocks
+// reach, and not by much (each MB too many costs ~1.3 ms here, docs/benchmarks.md).
+TEST(SiftFlow, ArenaPeakEstimateCoversThePeak) {
+  if (!flow::kBigBlockArenaInUse) GTEST_SKIP() << "no arena under AddressSanitizer";
+  flow::BigBlockArena& arena = flow::BigBlockArena::Get();
+  struct Case {
+    const char* name;
+    int width, height, threads;
+    flow::SiftFlowOptions options;
+  };
+  std::vector<Case> cases;
+  flow::SiftFlowOptions o;  // the defaults: 5 levels, the check at half resolution
+  cases.push_back({"default", 320, 240, 2, o});
+  cases.push_back({"default", 161, 97, 2, o});
+  cases.push_back({"default", 160, 120, 1, o});
+  cases.push_back({"default", 128, 96, 3, o});
+  flow::SiftFlowOptions full = o;
+  full.consistency_level = 0;
+  cases.push_back({"full-resolution check", 160, 120, 2, full});
+  flow::SiftFlowOptions none = o;
+  none.consistency_threshold = 0;
+  cases.push_back({"no check", 160, 120, 2, none});
+  flow::SiftFlowOptions release = o;
+  release.UseReleaseModel();
+  cases.push_back({"release model", 160, 120, 2, release});
+  flow::SiftFlowOptions lowe = o;
+  lowe.sift.descriptor = flow::SiftDescriptor::kLowe;
+  cases.push_back({"lowe descriptor", 160, 120, 2, lowe});
+  for (Case& c : cases) {
+    SCOPED_TRACE(std::string(c.name) + " " + std::to_string(c.width) + "x" +
+                 std::to_string(c.height) + " threads " + std::to_string(c.threads));
+    c.options.num_threads = c.threads;
+    cv::Mat a = testing::Texture(c.width, c.height, 31, 2.0), b;
+    cv::merge(std::vector<cv::Mat>{a, 255 - a, a / 2}, a);
+    const cv::Mat m =
+        cv::getRotationMatrix2D(cv::Point2f(c.width / 2.0f, c.height / 2.0f), 2.0, 1.02);
+    cv::warpAffine(a, b, m, a.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    const size_t before = arena.used_bytes();
+    arena.ResetPeak();
+    flow::ComputeSiftFlow(a, b, cv::Mat(), c.options);
+    const size_t peak = arena.peak_used_bytes() - before;
+    const size_t estimate = flow::SiftFlowArenaPeak(c.width, c.height, c.options);
+    std::printf("%s %dx%d, %d threads: peak %.2f MB, estimate %.2f MB\n", c.name, c.width, c.height,
+                c.threads, peak / 1e6, estimate / 1e6);
+    EXPECT_GE(estimate, peak);
+    EXPECT_LE(estimate, peak + peak / 8 + (size_t{512} << 10));
+  }
 }
 
 TEST(SiftFlow, MaskChangesTheResult) {
