@@ -208,13 +208,16 @@ SiftImage ReleaseSiftRows::DescribeAll(int num_threads) const {
   sift.width = width();
   sift.height = height();
   sift.data.resize(static_cast<size_t>(width()) * height() * SiftImage::kDims);
-  // Each thread walks down its rows.
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  {
+  // Each chunk walks down rows of its own. On the pool, not OpenMP: this runs on every core
+  // just before the finest level's BP, where OpenMP's idle threads, spinning for milliseconds
+  // after the region, took 3 % of a 320x240 registration's CPU from the pool's.
+  const int chunks = std::min(threads, height());
+  internal::ParallelFor(chunks, [&](int t) {
     Cursor cursor(*this);
-#pragma omp for schedule(static)
-    for (int y = 0; y < height(); ++y) cursor.Describe(y, sift.at(0, y));
-  }
+    for (int y = height() * t / chunks; y < height() * (t + 1) / chunks; ++y) {
+      cursor.Describe(y, sift.at(0, y));
+    }
+  });
   return sift;
 }
 
