@@ -92,6 +92,20 @@ void BM_DenseSift(benchmark::State& state) {
   SetSize(state, static_cast<int>(state.range(0)));
 }
 
+// One image's descriptor pyramid on one thread, its finest level streamed (what
+// rivage-cli register makes beside the faulting in of its memory).
+void BM_SiftPyramid(benchmark::State& state) {
+  const Pair& p = GetPair(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                          static_cast<int>(state.range(2)));
+  rivage::flow::SiftFlowOptions options;
+  options.num_threads = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        rivage::flow::BuildSiftPyramid(p.a, options, /*keep_finest=*/false).levels[1].data.data());
+  }
+  SetSize(state, static_cast<int>(state.range(0)));
+}
+
 void BM_Dis(benchmark::State& state) {
   const Pair& p = GetPair(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
                           static_cast<int>(state.range(2)));
@@ -192,6 +206,11 @@ BENCHMARK(BM_SiftFlowOriginalSchedule)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_DenseSift)->Apply(Sizes);
+BENCHMARK(BM_SiftPyramid)
+    ->Args({0, 320, 240, 0})
+    ->Args({0, 704, 480, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_Dis)->Apply(Sizes);
 BENCHMARK(BM_Farneback)->Apply(Sizes);
 BENCHMARK(BM_DeepFlow)->Apply(Sizes);

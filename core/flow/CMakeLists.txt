@@ -33,3 +33,5 @@ if(RIVAGE_X86_64 AND NOT RIVAGE_PORTABLE_KERNELS)
     "-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-ffp-contract=off")
 endif()
 set_source_files_properties(bp_kernels_portable.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# Their x86-64-v4 clones (core/util/simd.h) have fused multiply-adds, which would change bits.
+set_source_files_properties(bicubic.cc dense_sift.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -244,14 +244,14 @@ FloatResizeTaps BicubicFloatTaps(int in_length, int out_length, double scale) {
 }
 
 // Cloned for AVX2: no FMA, so the same bytes on every CPU.
-RIVAGE_CLONES_AVX2 void WeightedBytes(const unsigned char* const* src, const float* weight,
-                                      int taps, size_t count, unsigned char* dst) {
+RIVAGE_CLONES_AVX512 void WeightedBytes(const unsigned char* const* src, const float* weight,
+                                        int taps, size_t count, unsigned char* dst) {
   WeightedBytesBody(src, weight, taps, count, dst);
 }
 
-RIVAGE_CLONES_AVX2 void ResizeRowBytes(const unsigned char* row, int channels,
-                                       const FloatResizeTaps& taps, int out_length,
-                                       unsigned char* out) {
+RIVAGE_CLONES_AVX512 void ResizeRowBytes(const unsigned char* row, int channels,
+                                         const FloatResizeTaps& taps, int out_length,
+                                         unsigned char* out) {
   const unsigned char* src[kMaxResizeTaps];
   for (int o = 0; o < out_length; ++o) {
     const size_t first = static_cast<size_t>(o) * taps.stride;

@@ -88,9 +88,9 @@ double ReleaseMagnitude(const uint8_t* padded, const uint8_t* const* rows, int x
 // in integers (exact: (v₋₂ − 8v₋₁ + 8v₁ − v₂), the release's taps times 12 · 255), so picking
 // the strongest channel compares exact squared magnitudes; the bands are
 // max(0, ĝ·(cos θ_k, sin θ_k))⁹ · |g| by multiplications instead of pow.
-RIVAGE_CLONES_AVX2 void ReleaseBandRow(const uint8_t* padded, const uint8_t* const* rows, int w,
-                                       int nc, int cs, const float* cosk, const float* sink,
-                                       float* band, float* pooled_x) {
+RIVAGE_CLONES_AVX512 void ReleaseBandRow(const uint8_t* padded, const uint8_t* const* rows, int w,
+                                         int nc, int cs, const float* cosk, const float* sink,
+                                         float* band, float* pooled_x) {
   const V8 c = At8(cosk), s = At8(sink);
   const float unit = 1.0f / (12 * 255);
   for (int x = 0; x < w; ++x) {
@@ -149,7 +149,7 @@ RIVAGE_CLONES_AVX2 void ReleaseBandRow(const uint8_t* padded, const uint8_t* con
 
 // The cell filter along y on whole rows: out = 0.25 · in[0] + in[1] + … + in[n − 1], a tap at
 // a time over the row (which stays in cache), so the loops vectorise.
-RIVAGE_CLONES_AVX2 void ReleasePoolRow(const float* const* in, int n, size_t count, float* out) {
+RIVAGE_CLONES_AVX512 void ReleasePoolRow(const float* const* in, int n, size_t count, float* out) {
   for (size_t i = 0; i < count; ++i) out[i] = in[0][i] * 0.25f;
   for (int t = 1; t < n; ++t) {
     const float* s = in[t];
@@ -159,8 +159,8 @@ RIVAGE_CLONES_AVX2 void ReleasePoolRow(const float* const* in, int n, size_t cou
 
 // One row of descriptors: element (j·4 + i)·8 + b of pixel x is pooled row j's band b at
 // clamp(x + (i − 1)·cell), then v / (‖v‖₂ + 0.01) · 255 truncated to bytes.
-RIVAGE_CLONES_AVX2 void ReleaseDescribeRow(const float* const* pooled, int w, int cs,
-                                           uint8_t* out) {
+RIVAGE_CLONES_AVX512 void ReleaseDescribeRow(const float* const* pooled, int w, int cs,
+                                             uint8_t* out) {
   for (int x = 0; x < w; ++x) {
     V8 v[kCells * kCells];
     V8 n2 = {};
@@ -546,8 +546,8 @@ inline __attribute__((always_inline)) void SmoothColumnsAt(const uint8_t* const*
                 SiftImage::kDims, col);
 }
 // One smoothed row from the five descriptor rows around it (clamped), each w pixels.
-RIVAGE_CLONES_AVX2 void SmoothRowReleaseFast(const uint8_t* const* src, int w, const float* g,
-                                             uint8_t* out) {
+RIVAGE_CLONES_AVX512 void SmoothRowReleaseFast(const uint8_t* const* src, int w, const float* g,
+                                               uint8_t* out) {
   constexpr int kD = SiftImage::kDims;
   // The column sums of pixels x − 2 … x + 2 (clamped) in a ring of five, so they stay in L1.
   float ring[5][kD];
