@@ -1,14 +1,18 @@
 // rivage-cli register: SIFT Flow registration of one image pair (paper §6.2–6.3).
 #include <malloc.h>
+#include <pthread.h>
+#include <sched.h>
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <future>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -83,6 +87,32 @@ flow::BigBlockArena::Span GrowHeap(size_t bytes) {
   std::free(p);
   return span;
 }
+
+// Faults a span in on a thread of its own that runs only when a core would idle (SCHED_IDLE):
+// the heap's pages, needed from the finest level on, fill the gaps of the two coarse flows'
+// imbalance and of the finest level's barriers instead of lengthening the pyramids' phase
+// (20 ms at 704x480, 7 ms at 320x240, docs/benchmarks.md). What it has not reached faults in
+// where it is used.
+class IdleFaultIn {
+ public:
+  ~IdleFaultIn() { Stop(); }
+  void Start(flow::BigBlockArena::Span span) {
+    if (span.size == 0 || thread_.joinable()) return;
+    thread_ = std::thread([this, span] {
+      sched_param param{};
+      pthread_setschedparam(pthread_self(), SCHED_IDLE, &param);  // best effort
+      flow::BigBlockArena::FaultIn(span, &stop_);
+    });
+  }
+  void Stop() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
 
 template <typename F>
 double MedianSeconds(int runs, F&& f) {
@@ -245,8 +275,8 @@ int RunRegister(int argc, char** argv) {
   // ahead, in transparent huge pages where the kernel gives them (page by page, a 320x240
   // registration took ~5,500 faults of ~6 µs each on this project's VMs), kept from one phase
   // to the next. Faulting in costs ~1.3 ms per MB here (the host's time, docs/benchmarks.md):
-  // it runs on a core of its own while the descriptor pyramids are made on the other, where it
-  // used to come first.
+  // the arena's runs on a core of its own while the descriptor pyramids are made on the other
+  // (it used to come first), the heap's after it, in idle time.
   flow::BigBlockArena::Span reserve;
   if (flow::kBigBlockArenaInUse) {
     flow::BigBlockArena::Get().SetRetain(true);
@@ -254,13 +284,15 @@ int RunRegister(int argc, char** argv) {
         flow::BigBlockArena::Get().MapReserve(flow::SiftFlowArenaPeak(a.cols, a.rows, options));
   }
   const flow::BigBlockArena::Span heap = GrowHeap(static_cast<size_t>(a.cols) * a.rows * 56);
+  IdleFaultIn heap_filler;
   const auto fault_in = [&] {
-    flow::BigBlockArena::FaultIn(heap);  // first: the pyramids' first rows live there
     flow::BigBlockArena::FaultIn(reserve);
+    heap_filler.Start(heap);
   };
   const flow::SiftFlowResult result =
       flow::ComputeSiftFlow(a, b, mask, options, &feedback, fault_in);
   if (!quiet) bar.Finish();
+  heap_filler.Stop();
   // The outputs, on two threads: the warped image's PNG (the largest to deflate: 20 ms at
   // 704x480) on one, the GIF, the flow and the small PNGs on the other.
   const cv::Mat warped = flow::WarpByFlow(b, result.flow);

@@ -108,17 +108,20 @@ BigBlockArena::Span BigBlockArena::MapReserve(size_t bytes) {
   }
   char* region = MapRegion(bytes);
   if (region == nullptr) return {};
-  return {region, free_[region]};
+  // The bytes asked for, not the region's huge-page tail: each MB faulted in costs.
+  return {region, std::min(RoundUp(bytes, kAlignment), free_[region])};
 }
 
-void BigBlockArena::FaultIn(Span span) {
+void BigBlockArena::FaultIn(Span span, const std::atomic<bool>* stop) {
 #ifdef MADV_POPULATE_WRITE
   // A huge page at a time: pages a block's owner has written meanwhile are left as they are.
   for (size_t done = 0; done < span.size; done += kHugePage) {
+    if (stop != nullptr && stop->load(std::memory_order_relaxed)) return;
     ::madvise(span.start + done, std::min(kHugePage, span.size - done), MADV_POPULATE_WRITE);
   }
 #else
   (void)span;
+  (void)stop;
 #endif
 }
 

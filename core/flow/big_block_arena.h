@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <map>
 #include <mutex>
@@ -52,14 +53,15 @@ class BigBlockArena {
   // Reserve's two steps apart, so that the faulting in can run on a thread of its own while
   // the first blocks are in use (a fresh MB costs this project's VMs ~1.3 ms of the faulting
   // thread's time, not of the other cores'): MapReserve maps the region (nothing when there is
-  // room enough) and returns it; FaultIn faults a span in, lowest address first (where
-  // Allocate carves first), without the arena's lock.
+  // room enough) and returns its first `bytes` (not its huge-page tail); FaultIn faults a span
+  // in, lowest address first (where Allocate carves first), without the arena's lock.
   struct Span {
     char* start = nullptr;
     size_t size = 0;
   };
   Span MapReserve(size_t bytes);
-  static void FaultIn(Span span);
+  // stop (optional): checked between huge pages, so that a caller can end it early.
+  static void FaultIn(Span span, const std::atomic<bool>* stop = nullptr);
   // true: regions stay mapped when all their blocks are freed (a one-shot process such as
   // rivage-cli register, whose next phase would pay the pages again). false (the default, for
   // the workstation): a region with no block left is unmapped.

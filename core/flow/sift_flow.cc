@@ -533,20 +533,24 @@ size_t SiftFlowArenaPeak(int width, int height, const SiftFlowOptions& options) 
     band[k] = block(4 * n * 32 * static_cast<size_t>(w) * sizeof(float));  // per thread
   }
   // One flow's solver over levels [first, levels): its messages and costs are sized for the
-  // largest level at the start; its threads' bands grow level by level, one after the other,
-  // each old one freed after the new one is made.
+  // largest level at the start. At each level the nested groupings are solved first, beside
+  // the bands the threads already have, then the bands grow to the level's, one thread's after
+  // the other, each old one freed after the new one is made.
   const auto solver = [&](int first, int solver_threads) {
-    size_t m = 0, c = 0, g = 0, b = 0, bands = 0;
-    for (int k = levels - 1; k >= first; --k) {
+    size_t m = 0, c = 0;
+    for (int k = first; k < levels; ++k) {
       m = std::max(m, msgs[k]);
       c = std::max(c, cost[k]);
-      g = std::max(g, grouped[k]);
-      if (band[k] > b) {
-        bands = std::max(bands, solver_threads * band[k] + b);
-        b = band[k];
+    }
+    size_t capacity = 0, extra = 0;
+    for (int k = levels - 1; k >= first; --k) {
+      extra = std::max(extra, grouped[k] + solver_threads * capacity);
+      if (band[k] > capacity) {
+        extra = std::max(extra, solver_threads * band[k] + capacity);
+        capacity = band[k];
       }
     }
-    return m + c + g + bands;
+    return m + c + extra;
   };
   size_t pyramids = 0;
   for (int k = 0; k < levels; ++k) pyramids += 2 * desc[k];
@@ -568,8 +572,8 @@ size_t SiftFlowArenaPeak(int width, int height, const SiftFlowOptions& options) 
     const size_t finest = cost[0] + msgs[0] + grouped[0] + band[0] * threads;
     peak = std::max({streamed ? coarse : pyramids, coarse, costing, finest});
   }
-  // A margin for what the sums above leave out (the groupings' own bands, rounding).
-  return peak + peak / 64 + (size_t{256} << 10);
+  // A margin for what the sums above leave out (the groupings' own bands).
+  return peak + peak / 128;
 }
 
 SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, const cv::Mat& mask,

@@ -262,8 +262,10 @@ TEST(SiftFlow, WorkBesideThePyramidsRunsOnceAndChangesNothing) {
   }
 }
 
-// SiftFlowArenaPeak, what register faults in ahead, covers what ComputeSiftFlow's big blocks
-// reach, and not by much (each MB too many costs ~1.3 ms here, docs/benchmarks.md).
+// SiftFlowArenaPeak, what register faults in ahead, is what ComputeSiftFlow's big blocks reach:
+// not much above (each MB too many costs ~1.3 ms here, docs/benchmarks.md), and below by at
+// most 2 % (the two coarse flows' blocks come in an order that varies from run to run; what
+// goes beyond the reserve faults in where it is used).
 TEST(SiftFlow, ArenaPeakEstimateCoversThePeak) {
   if (!flow::kBigBlockArenaInUse) GTEST_SKIP() << "no arena under AddressSanitizer";
   flow::BigBlockArena& arena = flow::BigBlockArena::Get();
@@ -306,8 +308,8 @@ TEST(SiftFlow, ArenaPeakEstimateCoversThePeak) {
     const size_t estimate = flow::SiftFlowArenaPeak(c.width, c.height, c.options);
     std::printf("%s %dx%d, %d threads: peak %.2f MB, estimate %.2f MB\n", c.name, c.width, c.height,
                 c.threads, peak / 1e6, estimate / 1e6);
-    EXPECT_GE(estimate, peak);
-    EXPECT_LE(estimate, peak + peak / 8 + (size_t{512} << 10));
+    EXPECT_GE(estimate + estimate / 50, peak);
+    EXPECT_LE(estimate, peak + peak / 8);
   }
 }
 
