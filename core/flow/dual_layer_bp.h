@@ -84,6 +84,15 @@ struct BpWorkspace {
   void Reserve(size_t values) {
     for (auto& b : buffers) b.reserve(values);
   }
+  // The same, where what the buffers hold is done with: a buffer too small is freed before
+  // the larger one is made, so that the two never coexist.
+  void Grow(size_t values) {
+    for (auto& b : buffers) {
+      if (b.capacity() >= values) continue;
+      std::vector<float, HugePageAllocator<float>>().swap(b);
+      b.reserve(values);
+    }
+  }
 };
 
 // Min-sum BP with forward/backward sweeps per layer (the O(n) truncated-L1 distance transform

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <mutex>
 #include <thread>
 
 #include <opencv2/imgproc.hpp>
@@ -428,16 +429,10 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
     BuildDataCost(sa, k == 0 ? a.finest_rows.get() : nullptr, sb, cu, cv, radius, threads,
                   options.release_outside_cost, &cost);
     if (costed) costed(k);
-    if (k == start) {
-      // Reserved after `costed`, so the messages may take what it freed.
-      size_t max_values = 0;
-      for (int j = start; j >= first_level; --j) {
-        max_values =
-            std::max(max_values, static_cast<size_t>(a.levels[j].width) * a.levels[j].height *
-                                     (2 * options.RadiusAt(j, levels) + 1));
-      }
-      workspace.Reserve(max_values);
-    }
+    // The level's messages, made after `costed` so that they may take what it freed (the
+    // coarse flows of ComputeSiftFlow free each pyramid level once both have built their costs
+    // on it): the buffers grow level by level.
+    workspace.Grow(static_cast<size_t>(w) * h * (2 * radius + 1));
     if (stage != nullptr) stage->ThrowIfCancelled();
 
     pb = LevelProblem(options, w, h, radius, cost.data(), weights, cu.data(), cv.data(),
@@ -532,25 +527,28 @@ size_t SiftFlowArenaPeak(int width, int height, const SiftFlowOptions& options) 
     }
     band[k] = block(4 * n * 32 * static_cast<size_t>(w) * sizeof(float));  // per thread
   }
-  // One flow's solver over levels [first, levels): its messages and costs are sized for the
-  // largest level at the start. At each level the nested groupings are solved first, beside
-  // the bands the threads already have, then the bands grow to the level's, one thread's after
-  // the other, each old one freed after the new one is made.
+  // One flow's solver over levels [first, levels): its cost buffer is sized for the largest
+  // level at the start, its messages grow level by level (the smaller ones freed first). At
+  // each level the nested groupings are solved first, beside the bands the threads already
+  // have, then the bands grow to the level's, one thread's after the other, each old one freed
+  // after the new one is made: `extra`.
+  struct Solver {
+    size_t cost = 0, messages = 0, extra = 0;
+    size_t all() const { return cost + messages + extra; }
+  };
   const auto solver = [&](int first, int solver_threads) {
-    size_t m = 0, c = 0;
-    for (int k = first; k < levels; ++k) {
-      m = std::max(m, msgs[k]);
-      c = std::max(c, cost[k]);
-    }
-    size_t capacity = 0, extra = 0;
+    Solver s;
+    size_t capacity = 0;
     for (int k = levels - 1; k >= first; --k) {
-      extra = std::max(extra, grouped[k] + solver_threads * capacity);
+      s.cost = std::max(s.cost, cost[k]);
+      s.messages = std::max(s.messages, msgs[k]);
+      s.extra = std::max(s.extra, grouped[k] + solver_threads * capacity);
       if (band[k] > capacity) {
-        extra = std::max(extra, solver_threads * band[k] + capacity);
+        s.extra = std::max(s.extra, solver_threads * band[k] + capacity);
         capacity = band[k];
       }
     }
-    return m + c + extra;
+    return s;
   };
   size_t pyramids = 0;
   for (int k = 0; k < levels; ++k) pyramids += 2 * desc[k];
@@ -558,16 +556,21 @@ size_t SiftFlowArenaPeak(int width, int height, const SiftFlowOptions& options) 
   const int back_level = std::min(options.consistency_level, levels - 1);
   size_t peak = 0;
   if (!backward) {
-    peak = pyramids + solver(0, threads);
+    peak = pyramids + solver(0, threads).all();
   } else if (back_level == 0) {
-    peak = pyramids + 2 * solver(0, flow_threads);
+    peak = pyramids + 2 * solver(0, flow_threads).all();
   } else {
     // ComputeSiftFlow's cut flows: the pyramids (without their finest levels while the coarse
-    // flows run, or ever: finest_rows), the two coarse flows, then the finest level alone.
+    // flows run, or ever: finest_rows), the two coarse flows, which free each pyramid level
+    // once both have built their costs on it (at worst, one flow's messages at its last level
+    // and the other's at the level before while the pyramids are whole), then the finest
+    // level alone.
     const bool streamed = options.sift.descriptor == SiftDescriptor::kRelease &&
                           options.pyramid == SiftPyramidModel::kRelease;
-    const size_t coarse =
-        pyramids - 2 * desc[0] + solver(1, flow_threads) + solver(back_level, flow_threads);
+    const Solver fwd = solver(1, flow_threads), bwd = solver(back_level, flow_threads);
+    const size_t before = back_level + 1 < levels ? msgs[back_level + 1] : msgs[back_level];
+    const size_t coarse = pyramids - 2 * desc[0] + fwd.cost + bwd.cost + fwd.extra + bwd.extra +
+                          std::max(fwd.messages, bwd.messages) + before;
     const size_t costing = (streamed ? 1 : 2) * desc[0] + cost[0];
     const size_t finest = cost[0] + msgs[0] + grouped[0] + band[0] * threads;
     peak = std::max({streamed ? coarse : pyramids, coarse, costing, finest});
@@ -664,9 +667,28 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
       const double coarse_share = (std::pow(4.0, levels - 1) - 1) / (std::pow(4.0, levels) - 1);
       Feedback coarse_stage(&fwd_stage, 0.0, coarse_share);
       SiftFlowResult coarse;
+      // A pyramid level goes once every flow that reads it has built its cost on it: at level
+      // 1 the second flow's messages take the first's descriptors (10 MB less at the peak at
+      // 704x480).
+      std::mutex passing;
+      std::vector<int> passed(levels, 0);
+      const auto pass = [&](int k) {
+        std::lock_guard<std::mutex> lock(passing);
+        if (++passed[k] == (k >= back_level ? 2 : 1)) {
+          drop(&pa.levels[k]);
+          drop(&pb.levels[k]);
+        }
+      };
       RunBoth(
-          split, [&] { coarse = SiftFlowOnPyramids(pa, pb, mask, job, 1, &coarse_stage); },
-          [&] { back = SiftFlowOnPyramids(pb, pa, cv::Mat(), job, back_level, back_feedback); });
+          split,
+          [&] {
+            coarse =
+                SiftFlowOnPyramids(pa, pb, mask, job, 1, &coarse_stage, nullptr, nullptr, pass);
+          },
+          [&] {
+            back = SiftFlowOnPyramids(pb, pa, cv::Mat(), job, back_level, back_feedback, nullptr,
+                                      nullptr, pass);
+          });
       if (feedback != nullptr) feedback->ThrowIfCancelled();
       for (int k = 1; k < levels; ++k) {
         drop(&pa.levels[k]);
