@@ -34,6 +34,23 @@ if [ ! -x "$ORIGINAL" ]; then
 fi
 OUT=$(mktemp -d /tmp/rivage-vs-original.XXXXXX)
 trap 'rm -rf "$OUT"' EXIT
+# timed LABEL CMD...: one whole process, its wall time (from before the spawn to after the
+# wait, to the microsecond: GNU time's %e has 10 ms, which at 320x240 moved the ratio between
+# 19.5x and 21.7x), user and system time and peak RSS (kB) from wait4, appended to $OUT/times.
+cat >"$OUT/timed.py" <<'PY'
+import os, sys, time
+label, argv = sys.argv[1], sys.argv[2:]
+devnull = os.open(os.devnull, os.O_WRONLY)
+start = time.perf_counter()
+pid = os.posix_spawnp(argv[0], argv, os.environ, file_actions=[(os.POSIX_SPAWN_DUP2, devnull, 1)])
+_, status, usage = os.wait4(pid, 0)
+wall = time.perf_counter() - start
+if status != 0:
+    sys.exit("%s failed (status %d): %s" % (label, status, " ".join(argv)))
+with open(os.environ["TIMES"], "a") as f:
+    f.write("%s %.4f %.4f %.4f %d\n" % (label, wall, usage.ru_utime, usage.ru_stime, usage.ru_maxrss))
+PY
+timed() { TIMES="$OUT/times" python3 "$OUT/timed.py" "$@"; }
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), load average at start $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "pair: $SYM/$FA.jpg -> $FB.jpg (PNG inputs, area-resized by resize_image), $RUNS runs each, alternating"
@@ -46,18 +63,15 @@ for size in 320x240 704x480; do
   # original gets pages the VM's host took back (docs/benchmarks.md), so "baseline right after
   # rivage" would favour the baseline.
   original_run() {
-    /usr/bin/time -a -o "$OUT/times" -f "$size original %e %U %S %M" \
-      "$ORIGINAL" --quiet --out "$OUT/ref" "$OUT/a$size.png" "$OUT/b$size.png" >/dev/null
+    timed "$size original" "$ORIGINAL" --quiet --out "$OUT/ref" "$OUT/a$size.png" "$OUT/b$size.png"
   }
   for ((i = 0; i < RUNS; ++i)); do
     original_run
     # shellcheck disable=SC2086  # RIVAGE_ARGS is a list of options
-    /usr/bin/time -a -o "$OUT/times" -f "$size rivage %e %U %S %M" \
-      "$CLI" register "$OUT/a$size.png" "$OUT/b$size.png" --out "$OUT/reg" --quiet ${RIVAGE_ARGS:-} >/dev/null
+    timed "$size rivage" "$CLI" register "$OUT/a$size.png" "$OUT/b$size.png" --out "$OUT/reg" --quiet ${RIVAGE_ARGS:-}
     if [ -n "${RIVAGE_BASELINE_CLI:-}" ]; then
       original_run
-      /usr/bin/time -a -o "$OUT/times" -f "$size baseline %e %U %S %M" \
-        "$RIVAGE_BASELINE_CLI" register "$OUT/a$size.png" "$OUT/b$size.png" --out "$OUT/base" --quiet >/dev/null
+      timed "$size baseline" "$RIVAGE_BASELINE_CLI" register "$OUT/a$size.png" "$OUT/b$size.png" --out "$OUT/base" --quiet
     fi
   done
 done
