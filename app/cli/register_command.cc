@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <future>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -88,21 +90,33 @@ flow::BigBlockArena::Span GrowHeap(size_t bytes) {
   return span;
 }
 
-// Faults a span in on a thread of its own that runs only when a core would idle (SCHED_IDLE):
-// the heap's pages, needed from the finest level on, fill the gaps of the two coarse flows'
-// imbalance and of the finest level's barriers instead of lengthening the pyramids' phase
-// (20 ms at 704x480, 7 ms at 320x240, docs/benchmarks.md). What it has not reached faults in
-// where it is used.
-class IdleFaultIn {
+// Faults memory in on a thread of its own: `first` (the engine's arena) at once, then `later`
+// (the heap's span, needed from the finest level on) only when a core would idle
+// (SCHED_IDLE), filling the gaps of the coarse flows' imbalance and of the finest level's
+// barriers instead of lengthening the pyramids' phase (20 ms at 704x480, 7 ms at 320x240,
+// docs/benchmarks.md). What it has not reached when stopped faults in where it is used.
+class Prefaulter {
  public:
-  ~IdleFaultIn() { Stop(); }
-  void Start(flow::BigBlockArena::Span span) {
-    if (span.size == 0 || thread_.joinable()) return;
-    thread_ = std::thread([this, span] {
+  ~Prefaulter() { Stop(); }
+  void Start(flow::BigBlockArena::Span first, flow::BigBlockArena::Span later) {
+    if (thread_.joinable()) return;
+    thread_ = std::thread([this, first, later] {
+      flow::BigBlockArena::FaultIn(first, &stop_);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        first_done_ = true;
+      }
+      first_in_.notify_all();
       sched_param param{};
       pthread_setschedparam(pthread_self(), SCHED_IDLE, &param);  // best effort
-      flow::BigBlockArena::FaultIn(span, &stop_);
+      flow::BigBlockArena::FaultIn(later, &stop_);
     });
+  }
+  // Until `first` is in (at once when never started).
+  void WaitFirst() {
+    if (!thread_.joinable()) return;
+    std::unique_lock<std::mutex> lock(mutex_);
+    first_in_.wait(lock, [this] { return first_done_; });
   }
   void Stop() {
     stop_ = true;
@@ -111,8 +125,23 @@ class IdleFaultIn {
 
  private:
   std::atomic<bool> stop_{false};
+  std::mutex mutex_;
+  std::condition_variable first_in_;
+  bool first_done_ = false;
   std::thread thread_;
 };
+
+// The size both images will have, from --size or else their headers (a moment's read); empty
+// when a header cannot be read or the two differ: the decoding then says what is wrong.
+cv::Size ExpectedSize(const std::string& path_a, const std::string& path_b, int w, int h) {
+  if (w > 0) return cv::Size(w, h);
+  try {
+    const cv::Size a = ReadImageSize(path_a), b = ReadImageSize(path_b);
+    return a == b ? a : cv::Size();
+  } catch (const Error&) {
+    return cv::Size();
+  }
+}
 
 template <typename F>
 double MedianSeconds(int runs, F&& f) {
@@ -202,30 +231,6 @@ int RunRegister(int argc, char** argv) {
   const std::string path_a = args.positional()[0], path_b = args.positional()[1];
   int w = 0, h = 0;
   if (args.Has("size")) ParseSize(args.Get("size"), &w, &h);
-  // The two images are decoded (and resized) on two threads: part of every run's fixed cost.
-  auto load = [&](const std::string& path) {
-    cv::Mat image = ReadInput(path, ImageMode::kColor);
-    return w > 0 ? flow::ResizeArea(image, w, h) : image;
-  };
-  std::future<cv::Mat> loading_b = std::async(std::launch::async, load, path_b);
-  cv::Mat a = load(path_a);
-  cv::Mat b = loading_b.get();
-  if (w == 0 && a.size() != b.size()) {
-    throw Error(StringPrintf("%s is %dx%d but %s is %dx%d: give --size WxH to register them",
-                             path_a.c_str(), a.cols, a.rows, path_b.c_str(), b.cols, b.rows));
-  }
-  cv::Mat mask;
-  if (args.Has("mask")) {
-    const std::string path_m = args.Get("mask");
-    mask = ReadInput(path_m, ImageMode::kGray);
-    if (mask.size() != a.size()) {
-      if (!args.Has("size")) {
-        throw Error(StringPrintf("%s is %dx%d, not the size of %s (%dx%d)", path_m.c_str(),
-                                 mask.cols, mask.rows, path_a.c_str(), a.cols, a.rows));
-      }
-      cv::resize(mask, mask, a.size(), 0, 0, cv::INTER_NEAREST);
-    }
-  }
   flow::SiftFlowOptions options;
   options.num_threads = args.GetInt("threads", 0, 1024);
   options.tolerance = args.GetDouble("tolerance", 0.0, 1.0);
@@ -262,6 +267,48 @@ int RunRegister(int argc, char** argv) {
   }
   options.grid_iterations = args.GetInt("grid-iterations", 0, 1000);
   CheckOptions(options);
+  // The engine's big buffers (SiftFlowArenaPeak of them) and the heap take pages faulted in
+  // ahead, in transparent huge pages where the kernel gives them (page by page, a 320x240
+  // registration took ~5,500 faults of ~6 µs each on this project's VMs), kept from one phase
+  // to the next. Faulting in costs ~1.3 ms per MB here (the host's time, docs/benchmarks.md):
+  // the arena's runs on a thread of its own while the images are decoded and the descriptor
+  // pyramids made (it used to come first), the heap's after it, in idle time.
+  Prefaulter prefaulter;
+  const auto prefault = [&](cv::Size size) {
+    flow::BigBlockArena::Span reserve;
+    if (flow::kBigBlockArenaInUse) {
+      flow::BigBlockArena::Get().SetRetain(true);
+      reserve = flow::BigBlockArena::Get().MapReserve(
+          flow::SiftFlowArenaPeak(size.width, size.height, options));
+    }
+    prefaulter.Start(reserve, GrowHeap(static_cast<size_t>(size.area()) * 56));
+  };
+  const cv::Size expected = ExpectedSize(path_a, path_b, w, h);
+  if (!expected.empty()) prefault(expected);
+  // The two images are decoded (and resized) on two threads: part of every run's fixed cost.
+  auto load = [&](const std::string& path) {
+    cv::Mat image = ReadInput(path, ImageMode::kColor);
+    return w > 0 ? flow::ResizeArea(image, w, h) : image;
+  };
+  std::future<cv::Mat> loading_b = std::async(std::launch::async, load, path_b);
+  cv::Mat a = load(path_a);
+  cv::Mat b = loading_b.get();
+  if (w == 0 && a.size() != b.size()) {
+    throw Error(StringPrintf("%s is %dx%d but %s is %dx%d: give --size WxH to register them",
+                             path_a.c_str(), a.cols, a.rows, path_b.c_str(), b.cols, b.rows));
+  }
+  cv::Mat mask;
+  if (args.Has("mask")) {
+    const std::string path_m = args.Get("mask");
+    mask = ReadInput(path_m, ImageMode::kGray);
+    if (mask.size() != a.size()) {
+      if (!args.Has("size")) {
+        throw Error(StringPrintf("%s is %dx%d, not the size of %s (%dx%d)", path_m.c_str(),
+                                 mask.cols, mask.rows, path_a.c_str(), a.cols, a.rows));
+      }
+      cv::resize(mask, mask, a.size(), 0, 0, cv::INTER_NEAREST);
+    }
+  }
   const bool quiet = args.Flag("quiet") || args.Flag("bench");
   ProgressBar bar("register");
   Feedback feedback([&](double f, const std::string& m) {
@@ -271,28 +318,14 @@ int RunRegister(int argc, char** argv) {
   // The outputs are written into a staging folder that replaces DIR whole at the end: a kill
   // leaves DIR as it was (one earlier run's outputs) or this run's, never a mix.
   OutputFolder out(args.Get("out"), "register", args.Flag("force"));
-  // The engine's big buffers (SiftFlowArenaPeak of them) and the heap take pages faulted in
-  // ahead, in transparent huge pages where the kernel gives them (page by page, a 320x240
-  // registration took ~5,500 faults of ~6 µs each on this project's VMs), kept from one phase
-  // to the next. Faulting in costs ~1.3 ms per MB here (the host's time, docs/benchmarks.md):
-  // the arena's runs on a core of its own while the descriptor pyramids are made on the other
-  // (it used to come first), the heap's after it, in idle time.
-  flow::BigBlockArena::Span reserve;
-  if (flow::kBigBlockArenaInUse) {
-    flow::BigBlockArena::Get().SetRetain(true);
-    reserve =
-        flow::BigBlockArena::Get().MapReserve(flow::SiftFlowArenaPeak(a.cols, a.rows, options));
-  }
-  const flow::BigBlockArena::Span heap = GrowHeap(static_cast<size_t>(a.cols) * a.rows * 56);
-  IdleFaultIn heap_filler;
-  const auto fault_in = [&] {
-    flow::BigBlockArena::FaultIn(reserve);
-    heap_filler.Start(heap);
-  };
+  if (expected.empty()) prefault(a.size());  // a header could not be read
+  // Image 2's pyramid goes to the thread that waits here once the arena is in, unless image 1's
+  // is done first.
+  const auto wait_for_memory = [&] { prefaulter.WaitFirst(); };
   const flow::SiftFlowResult result =
-      flow::ComputeSiftFlow(a, b, mask, options, &feedback, fault_in);
+      flow::ComputeSiftFlow(a, b, mask, options, &feedback, wait_for_memory);
   if (!quiet) bar.Finish();
-  heap_filler.Stop();
+  prefaulter.Stop();
   // The outputs, on two threads: the warped image's PNG (the largest to deflate: 20 ms at
   // 704x480) on one, the GIF, the flow and the small PNGs on the other.
   const cv::Mat warped = flow::WarpByFlow(b, result.flow);
