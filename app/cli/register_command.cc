@@ -132,12 +132,14 @@ class Prefaulter {
 };
 
 // The size both images will have, from --size or else their headers (a moment's read); empty
-// when a header cannot be read or the two differ: the decoding then says what is wrong.
+// when a header cannot be read or the two differ (the decoding then says what is wrong), and
+// beyond 16 M pixels, which a corrupt header may claim: the memory then waits for the images.
 cv::Size ExpectedSize(const std::string& path_a, const std::string& path_b, int w, int h) {
   if (w > 0) return cv::Size(w, h);
+  constexpr double kMaxPixels = 1 << 24;
   try {
     const cv::Size a = ReadImageSize(path_a), b = ReadImageSize(path_b);
-    return a == b ? a : cv::Size();
+    return a == b && static_cast<double>(a.width) * a.height <= kMaxPixels ? a : cv::Size();
   } catch (const Error&) {
     return cv::Size();
   }
