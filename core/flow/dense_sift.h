@@ -93,8 +93,9 @@ class ReleaseSiftRows {
  private:
   cv::Mat blurred_;
   int cell_size_ = 0;
-  float cosk_[8] = {};
-  float sink_[8] = {};
+  // Read as one 8-float vector each: clang loads them aligned, whatever the loading type says.
+  alignas(32) float cosk_[8] = {};
+  alignas(32) float sink_[8] = {};
 };
 
 // One pyramid step on descriptors (as the original builds its pyramid on SIFT images):
