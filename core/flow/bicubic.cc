@@ -243,7 +243,8 @@ FloatResizeTaps BicubicFloatTaps(int in_length, int out_length, double scale) {
   return f;
 }
 
-// Cloned for AVX2: no FMA, so the same bytes on every CPU.
+// Cloned for AVX2 and x86-64-v4, no fused multiply-adds (-ffp-contract=off): the same bytes
+// on every CPU.
 RIVAGE_CLONES_AVX512 void WeightedBytes(const unsigned char* const* src, const float* weight,
                                         int taps, size_t count, unsigned char* dst) {
   WeightedBytesBody(src, weight, taps, count, dst);

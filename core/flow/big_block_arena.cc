@@ -99,8 +99,6 @@ void BigBlockArena::Free(void* p) {
   if (!retain_) ReleaseEmptyRegions();
 }
 
-void BigBlockArena::Reserve(size_t bytes) { FaultIn(MapReserve(bytes)); }
-
 BigBlockArena::Span BigBlockArena::MapReserve(size_t bytes) {
   std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& [start, length] : free_) {

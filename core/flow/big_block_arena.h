@@ -46,15 +46,13 @@ class BigBlockArena {
   void* Allocate(size_t bytes);
   // `p` from Allocate (nullptr is ignored).
   void Free(void* p);
-  // Maps one region of at least `bytes` now and faults it in (MADV_POPULATE_WRITE, best
-  // effort), for a run that knows its peak: its blocks then take pages already there. Unless
+  // For a run that knows its peak, so that its blocks take pages already there: MapReserve maps
+  // one region of at least `bytes` now (nothing when there is room enough) and returns its
+  // first `bytes` (not its huge-page tail); FaultIn faults a span in (MADV_POPULATE_WRITE, best
+  // effort), lowest address first (where Allocate carves first), without the arena's lock, so
+  // that it can run on a thread of its own while the first blocks are in use (a fresh MB costs
+  // this project's VMs ~1.3 ms of the faulting thread's time, not of the other cores'). Unless
   // SetRetain(true), the region, empty, goes at the next Free.
-  void Reserve(size_t bytes);
-  // Reserve's two steps apart, so that the faulting in can run on a thread of its own while
-  // the first blocks are in use (a fresh MB costs this project's VMs ~1.3 ms of the faulting
-  // thread's time, not of the other cores'): MapReserve maps the region (nothing when there is
-  // room enough) and returns its first `bytes` (not its huge-page tail); FaultIn faults a span
-  // in, lowest address first (where Allocate carves first), without the arena's lock.
   struct Span {
     char* start = nullptr;
     size_t size = 0;

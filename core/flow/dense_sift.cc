@@ -221,14 +221,15 @@ SiftImage ReleaseSiftRows::DescribeAll(int num_threads) const {
   return sift;
 }
 
-// Bands pooled along x, then along y, as rows in small caches, then the descriptors.
+// Bands pooled along x, then along y, as rows in small caches, then the descriptors: a pooled
+// row reads cell + 2 rows pooled along x, a descriptor row reads 4 pooled rows across
+// 3·cell + 1.
 ReleaseSiftRows::Cursor::Cursor(const ReleaseSiftRows& rows)
     : rows_(rows),
       padded_(static_cast<size_t>(rows.width() + 4) * rows.blurred_.channels()),
       band_(static_cast<size_t>(rows.width()) * kBins),
-      pooled_x_(rows.cell_size_ + 3, band_.size()),  // a pooled row reads cell + 2 of them
-      pooled_(3 * rows.cell_size_ + 2, band_.size()) {
-}  // a descriptor row reads 4 across 3·cell + 1
+      pooled_x_(rows.cell_size_ + 3, band_.size()),
+      pooled_(3 * rows.cell_size_ + 2, band_.size()) {}
 
 void ReleaseSiftRows::Cursor::Describe(int y, uint8_t* out) {
   const cv::Mat& src = rows_.blurred_;

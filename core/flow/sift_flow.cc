@@ -22,6 +22,18 @@
 namespace rivage::flow {
 namespace {
 
+// Whether BuildSiftPyramid can leave level 0 out and make its rows where they are read: the
+// release's descriptor (ReleaseSiftRows) under the release's pyramid (from level 0's rows).
+bool StreamsFinestLevel(const SiftFlowOptions& options) {
+  return options.sift.descriptor == SiftDescriptor::kRelease &&
+         options.pyramid == SiftPyramidModel::kRelease;
+}
+
+// The level at which ComputeSiftFlow's backward flow (the consistency check's) ends.
+int BackLevel(const SiftFlowOptions& options) {
+  return std::min(options.consistency_level, options.pyramid_levels - 1);
+}
+
 // Per-pixel data-term weights at a level's size: 1 off the mask, mask_weight on it.
 cv::Mat MaskWeights(const cv::Mat& mask, int width, int height, float mask_weight) {
   if (mask.empty()) return {};
@@ -325,8 +337,7 @@ SiftPyramid BuildSiftPyramid(const cv::Mat& image, const SiftFlowOptions& option
                              bool keep_finest) {
   options.Check();
   SiftPyramid pyr;
-  if (!keep_finest && options.sift.descriptor == SiftDescriptor::kRelease &&
-      options.pyramid == SiftPyramidModel::kRelease) {
+  if (!keep_finest && StreamsFinestLevel(options)) {
     pyr.finest_rows = std::make_shared<const ReleaseSiftRows>(image, options.sift);
     SiftImage& finest = pyr.levels.emplace_back();
     finest.width = image.cols;
@@ -553,7 +564,7 @@ size_t SiftFlowArenaPeak(int width, int height, const SiftFlowOptions& options) 
   size_t pyramids = 0;
   for (int k = 0; k < levels; ++k) pyramids += 2 * desc[k];
   const bool backward = options.consistency_threshold > 0;
-  const int back_level = std::min(options.consistency_level, levels - 1);
+  const int back_level = BackLevel(options);
   size_t peak = 0;
   if (!backward) {
     peak = pyramids + solver(0, threads).all();
@@ -565,8 +576,7 @@ size_t SiftFlowArenaPeak(int width, int height, const SiftFlowOptions& options) 
     // once both have built their costs on it (at worst, one flow's messages at its last level
     // and the other's at the level before while the pyramids are whole), then the finest
     // level alone.
-    const bool streamed = options.sift.descriptor == SiftDescriptor::kRelease &&
-                          options.pyramid == SiftPyramidModel::kRelease;
+    const bool streamed = StreamsFinestLevel(options);
     const Solver fwd = solver(1, flow_threads), bwd = solver(back_level, flow_threads);
     const size_t before = back_level + 1 < levels ? msgs[back_level + 1] : msgs[back_level];
     const size_t coarse = pyramids - 2 * desc[0] + fwd.cost + bwd.cost + fwd.extra + bwd.extra +
@@ -599,7 +609,7 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
   // flow's, the full-resolution descriptors are needed only by the forward flow's finest level,
   // which makes image 1's row by row as it reads them and image 2's again just before (below):
   // the pyramids leave them out.
-  const int back_level = std::min(options.consistency_level, options.pyramid_levels - 1);
+  const int back_level = BackLevel(options);
   const bool keep_finest = !backward || back_level == 0;
   SiftPyramid pa, pb;
   if (beside_pyramids) {
@@ -690,10 +700,6 @@ SiftFlowResult ComputeSiftFlow(const cv::Mat& image1, const cv::Mat& image2, con
                                       nullptr, pass);
           });
       if (feedback != nullptr) feedback->ThrowIfCancelled();
-      for (int k = 1; k < levels; ++k) {
-        drop(&pa.levels[k]);
-        drop(&pb.levels[k]);
-      }
       if (pb.finest_rows != nullptr) {
         pb.levels[0] = pb.finest_rows->DescribeAll(threads);
       } else {

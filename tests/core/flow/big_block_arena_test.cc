@@ -39,7 +39,7 @@ TEST(BigBlockArena, BlocksArePageAlignedDisjointAndWritable) {
 TEST(BigBlockArena, FreedNeighboursMergeSoALargerBlockTakesTheirPlace) {
   BigBlockArena arena;
   arena.SetRetain(true);
-  arena.Reserve(24 * kMB);
+  BigBlockArena::FaultIn(arena.MapReserve(24 * kMB));
   ASSERT_EQ(arena.region_count(), 1u);
   const size_t mapped = arena.mapped_bytes();
   EXPECT_EQ(mapped, 24 * kMB);
@@ -124,7 +124,7 @@ TEST(BigBlockArena, ThreadsGetDisjointBlocks) {
 
 // The engine's vectors: big ones from the process arena (unless under AddressSanitizer), small
 // ones from the heap; both hand back what they took.
-// Reserve in two steps (rivage-cli register faults the region in on a thread of its own while
+// The reserve's two steps (rivage-cli register faults the region in on a thread of its own while
 // the first blocks are in use): the mapped span holds the blocks that follow, a second reserve
 // with room enough maps nothing, and the peak of what was in use is kept until reset.
 TEST(BigBlockArena, MapReserveThenFaultInHoldsTheBlocksThatFollow) {
