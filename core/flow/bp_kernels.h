@@ -13,6 +13,7 @@ namespace rivage::flow::bp_kernels {
 // The data term D (n·n planes, D(l_u, l_v) at plane l_v·n + l_u): weight_p · min(cost, cap).
 struct DataTerm {
   const unsigned short* cost = nullptr;
+  size_t plane = 0;               // values from one label pair's plane to the next
   const float* weight = nullptr;  // null: 1
   float cap = 0;                  // +inf: none
 };

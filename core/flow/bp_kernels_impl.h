@@ -178,21 +178,22 @@ inline void CrossGroup(const bp_kernels::CrossArgs& a, size_t p, int count) {
   const DataLoader data = MakeLoader<kFull>(a.data, p, count);
   const VI d0 = LoadI<kFull>(a.centre + p, count) - a.radius;
   SpatialBelief<kN, kFull>(n, plane, p, count, d0, eta, a.spatial, hf);
+  const size_t dp = a.data.plane;
   if (a.to_v) {  // out[lv] = min_lu D(lu, lv) + hu[lu]
     for (int lv = 0; lv < n; ++lv) {
-      const size_t row = static_cast<size_t>(lv) * n * plane;
+      const size_t row = static_cast<size_t>(lv) * n * dp;
       V m = LoadD<kFull, kPlain>(data, row, count) + hf[0];
       for (int lu = 1; lu < n; ++lu) {
-        m = Min(m, LoadD<kFull, kPlain>(data, row + lu * plane, count) + hf[lu]);
+        m = Min(m, LoadD<kFull, kPlain>(data, row + lu * dp, count) + hf[lu]);
       }
       out[lv] = m;
     }
   } else if (a.label_u == nullptr) {  // out[lu] = min_lv D(lu, lv) + hv[lv]
-    for (int lu = 0; lu < n; ++lu) out[lu] = LoadD<kFull, kPlain>(data, lu * plane, count) + hf[0];
+    for (int lu = 0; lu < n; ++lu) out[lu] = LoadD<kFull, kPlain>(data, lu * dp, count) + hf[0];
     for (int lv = 1; lv < n; ++lv) {
-      const size_t row = static_cast<size_t>(lv) * n * plane;
+      const size_t row = static_cast<size_t>(lv) * n * dp;
       for (int lu = 0; lu < n; ++lu) {
-        out[lu] = Min(out[lu], LoadD<kFull, kPlain>(data, row + lu * plane, count) + hf[lv]);
+        out[lu] = Min(out[lu], LoadD<kFull, kPlain>(data, row + lu * dp, count) + hf[lv]);
       }
     }
   } else {  // the same, and the joint argmin of D + hu + hv (hv = hf) on the same loads
@@ -201,9 +202,9 @@ inline void CrossGroup(const bp_kernels::CrossArgs& a, size_t p, int count) {
     V best = Splat(__builtin_inff());
     VI bu = SplatI(0), bv = SplatI(0);
     for (int lv = 0; lv < n; ++lv) {
-      const size_t row = static_cast<size_t>(lv) * n * plane;
+      const size_t row = static_cast<size_t>(lv) * n * dp;
       for (int lu = 0; lu < n; ++lu) {
-        const V d = LoadD<kFull, kPlain>(data, row + lu * plane, count);
+        const V d = LoadD<kFull, kPlain>(data, row + lu * dp, count);
         out[lu] = lv == 0 ? d + hf[0] : Min(out[lu], d + hf[lv]);
         const V e = d + hu[lu] + hf[lv];
         const VI better = e < best;

@@ -18,6 +18,12 @@ constexpr int kMaxLabels = 161;  // radius 80
 
 using Buffer = std::vector<float, HugePageAllocator<float>>;
 
+constexpr size_t kLine = 16;  // floats per cache line
+
+// Where planes of n labels start in the j-th of several arrays: a cache line further on per
+// plane of the arrays before it (modulo 4 kB), so that no two of them share an L1 set.
+size_t ArrayOffset(int j, int n) { return kLine * ((static_cast<size_t>(j) * n) % 64); }
+
 // Min-sum dual-layer BP on label planes. The per-pixel maths are the kernels'
 // (bp_kernels.h); this class owns the buffers, the order of the updates and the threads.
 // A horizontal sweep runs as a vertical one on transposed planes, so every kernel's lanes
@@ -33,22 +39,26 @@ class DualLayerSolver {
         w_(pb.width),
         h_(pb.height),
         p_(static_cast<size_t>(w_) * h_),
+        s_(BpPlaneStride(p_)),
+        bs_(BpPlaneStride(static_cast<size_t>(kBand) * w_)),
         ws_(ws != nullptr ? ws : &own_) {
     threads_ = internal::ResolveThreads(pb.num_threads);
     // Thread start-up costs more than a small image's sweep.
     if (static_cast<long>(p_) * n_ < 20000) threads_ = 1;
-    const size_t size = p_ * n_;
+    const size_t size = BpWorkspace::BufferValues(p_, n_);
     for (int layer = 0; layer < 2; ++layer) {
       for (int d = 0; d < 4; ++d) {
-        msg_[layer][d] = &ws_->buffers[layer * 4 + d];
+        const int j = layer * 4 + d;
+        Buffer& buffer = ws_->buffers[j];
         // Read before they are first written: every message of v (the first cross message
         // reads them), u's vertical ones (u's first horizontal sweep reads them) and, with no
         // iteration at all, u's horizontal ones too (the decode reads them).
         if (!started && (layer == 1 || d == kFromUp || d == kFromDown || pb.iterations <= 0)) {
-          msg_[layer][d]->assign(size, 0.0f);
+          buffer.assign(size, 0.0f);
         } else {
-          msg_[layer][d]->resize(size);
+          buffer.resize(size);
         }
+        msg_[layer][d] = buffer.data() + ArrayOffset(j, n_);
       }
       centre_[layer].assign(p_, 0);
       const int* c = layer == 0 ? pb.centre_u : pb.centre_v;
@@ -63,8 +73,8 @@ class DualLayerSolver {
     }
     // One cross buffer serves both layers: each layer's is consumed by its own sweeps before
     // the other layer's is computed.
-    cross_ = &ws_->buffers[8];
-    cross_->resize(size);
+    ws_->buffers[8].resize(size);
+    cross_ = ws_->buffers[8].data() + ArrayOffset(8, n_);
     ws_->bands.resize(threads_);
   }
 
@@ -72,21 +82,22 @@ class DualLayerSolver {
   // solver's own workspace just before (its cw-wide planes fill the start of each buffer):
   // each pixel takes its group's messages, in place, from the last value down, so that no
   // group's message is overwritten before its last pixel has read it (a pixel's value lies at
-  // or after its group's); messages from beyond the image are 0. Solving the grouped problem
-  // in the same memory spares the fresh pages of a workspace of its own.
+  // or after its group's, since the grouped planes' stride is no larger); messages from beyond
+  // the image are 0. Solving the grouped problem in the same memory spares the fresh pages of
+  // a workspace of its own.
   void StartFromGrouped(int cw) {
-    const size_t cp = static_cast<size_t>(cw) * ((h_ + 1) / 2);
+    const size_t cs = BpPlaneStride(static_cast<size_t>(cw) * ((h_ + 1) / 2));
     // The eight buffers are independent: dealt out to the threads (at 704x480 the copy is
     // 13.5 M values, ~10 ms on one core).
     const int jobs = std::min(threads_, 8);
     internal::ParallelFor(jobs, [&](int chunk) {
       for (int buf = chunk; buf < 8; buf += jobs) {
         const int layer = buf / 4, d = buf % 4;
-        float* buffer = msg_[layer][d]->data();
+        float* buffer = msg_[layer][d];
         for (int l = n_ - 1; l >= 0; --l) {
           for (int y = h_ - 1; y >= 0; --y) {
-            const float* s = buffer + l * cp + static_cast<size_t>(y / 2) * cw;
-            float* o = buffer + l * p_ + static_cast<size_t>(y) * w_;
+            const float* s = buffer + l * cs + static_cast<size_t>(y / 2) * cw;
+            float* o = buffer + l * s_ + static_cast<size_t>(y) * w_;
             for (int x = w_ - 1; x >= 0; --x) o[x] = s[x / 2];
             if (d == kFromLeft) o[0] = 0.0f;
             if (d == kFromRight) o[w_ - 1] = 0.0f;
@@ -162,7 +173,7 @@ class DualLayerSolver {
   Args KernelArgs() const {
     Args a;
     a.n = n_;
-    a.plane = p_;
+    a.plane = s_;
     a.eta = pb_.eta;
     a.radius = pb_.radius;
     return a;
@@ -183,7 +194,17 @@ class DualLayerSolver {
   // stays in cache, and only the chain's first and last messages need zeroing.
   void SweepHorizontal(int layer) {
     const int bands = (h_ + kBand - 1) / kBand;
-    for (auto& band : ws_->bands) band.resize(4 * BandValues());
+    const size_t band_values = BpWorkspace::BandValues(w_, n_);
+    for (auto& band : ws_->bands) {
+      // Exactly the size asked for (resize would grow it geometrically), the old one freed
+      // after the new one is made (what SiftFlowArenaPeak counts); its values are scratch.
+      if (band.capacity() < band_values) {
+        Buffer larger;
+        larger.reserve(band_values);
+        band.swap(larger);
+      }
+      band.resize(band_values);
+    }
     // Chunk k sweeps bands [bands·k / threads_, bands·(k + 1) / threads_) in its own buffer.
     internal::ParallelFor(threads_, [&](int k) {
       for (int b = bands * k / threads_; b < bands * (k + 1) / threads_; ++b)
@@ -191,33 +212,32 @@ class DualLayerSolver {
     });
   }
 
-  static constexpr int kBand = 32;
-  size_t BandValues() const { return static_cast<size_t>(n_) * kBand * w_; }
-
-  // Band b (rows [kBand·b, kBand·(b + 1))) of SweepHorizontal in buffer ws_->bands[chunk].
+  // Band b (rows [kBand·b, kBand·(b + 1))) of SweepHorizontal in buffer ws_->bands[chunk]:
+  // four arrays of n planes bs_ apart (BandArray).
   void SweepBand(int layer, int b, int chunk) {
-    const size_t band_values = BandValues();
-    float* belief = ws_->bands[chunk].data();
-    float* belief_t = belief + band_values;
-    float* left_t = belief_t + band_values;
-    float* right_t = left_t + band_values;
+    float* band = ws_->bands[chunk].data();
+    float* belief = band + BandArray(0);
+    float* belief_t = band + BandArray(1);
+    float* left_t = band + BandArray(2);
+    float* right_t = band + BandArray(3);
+    const size_t plane = bs_;
     const int y0 = b * kBand, rows = std::min(kBand, h_ - y0);
-    const size_t plane = static_cast<size_t>(rows) * w_, p0 = static_cast<size_t>(y0) * w_;
+    const size_t pixels = static_cast<size_t>(rows) * w_, p0 = static_cast<size_t>(y0) * w_;
 
     auto ba = KernelArgs<bp_kernels::BeliefArgs>();
     ba.centre = centre_[layer].data();
-    ba.in[0] = cross_->data();
-    ba.in[1] = msg_[layer][kFromUp]->data();
-    ba.in[2] = msg_[layer][kFromDown]->data();
+    ba.in[0] = cross_;
+    ba.in[1] = msg_[layer][kFromUp];
+    ba.in[2] = msg_[layer][kFromDown];
     ba.num_in = 3;
     ba.out = belief;
     ba.out_plane = plane;
     ba.out_origin = p0;
-    k_.belief(ba, p0, p0 + plane);
+    k_.belief(ba, p0, p0 + pixels);
     for (int l = 0; l < n_; ++l) {
       k_.transpose(belief + l * plane, w_, rows, w_, belief_t + l * plane, rows);
       std::fill_n(left_t + l * plane, rows, 0.0f);  // nothing comes from left of x = 0...
-      std::fill_n(right_t + l * plane + plane - rows, rows, 0.0f);  // ...or right of the end
+      std::fill_n(right_t + l * plane + pixels - rows, rows, 0.0f);  // ...or right of the end
     }
 
     bp_kernels::SweepArgs sa = SweepArgsFor(rows, w_, plane);
@@ -228,10 +248,8 @@ class DualLayerSolver {
     sa.backward = right_t;
     k_.sweep(sa, 0, rows);
     for (int l = 0; l < n_; ++l) {
-      k_.transpose(left_t + l * plane, rows, w_, rows, msg_[layer][kFromLeft]->data() + l * p_ + p0,
-                   w_);
-      k_.transpose(right_t + l * plane, rows, w_, rows,
-                   msg_[layer][kFromRight]->data() + l * p_ + p0, w_);
+      k_.transpose(left_t + l * plane, rows, w_, rows, msg_[layer][kFromLeft] + l * s_ + p0, w_);
+      k_.transpose(right_t + l * plane, rows, w_, rows, msg_[layer][kFromRight] + l * s_ + p0, w_);
     }
   }
 
@@ -240,16 +258,16 @@ class DualLayerSolver {
   // computed as soon as the up pass leaves the row (and decoded with lu/lv).
   void SweepVertical(int layer, int* lu, int* lv) {
     const bp_kernels::CrossArgs cross = CrossTo(1 - layer, lu, lv);
-    bp_kernels::SweepArgs a = SweepArgsFor(w_, h_, p_);
-    a.parts[0] = cross_->data();
-    a.parts[1] = msg_[layer][kFromLeft]->data();
-    a.parts[2] = msg_[layer][kFromRight]->data();
+    bp_kernels::SweepArgs a = SweepArgsFor(w_, h_, s_);
+    a.parts[0] = cross_;
+    a.parts[1] = msg_[layer][kFromLeft];
+    a.parts[2] = msg_[layer][kFromRight];
     a.eta = pb_.eta;
     a.radius = pb_.radius;
     a.centre = centre_[layer].data();
     a.centre_stride = w_;
-    a.forward = msg_[layer][kFromUp]->data();
-    a.backward = msg_[layer][kFromDown]->data();
+    a.forward = msg_[layer][kFromUp];
+    a.backward = msg_[layer][kFromDown];
     a.cross = &cross;
     ForChunks(w_, k_.lanes,
               [&](size_t b, size_t e) { k_.sweep(a, static_cast<int>(b), static_cast<int>(e)); });
@@ -260,15 +278,15 @@ class DualLayerSolver {
   bp_kernels::CrossArgs CrossTo(int to_layer, int* lu = nullptr, int* lv = nullptr) const {
     const int from = 1 - to_layer;
     auto a = KernelArgs<bp_kernels::CrossArgs>();
-    a.data = {pb_.data_cost, pb_.data_weight,
+    a.data = {pb_.data_cost, p_, pb_.data_weight,
               pb_.data_cap > 0 ? pb_.data_cap : std::numeric_limits<float>::infinity()};
     a.centre = centre_[from].data();
-    for (int d = 0; d < 4; ++d) a.spatial[d] = msg_[from][d]->data();
+    for (int d = 0; d < 4; ++d) a.spatial[d] = msg_[from][d];
     a.to_v = to_layer == 1;
-    a.out = cross_->data();
+    a.out = cross_;
     if (lu != nullptr) {
       a.u_centre = centre_[0].data();
-      for (int d = 0; d < 4; ++d) a.u_spatial[d] = msg_[0][d]->data();
+      for (int d = 0; d < 4; ++d) a.u_spatial[d] = msg_[0][d];
       a.label_u = lu;
       a.label_v = lv;
     }
@@ -292,11 +310,16 @@ class DualLayerSolver {
   const int n_;
   const int w_, h_;
   const size_t p_;
+  const size_t s_;   // label planes of the messages: BpPlaneStride(p_) apart
+  const size_t bs_;  // ...and of the horizontal sweep's bands
   int threads_ = 1;
   BpWorkspace own_;  // used when the caller gives no workspace
   BpWorkspace* ws_;
-  Buffer* msg_[2][4];  // [layer][direction the message came from]
-  Buffer* cross_;      // message received by the layer being swept from the other one
+  float* msg_[2][4];  // [layer][direction the message came from], in ws_->buffers
+  float* cross_;      // message received by the layer being swept from the other one
+
+  static constexpr int kBand = 32;
+  size_t BandArray(int i) const { return i * n_ * bs_ + ArrayOffset(i, n_); }
   std::vector<int> centre_[2];
   std::vector<int> centre_t_[2];  // transposed, for the horizontal sweep
 };
@@ -389,6 +412,17 @@ void GroupProblem(const BpProblem& f, GroupedProblem* g) {
 }
 
 }  // namespace
+
+size_t BpPlaneStride(size_t pixels) { return (pixels + 1023) / 1024 * 1024 + kLine; }
+
+size_t BpWorkspace::BufferValues(size_t pixels, int num_labels) {
+  return 64 * kLine + num_labels * BpPlaneStride(pixels);  // ArrayOffset is below 64 lines
+}
+
+size_t BpWorkspace::BandValues(int width, int num_labels) {
+  // kBand rows (DualLayerSolver), four arrays.
+  return 64 * kLine + 4 * num_labels * BpPlaneStride(32 * static_cast<size_t>(width));
+}
 
 BpSolution SolveDualLayerBp(const BpProblem& pb, Feedback* stage, double begin, double end,
                             BpWorkspace* ws) {

@@ -72,15 +72,28 @@ struct BpSolution {
   std::vector<double> energy_per_iteration;
 };
 
+// Values from one label plane of a message buffer to the next, for planes of `pixels` values:
+// a multiple of 4 kB plus one cache line. Planes a multiple of 4 kB apart all fall in the same
+// set of the L1 cache, and the sweeps stream 20 to 70 planes at once (for the sizes images
+// come in, w·h·4 bytes is such a multiple): the extra line gives each plane of a pixel a set
+// of its own.
+size_t BpPlaneStride(size_t pixels);
+
 // Scratch memory of the solver, reusable across calls (e.g. the levels of one pyramid):
 // fresh pages are expensive to fault in, so reserve once for the largest level.
 struct BpWorkspace {
   static constexpr int kBuffers = 9;  // 8 spatial messages + 1 cross message
+  // What each buffer holds for a problem of `pixels` × `num_labels`: its planes
+  // (BpPlaneStride apart), after an offset that differs from buffer to buffer (their starts
+  // are 4 kB-aligned, so their planes too would share sets).
+  static size_t BufferValues(size_t pixels, int num_labels);
+  // Per-thread band of the horizontal sweep: four such arrays of num_labels planes.
+  static size_t BandValues(int width, int num_labels);
   std::vector<float, HugePageAllocator<float>> buffers[kBuffers];
   // Per thread: a band of rows of the horizontal sweep, transposed (a few MB).
   std::vector<std::vector<float, HugePageAllocator<float>>> bands;
   std::vector<uint16_t, HugePageAllocator<uint16_t>> data_cost;  // the caller's costs
-  // Reserves room for problems of up to `values` = pixels × labels per layer.
+  // Reserves room for problems of up to `values` (BufferValues) per buffer.
   void Reserve(size_t values) {
     for (auto& b : buffers) b.reserve(values);
   }

@@ -295,8 +295,8 @@ void ReserveWorkspace(const SiftPyramid& a, const SiftFlowOptions& options, int 
   size_t max_values = 0, max_cost = 0;
   for (int k = levels - 1; k >= std::max(0, first_level); --k) {
     const size_t pixels = static_cast<size_t>(a.levels[k].width) * a.levels[k].height;
-    const size_t n = 2 * options.RadiusAt(k, levels) + 1;
-    max_values = std::max(max_values, pixels * n);
+    const int n = 2 * options.RadiusAt(k, levels) + 1;
+    max_values = std::max(max_values, BpWorkspace::BufferValues(pixels, n));
     max_cost = std::max(max_cost, pixels * n * n);
   }
   workspace->Reserve(max_values);
@@ -443,7 +443,7 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
     // The level's messages, made after `costed` so that they may take what it freed (the
     // coarse flows of ComputeSiftFlow free each pyramid level once both have built their costs
     // on it): the buffers grow level by level.
-    workspace.Grow(static_cast<size_t>(w) * h * (2 * radius + 1));
+    workspace.Grow(BpWorkspace::BufferValues(static_cast<size_t>(w) * h, 2 * radius + 1));
     if (stage != nullptr) stage->ThrowIfCancelled();
 
     pb = LevelProblem(options, w, h, radius, cost.data(), weights, cu.data(), cv.data(),
@@ -527,7 +527,8 @@ size_t SiftFlowArenaPeak(int width, int height, const SiftFlowOptions& options) 
   for (int k = 0, w = width, h = height; k < levels; ++k, w = (w + 1) / 2, h = (h + 1) / 2) {
     const size_t p = static_cast<size_t>(w) * h, n = 2 * options.RadiusAt(k, levels) + 1;
     desc[k] = block(p * SiftImage::kDims);
-    msgs[k] = BpWorkspace::kBuffers * block(p * n * sizeof(float));
+    msgs[k] = BpWorkspace::kBuffers *
+              block(BpWorkspace::BufferValues(p, static_cast<int>(n)) * sizeof(float));
     cost[k] = block(p * n * n * sizeof(uint16_t));
     // The nested 2×2 groupings that start a level, all alive while the coarsest is solved.
     grouped[k] = 0;
@@ -536,7 +537,7 @@ size_t SiftFlowArenaPeak(int width, int height, const SiftFlowOptions& options) 
       gh = (gh + 1) / 2;
       grouped[k] += block(static_cast<size_t>(gw) * gh * n * n * sizeof(uint16_t));
     }
-    band[k] = block(4 * n * 32 * static_cast<size_t>(w) * sizeof(float));  // per thread
+    band[k] = block(BpWorkspace::BandValues(w, static_cast<int>(n)) * sizeof(float));  // per thread
   }
   // One flow's solver over levels [first, levels): its cost buffer is sized for the largest
   // level at the start, its messages grow level by level (the smaller ones freed first). At

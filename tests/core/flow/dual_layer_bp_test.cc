@@ -211,6 +211,20 @@ TEST(DualLayerBp, WorkspaceReuseGivesTheSameResult) {
   EXPECT_DOUBLE_EQ(b1.energy, b2.energy);
 }
 
+// Label planes a multiple of 4 kB plus one cache line apart, whatever the pixel count (the
+// default sizes make w·h·4 bytes a multiple of 4 kB), and room for the planes after any
+// buffer's offset.
+TEST(DualLayerBp, PlaneStrideKeepsPlanesInDifferentCacheSets) {
+  for (size_t pixels : {size_t{1}, size_t{300}, size_t{1024}, size_t{76800}, size_t{337920}}) {
+    const size_t stride = flow::BpPlaneStride(pixels);
+    EXPECT_GE(stride, pixels);
+    EXPECT_EQ(stride * sizeof(float) % 4096, 64u) << pixels;
+    for (int n : {5, 21}) {
+      EXPECT_GE(flow::BpWorkspace::BufferValues(pixels, n), n * stride + 63 * 16) << pixels;
+    }
+  }
+}
+
 // The portable, SSE2, AVX2 and AVX-512 kernels (those this CPU runs), on one thread or two,
 // must give the same bits: windows that
 // move per pixel (shifted distance transforms), rows that are not a multiple of the lanes, label
