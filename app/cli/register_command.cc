@@ -328,15 +328,17 @@ int RunRegister(int argc, char** argv) {
       flow::ComputeSiftFlow(a, b, mask, options, &feedback, wait_for_memory);
   if (!quiet) bar.Finish();
   prefaulter.Stop();
-  // The outputs, on two threads: the warped image's PNG (the largest to deflate: 20 ms at
-  // 704x480) on one, the GIF, the flow and the small PNGs on the other.
+  // The outputs, on two threads of about equal work (at 320x240: 3.4 + 1.1 ms against 3 +
+  // 1.4 + 0.2 ms): the PNGs of the warped image and of the cost on one, the GIF, the flow
+  // and the consistency map on the other.
   const cv::Mat warped = flow::WarpByFlow(b, result.flow);
-  std::future<void> writing =
-      std::async(std::launch::async, [&] { WriteImage(out.File("warped.png"), warped); });
+  std::future<void> writing = std::async(std::launch::async, [&] {
+    WriteImage(out.File("warped.png"), warped);
+    // Full scale 4000: a poor match of two unit-norm 128-D descriptors scaled by 255.
+    WriteImage(out.File("cost.png"), flow::CostToImage(result.cost, 4000.0f));
+  });
   flow::WriteFlickerGif(out.File("flicker.gif"), {a, warped}, 50);
   flow::WriteFlo(out.File("flow.flo"), result.flow);
-  // Full scale 4000: a poor match of two unit-norm 128-D descriptors scaled by 255.
-  WriteImage(out.File("cost.png"), flow::CostToImage(result.cost, 4000.0f));
   if (!result.consistency.empty()) WriteImage(out.File("consistency.png"), result.consistency);
   writing.get();
   feedback.ThrowIfCancelled();

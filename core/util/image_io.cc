@@ -11,6 +11,7 @@
 #include <jerror.h>
 // clang-format on
 #include <png.h>
+#include <zlib.h>
 
 #include <opencv2/imgproc.hpp>
 
@@ -185,18 +186,52 @@ bool DecodePng(const Source& source, ImageMode mode, cv::Mat* out, std::string* 
   return true;
 }
 
+void PngErrorExit(png_structp png, png_const_charp message) {
+  *static_cast<std::string*>(png_get_error_ptr(png)) = message;
+  png_longjmp(png, 1);
+}
+
+void PngSilent(png_structp, png_const_charp) {}
+
+// zlib level 1 on the "up" filter with run-length matching: at 320x240 a registration's warped
+// image takes 3.4 ms and 137 kB, where libpng's own fast settings (level 3, no filter) took
+// 5.5 ms and 152 kB; grey cost maps 1.1 ms instead of 2.0 (docs/benchmarks.md).
 bool EncodePng(const std::string& path, const cv::Mat& image, std::string* why) {
-  png_image img{};
-  img.version = PNG_IMAGE_VERSION;
-  img.width = static_cast<png_uint_32>(image.cols);
-  img.height = static_cast<png_uint_32>(image.rows);
-  img.flags = PNG_IMAGE_FLAG_FAST;  // fast zlib settings, like imwrite's default level
-  img.format = image.channels() == 1   ? PNG_FORMAT_GRAY
-               : image.channels() == 3 ? PNG_FORMAT_BGR
-                                       : PNG_FORMAT_BGRA;
-  if (!png_image_write_to_file(&img, path.c_str(), 0, image.data,
-                               static_cast<png_int_32>(image.step[0]), nullptr)) {
-    *why = img.message;
+  File file(std::fopen(path.c_str(), "wb"));
+  if (!file) {
+    *why = "cannot create the file";
+    return false;
+  }
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, why, PngErrorExit, PngSilent);
+  png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    *why = "out of memory";
+    return false;
+  }
+  // No object with a destructor is made between here and the last libpng call.
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, file.get());
+  const int channels = image.channels();
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.cols),
+               static_cast<png_uint_32>(image.rows), 8,
+               channels == 1   ? PNG_COLOR_TYPE_GRAY
+               : channels == 3 ? PNG_COLOR_TYPE_RGB
+                               : PNG_COLOR_TYPE_RGB_ALPHA,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+  png_set_compression_level(png, 1);
+  png_set_compression_strategy(png, Z_RLE);
+  png_write_info(png, info);
+  if (channels > 1) png_set_bgr(png);  // OpenCV's order
+  for (int y = 0; y < image.rows; ++y) png_write_row(png, image.ptr<png_byte>(y));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  if (std::fclose(file.release()) != 0) {
+    *why = "write error";
     return false;
   }
   return true;
