@@ -101,6 +101,20 @@ struct DescribeArgs {
   unsigned char* out = nullptr;
 };
 
+// The terms of DualLayerEnergy (dual_layer_bp.h) for labels label_u / label_v on rows
+// [y0, y1) of a width × height level, each computed as that definition does in float and added
+// to acc (data, η, horizontal and vertical smoothness) in double, where every partial sum is
+// exact: the lanes may add them in any order.
+struct EnergyArgs {
+  int width = 0, height = 0, n = 0, radius = 0;
+  DataTerm data;                  // plane = width · height
+  const int* centre_u = nullptr;  // null: 0
+  const int* centre_v = nullptr;
+  const int* label_u = nullptr;
+  const int* label_v = nullptr;
+  float eta = 0, alpha = 0, truncation = 0;
+};
+
 struct Kernels {
   const char* name;
   int lanes;
@@ -114,6 +128,7 @@ struct Kernels {
   void (*transpose)(const float* src, int w, int h, size_t src_stride, float* dst,
                     size_t dst_stride);
   void (*describe_row)(const DescribeArgs&);
+  void (*energy)(const EnergyArgs&, int y0, int y1, double acc[4]);
 };
 
 // Generic vectors only: every processor (bp_kernels_portable.cc).

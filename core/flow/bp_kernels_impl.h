@@ -414,6 +414,74 @@ void DescribeRowEntry(const bp_kernels::DescribeArgs& a) {
   }
 }
 
+// DualLayerEnergy's terms for the kL pixels of row y from column x (count of them, inside the
+// row), as EnergyEntry describes: the lanes past `count`, and the horizontal term of the row's
+// last pixel, add 0.
+template <bool kFull>
+inline VI Displacement(const int* centre, const int* label, size_t p, int count, int radius) {
+  const VI c = centre != nullptr ? LoadI<kFull>(centre + p, count) : SplatI(0);
+  return c + LoadI<kFull>(label + p, count) - radius;
+}
+inline V Smooth(VI a, VI b, V alpha, V truncation) {
+  return Min(alpha * ToFloat(AbsI(a - b)), truncation);
+}
+typedef double VD __attribute__((vector_size(kL * sizeof(double))));
+template <bool kFull>
+inline void EnergyGroup(const bp_kernels::EnergyArgs& a, int y, int x, int count, VD sum[4]) {
+  const int w = a.width, r = a.radius;
+  const size_t p = static_cast<size_t>(y) * w + x, plane = a.data.plane;
+  VI lanes;
+  for (int l = 0; l < kL; ++l) lanes[l] = l;
+  const VI inside = lanes < count;
+  const VI lu = LoadI<kFull>(a.label_u + p, count), lv = LoadI<kFull>(a.label_v + p, count);
+  const VI u = Displacement<kFull>(a.centre_u, a.label_u, p, count, r);
+  const VI v = Displacement<kFull>(a.centre_v, a.label_v, p, count, r);
+  V c = {};
+  for (int l = 0; l < count; ++l) {
+    c[l] = a.data.cost[static_cast<size_t>(lv[l] * a.n + lu[l]) * plane + p + l];
+  }
+  const V weight = a.data.weight != nullptr ? Load<kFull>(a.data.weight + p, count) : Splat(1.0f);
+  const V zero = Splat(0.0f);
+  const V data = weight * (Splat(a.data.cap) < c ? Splat(a.data.cap) : c);
+  const V self = Splat(a.eta) * ToFloat(AbsI(u) + AbsI(v));
+  sum[0] += __builtin_convertvector(inside ? data : zero, VD);
+  sum[1] += __builtin_convertvector(inside ? self : zero, VD);
+  const V alpha = Splat(a.alpha), truncation = Splat(a.truncation);
+  // The right neighbours: whole loads only where the group ends before the row does.
+  const int right = x + count < w ? count : count - 1;
+  if (right > 0) {
+    VI u1, v1;
+    if (kFull && right == kL) {
+      u1 = Displacement<true>(a.centre_u, a.label_u, p + 1, kL, r);
+      v1 = Displacement<true>(a.centre_v, a.label_v, p + 1, kL, r);
+    } else {
+      u1 = Displacement<false>(a.centre_u, a.label_u, p + 1, right, r);
+      v1 = Displacement<false>(a.centre_v, a.label_v, p + 1, right, r);
+    }
+    const V t = Smooth(u, u1, alpha, truncation) + Smooth(v, v1, alpha, truncation);
+    sum[2] += __builtin_convertvector(lanes < right ? t : zero, VD);
+  }
+  if (y + 1 < a.height) {
+    const VI u1 = Displacement<kFull>(a.centre_u, a.label_u, p + w, count, r);
+    const VI v1 = Displacement<kFull>(a.centre_v, a.label_v, p + w, count, r);
+    const V t = Smooth(u, u1, alpha, truncation) + Smooth(v, v1, alpha, truncation);
+    sum[3] += __builtin_convertvector(inside ? t : zero, VD);
+  }
+}
+
+void EnergyEntry(const bp_kernels::EnergyArgs& a, int y0, int y1, double acc[4]) {
+  VD sum[4] = {};
+  for (int y = y0; y < y1; ++y) {
+    int x = 0;
+    for (; x + kL < a.width; x += kL) EnergyGroup<true>(a, y, x, kL, sum);
+    EnergyGroup<false>(a, y, x, a.width - x,
+                       sum);  // the last group: never a whole load past the row
+  }
+  for (int i = 0; i < 4; ++i) {
+    for (int l = 0; l < kL; ++l) acc[i] += sum[i][l];
+  }
+}
+
 // Run-time label count → compile-time one (unrolled loops) for the windows the defaults use:
 // SIFT Flow 21 / 9 / 7 / 5, the scene score 11 / 5; other counts take the generic path.
 template <template <int> class F, typename... Args>
@@ -466,7 +534,8 @@ const bp_kernels::Kernels& KernelTable(const char* name) {
   static const bp_kernels::Kernels kernels{name,           kL,
                                            SweepEntry,     BeliefEntry,
                                            CrossEntry,     DistancesEntry,
-                                           TransposeEntry, DescribeRowEntry};
+                                           TransposeEntry, DescribeRowEntry,
+                                           EnergyEntry};
   return kernels;
 }
 }  // namespace

@@ -461,54 +461,36 @@ float BpProblem::DataCost(size_t p, int k) const {
 }
 
 double DualLayerEnergy(const BpProblem& pb, const int* lu, const int* lv) {
-  const int w = pb.width, h = pb.height, n = pb.num_labels(), r = pb.radius;
+  const int w = pb.width, h = pb.height;
   const size_t plane = static_cast<size_t>(w) * h;
-  auto smooth = [&](int a, int b) {
-    return std::min(pb.alpha * static_cast<float>(std::abs(a - b)), pb.truncation);
-  };
+  bp_kernels::EnergyArgs a;
+  a.width = w;
+  a.height = h;
+  a.n = pb.num_labels();
+  a.radius = pb.radius;
+  a.data = {pb.data_cost, plane, pb.data_weight,
+            pb.data_cap > 0 ? pb.data_cap : std::numeric_limits<float>::infinity()};
+  a.centre_u = pb.centre_u;
+  a.centre_v = pb.centre_v;
+  a.label_u = lu;
+  a.label_v = lv;
+  a.eta = pb.eta;
+  a.alpha = pb.alpha;
+  a.truncation = pb.truncation;
+  const bp_kernels::Kernels& k = pb.kernels != nullptr ? *pb.kernels : bp_kernels::BestKernels();
   // Every term is a float and, for the energies SIFT Flow meets, every partial sum is exact in
-  // double, so any grouping of the sum (four accumulators, then row chunks on threads) gives
-  // the plain sum's value.
-  auto rows = [&](int y_begin, int y_end, double acc[4]) {
-    // Displacements of two rows at a time (this one and the next), for the neighbour terms.
-    std::vector<int> u(2 * static_cast<size_t>(w)), v(u.size());
-    auto fill = [&](int y, int* ru, int* rv) {
-      for (int x = 0; x < w; ++x) {
-        const size_t p = static_cast<size_t>(y) * w + x;
-        ru[x] = (pb.centre_u ? pb.centre_u[p] : 0) + lu[p] - r;
-        rv[x] = (pb.centre_v ? pb.centre_v[p] : 0) + lv[p] - r;
-      }
-    };
-    fill(y_begin, u.data() + (y_begin % 2) * w, v.data() + (y_begin % 2) * w);
-    for (int y = y_begin; y < y_end; ++y) {
-      int* ru = u.data() + (y % 2) * w;
-      int* rv = v.data() + (y % 2) * w;
-      int* du = u.data() + ((y + 1) % 2) * w;
-      int* dv = v.data() + ((y + 1) % 2) * w;
-      if (y + 1 < h) fill(y + 1, du, dv);
-      for (int x = 0; x < w; ++x) {
-        const size_t p = static_cast<size_t>(y) * w + x;
-        float c = pb.data_cost[static_cast<size_t>(lv[p] * n + lu[p]) * plane + p];
-        if (pb.data_cap > 0) c = std::min(c, pb.data_cap);
-        if (pb.data_weight != nullptr) c = pb.data_weight[p] * c;
-        acc[0] += c;
-        acc[1] += pb.eta * static_cast<float>(std::abs(ru[x]) + std::abs(rv[x]));
-        if (x + 1 < w) acc[2] += smooth(ru[x], ru[x + 1]) + smooth(rv[x], rv[x + 1]);
-        if (y + 1 < h) acc[3] += smooth(ru[x], du[x]) + smooth(rv[x], dv[x]);
-      }
-    }
-  };
-  // A pass over the level per BP iteration: on the threads but for small levels (the pool's
-  // fork and join cost microseconds; 320x240 is 76,800 pixels).
+  // double, so any grouping of the sum (the kernel's lanes, then row chunks on threads) gives
+  // the plain sum's value. A pass over the level per BP iteration: on the threads but for small
+  // levels (the pool's fork and join cost microseconds; 320x240 is 76,800 pixels).
   const int chunks = plane >= 20000 ? std::min(internal::ResolveThreads(pb.num_threads), h) : 1;
   std::vector<double> acc(4 * static_cast<size_t>(chunks), 0.0);
-  internal::ParallelFor(chunks,
-                        [&](int k) { rows(h * k / chunks, h * (k + 1) / chunks, &acc[4 * k]); });
-  double a[4] = {0, 0, 0, 0};
-  for (int k = 0; k < chunks; ++k) {
-    for (int i = 0; i < 4; ++i) a[i] += acc[4 * k + i];
+  internal::ParallelFor(
+      chunks, [&](int c) { k.energy(a, h * c / chunks, h * (c + 1) / chunks, &acc[4 * c]); });
+  double t[4] = {0, 0, 0, 0};
+  for (int c = 0; c < chunks; ++c) {
+    for (int i = 0; i < 4; ++i) t[i] += acc[4 * c + i];
   }
-  return (a[0] + a[1]) + (a[2] + a[3]);
+  return (t[0] + t[1]) + (t[2] + t[3]);
 }
 
 }  // namespace rivage::flow

@@ -225,6 +225,64 @@ TEST(DualLayerBp, PlaneStrideKeepsPlanesInDifferentCacheSets) {
   }
 }
 
+// DualLayerEnergy (a kernel per instruction set, rows on threads) is the definition summed
+// term by term: centres, weights and a cap, widths around the lanes' multiples (1 to 33
+// columns), levels large enough to be cut among threads.
+TEST(DualLayerBp, EnergyOfEveryBuildIsTheDefinitionsSum) {
+  std::mt19937 rng(91);
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{
+           {1, 1}, {1, 9}, {7, 3}, {16, 5}, {17, 4}, {33, 6}, {160, 130}}) {
+    const int pixels = w * h, radius = 2, n = 5;
+    const std::vector<uint16_t> cost = RandomCosts(pixels, n, false, 92 + w, 60.0f);
+    std::vector<int> cu(pixels), cv(pixels), lu(pixels), lv(pixels);
+    std::vector<float> weight(pixels);
+    for (int p = 0; p < pixels; ++p) {
+      cu[p] = static_cast<int>(rng() % 9) - 4;
+      cv[p] = static_cast<int>(rng() % 5) - 2;
+      lu[p] = static_cast<int>(rng() % n);
+      lv[p] = static_cast<int>(rng() % n);
+      weight[p] = 0.5f + static_cast<float>(rng() % 64) / 64.0f;
+    }
+    for (bool weighted : {false, true}) {
+      flow::BpProblem pb = Problem(w, h, radius, cost);
+      pb.centre_u = cu.data();
+      pb.centre_v = cv.data();
+      pb.eta = 1.275f;
+      pb.alpha = 510.0f;
+      pb.truncation = 1700.0f;
+      if (weighted) {
+        pb.data_weight = weight.data();
+        pb.data_cap = 41.0f;
+      }
+      double expected = 0;
+      auto disp_u = [&](int p) { return cu[p] + lu[p] - radius; };
+      auto disp_v = [&](int p) { return cv[p] + lv[p] - radius; };
+      auto smooth = [&](int a, int b) {
+        return std::min(pb.alpha * static_cast<float>(std::abs(a - b)), pb.truncation);
+      };
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+          const int p = y * w + x;
+          expected += pb.DataCost(p, lv[p] * n + lu[p]);
+          expected += pb.eta * static_cast<float>(std::abs(disp_u(p)) + std::abs(disp_v(p)));
+          if (x + 1 < w)
+            expected += smooth(disp_u(p), disp_u(p + 1)) + smooth(disp_v(p), disp_v(p + 1));
+          if (y + 1 < h)
+            expected += smooth(disp_u(p), disp_u(p + w)) + smooth(disp_v(p), disp_v(p + w));
+        }
+      }
+      for (const flow::bp_kernels::Kernels* k : flow::bp_kernels::RunnableKernels()) {
+        pb.kernels = k;
+        for (int threads : {1, 2}) {
+          pb.num_threads = threads;
+          EXPECT_EQ(flow::DualLayerEnergy(pb, lu.data(), lv.data()), expected)
+              << k->name << " " << w << "x" << h << " weighted " << weighted;
+        }
+      }
+    }
+  }
+}
+
 // The portable, SSE2, AVX2 and AVX-512 kernels (those this CPU runs), on one thread or two,
 // must give the same bits: windows that
 // move per pixel (shifted distance transforms), rows that are not a multiple of the lanes, label
