@@ -115,6 +115,24 @@ struct EnergyArgs {
   float eta = 0, alpha = 0, truncation = 0;
 };
 
+// One row of the 2×2-grouped data term (dual_layer_bp.cc, GroupProblem) for one label pair:
+// for x in [0, width), with q = 2x on the fine rows `row0` and `row1` (null: the fine image
+// has no second row here) and fine_width values each,
+//   sum = D(q) + D(q + 1) + D(q of row1) + D(q + 1 of row1)   (the terms inside the image,
+//         added in this order, each D = weight · min(cost, cap) as DataTerm),
+//   out[x] = min(65535, ⌊sum / group_weight[x] + 0.5⌋).
+struct GroupArgs {
+  const unsigned short* row0 = nullptr;
+  const unsigned short* row1 = nullptr;
+  const float* weight0 = nullptr;  // the fine weights of those rows; null: 1
+  const float* weight1 = nullptr;
+  float cap = 0;  // +inf: none
+  int fine_width = 0;
+  int width = 0;
+  const float* group_weight = nullptr;
+  unsigned short* out = nullptr;
+};
+
 struct Kernels {
   const char* name;
   int lanes;
@@ -129,6 +147,10 @@ struct Kernels {
                     size_t dst_stride);
   void (*describe_row)(const DescribeArgs&);
   void (*energy)(const EnergyArgs&, int y0, int y1, double acc[4]);
+  void (*group_row)(const GroupArgs&);
+  // out[x] = in[x / 2] for x in [0, width), in place too: out may start at or after in (the
+  // multigrid start spreads each group's message to its pixels within one buffer).
+  void (*spread_row)(const float* in, float* out, int width);
 };
 
 // Generic vectors only: every processor (bp_kernels_portable.cc).

@@ -482,6 +482,114 @@ void EnergyEntry(const bp_kernels::EnergyArgs& a, int y0, int y1, double acc[4])
   }
 }
 
+// GroupArgs' D of one fine value, and the group's rounding, as GroupProblem defines them.
+inline float GroupTerm(const bp_kernels::GroupArgs& a, const unsigned short* row,
+                       const float* weight, int q) {
+  const float c = row[q];
+  const float d = a.cap < c ? a.cap : c;
+  return weight != nullptr ? weight[q] * d : d;
+}
+inline unsigned short GroupRound(float sum, float group_weight) {
+  const float t = sum / group_weight + 0.5f;
+  // std::min(65535.0f, std::floor(t)): 65535 for NaN and infinity too.
+  return static_cast<unsigned short>(t < 65535.0f ? __builtin_floorf(t) : 65535.0f);
+}
+
+void GroupRowEntry(const bp_kernels::GroupArgs& a) {
+  int x = 0;
+  // Whole groups of kL outputs while both columns of each lie inside the row: the fine pairs
+  // (2x, 2x + 1) loaded as 32-bit (costs) and 64-bit (weights) lanes and split.
+  typedef unsigned int VU32 __attribute__((vector_size(kL * sizeof(unsigned int))));
+  typedef unsigned long long VU64 __attribute__((vector_size(kL * sizeof(unsigned long long))));
+  const V cap = Splat(a.cap);
+  const auto pair_costs = [&](const unsigned short* row, int x0, V* even, V* odd) {
+    VU32 c;
+    __builtin_memcpy(&c, row + 2 * x0, sizeof(c));
+    *even = __builtin_convertvector(c & 0xffffu, V);
+    *odd = __builtin_convertvector(c >> 16, V);
+    *even = cap < *even ? cap : *even;
+    *odd = cap < *odd ? cap : *odd;
+  };
+  const auto pair_weights = [&](const float* weight, int x0, V* even, V* odd) {
+    VU64 wv;
+    __builtin_memcpy(&wv, weight + 2 * x0, sizeof(wv));
+    const VU32 lo = __builtin_convertvector(wv & 0xffffffffull, VU32);
+    const VU32 hi = __builtin_convertvector(wv >> 32, VU32);
+    __builtin_memcpy(even, &lo, sizeof(V));
+    __builtin_memcpy(odd, &hi, sizeof(V));
+  };
+#if __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__  // the splits take the even value from the low half
+  for (; x + kL <= a.fine_width / 2; x += kL) {
+    V e0, o0;
+    pair_costs(a.row0, x, &e0, &o0);
+    if (a.weight0 != nullptr) {
+      V we, wo;
+      pair_weights(a.weight0, x, &we, &wo);
+      e0 = we * e0;
+      o0 = wo * o0;
+    }
+    V sum = Splat(0.0f) + e0;
+    sum = sum + o0;
+    if (a.row1 != nullptr) {
+      V e1, o1;
+      pair_costs(a.row1, x, &e1, &o1);
+      if (a.weight1 != nullptr) {
+        V we, wo;
+        pair_weights(a.weight1, x, &we, &wo);
+        e1 = we * e1;
+        o1 = wo * o1;
+      }
+      sum = sum + e1;
+      sum = sum + o1;
+    }
+    const V t = sum / Load<true>(a.group_weight + x, kL) + 0.5f;
+    const V big = Splat(65535.0f);
+    // Truncation is the floor for the t >= 0 met here (costs and weights are not negative).
+    const VI rounded = __builtin_convertvector(t < big ? t : big, VI);
+    for (int l = 0; l < kL; ++l) a.out[x + l] = static_cast<unsigned short>(rounded[l]);
+  }
+#endif
+  for (; x < a.width; ++x) {
+    const int q = 2 * x;
+    const bool two_cols = q + 1 < a.fine_width;
+    float sum = 0.0f;
+    sum += GroupTerm(a, a.row0, a.weight0, q);
+    if (two_cols) sum += GroupTerm(a, a.row0, a.weight0, q + 1);
+    if (a.row1 != nullptr) {
+      sum += GroupTerm(a, a.row1, a.weight1, q);
+      if (two_cols) sum += GroupTerm(a, a.row1, a.weight1, q + 1);
+    }
+    a.out[x] = GroupRound(sum, a.group_weight[x]);
+  }
+}
+
+void SpreadRowEntry(const float* in, float* out, int width) {
+  int x = width;
+  // The odd tail one by one, then blocks of 2·kL from the end down, each block's input loaded
+  // before its output is stored (they may overlap when out is close after in).
+  if (x % 2 != 0) {
+    --x;
+    out[x] = in[x / 2];
+  }
+  while (x >= 2 * kL) {
+    x -= 2 * kL;
+    const V v = Load<true>(in + x / 2, kL);
+    V lo, hi;
+    for (int l = 0; l < kL; ++l) {
+      lo[l] = v[l / 2];
+      hi[l] = v[(l + kL) / 2];
+    }
+    Store<true>(out + x + kL, hi, kL);
+    Store<true>(out + x, lo, kL);
+  }
+  while (x > 0) {
+    x -= 2;
+    const float value = in[x / 2];
+    out[x + 1] = value;
+    out[x] = value;
+  }
+}
+
 // Run-time label count → compile-time one (unrolled loops) for the windows the defaults use:
 // SIFT Flow 21 / 9 / 7 / 5, the scene score 11 / 5; other counts take the generic path.
 template <template <int> class F, typename... Args>
@@ -535,7 +643,8 @@ const bp_kernels::Kernels& KernelTable(const char* name) {
                                            SweepEntry,     BeliefEntry,
                                            CrossEntry,     DistancesEntry,
                                            TransposeEntry, DescribeRowEntry,
-                                           EnergyEntry};
+                                           EnergyEntry,    GroupRowEntry,
+                                           SpreadRowEntry};
   return kernels;
 }
 }  // namespace

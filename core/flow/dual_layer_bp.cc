@@ -98,7 +98,7 @@ class DualLayerSolver {
           for (int y = h_ - 1; y >= 0; --y) {
             const float* s = buffer + l * cs + static_cast<size_t>(y / 2) * cw;
             float* o = buffer + l * s_ + static_cast<size_t>(y) * w_;
-            for (int x = w_ - 1; x >= 0; --x) o[x] = s[x / 2];
+            k_.spread_row(s, o, w_);
             if (d == kFromLeft) o[0] = 0.0f;
             if (d == kFromRight) o[w_ - 1] = 0.0f;
             if ((d == kFromUp && y == 0) || (d == kFromDown && y == h_ - 1)) {
@@ -362,35 +362,28 @@ void GroupProblem(const BpProblem& f, GroupedProblem* g) {
   }
   const int nn = n * n;
   g->cost.resize(plane * nn);
-  // D of a fine pixel, as BpProblem::DataCost computes it (the same float operations).
-  const float cap = f.data_cap;
+  const bp_kernels::Kernels& kernels =
+      f.kernels != nullptr ? *f.kernels : bp_kernels::BestKernels();
   const float* fw = f.data_weight;
-  auto fine = [&](const uint16_t* src, size_t q) {
-    float c = src[q];
-    if (cap > 0) c = std::min(c, cap);
-    return fw != nullptr ? fw[q] * c : c;
-  };
   const int threads =
       plane * nn >= 200000 ? std::min(internal::ResolveThreads(f.num_threads), nn) : 1;
+  // D of a fine pixel as BpProblem::DataCost computes it, summed over the group (GroupArgs).
   auto group = [&](int k) {
     const uint16_t* src = f.data_cost + static_cast<size_t>(k) * fine_plane;
-    uint16_t* out = g->cost.data() + static_cast<size_t>(k) * plane;
+    bp_kernels::GroupArgs a;
+    a.cap = f.data_cap > 0 ? f.data_cap : std::numeric_limits<float>::infinity();
+    a.fine_width = f.width;
+    a.width = w;
     for (int y = 0; y < h; ++y) {
       const size_t r0 = static_cast<size_t>(2 * y) * f.width;
       const bool two_rows = 2 * y + 1 < f.height;
-      for (int x = 0; x < w; ++x) {
-        const size_t q = r0 + 2 * x;
-        const bool two_cols = 2 * x + 1 < f.width;
-        float sum = 0.0f;
-        sum += fine(src, q);
-        if (two_cols) sum += fine(src, q + 1);
-        if (two_rows) {
-          sum += fine(src, q + f.width);
-          if (two_cols) sum += fine(src, q + f.width + 1);
-        }
-        const size_t p = static_cast<size_t>(y) * w + x;
-        out[p] = static_cast<uint16_t>(std::min(65535.0f, std::floor(sum / g->weight[p] + 0.5f)));
-      }
+      a.row0 = src + r0;
+      a.row1 = two_rows ? src + r0 + f.width : nullptr;
+      a.weight0 = fw != nullptr ? fw + r0 : nullptr;
+      a.weight1 = fw != nullptr && two_rows ? fw + r0 + f.width : nullptr;
+      a.group_weight = g->weight.data() + static_cast<size_t>(y) * w;
+      a.out = g->cost.data() + static_cast<size_t>(k) * plane + static_cast<size_t>(y) * w;
+      kernels.group_row(a);
     }
   };
   // Label pairs [nn·t / threads, nn·(t + 1) / threads) per chunk t.

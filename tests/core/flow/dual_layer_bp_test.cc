@@ -364,6 +364,77 @@ TEST(DualLayerBp, DistancesAndTransposesOfEveryBuildMatchPlainLoops) {
   EXPECT_STREQ(flow::bp_kernels::RunnableKernels().front()->name, "portable");
 }
 
+// Every build's grouped data term row and message spreading equal the plain loops: odd and
+// even fine widths around the lanes' multiples, one or two fine rows, weights and a cap or
+// none, sums whose rounding clamps at 65535; the spreading in place, as the multigrid start
+// does it.
+TEST(DualLayerBp, GroupingAndSpreadingOfEveryBuildMatchPlainLoops) {
+  std::mt19937 rng(17);
+  for (int fine_width : {1, 2, 7, 31, 32, 33, 67, 130}) {
+    const int width = (fine_width + 1) / 2;
+    std::vector<unsigned short> row0(fine_width), row1(fine_width);
+    std::vector<float> weight0(fine_width), weight1(fine_width), group(width);
+    for (int i = 0; i < fine_width; ++i) {
+      row0[i] = static_cast<unsigned short>(rng() % 4 == 0 ? 65000 : rng() % 3000);
+      row1[i] = static_cast<unsigned short>(rng() % 3000);
+      weight0[i] = 0.25f + static_cast<float>(rng() % 100) / 37.0f;
+      weight1[i] = 0.25f + static_cast<float>(rng() % 100) / 37.0f;
+    }
+    for (int x = 0; x < width; ++x) group[x] = 0.5f + static_cast<float>(rng() % 50) / 13.0f;
+    for (int variant = 0; variant < 4; ++variant) {
+      const bool two_rows = variant % 2 == 1, weighted = variant >= 2;
+      const float cap = weighted ? 2100.5f : std::numeric_limits<float>::infinity();
+      std::vector<unsigned short> expected(width);
+      auto term = [&](const std::vector<unsigned short>& r, const std::vector<float>& wt, int q) {
+        const float c = std::min(static_cast<float>(r[q]), cap);
+        return weighted ? wt[q] * c : c;
+      };
+      for (int x = 0; x < width; ++x) {
+        const int q = 2 * x;
+        float sum = 0.0f;
+        sum += term(row0, weight0, q);
+        if (q + 1 < fine_width) sum += term(row0, weight0, q + 1);
+        if (two_rows) {
+          sum += term(row1, weight1, q);
+          if (q + 1 < fine_width) sum += term(row1, weight1, q + 1);
+        }
+        expected[x] =
+            static_cast<unsigned short>(std::min(65535.0f, std::floor(sum / group[x] + 0.5f)));
+      }
+      for (const flow::bp_kernels::Kernels* k : flow::bp_kernels::RunnableKernels()) {
+        flow::bp_kernels::GroupArgs a;
+        a.row0 = row0.data();
+        a.row1 = two_rows ? row1.data() : nullptr;
+        a.weight0 = weighted ? weight0.data() : nullptr;
+        a.weight1 = weighted && two_rows ? weight1.data() : nullptr;
+        a.cap = cap;
+        a.fine_width = fine_width;
+        a.width = width;
+        a.group_weight = group.data();
+        std::vector<unsigned short> out(width, 7);
+        a.out = out.data();
+        k->group_row(a);
+        EXPECT_EQ(out, expected) << k->name << " fine width " << fine_width << " variant "
+                                 << variant;
+      }
+    }
+    // Spreading a row of `width` values to fine_width values, from `offset` values before
+    // the output in the same buffer (0: exactly in place).
+    for (int offset : {0, 1, 5, 40}) {
+      std::vector<float> start(offset + fine_width + 3);
+      for (auto& v : start) v = static_cast<float>(rng() % 1000) / 8.0f;
+      std::vector<float> expected = start;
+      for (int x = fine_width - 1; x >= 0; --x) expected[offset + x] = expected[x / 2];
+      for (const flow::bp_kernels::Kernels* k : flow::bp_kernels::RunnableKernels()) {
+        std::vector<float> buffer = start;
+        k->spread_row(buffer.data(), buffer.data() + offset, fine_width);
+        EXPECT_EQ(buffer, expected)
+            << k->name << " fine width " << fine_width << " offset " << offset;
+      }
+    }
+  }
+}
+
 // Levels large enough for the threaded energy sum and grouping of the multigrid start: one
 // thread and two give the same bits, with and without mask weights.
 TEST(DualLayerBp, MultigridOnLargeLevelsAgreesAcrossThreads) {
