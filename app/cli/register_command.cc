@@ -67,26 +67,33 @@ struct BenchRow {
   bool has_error = false;
 };
 
-// Grows the process heap by `bytes` (marked for transparent huge pages) and hands them back to
-// malloc, which keeps them (M_TRIM_THRESHOLD above) for the run's small buffers (images, flows,
+// Grows the process heap by `bytes` in transparent huge pages and hands them back to malloc,
+// which keeps them (M_TRIM_THRESHOLD above) for the run's small buffers (images, flows,
 // labels: 54 bytes a pixel at 704x480's peak, massif); the engine's big ones have the
 // BigBlockArena. Returns the span to fault in: growing the heap takes the address space's lock
-// for writing, so it is done here, before another thread faults pages in.
+// for writing, so it is done here, before another thread faults pages in. A huge page only
+// backs a whole aligned 2 MB inside the advised range: the block handed out first fills the gap
+// up to the first one and is never used, so that the buffers after it land in huge pages (at
+// 320x240 the heap took ~600 faults of 4 kB pages below and above the advised range before).
 flow::BigBlockArena::Span GrowHeap(size_t bytes) {
   constexpr uintptr_t kHuge = uintptr_t{2} << 20;
-  char* p = static_cast<char*>(std::malloc(bytes));
+  const size_t length = (bytes + kHuge - 1) / kHuge * kHuge;
+  char* p = static_cast<char*>(std::malloc(length + kHuge));
   if (p == nullptr) return {};
-  const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1),
-                  end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~uintptr_t{4095};
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
   flow::BigBlockArena::Span span;
-  if (end > begin) {
-    span.start = reinterpret_cast<char*>(begin);
-    span.size = end - begin;
+  span.start = reinterpret_cast<char*>(begin);
+  span.size = length;
 #ifdef MADV_HUGEPAGE
-    madvise(span.start, span.size, MADV_HUGEPAGE);
+  madvise(span.start, span.size, MADV_HUGEPAGE);
 #endif
-  }
   std::free(p);
+  // Malloc carves the next blocks from where p was (the freed block joined the heap's top);
+  // the gap's pages past its header are never touched. Kept in a static: not a leak.
+  static void* gap = nullptr;
+  constexpr size_t kHeader = 64;  // malloc's chunk header and alignment, with room to spare
+  const size_t gap_bytes = begin - reinterpret_cast<uintptr_t>(p);
+  if (gap == nullptr && gap_bytes > 2 * kHeader) gap = std::malloc(gap_bytes - kHeader);
   return span;
 }
 
