@@ -5,11 +5,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <vector>
 
 #include "core/util/error.h"
 #include "core/util/file.h"
@@ -76,6 +78,55 @@ bool WriteAll(int fd, std::string_view contents) {
     done += static_cast<size_t>(n);
   }
   return true;
+}
+
+// Makes every file and folder below `root` durable: each file's writeback started at once
+// (sync_file_range), then waited for and fdatasync'd, then each folder fsync'd. Once the
+// writebacks are done, the first fdatasync's journal commit holds every file's blocks (ext4):
+// the others find nothing left to commit. Unlike syncfs, it does not wait for what other
+// processes wrote to the same file system (the original release's 600 kB flow, written just
+// before register in bench/siftflow_vs_original.sh, added 0.6-1.8 ms to its commit).
+// Files in batches, to bound the open descriptors (a survey export writes hundreds).
+void SyncTree(const std::string& root) {
+  std::vector<std::string> files, folders{root};
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::file_status st = it->symlink_status(ec);
+    if (ec) break;
+    if (fs::is_directory(st)) {
+      folders.push_back(it->path().string());
+    } else if (fs::is_regular_file(st)) {
+      files.push_back(it->path().string());
+    }
+  }
+  if (ec) throw Error(root + ": cannot list the outputs to sync: " + ec.message());
+  constexpr size_t kBatch = 256;
+  for (size_t b = 0; b < files.size(); b += kBatch) {
+    std::vector<int> fds;
+    const size_t e = std::min(files.size(), b + kBatch);
+    auto close_all = [&] {
+      for (int fd : fds) ::close(fd);
+    };
+    for (size_t i = b; i < e; ++i) {
+      const int fd = ::open(files[i].c_str(), O_RDONLY | O_CLOEXEC);
+      if (fd < 0) {
+        const std::string message = files[i] + ": cannot open to sync: " + ErrnoText();
+        close_all();
+        throw Error(message);
+      }
+      ::sync_file_range(fd, 0, 0, SYNC_FILE_RANGE_WRITE);  // a hint: fdatasync below decides
+      fds.push_back(fd);
+    }
+    for (size_t i = b; i < e; ++i) {
+      if (::fdatasync(fds[i - b]) != 0) {
+        const std::string message = files[i] + ": cannot sync: " + ErrnoText();
+        close_all();
+        throw Error(message);
+      }
+    }
+    close_all();
+  }
+  for (const std::string& folder : folders) SyncPath(folder, true);
 }
 
 }  // namespace
@@ -217,16 +268,9 @@ void OutputFolder::WriteFile(const std::string& name, std::string_view contents)
 
 void OutputFolder::Commit() {
   if (committed_) throw Error(path_ + ": committed twice");
-  // Last, so that a folder with the marker holds every output; the syncfs below covers it.
+  // Last, so that a folder with the marker holds every output; the sync below covers it.
   WriteFile(kOutputCompleteMarker, command_ + "\n");
-  // One syncfs for every file written below staging (hundreds of images for a survey).
-  const int fd = ::open(staging_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0 || ::syncfs(fd) != 0) {
-    const std::string message = path_ + ": cannot sync the outputs: " + ErrnoText();
-    if (fd >= 0) ::close(fd);
-    throw Error(message);
-  }
-  ::close(fd);
+  SyncTree(staging_);
 
   struct stat st;
   if (::lstat(path_.c_str(), &st) == 0) {

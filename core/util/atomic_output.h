@@ -61,9 +61,10 @@ class OutputFolder {
   // JoinPath(staging(), name).
   std::string File(const std::string& name) const;
   // Writes File(name) plainly: no temporary, no fsync of its own. The staging folder is this
-  // process's alone until Commit(), whose one syncfs makes it durable before the swap, so
-  // WriteFileAtomically's two fsyncs would be spent twice (2-15 ms a file on this project's
-  // VMs). Throws rivage::Error naming the file.
+  // process's alone until Commit(), which makes all of it durable before the swap (every
+  // file's writeback at once, then one journal commit for them all), so WriteFileAtomically's
+  // two fsyncs would be spent twice (2-15 ms a file on this project's VMs). Throws
+  // rivage::Error naming the file.
   void WriteFile(const std::string& name, std::string_view contents) const;
   void Commit();
 
