@@ -474,8 +474,8 @@ void EnergyEntry(const bp_kernels::EnergyArgs& a, int y0, int y1, double acc[4])
   for (int y = y0; y < y1; ++y) {
     int x = 0;
     for (; x + kL < a.width; x += kL) EnergyGroup<true>(a, y, x, kL, sum);
-    EnergyGroup<false>(a, y, x, a.width - x,
-                       sum);  // the last group: never a whole load past the row
+    // The last group partial, even when whole: no load reaches past the row.
+    EnergyGroup<false>(a, y, x, a.width - x, sum);
   }
   for (int i = 0; i < 4; ++i) {
     for (int l = 0; l < kL; ++l) acc[i] += sum[i][l];
@@ -502,45 +502,35 @@ void GroupRowEntry(const bp_kernels::GroupArgs& a) {
   typedef unsigned int VU32 __attribute__((vector_size(kL * sizeof(unsigned int))));
   typedef unsigned long long VU64 __attribute__((vector_size(kL * sizeof(unsigned long long))));
   const V cap = Splat(a.cap);
-  const auto pair_costs = [&](const unsigned short* row, int x0, V* even, V* odd) {
+  // D of columns 2x (even) and 2x + 1 (odd) of a fine row, for kL outputs from x0.
+  const auto pair_terms = [&](const unsigned short* row, const float* weight, int x0, V* even,
+                              V* odd) {
     VU32 c;
     __builtin_memcpy(&c, row + 2 * x0, sizeof(c));
-    *even = __builtin_convertvector(c & 0xffffu, V);
-    *odd = __builtin_convertvector(c >> 16, V);
-    *even = cap < *even ? cap : *even;
-    *odd = cap < *odd ? cap : *odd;
-  };
-  const auto pair_weights = [&](const float* weight, int x0, V* even, V* odd) {
+    const V ce = __builtin_convertvector(c & 0xffffu, V), co = __builtin_convertvector(c >> 16, V);
+    *even = cap < ce ? cap : ce;
+    *odd = cap < co ? cap : co;
+    if (weight == nullptr) return;
     VU64 wv;
     __builtin_memcpy(&wv, weight + 2 * x0, sizeof(wv));
     const VU32 lo = __builtin_convertvector(wv & 0xffffffffull, VU32);
     const VU32 hi = __builtin_convertvector(wv >> 32, VU32);
-    __builtin_memcpy(even, &lo, sizeof(V));
-    __builtin_memcpy(odd, &hi, sizeof(V));
+    V we, wo;
+    __builtin_memcpy(&we, &lo, sizeof(V));
+    __builtin_memcpy(&wo, &hi, sizeof(V));
+    *even = we * *even;
+    *odd = wo * *odd;
   };
 #if __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__  // the splits take the even value from the low half
   for (; x + kL <= a.fine_width / 2; x += kL) {
-    V e0, o0;
-    pair_costs(a.row0, x, &e0, &o0);
-    if (a.weight0 != nullptr) {
-      V we, wo;
-      pair_weights(a.weight0, x, &we, &wo);
-      e0 = we * e0;
-      o0 = wo * o0;
-    }
-    V sum = Splat(0.0f) + e0;
-    sum = sum + o0;
+    V e, o;
+    pair_terms(a.row0, a.weight0, x, &e, &o);
+    V sum = Splat(0.0f) + e;
+    sum = sum + o;
     if (a.row1 != nullptr) {
-      V e1, o1;
-      pair_costs(a.row1, x, &e1, &o1);
-      if (a.weight1 != nullptr) {
-        V we, wo;
-        pair_weights(a.weight1, x, &we, &wo);
-        e1 = we * e1;
-        o1 = wo * o1;
-      }
-      sum = sum + e1;
-      sum = sum + o1;
+      pair_terms(a.row1, a.weight1, x, &e, &o);
+      sum = sum + e;
+      sum = sum + o;
     }
     const V t = sum / Load<true>(a.group_weight + x, kL) + 0.5f;
     const V big = Splat(65535.0f);

@@ -18,7 +18,8 @@ constexpr int kMaxLabels = 161;  // radius 80
 
 using Buffer = std::vector<float, HugePageAllocator<float>>;
 
-constexpr size_t kLine = 16;  // floats per cache line
+constexpr size_t kLine = 16;   // floats per cache line
+constexpr int kBandRows = 32;  // rows of a band of the horizontal sweep
 
 // Where planes of n labels start in the j-th of several arrays: a cache line further on per
 // plane of the arrays before it (modulo 4 kB), so that no two of them share an L1 set.
@@ -318,7 +319,7 @@ class DualLayerSolver {
   float* msg_[2][4];  // [layer][direction the message came from], in ws_->buffers
   float* cross_;      // message received by the layer being swept from the other one
 
-  static constexpr int kBand = 32;
+  static constexpr int kBand = kBandRows;
   size_t BandArray(int i) const { return i * n_ * bs_ + ArrayOffset(i, n_); }
   std::vector<int> centre_[2];
   std::vector<int> centre_t_[2];  // transposed, for the horizontal sweep
@@ -413,8 +414,8 @@ size_t BpWorkspace::BufferValues(size_t pixels, int num_labels) {
 }
 
 size_t BpWorkspace::BandValues(int width, int num_labels) {
-  // kBand rows (DualLayerSolver), four arrays.
-  return 64 * kLine + 4 * num_labels * BpPlaneStride(32 * static_cast<size_t>(width));
+  // Four arrays of kBandRows rows (DualLayerSolver::SweepBand).
+  return 64 * kLine + 4 * num_labels * BpPlaneStride(kBandRows * static_cast<size_t>(width));
 }
 
 BpSolution SolveDualLayerBp(const BpProblem& pb, Feedback* stage, double begin, double end,
