@@ -80,7 +80,7 @@ struct BpSolution {
 size_t BpPlaneStride(size_t pixels);
 
 // Scratch memory of the solver, reusable across calls (e.g. the levels of one pyramid):
-// fresh pages are expensive to fault in, so reserve once for the largest level.
+// fresh pages are expensive to fault in, so the buffers are kept and grown with the levels.
 struct BpWorkspace {
   static constexpr int kBuffers = 9;  // 8 spatial messages + 1 cross message
   // What each buffer holds for a problem of `pixels` × `num_labels`: its planes
@@ -93,12 +93,9 @@ struct BpWorkspace {
   // Per thread: a band of rows of the horizontal sweep, transposed (a few MB).
   std::vector<std::vector<float, HugePageAllocator<float>>> bands;
   std::vector<uint16_t, HugePageAllocator<uint16_t>> data_cost;  // the caller's costs
-  // Reserves room for problems of up to `values` (BufferValues) per buffer.
-  void Reserve(size_t values) {
-    for (auto& b : buffers) b.reserve(values);
-  }
-  // The same, where what the buffers hold is done with: a buffer too small is freed before
-  // the larger one is made, so that the two never coexist.
+  // Room for problems of up to `values` (BufferValues) per buffer, where what the buffers hold
+  // is done with: a buffer too small is freed before the larger one is made, so that the two
+  // never coexist.
   void Grow(size_t values) {
     for (auto& b : buffers) {
       if (b.capacity() >= values) continue;

@@ -289,20 +289,6 @@ cv::Mat UpsampleFlowNearest(const cv::Mat& coarse, int width, int height, int sc
 
 }  // namespace
 
-void ReserveWorkspace(const SiftPyramid& a, const SiftFlowOptions& options, int first_level,
-                      BpWorkspace* workspace) {
-  const int levels = static_cast<int>(a.levels.size());
-  size_t max_values = 0, max_cost = 0;
-  for (int k = levels - 1; k >= std::max(0, first_level); --k) {
-    const size_t pixels = static_cast<size_t>(a.levels[k].width) * a.levels[k].height;
-    const int n = 2 * options.RadiusAt(k, levels) + 1;
-    max_values = std::max(max_values, BpWorkspace::BufferValues(pixels, n));
-    max_cost = std::max(max_cost, pixels * n * n);
-  }
-  workspace->Reserve(max_values);
-  workspace->data_cost.reserve(max_cost);
-}
-
 void SiftFlowOptions::Check() const {
   sift.Check();
   RIVAGE_CHECK(pyramid_levels >= 1 && pyramid_levels <= 8,

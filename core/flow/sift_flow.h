@@ -180,11 +180,6 @@ SiftFlowResult SiftFlowOnPyramids(const SiftPyramid& a, const SiftPyramid& b, co
                                   const SiftFlowResult* coarser = nullptr,
                                   const std::function<void(int)>& costed = {});
 
-// Reserves `workspace` for SiftFlowOnPyramids(a, ·, first_level): once, before flows of the same
-// size reuse it.
-void ReserveWorkspace(const SiftPyramid& a, const SiftFlowOptions& options, int first_level,
-                      BpWorkspace* workspace);
-
 // The SIFT Flow energy of any integer flow (e.g. another method's, rounded) between two
 // descriptor images, with the options' parameters at level 0: lets baselines be compared on
 // the objective Rivage minimises.
