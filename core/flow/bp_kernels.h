@@ -20,7 +20,10 @@ struct DataTerm {
 
 // Messages along one axis of a domain `width` × `height` (row-major, rows `width` apart):
 // lanes run along a row, the chain of messages runs down the columns. The horizontal sweep of
-// the image is this sweep on the transposed image.
+// the image is this sweep on the transposed image. A layer keeps only the sum of its two
+// messages along an axis (what every belief reads): the forward pass stores the messages
+// from above in `sum`, the backward pass adds those from below, which it carries row to row
+// in `chain`.
 struct CrossArgs;
 
 struct SweepArgs {
@@ -29,15 +32,18 @@ struct SweepArgs {
   int width = 0, height = 0;
   size_t plane = 0;
   // n planes: the node's belief without the chain's messages. When null, it is computed on
-  // the fly as η|centre − radius + l| + parts[0] + parts[1] + parts[2] (BeliefArgs' order).
+  // the fly as η|centre − radius + l| + parts[0] + parts[1] (BeliefArgs' order).
   const float* base = nullptr;
-  const float* parts[3] = {nullptr, nullptr, nullptr};
+  const float* parts[2] = {nullptr, nullptr};
   float eta = 0;
   int radius = 0;
   const int* centre = nullptr;  // window centre of pixel (x, y) at centre[y * centre_stride + x]
   size_t centre_stride = 0;
-  float* forward = nullptr;   // n planes: message received from the row above...
-  float* backward = nullptr;  // ...and from the row below
+  // n planes: out, message from the row above + message from the row below.
+  float* sum = nullptr;
+  // n planes of `width` values chain_plane apart: scratch, one row of messages from below.
+  float* chain = nullptr;
+  size_t chain_plane = 0;
   // Optional (domain = the image): the cross message the swept layer sends next, computed
   // row by row as the backward pass finishes each row, into the buffer `parts` read.
   const CrossArgs* cross = nullptr;
@@ -63,19 +69,19 @@ struct BeliefArgs : NodeTerms {
   size_t out_plane = 0, out_origin = 0;
 };
 
-// The u↔v message through the data term D: the sender's belief (η term + its four spatial
-// messages), minimised over its labels.
+// The u↔v message through the data term D: the sender's belief (η term + its horizontal then
+// its vertical summed messages, SweepArgs::sum), minimised over its labels.
 struct CrossArgs : NodeTerms {
   DataTerm data;
   const int* centre = nullptr;   // the sender's centres
-  const float* spatial[4] = {};  // the sender's messages
+  const float* spatial[2] = {};  // the sender's summed messages: horizontal, vertical
   bool to_v = false;             // true: u sends to v
   float* out = nullptr;          // n planes, normalised to a minimum of 0
   // v → u only: when label_u is set, also decodes the joint labels, the argmin over
   // (l_u, l_v) of D + both layers' spatial beliefs (the pass reads D once for both), from u's
   // own centres and messages.
   const int* u_centre = nullptr;
-  const float* u_spatial[4] = {};
+  const float* u_spatial[2] = {};
   int* label_u = nullptr;
   int* label_v = nullptr;
 };

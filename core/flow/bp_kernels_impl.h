@@ -157,14 +157,14 @@ void BeliefT(const bp_kernels::BeliefArgs& a, size_t p0, size_t p1) {
   });
 }
 
-// η term + the four spatial messages (Spatial() of the scalar solver).
+// η term + a layer's summed spatial messages: its horizontal (from the left + from the right)
+// then its vertical (from above + from below) ones.
 template <int kN, bool kFull>
 inline void SpatialBelief(int n, size_t plane, size_t p, int count, VI d0, V eta,
-                          const float* const m[4], V* out) {
+                          const float* const m[2], V* out) {
   for (int l = 0; l < n; ++l) {
     const size_t o = l * plane + p;
-    out[l] = SelfTerm(d0, l, eta) + Load<kFull>(m[0] + o, count) + Load<kFull>(m[1] + o, count) +
-             Load<kFull>(m[2] + o, count) + Load<kFull>(m[3] + o, count);
+    out[l] = SelfTerm(d0, l, eta) + Load<kFull>(m[0] + o, count) + Load<kFull>(m[1] + o, count);
   }
 }
 
@@ -228,57 +228,92 @@ void CrossT(const bp_kernels::CrossArgs& a, size_t p0, size_t p1) {
   });
 }
 
+// Exact groups of kL lanes over [p0, p1): whole ones, then a partial one. The backward pass
+// updates its sums and its chain in place, so no lane may be done twice (ForGroups' overlap).
+template <typename F>
+inline void ForExactGroups(size_t p0, size_t p1, F&& f) {
+  size_t p = p0;
+  for (; p + kL <= p1; p += kL) f(Whole<true>(), p, kL);
+  if (p < p1) f(Whole<false>(), p, static_cast<int>(p1 - p));
+}
+
 template <int kN, bool kPlain>
 void SweepT(const bp_kernels::SweepArgs& a, int x0, int x1) {
   const int n = kN > 0 ? kN : a.n;
   const int w = a.width, h = a.height;
-  const size_t plane = a.plane;
+  const size_t plane = a.plane, cp = a.chain_plane;
   const V alpha = Splat(a.alpha), truncation = Splat(a.truncation), eta = Splat(a.eta);
   V hv[kN > 0 ? kN : kMaxN], out[kN > 0 ? kN : kMaxN];
-  for (int pass = 0; pass < 2; ++pass) {
-    float* msg = pass == 0 ? a.forward : a.backward;
-    const long step = pass == 0 ? w : -w;
-    const long centre_step =
-        pass == 0 ? static_cast<long>(a.centre_stride) : -static_cast<long>(a.centre_stride);
-    for (int i = 0; i + 1 < h; ++i) {
-      const int y = pass == 0 ? i : h - 1 - i;
-      const size_t row = static_cast<size_t>(y) * w;
-      const int* centre = a.centre + static_cast<size_t>(y) * a.centre_stride - row;
-      ForGroups(row + x0, row + x1, [&](auto whole, size_t p, int count) {
-        constexpr bool kFull = decltype(whole)::value;
-        const VI c = LoadI<kFull>(centre + p, count);
-        if (a.base != nullptr) {
-          for (int l = 0; l < n; ++l) {
-            hv[l] = Load<kFull>(a.base + l * plane + p, count) +
-                    Load<kFull>(msg + l * plane + p, count);
-          }
-        } else {
-          const VI d0 = c - a.radius;
-          for (int l = 0; l < n; ++l) {
-            const size_t o = l * plane + p;
-            const V base = SelfTerm(d0, l, eta) + Load<kFull>(a.parts[0] + o, count) +
-                           Load<kFull>(a.parts[1] + o, count) + Load<kFull>(a.parts[2] + o, count);
-            hv[l] = base + Load<kFull>(msg + o, count);
-          }
-        }
-        const VI delta = c - LoadI<kFull>(centre + p + centre_step, count);
-        Send<kN>(n, hv, delta, count, alpha, truncation, out);
-        for (int l = 0; l < n; ++l) Store<kFull>(msg + l * plane + p + step, out[l], count);
-      });
-      // Row y's messages are final once the backward pass leaves it, and its beliefs have
-      // been read: its cross message can replace the one the sweep read (still in cache).
-      // After the whole row, so that no send reads a cross message already replaced.
-      if (pass == 1 && a.cross != nullptr) {
-        ForGroups(row + x0, row + x1, [&](auto whole, size_t p, int count) {
-          CrossGroup<kN, kPlain, decltype(whole)::value>(*a.cross, p, count);
-        });
+  float* const sum = a.sum;
+  float* const chain = a.chain;
+  // The node's belief without the chain's messages, plus the message m (kL lanes at p).
+  const auto belief = [&](auto whole, const int* centre, size_t p, int count, const float* m,
+                          size_t m_plane) {
+    constexpr bool kFull = decltype(whole)::value;
+    if (a.base != nullptr) {
+      for (int l = 0; l < n; ++l) {
+        hv[l] = Load<kFull>(a.base + l * plane + p, count) + Load<kFull>(m + l * m_plane, count);
+      }
+    } else {
+      const VI d0 = LoadI<kFull>(centre + p, count) - a.radius;
+      for (int l = 0; l < n; ++l) {
+        const size_t o = l * plane + p;
+        const V base = SelfTerm(d0, l, eta) + Load<kFull>(a.parts[0] + o, count) +
+                       Load<kFull>(a.parts[1] + o, count);
+        hv[l] = base + Load<kFull>(m + l * m_plane, count);
       }
     }
+  };
+  // Forward: nothing comes from above row 0; sum[y + 1] = the message row y sends down.
+  for (int l = 0; l < n; ++l) {
+    for (int x = x0; x < x1; ++x) sum[l * plane + x] = 0.0f;
   }
-  if (a.cross != nullptr) {  // row 0, which the backward pass only sends to
-    ForGroups(x0, x1, [&](auto whole, size_t p, int count) {
-      CrossGroup<kN, kPlain, decltype(whole)::value>(*a.cross, p, count);
+  for (int y = 0; y + 1 < h; ++y) {
+    const size_t row = static_cast<size_t>(y) * w;
+    const int* centre = a.centre + static_cast<size_t>(y) * a.centre_stride - row;
+    const long centre_step = static_cast<long>(a.centre_stride);
+    ForGroups(row + x0, row + x1, [&](auto whole, size_t p, int count) {
+      constexpr bool kFull = decltype(whole)::value;
+      belief(whole, centre, p, count, sum + p, plane);
+      const VI c = LoadI<kFull>(centre + p, count);
+      const VI delta = c - LoadI<kFull>(centre + p + centre_step, count);
+      Send<kN>(n, hv, delta, count, alpha, truncation, out);
+      for (int l = 0; l < n; ++l) Store<kFull>(sum + l * plane + p + w, out[l], count);
     });
+  }
+  // Backward: the chain holds the message row y receives from below (nothing below the last
+  // row); sum[y] += it once row y has sent its own up.
+  for (int l = 0; l < n; ++l) {
+    for (int x = x0; x < x1; ++x) chain[l * cp + x] = 0.0f;
+  }
+  for (int y = h - 1; y >= 0; --y) {
+    const size_t row = static_cast<size_t>(y) * w;
+    const int* centre = a.centre + static_cast<size_t>(y) * a.centre_stride - row;
+    const long centre_step = -static_cast<long>(a.centre_stride);
+    ForExactGroups(row + x0, row + x1, [&](auto whole, size_t p, int count) {
+      constexpr bool kFull = decltype(whole)::value;
+      float* const from_below = chain + (p - row);
+      if (y > 0) {
+        belief(whole, centre, p, count, from_below, cp);
+        const VI c = LoadI<kFull>(centre + p, count);
+        const VI delta = c - LoadI<kFull>(centre + p + centre_step, count);
+        Send<kN>(n, hv, delta, count, alpha, truncation, out);
+      }
+      for (int l = 0; l < n; ++l) {
+        float* s = sum + l * plane + p;
+        float* m = from_below + l * cp;
+        Store<kFull>(s, Load<kFull>(s, count) + Load<kFull>(m, count), count);
+        if (y > 0) Store<kFull>(m, out[l], count);
+      }
+    });
+    // Row y's sums are final and its beliefs have been read: its cross message can replace
+    // the one the sweep read (still in cache). After the whole row, so that no send reads a
+    // cross message already replaced.
+    if (a.cross != nullptr) {
+      ForGroups(row + x0, row + x1, [&](auto whole, size_t p, int count) {
+        CrossGroup<kN, kPlain, decltype(whole)::value>(*a.cross, p, count);
+      });
+    }
   }
 }
 

@@ -48,18 +48,18 @@ class DualLayerSolver {
     if (static_cast<long>(p_) * n_ < 20000) threads_ = 1;
     const size_t size = BpWorkspace::BufferValues(p_, n_);
     for (int layer = 0; layer < 2; ++layer) {
-      for (int d = 0; d < 4; ++d) {
-        const int j = layer * 4 + d;
+      for (int axis = 0; axis < 2; ++axis) {
+        const int j = layer * 2 + axis;
         Buffer& buffer = ws_->buffers[j];
-        // Read before they are first written: every message of v (the first cross message
-        // reads them), u's vertical ones (u's first horizontal sweep reads them) and, with no
-        // iteration at all, u's horizontal ones too (the decode reads them).
-        if (!started && (layer == 1 || d == kFromUp || d == kFromDown || pb.iterations <= 0)) {
+        // Read before they are first written: v's sums (the first cross message reads them),
+        // u's vertical one (u's first horizontal sweep reads it) and, with no iteration at
+        // all, u's horizontal one too (the decode reads it).
+        if (!started && (layer == 1 || axis == kVertical || pb.iterations <= 0)) {
           buffer.assign(size, 0.0f);
         } else {
           buffer.resize(size);
         }
-        msg_[layer][d] = buffer.data() + ArrayOffset(j, n_);
+        sum_[layer][axis] = buffer.data() + ArrayOffset(j, n_);
       }
       centre_[layer].assign(p_, 0);
       const int* c = layer == 0 ? pb.centre_u : pb.centre_v;
@@ -74,37 +74,32 @@ class DualLayerSolver {
     }
     // One cross buffer serves both layers: each layer's is consumed by its own sweeps before
     // the other layer's is computed.
-    ws_->buffers[8].resize(size);
-    cross_ = ws_->buffers[8].data() + ArrayOffset(8, n_);
+    ws_->buffers[4].resize(size);
+    cross_ = ws_->buffers[4].data() + ArrayOffset(4, n_);
     ws_->bands.resize(threads_);
+    ws_->chain.resize(static_cast<size_t>(n_) * ChainPlane());
   }
 
   // Starts from the messages of the 2×2-grouped problem (BpProblem::grids), solved in this
   // solver's own workspace just before (its cw-wide planes fill the start of each buffer):
-  // each pixel takes its group's messages, in place, from the last value down, so that no
-  // group's message is overwritten before its last pixel has read it (a pixel's value lies at
-  // or after its group's, since the grouped planes' stride is no larger); messages from beyond
-  // the image are 0. Solving the grouped problem in the same memory spares the fresh pages of
-  // a workspace of its own.
+  // each pixel takes its group's summed messages, in place, from the last value down, so that
+  // no group's message is overwritten before its last pixel has read it (a pixel's value lies
+  // at or after its group's, since the grouped planes' stride is no larger). A group on the
+  // image's edge received nothing from beyond it, nor do its pixels there: the sums need no
+  // edge of their own. Solving the grouped problem in the same memory spares the fresh pages
+  // of a workspace of its own.
   void StartFromGrouped(int cw) {
     const size_t cs = BpPlaneStride(static_cast<size_t>(cw) * ((h_ + 1) / 2));
-    // The eight buffers are independent: dealt out to the threads (at 704x480 the copy is
-    // 13.5 M values, ~10 ms on one core).
-    const int jobs = std::min(threads_, 8);
+    // The four buffers are independent: dealt out to the threads (at 704x480 the copy is
+    // 6.8 M values, ~5 ms on one core).
+    const int jobs = std::min(threads_, 4);
     internal::ParallelFor(jobs, [&](int chunk) {
-      for (int buf = chunk; buf < 8; buf += jobs) {
-        const int layer = buf / 4, d = buf % 4;
-        float* buffer = msg_[layer][d];
+      for (int buf = chunk; buf < 4; buf += jobs) {
+        float* buffer = sum_[buf / 2][buf % 2];
         for (int l = n_ - 1; l >= 0; --l) {
           for (int y = h_ - 1; y >= 0; --y) {
             const float* s = buffer + l * cs + static_cast<size_t>(y / 2) * cw;
-            float* o = buffer + l * s_ + static_cast<size_t>(y) * w_;
-            k_.spread_row(s, o, w_);
-            if (d == kFromLeft) o[0] = 0.0f;
-            if (d == kFromRight) o[w_ - 1] = 0.0f;
-            if ((d == kFromUp && y == 0) || (d == kFromDown && y == h_ - 1)) {
-              std::fill_n(o, w_, 0.0f);
-            }
+            k_.spread_row(s, buffer + l * s_ + static_cast<size_t>(y) * w_, w_);
           }
         }
       }
@@ -153,7 +148,11 @@ class DualLayerSolver {
   }
 
  private:
-  enum Dir { kFromLeft = 0, kFromRight = 1, kFromUp = 2, kFromDown = 3 };
+  enum Axis { kHorizontal = 0, kVertical = 1 };
+  // Values from one plane of ws_->chain to the next: a row of the vertical sweep.
+  size_t ChainPlane() const {
+    return (static_cast<size_t>(w_) + kLine - 1) / kLine * kLine + kLine;
+  }
 
   // Runs f(begin, end) over [0, count) cut into at most `threads_` chunks whose starts are
   // multiples of `align` (whole SIMD loads) and that are at least `align` long (so a ragged
@@ -191,8 +190,8 @@ class DualLayerSolver {
   }
 
   // Along the rows, in bands of kBand rows: the band's beliefs (η term + cross + vertical
-  // messages) are transposed, swept as columns, and the messages transposed back. The band
-  // stays in cache, and only the chain's first and last messages need zeroing.
+  // sum) are transposed, swept as columns, and the horizontal sum transposed back. The band
+  // stays in cache.
   void SweepHorizontal(int layer) {
     const int bands = (h_ + kBand - 1) / kBand;
     const size_t band_values = BpWorkspace::BandValues(w_, n_);
@@ -214,13 +213,13 @@ class DualLayerSolver {
   }
 
   // Band b (rows [kBand·b, kBand·(b + 1))) of SweepHorizontal in buffer ws_->bands[chunk]:
-  // four arrays of n planes bs_ apart (BandArray).
+  // three arrays of n planes bs_ apart (BandArray) and the sweep's chain, n planes of kBand.
   void SweepBand(int layer, int b, int chunk) {
     float* band = ws_->bands[chunk].data();
     float* belief = band + BandArray(0);
     float* belief_t = band + BandArray(1);
-    float* left_t = band + BandArray(2);
-    float* right_t = band + BandArray(3);
+    float* sum_t = band + BandArray(2);
+    float* chain = band + BandArray(3);
     const size_t plane = bs_;
     const int y0 = b * kBand, rows = std::min(kBand, h_ - y0);
     const size_t pixels = static_cast<size_t>(rows) * w_, p0 = static_cast<size_t>(y0) * w_;
@@ -228,47 +227,44 @@ class DualLayerSolver {
     auto ba = KernelArgs<bp_kernels::BeliefArgs>();
     ba.centre = centre_[layer].data();
     ba.in[0] = cross_;
-    ba.in[1] = msg_[layer][kFromUp];
-    ba.in[2] = msg_[layer][kFromDown];
-    ba.num_in = 3;
+    ba.in[1] = sum_[layer][kVertical];
+    ba.num_in = 2;
     ba.out = belief;
     ba.out_plane = plane;
     ba.out_origin = p0;
     k_.belief(ba, p0, p0 + pixels);
     for (int l = 0; l < n_; ++l) {
       k_.transpose(belief + l * plane, w_, rows, w_, belief_t + l * plane, rows);
-      std::fill_n(left_t + l * plane, rows, 0.0f);  // nothing comes from left of x = 0...
-      std::fill_n(right_t + l * plane + pixels - rows, rows, 0.0f);  // ...or right of the end
     }
 
     bp_kernels::SweepArgs sa = SweepArgsFor(rows, w_, plane);
     sa.base = belief_t;
     sa.centre = centre_t_[layer].data() + y0;
     sa.centre_stride = h_;
-    sa.forward = left_t;
-    sa.backward = right_t;
+    sa.sum = sum_t;
+    sa.chain = chain;
+    sa.chain_plane = kBand;
     k_.sweep(sa, 0, rows);
     for (int l = 0; l < n_; ++l) {
-      k_.transpose(left_t + l * plane, rows, w_, rows, msg_[layer][kFromLeft] + l * s_ + p0, w_);
-      k_.transpose(right_t + l * plane, rows, w_, rows, msg_[layer][kFromRight] + l * s_ + p0, w_);
+      k_.transpose(sum_t + l * plane, rows, w_, rows, sum_[layer][kHorizontal] + l * s_ + p0, w_);
     }
   }
 
-  // Down then up each column, the beliefs (η term + cross + horizontal messages) computed on
+  // Down then up each column, the beliefs (η term + cross + horizontal sum) computed on
   // the fly; columns split among threads. Each row's cross message to the other layer is
   // computed as soon as the up pass leaves the row (and decoded with lu/lv).
   void SweepVertical(int layer, int* lu, int* lv) {
     const bp_kernels::CrossArgs cross = CrossTo(1 - layer, lu, lv);
     bp_kernels::SweepArgs a = SweepArgsFor(w_, h_, s_);
     a.parts[0] = cross_;
-    a.parts[1] = msg_[layer][kFromLeft];
-    a.parts[2] = msg_[layer][kFromRight];
+    a.parts[1] = sum_[layer][kHorizontal];
     a.eta = pb_.eta;
     a.radius = pb_.radius;
     a.centre = centre_[layer].data();
     a.centre_stride = w_;
-    a.forward = msg_[layer][kFromUp];
-    a.backward = msg_[layer][kFromDown];
+    a.sum = sum_[layer][kVertical];
+    a.chain = ws_->chain.data();
+    a.chain_plane = ChainPlane();
     a.cross = &cross;
     ForChunks(w_, k_.lanes,
               [&](size_t b, size_t e) { k_.sweep(a, static_cast<int>(b), static_cast<int>(e)); });
@@ -282,12 +278,12 @@ class DualLayerSolver {
     a.data = {pb_.data_cost, p_, pb_.data_weight,
               pb_.data_cap > 0 ? pb_.data_cap : std::numeric_limits<float>::infinity()};
     a.centre = centre_[from].data();
-    for (int d = 0; d < 4; ++d) a.spatial[d] = msg_[from][d];
+    for (int axis = 0; axis < 2; ++axis) a.spatial[axis] = sum_[from][axis];
     a.to_v = to_layer == 1;
     a.out = cross_;
     if (lu != nullptr) {
       a.u_centre = centre_[0].data();
-      for (int d = 0; d < 4; ++d) a.u_spatial[d] = msg_[0][d];
+      for (int axis = 0; axis < 2; ++axis) a.u_spatial[axis] = sum_[0][axis];
       a.label_u = lu;
       a.label_v = lv;
     }
@@ -316,8 +312,9 @@ class DualLayerSolver {
   int threads_ = 1;
   BpWorkspace own_;  // used when the caller gives no workspace
   BpWorkspace* ws_;
-  float* msg_[2][4];  // [layer][direction the message came from], in ws_->buffers
-  float* cross_;      // message received by the layer being swept from the other one
+  // [layer][axis]: the sum of the two messages a node receives along the axis, in ws_->buffers.
+  float* sum_[2][2];
+  float* cross_;  // message received by the layer being swept from the other one
 
   static constexpr int kBand = kBandRows;
   size_t BandArray(int i) const { return i * n_ * bs_ + ArrayOffset(i, n_); }
@@ -414,8 +411,9 @@ size_t BpWorkspace::BufferValues(size_t pixels, int num_labels) {
 }
 
 size_t BpWorkspace::BandValues(int width, int num_labels) {
-  // Four arrays of kBandRows rows (DualLayerSolver::SweepBand).
-  return 64 * kLine + 4 * num_labels * BpPlaneStride(kBandRows * static_cast<size_t>(width));
+  // Three arrays of kBandRows rows and a chain of kBandRows (DualLayerSolver::SweepBand).
+  return 64 * kLine + 3 * num_labels * BpPlaneStride(kBandRows * static_cast<size_t>(width)) +
+         static_cast<size_t>(num_labels) * kBandRows;
 }
 
 BpSolution SolveDualLayerBp(const BpProblem& pb, Feedback* stage, double begin, double end,

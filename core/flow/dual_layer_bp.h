@@ -82,16 +82,21 @@ size_t BpPlaneStride(size_t pixels);
 // Scratch memory of the solver, reusable across calls (e.g. the levels of one pyramid):
 // fresh pages are expensive to fault in, so the buffers are kept and grown with the levels.
 struct BpWorkspace {
-  static constexpr int kBuffers = 9;  // 8 spatial messages + 1 cross message
+  // Per layer the sum of its horizontal messages and that of its vertical ones (all that the
+  // beliefs read), and the cross message.
+  static constexpr int kBuffers = 5;
   // What each buffer holds for a problem of `pixels` × `num_labels`: its planes
   // (BpPlaneStride apart), after an offset that differs from buffer to buffer (their starts
   // are 4 kB-aligned, so their planes too would share sets).
   static size_t BufferValues(size_t pixels, int num_labels);
-  // Per-thread band of the horizontal sweep: four such arrays of num_labels planes.
+  // Per-thread band of the horizontal sweep: three such arrays of num_labels planes and a
+  // chain of num_labels × 32.
   static size_t BandValues(int width, int num_labels);
   std::vector<float, HugePageAllocator<float>> buffers[kBuffers];
   // Per thread: a band of rows of the horizontal sweep, transposed (a few MB).
   std::vector<std::vector<float, HugePageAllocator<float>>> bands;
+  // The vertical sweep's chain: one row of messages per label (a few kB).
+  std::vector<float> chain;
   std::vector<uint16_t, HugePageAllocator<uint16_t>> data_cost;  // the caller's costs
   // Room for problems of up to `values` (BufferValues) per buffer, where what the buffers hold
   // is done with: a buffer too small is freed before the larger one is made, so that the two
@@ -106,9 +111,12 @@ struct BpWorkspace {
 };
 
 // Min-sum BP with forward/backward sweeps per layer (the O(n) truncated-L1 distance transform
-// for spatial messages, an n² min for the u↔v message). Unlike the original release, returns
-// the lowest-energy labelling seen over the iterations, not the last one. Throws
-// rivage::Cancelled through `stage` when cancelled; reports iterations as progress from
+// for spatial messages, an n² min for the u↔v message). A layer keeps only the sum of its two
+// horizontal messages and that of its two vertical ones (a sweep never reads the messages it
+// replaces); a belief adds, in this order, the η term, the cross message where it counts, the
+// horizontal sum and the vertical one, then the message the sweep carries. Unlike the original
+// release, returns the lowest-energy labelling seen over the iterations, not the last one.
+// Throws rivage::Cancelled through `stage` when cancelled; reports iterations as progress from
 // progress_begin to progress_end of the stage.
 BpSolution SolveDualLayerBp(const BpProblem& problem, Feedback* stage = nullptr,
                             double progress_begin = 0.0, double progress_end = 1.0,
