@@ -61,14 +61,17 @@ class DualLayerSolver {
         }
         sum_[layer][axis] = buffer.data() + ArrayOffset(j, n_);
       }
-      centre_[layer].assign(p_, 0);
+      // The problem's centres are read in place (all zero where it has none).
       const int* c = layer == 0 ? pb.centre_u : pb.centre_v;
-      if (c != nullptr) std::copy(c, c + p_, centre_[layer].begin());
+      if (c == nullptr) {
+        if (zero_centres_.empty()) zero_centres_.assign(p_, 0);
+        c = zero_centres_.data();
+      }
+      centre_[layer] = c;
       centre_t_[layer].resize(p_);
       for (int y = 0; y < h_; ++y) {
         for (int x = 0; x < w_; ++x) {
-          centre_t_[layer][static_cast<size_t>(x) * h_ + y] =
-              centre_[layer][static_cast<size_t>(y) * w_ + x];
+          centre_t_[layer][static_cast<size_t>(x) * h_ + y] = c[static_cast<size_t>(y) * w_ + x];
         }
       }
     }
@@ -225,7 +228,7 @@ class DualLayerSolver {
     const size_t pixels = static_cast<size_t>(rows) * w_, p0 = static_cast<size_t>(y0) * w_;
 
     auto ba = KernelArgs<bp_kernels::BeliefArgs>();
-    ba.centre = centre_[layer].data();
+    ba.centre = centre_[layer];
     ba.in[0] = cross_;
     ba.in[1] = sum_[layer][kVertical];
     ba.num_in = 2;
@@ -260,7 +263,7 @@ class DualLayerSolver {
     a.parts[1] = sum_[layer][kHorizontal];
     a.eta = pb_.eta;
     a.radius = pb_.radius;
-    a.centre = centre_[layer].data();
+    a.centre = centre_[layer];
     a.centre_stride = w_;
     a.sum = sum_[layer][kVertical];
     a.chain = ws_->chain.data();
@@ -277,12 +280,12 @@ class DualLayerSolver {
     auto a = KernelArgs<bp_kernels::CrossArgs>();
     a.data = {pb_.data_cost, p_, pb_.data_weight,
               pb_.data_cap > 0 ? pb_.data_cap : std::numeric_limits<float>::infinity()};
-    a.centre = centre_[from].data();
+    a.centre = centre_[from];
     for (int axis = 0; axis < 2; ++axis) a.spatial[axis] = sum_[from][axis];
     a.to_v = to_layer == 1;
     a.out = cross_;
     if (lu != nullptr) {
-      a.u_centre = centre_[0].data();
+      a.u_centre = centre_[0];
       for (int axis = 0; axis < 2; ++axis) a.u_spatial[axis] = sum_[0][axis];
       a.label_u = lu;
       a.label_v = lv;
@@ -318,7 +321,8 @@ class DualLayerSolver {
 
   static constexpr int kBand = kBandRows;
   size_t BandArray(int i) const { return i * n_ * bs_ + ArrayOffset(i, n_); }
-  std::vector<int> centre_[2];
+  const int* centre_[2];
+  std::vector<int> zero_centres_;
   std::vector<int> centre_t_[2];  // transposed, for the horizontal sweep
 };
 

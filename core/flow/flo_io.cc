@@ -25,8 +25,13 @@ void WriteFlo(const std::string& path, const cv::Mat& flow) {
   out.write(reinterpret_cast<const char*>(&kFloMagic), 4);
   out.write(reinterpret_cast<const char*>(&w), 4);
   out.write(reinterpret_cast<const char*>(&h), 4);
-  for (int y = 0; y < h; ++y)
-    out.write(reinterpret_cast<const char*>(flow.ptr<float>(y)), 8 * static_cast<size_t>(w));
+  // One write for a continuous image (a row at a time cost a system call per row).
+  if (flow.isContinuous()) {
+    out.write(reinterpret_cast<const char*>(flow.ptr<float>(0)), 8 * flow.total());
+  } else {
+    for (int y = 0; y < h; ++y)
+      out.write(reinterpret_cast<const char*>(flow.ptr<float>(y)), 8 * static_cast<size_t>(w));
+  }
   out.close();  // a full disk shows at the last flush
   RIVAGE_CHECK(!out.fail(), path + ": write failed");
 }
