@@ -67,7 +67,8 @@ struct BenchRow {
   bool has_error = false;
 };
 
-// Grows the process heap by `bytes` in transparent huge pages and hands them back to malloc,
+// Grows the process heap by `bytes` (in transparent huge pages unless the Prefaulter's choice
+// is 4 kB ones) and hands them back to malloc,
 // which keeps them (M_TRIM_THRESHOLD above) for the run's small buffers (images, flows,
 // labels: 54 bytes a pixel at 704x480's peak, massif); the engine's big ones have the
 // BigBlockArena. Returns the span to fault in: growing the heap takes the address space's lock
@@ -107,8 +108,17 @@ class Prefaulter {
   ~Prefaulter() { Stop(); }
   void Start(flow::BigBlockArena::Span first, flow::BigBlockArena::Span later) {
     if (thread_.joinable()) return;
+    // 4 kB pages until PageSizeChoice has chosen (its first probe is of them): before any
+    // other thread can fault a page in.
+    flow::BigBlockArena::AdvisePages(first, flow::PageSizeChoice::Page::kSmall);
+    flow::BigBlockArena::AdvisePages(later, flow::PageSizeChoice::Page::kSmall);
     thread_ = std::thread([this, first, later] {
-      flow::BigBlockArena::FaultIn(first, &stop_);
+      // The first 4 MB decide (PageSizeChoice): the heap's span takes the winner from then on,
+      // wherever its buffers are first written.
+      const size_t probe = std::min(first.size, size_t{4} << 20);
+      flow::BigBlockArena::FaultIn({first.start, probe}, &stop_, &choice_);
+      flow::BigBlockArena::AdvisePages(later, choice_.Next());
+      flow::BigBlockArena::FaultIn({first.start + probe, first.size - probe}, &stop_, &choice_);
       {
         std::lock_guard<std::mutex> lock(mutex_);
         first_done_ = true;
@@ -116,7 +126,7 @@ class Prefaulter {
       first_in_.notify_all();
       sched_param param{};
       pthread_setschedparam(pthread_self(), SCHED_IDLE, &param);  // best effort
-      flow::BigBlockArena::FaultIn(later, &stop_);
+      flow::BigBlockArena::FaultIn(later, &stop_, &choice_);
     });
   }
   // Until `first` is in (at once when never started).
@@ -129,8 +139,11 @@ class Prefaulter {
     stop_ = true;
     if (thread_.joinable()) thread_.join();
   }
+  // What was learnt of fresh pages' cost here (after Stop).
+  const flow::PageSizeChoice& choice() const { return choice_; }
 
  private:
+  flow::PageSizeChoice choice_;
   std::atomic<bool> stop_{false};
   std::mutex mutex_;
   std::condition_variable first_in_;
@@ -277,11 +290,10 @@ int RunRegister(int argc, char** argv) {
   options.grid_iterations = args.GetInt("grid-iterations", 0, 1000);
   CheckOptions(options);
   // The engine's big buffers (SiftFlowArenaPeak of them) and the heap take pages faulted in
-  // ahead, in transparent huge pages where the kernel gives them (page by page, a 320x240
-  // registration took ~5,500 faults of ~6 µs each on this project's VMs), kept from one phase
-  // to the next. Faulting in costs ~1.3 ms per MB here (the host's time, docs/benchmarks.md):
-  // the arena's runs on a thread of its own while the images are decoded and the descriptor
-  // pyramids made (it used to come first), the heap's after it, in idle time.
+  // ahead, kept from one phase to the next, in 4 kB or huge pages, whichever PageSizeChoice
+  // finds cheaper here (0.3 against 0.05–2 ms per MB on a KVM guest, docs/benchmarks.md): the
+  // arena's on a thread of its own while the images are decoded and the descriptor pyramids
+  // made, the heap's after it, in idle time.
   Prefaulter prefaulter;
   const auto prefault = [&](cv::Size size) {
     flow::BigBlockArena::Span reserve;
@@ -430,6 +442,14 @@ int RunRegister(int argc, char** argv) {
   result.consistent_fraction >= 0 ? json.Value(result.consistent_fraction) : json.Null();
   json.Field("sift_s", result.sift_seconds).Field("flow_s", result.total_seconds);
   json.Field("time_s", process_timer.ElapsedSeconds());
+  // How fresh memory was faulted in (bench/siftflow_vs_original.sh counts the runs of each).
+  const flow::PageSizeChoice& pages = prefaulter.choice();
+  json.Key("fresh_pages")
+      .BeginObject()
+      .Field("pages", pages.small() ? "4k" : "huge")
+      .Field("huge_ms_per_2mb", pages.huge_ms())
+      .Field("small_ms_per_2mb", pages.small_ms())
+      .EndObject();
   json.Key("levels").BeginArray();
   for (const flow::SiftFlowLevel& l : result.levels) {
     json.BeginObject()

@@ -14,6 +14,7 @@ rivage_add_library(rivage_flow
     flow_eval.cc
     flow_tools.cc
     local_search.cc
+    page_size_choice.cc
     parallel.cc
     scene_match.cc
     shore_mask.cc

@@ -1,6 +1,7 @@
 #include "core/flow/big_block_arena.h"
 
 #include <sys/mman.h>
+#include <time.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -12,6 +13,21 @@ namespace {
 constexpr size_t kHugePage = size_t{2} << 20;
 
 size_t RoundUp(size_t n, size_t to) { return (n + to - 1) / to * to; }
+
+// The calling thread's CPU time: what faulting a chunk in cost it, whether or not the compute
+// threads took its core meanwhile (the host's work on a fault counts as the guest thread's).
+double ThreadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
+// Reads a byte of every 4 kB page: where a paravirtualised guest pays for a 4 kB mapping that
+// MADV_POPULATE_WRITE has made (better here than on the thread that uses the page).
+void Touch(const char* p, size_t length) {
+  const volatile char* v = p;
+  for (size_t i = 0; i < length; i += 4096) (void)v[i];
+}
 
 }  // namespace
 
@@ -110,16 +126,49 @@ BigBlockArena::Span BigBlockArena::MapReserve(size_t bytes) {
   return {region, std::min(RoundUp(bytes, kAlignment), free_[region])};
 }
 
-void BigBlockArena::FaultIn(Span span, const std::atomic<bool>* stop) {
+void BigBlockArena::FaultIn(Span span, const std::atomic<bool>* stop, PageSizeChoice* choice) {
 #ifdef MADV_POPULATE_WRITE
   // A huge page at a time: pages a block's owner has written meanwhile are left as they are.
+  // With a choice, all that is left of the span is advised to the page size of the next chunk
+  // whenever that changes, so that the pages the compute threads reach first are of that size
+  // too (a few calls a run: each takes the address space's lock for writing).
+  bool advised = false;
+  PageSizeChoice::Page rest = PageSizeChoice::Page::kSmall;
   for (size_t done = 0; done < span.size; done += kHugePage) {
     if (stop != nullptr && stop->load(std::memory_order_relaxed)) return;
-    ::madvise(span.start + done, std::min(kHugePage, span.size - done), MADV_POPULATE_WRITE);
+    char* chunk = span.start + done;
+    const size_t length = std::min(kHugePage, span.size - done);
+    if (choice == nullptr) {
+      ::madvise(chunk, length, MADV_POPULATE_WRITE);
+      continue;
+    }
+    const PageSizeChoice::Page page = choice->Next();
+    if (!advised || page != rest) {
+      AdvisePages({chunk, span.size - done}, page);
+      advised = true;
+      rest = page;
+    }
+    const double start = ThreadCpuMs();
+    ::madvise(chunk, length, MADV_POPULATE_WRITE);
+    Touch(chunk, length);
+    if (length == kHugePage) choice->Record(page, ThreadCpuMs() - start);
   }
 #else
   (void)span;
   (void)stop;
+  (void)choice;
+#endif
+}
+
+void BigBlockArena::AdvisePages(Span span, PageSizeChoice::Page page) {
+#if defined(MADV_HUGEPAGE) && defined(MADV_NOHUGEPAGE)
+  if (span.size > 0) {
+    ::madvise(span.start, span.size,
+              page == PageSizeChoice::Page::kHuge ? MADV_HUGEPAGE : MADV_NOHUGEPAGE);
+  }
+#else
+  (void)span;
+  (void)page;
 #endif
 }
 

@@ -6,6 +6,8 @@
 #include <mutex>
 #include <vector>
 
+#include "core/flow/page_size_choice.h"
+
 namespace rivage::flow {
 
 // Under AddressSanitizer HugePageAllocator's blocks come from the heap, so that overflows
@@ -27,8 +29,8 @@ inline constexpr bool kBigBlockArenaInUse = RIVAGE_BIG_BLOCK_ARENA;
 // carved first-fit, lowest address first, with free neighbours merged. Apart from the process
 // heap, whose small long-lived blocks (flows, results) would split a freed descriptor image so
 // that the next one of its size takes fresh pages: on this project's VMs a fresh MB costs
-// ~1.2 ms (the host takes freed pages back), and the peak of what was ever mapped is what a
-// registration pays (docs/benchmarks.md). Thread-safe.
+// 0.3–2 ms (PageSizeChoice), and the peak of what was ever mapped is what a registration pays
+// (docs/benchmarks.md). Thread-safe.
 class BigBlockArena {
  public:
   static constexpr size_t kAlignment = 4096;  // every block starts on a page
@@ -51,15 +53,20 @@ class BigBlockArena {
   // first `bytes` (not its huge-page tail); FaultIn faults a span in (MADV_POPULATE_WRITE, best
   // effort), lowest address first (where Allocate carves first), without the arena's lock, so
   // that it can run on a thread of its own while the first blocks are in use (a fresh MB costs
-  // this project's VMs ~1.3 ms of the faulting thread's time, not of the other cores'). Unless
+  // the faulting thread's time, not the other cores'). Unless
   // SetRetain(true), the region, empty, goes at the next Free.
   struct Span {
     char* start = nullptr;
     size_t size = 0;
   };
   Span MapReserve(size_t bytes);
-  // stop (optional): checked between huge pages, so that a caller can end it early.
-  static void FaultIn(Span span, const std::atomic<bool>* stop = nullptr);
+  // stop (optional): checked between huge pages, so that a caller can end it early. choice
+  // (optional): picks the page size chunk by chunk from what each chunk cost (the span's own
+  // advice when absent); pass the same one for every span of a run.
+  static void FaultIn(Span span, const std::atomic<bool>* stop = nullptr,
+                      PageSizeChoice* choice = nullptr);
+  // Advises a span to transparent huge pages or to 4 kB ones (for pages not yet faulted in).
+  static void AdvisePages(Span span, PageSizeChoice::Page page);
   // true: regions stay mapped when all their blocks are freed (a one-shot process such as
   // rivage-cli register, whose next phase would pay the pages again). false (the default, for
   // the workstation): a region with no block left is unmapped.

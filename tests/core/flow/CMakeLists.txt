@@ -8,6 +8,7 @@ rivage_add_test(rivage_flow_tests
     flo_io_test.cc
     flow_lookup_test.cc
     local_search_test.cc
+    page_size_choice_test.cc
     parallel_test.cc
     shore_mask_test.cc
     sift_flow_test.cc

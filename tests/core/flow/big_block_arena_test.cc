@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <cstring>
 #include <thread>
@@ -154,6 +155,35 @@ TEST(BigBlockArena, MapReserveThenFaultInHoldsTheBlocksThatFollow) {
   EXPECT_EQ(arena.peak_used_bytes(), 10 * kMB);
   arena.Free(a);
   BigBlockArena::FaultIn({});  // nothing to do
+}
+
+// With a PageSizeChoice, FaultIn probes, chooses and faults the whole span in, and leaves what
+// another thread wrote meanwhile as it was, whichever page size it chose (here: whatever this
+// machine's pages cost).
+TEST(BigBlockArena, FaultInWithAChoiceFaultsTheSpanInAndKeepsWhatWasWritten) {
+  BigBlockArena arena;
+  arena.SetRetain(true);
+  const BigBlockArena::Span span = arena.MapReserve(12 * kMB);
+  ASSERT_NE(span.start, nullptr);
+  BigBlockArena::AdvisePages(span, PageSizeChoice::Page::kSmall);
+  char* a = static_cast<char*>(arena.Allocate(12 * kMB));
+  ASSERT_EQ(a, span.start);
+  std::memset(a + 5 * kMB, 0x22, kMB);  // before the thread reaches it
+  PageSizeChoice choice;
+  BigBlockArena::FaultIn(span, nullptr, &choice);
+  EXPECT_GE(choice.small_ms(), 0);  // the first chunk is always the 4 kB probe
+  if (!choice.small()) {
+    EXPECT_GE(choice.huge_ms(), 0);
+  }
+  for (size_t i = 5 * kMB; i < 6 * kMB; i += 4096) ASSERT_EQ(a[i], 0x22);
+  EXPECT_EQ(a[0], 0);  // faulted in: fresh pages read as zeros
+  EXPECT_EQ(a[12 * kMB - 1], 0);
+  // A stop asked for before the start faults nothing in and records nothing.
+  std::atomic<bool> stop{true};
+  PageSizeChoice untouched;
+  BigBlockArena::FaultIn(span, &stop, &untouched);
+  EXPECT_LT(untouched.small_ms(), 0);
+  arena.Free(a);
 }
 
 TEST(HugePageAllocator, BigVectorsLiveInTheArenaSmallOnesDoNot) {

@@ -59,8 +59,8 @@ TEST(RegisterCli, WritesEveryOutputAtTheRequestedSize) {
   EXPECT_EQ(flow.at<cv::Vec2f>(27, 37), cv::Vec2f(-3, 0));
   EXPECT_EQ(cv::imread(dir + "/warped.png").size(), cv::Size(75, 55));
   const std::string report = Slurp(dir + "/report.json");
-  for (const char* key :
-       {"\"energy\"", "\"time_s\"", "\"consistency\"", "\"width\": 75", "\"height\": 55"}) {
+  for (const char* key : {"\"energy\"", "\"time_s\"", "\"fresh_pages\"", "\"consistency\"",
+                          "\"width\": 75", "\"height\": 55"}) {
     EXPECT_NE(report.find(key), std::string::npos) << key << " in " << report;
   }
 }
