@@ -4,7 +4,8 @@
 # default `rivage-cli register` (both flows, the consistency map, every output file) on the same
 # frames (shipped in resources/) at 320x240 and 704x480, runs alternating (original, Rivage;
 # original, baseline).
-# Prints wall and CPU (user + sys) medians, peak RSS and the ratios, as a Markdown table.
+# Prints wall and CPU (user + sys) medians, peak RSS and the ratios, as a Markdown table, and
+# the page size Rivage's runs faulted their fresh memory in with (report.json's fresh_pages).
 #
 #   nice bench/siftflow_vs_original.sh [RUNS]          (default 5 runs of each, per size)
 #
@@ -69,6 +70,9 @@ for size in 320x240 704x480; do
     original_run
     # shellcheck disable=SC2086  # RIVAGE_ARGS is a list of options
     timed "$size rivage" "$CLI" register "$OUT/a$size.png" "$OUT/b$size.png" --out "$OUT/reg" --quiet ${RIVAGE_ARGS:-}
+    # The page size its fresh memory took (report.json's fresh_pages: PageSizeChoice).
+    python3 -c 'import json, sys; print(sys.argv[2], json.load(open(sys.argv[1])).get("fresh_pages", {}).get("pages", "?"))' \
+      "$OUT/reg/report.json" "$size" >>"$OUT/pages"
     if [ -n "${RIVAGE_BASELINE_CLI:-}" ]; then
       original_run
       timed "$size baseline" "$RIVAGE_BASELINE_CLI" register "$OUT/a$size.png" "$OUT/b$size.png" --out "$OUT/base" --quiet
@@ -76,6 +80,7 @@ for size in 320x240 704x480; do
   done
 done
 echo "load average at end $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "rivage's fresh pages (runs of each page size): $(sort "$OUT/pages" | uniq -c | awk '{printf "%s%s %d × %s", (NR > 1 ? ", " : ""), $2, $1, $3}')"
 python3 - "$OUT/times" <<'PY'
 import collections, statistics, sys
 runs = collections.defaultdict(list)
