@@ -291,9 +291,9 @@ int RunRegister(int argc, char** argv) {
   CheckOptions(options);
   // The engine's big buffers (SiftFlowArenaPeak of them) and the heap take pages faulted in
   // ahead, kept from one phase to the next, in 4 kB or huge pages, whichever PageSizeChoice
-  // finds cheaper here (0.3 against 0.05–2 ms per MB on a KVM guest, docs/benchmarks.md): the
-  // arena's on a thread of its own while the images are decoded and the descriptor pyramids
-  // made, the heap's after it, in idle time.
+  // finds cheaper here (0.3 against 0.05–2 ms per MB on the VMs of 2026-12-24,
+  // docs/benchmarks.md): the arena's on a thread of its own while the images are decoded and
+  // the descriptor pyramids made, the heap's after it, in idle time.
   Prefaulter prefaulter;
   const auto prefault = [&](cv::Size size) {
     flow::BigBlockArena::Span reserve;

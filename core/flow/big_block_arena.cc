@@ -22,7 +22,7 @@ double ThreadCpuMs() {
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
-// Reads a byte of every 4 kB page: where a paravirtualised guest pays for a 4 kB mapping that
+// Reads a byte of every 4 kB page: where the earlier VMs paid for a 4 kB mapping that
 // MADV_POPULATE_WRITE has made (better here than on the thread that uses the page).
 void Touch(const char* p, size_t length) {
   const volatile char* v = p;

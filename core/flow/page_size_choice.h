@@ -4,11 +4,11 @@ namespace rivage::flow {
 
 // Which page size fresh memory is faulted in with, learnt from what each costs on this machine
 // (BigBlockArena::FaultIn asks chunk by chunk, 2 MB at a time, and reports each chunk's cost).
-// On the project's VMs a fresh 2 MB costs 0.6–0.9 ms as 4 kB pages on a KVM guest (split from
-// free blocks the host still backs) but ~2.4 ms on a paravirtualised one, where each 4 kB
-// mapping pays at its first touch; as one huge page, ~0.1 ms when the guest freed it a moment
-// ago, 1.5–5 ms when the host has taken it back (free page reporting hands the host whole free
-// 2 MB blocks), which is most of the time (docs/benchmarks.md, "Eighth round"). So: a first
+// The project's VMs differ: a fresh 2 MB costs ~0.1 ms as a huge page the guest freed a moment
+// ago, 1.5–5 ms as one the host has taken back (free page reporting hands the host whole free
+// 2 MB blocks), which is most of the time; as 4 kB pages (split from blocks the host still
+// backs) 0.5–0.9 ms on the VMs of 2026-12-24 but ~2.4 ms on earlier ones, where each 4 kB
+// mapping paid again at its first touch (docs/benchmarks.md, "Eighth round"). So: a first
 // chunk of 4 kB pages; if that was cheap, 4 kB pages for the rest; if not, a huge page next,
 // and huge pages for as long as each costs less than the 4 kB chunk did.
 // Not thread-safe: one faulting thread owns it.
@@ -16,7 +16,7 @@ class PageSizeChoice {
  public:
   enum class Page { kHuge, kSmall };
   // A 2 MB chunk of 4 kB pages that costs at most this (ms of the faulting thread's CPU) is
-  // cheap: the KVM guests' 0.6–0.9 ms, below the paravirtualised guests' ~2.4 ms.
+  // cheap: above the 0.5–0.9 ms measured where they are, below the ~2.4 ms where they are not.
   static constexpr double kCheapSmallMs = 1.2;
 
   // The page size for the next chunk.

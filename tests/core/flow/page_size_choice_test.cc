@@ -7,7 +7,7 @@ namespace {
 
 using Page = PageSizeChoice::Page;
 
-// A KVM guest: 4 kB pages cheap, so they are kept without trying a huge page.
+// A machine whose 4 kB pages are cheap: they are kept without trying a huge page.
 TEST(PageSizeChoice, CheapSmallPagesAreKeptAtOnce) {
   PageSizeChoice choice;
   ASSERT_EQ(choice.Next(), Page::kSmall);  // the first chunk is the 4 kB probe
@@ -21,7 +21,7 @@ TEST(PageSizeChoice, CheapSmallPagesAreKeptAtOnce) {
   EXPECT_LT(choice.huge_ms(), 0);  // never tried
 }
 
-// A paravirtualised guest: 4 kB pages dear, huge pages cheaper even when the host has taken
+// A machine whose 4 kB pages are dear: huge pages are cheaper even when the host has taken
 // them back; they stay huge as long as each costs less than the 4 kB probe.
 TEST(PageSizeChoice, DearSmallPagesLeadToHugeOnesWhileTheyAreCheaper) {
   PageSizeChoice choice;
