@@ -23,8 +23,10 @@ double ThreadCpuMs() {
 }
 
 // Reads a byte of every 4 kB page: where the earlier VMs paid for a 4 kB mapping that
-// MADV_POPULATE_WRITE has made (better here than on the thread that uses the page).
-void Touch(const char* p, size_t length) {
+// MADV_POPULATE_WRITE has made (better here than on the thread that uses the page). The span
+// may be the heap's that register hands back to malloc (GrowHeap): AddressSanitizer would call
+// those reads uses after free, so they are not instrumented.
+__attribute__((no_sanitize_address)) void Touch(const char* p, size_t length) {
   const volatile char* v = p;
   for (size_t i = 0; i < length; i += 4096) (void)v[i];
 }
