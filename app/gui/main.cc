@@ -7,10 +7,12 @@
 #include <QListWidget>
 #include <QLocale>
 #include <QTimer>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string_view>
+#include <thread>
 
 #include "app/gui/comparison_controller.h"
 #include "app/gui/main_window.h"
@@ -46,6 +48,20 @@ bool HasDisplay() {
   return false;
 }
 
+// Holds the process for a moment after the window system connection is gone. Under xvfb-run
+// the X server resets once its last client has left and then signals xvfb-run (SIGUSR1),
+// which by then is removing its temporary directory: a signal in the middle of that removal
+// makes xvfb-run fail with exit 5 whatever the command returned (measured: the signal came
+// 1–5 ms after rivage exited; ~1 run in 10 of the checks' screenshot runs failed so). The
+// reset takes ~15 ms, so waiting 100 ms after the disconnect lets it end while xvfb-run is
+// still waiting for us. Declared before the application, so destroyed after it.
+struct SettleAfterDisconnect {
+  bool enabled = false;
+  ~SettleAfterDisconnect() {
+    if (enabled) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -58,12 +74,14 @@ int main(int argc, char** argv) {
                  "FILE\n");
     return 3;
   }
+  SettleAfterDisconnect settle;
   std::unique_ptr<QCoreApplication> core;
   if (text_only) {
     core = std::make_unique<QCoreApplication>(argc, argv);
   } else {
     rivage::VtkOpenGLWidget::SetDefaultSurfaceFormat();
     core = std::make_unique<QApplication>(argc, argv);
+    settle.enabled = true;
   }
   QCoreApplication& app = *core;
   QCoreApplication::setApplicationName(QStringLiteral("Rivage"));
