@@ -98,11 +98,15 @@ flow::BigBlockArena::Span GrowHeap(size_t bytes) {
   return span;
 }
 
-// Faults memory in on a thread of its own: `first` (the engine's arena) at once, then `later`
-// (the heap's span, needed from the finest level on) only when a core would idle
-// (SCHED_IDLE), filling the gaps of the coarse flows' imbalance and of the finest level's
-// barriers instead of lengthening the pyramids' phase (20 ms at 704x480, 7 ms at 320x240,
-// docs/benchmarks.md). What it has not reached when stopped faults in where it is used.
+// Faults memory in on a thread of its own: first a probe of `first` (the engine's arena) that
+// chooses the page size (PageSizeChoice), then the rest of `first`, then `later` (the heap's
+// span, needed from the finest level on). With 4 kB pages (cheap wherever they are first
+// written) all of it after the probe runs only when a core would idle (SCHED_IDLE), and the
+// engine goes on at once: 320x240 47 against 57 ms (docs/benchmarks.md, "Eighth round"). With
+// huge pages (dear when the host has taken them back) the arena comes first at full priority
+// and the engine's second pyramid waits for it (WaitFirst), as measured best on the VMs where
+// they win; the heap's span still in idle time. What it has not reached when stopped faults in
+// where it is used.
 class Prefaulter {
  public:
   ~Prefaulter() { Stop(); }
@@ -113,23 +117,19 @@ class Prefaulter {
     flow::BigBlockArena::AdvisePages(first, flow::PageSizeChoice::Page::kSmall);
     flow::BigBlockArena::AdvisePages(later, flow::PageSizeChoice::Page::kSmall);
     thread_ = std::thread([this, first, later] {
-      // The first 4 MB decide (PageSizeChoice): the heap's span takes the winner from then on,
-      // wherever its buffers are first written.
+      // The first 4 MB decide: the heap's span takes the winner from then on, wherever its
+      // buffers are first written.
       const size_t probe = std::min(first.size, size_t{4} << 20);
       flow::BigBlockArena::FaultIn({first.start, probe}, &stop_, &choice_);
       flow::BigBlockArena::AdvisePages(later, choice_.Next());
+      const bool small = choice_.small();
+      if (small) Idle();
       flow::BigBlockArena::FaultIn({first.start + probe, first.size - probe}, &stop_, &choice_);
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        first_done_ = true;
-      }
-      first_in_.notify_all();
-      sched_param param{};
-      pthread_setschedparam(pthread_self(), SCHED_IDLE, &param);  // best effort
+      if (!small) Idle();
       flow::BigBlockArena::FaultIn(later, &stop_, &choice_);
     });
   }
-  // Until `first` is in (at once when never started).
+  // Until the thread idles: `first` is in, or 4 kB pages were chosen (at once when never started).
   void WaitFirst() {
     if (!thread_.joinable()) return;
     std::unique_lock<std::mutex> lock(mutex_);
@@ -143,6 +143,16 @@ class Prefaulter {
   const flow::PageSizeChoice& choice() const { return choice_; }
 
  private:
+  // From here on the thread runs only when a core would idle; WaitFirst returns.
+  void Idle() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      first_done_ = true;
+    }
+    first_in_.notify_all();
+    sched_param param{};
+    pthread_setschedparam(pthread_self(), SCHED_IDLE, &param);  // best effort
+  }
   flow::PageSizeChoice choice_;
   std::atomic<bool> stop_{false};
   std::mutex mutex_;
@@ -340,8 +350,8 @@ int RunRegister(int argc, char** argv) {
   // leaves DIR as it was (one earlier run's outputs) or this run's, never a mix.
   OutputFolder out(args.Get("out"), "register", args.Flag("force"));
   if (expected.empty()) prefault(a.size());  // a header could not be read
-  // Image 2's pyramid goes to the thread that waits here once the arena is in, unless image 1's
-  // is done first.
+  // Image 2's pyramid goes to the thread that waits here until the prefaulter idles (at once
+  // with 4 kB pages, once the arena is in with huge ones), unless image 1's is done first.
   const auto wait_for_memory = [&] { prefaulter.WaitFirst(); };
   const flow::SiftFlowResult result =
       flow::ComputeSiftFlow(a, b, mask, options, &feedback, wait_for_memory);
