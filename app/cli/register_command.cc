@@ -2,7 +2,6 @@
 #include <malloc.h>
 #include <pthread.h>
 #include <sched.h>
-#include <sys/mman.h>
 
 #include <algorithm>
 #include <atomic>
@@ -67,15 +66,15 @@ struct BenchRow {
   bool has_error = false;
 };
 
-// Grows the process heap by `bytes` (in transparent huge pages unless the Prefaulter's choice
-// is 4 kB ones) and hands them back to malloc,
-// which keeps them (M_TRIM_THRESHOLD above) for the run's small buffers (images, flows,
-// labels: 54 bytes a pixel at 704x480's peak, massif); the engine's big ones have the
-// BigBlockArena. Returns the span to fault in: growing the heap takes the address space's lock
-// for writing, so it is done here, before another thread faults pages in. A huge page only
-// backs a whole aligned 2 MB inside the advised range: the block handed out first fills the gap
-// up to the first one and is never used, so that the buffers after it land in huge pages (at
-// 320x240 the heap took ~600 faults of 4 kB pages below and above the advised range before).
+// Grows the process heap by `bytes` and hands them back to malloc, which keeps them
+// (M_TRIM_THRESHOLD above) for the run's small buffers (images, flows, labels: 54 bytes a pixel
+// at 704x480's peak, massif); the engine's big ones have the BigBlockArena. Returns the span to
+// fault in, whole 2 MB pages, which the Prefaulter advises to the page size it chooses: growing
+// the heap takes the address space's lock for writing, so it is done here, before another
+// thread faults pages in. A huge page only backs a whole aligned 2 MB inside the advised
+// range: the block handed out first fills the gap up to the first one and is never used, so
+// that the buffers after it land in the span (at 320x240 the heap took ~600 faults of 4 kB
+// pages below and above the advised range before).
 flow::BigBlockArena::Span GrowHeap(size_t bytes) {
   constexpr uintptr_t kHuge = uintptr_t{2} << 20;
   const size_t length = (bytes + kHuge - 1) / kHuge * kHuge;
@@ -85,9 +84,6 @@ flow::BigBlockArena::Span GrowHeap(size_t bytes) {
   flow::BigBlockArena::Span span;
   span.start = reinterpret_cast<char*>(begin);
   span.size = length;
-#ifdef MADV_HUGEPAGE
-  madvise(span.start, span.size, MADV_HUGEPAGE);
-#endif
   std::free(p);
   // Malloc carves the next blocks from where p was (the freed block joined the heap's top);
   // the gap's pages past its header are never touched. Kept in a static: not a leak.

@@ -23,9 +23,10 @@ class PageSizeChoice {
   Page Next() const { return small_ ? Page::kSmall : Page::kHuge; }
   // What the chunk just faulted in with `page` (Next()'s answer) cost, in ms per 2 MB.
   void Record(Page page, double ms);
-  // true while 4 kB pages are chosen; final once a probe of each kind is done and huge pages
-  // lost, or the first probe was cheap (the caller then advises all that is left to them).
+  // true while 4 kB pages are chosen.
   bool small() const { return small_; }
+  // true once the choice is final: the first probe was cheap, or a probe of each kind was made
+  // and one lost; Record changes nothing after.
   bool decided() const { return decided_; }
   // The costs measured (ms per 2 MB, the last chunk of each kind; -1 when none).
   double huge_ms() const { return huge_ms_; }
